@@ -1,0 +1,48 @@
+//! The `biofish` command line. With no subcommand it runs the default case.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod airfoil;
+mod maneuver;
+mod run;
+mod validate;
+
+#[derive(Parser)]
+#[command(name = "biofish", version, about = "Simulator of a biomimetic fish-like underwater vehicle")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// A rigid NACA section in canonical motions (steady, impulsive, plunge, pitch).
+    Airfoil(airfoil::Args),
+    /// Multibody validation cases.
+    #[command(subcommand)]
+    Validate(validate::Case),
+    /// A free-swimming maneuver of the vehicle.
+    Maneuver(maneuver::Args),
+    /// Run a Lua mission (the embedded default mission without a file).
+    Run(run::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Airfoil(args)) => airfoil::run(args),
+        Some(Command::Validate(case)) => validate::run(case),
+        Some(Command::Maneuver(args)) => maneuver::run(args),
+        Some(Command::Run(args)) => run::run(args),
+        None => run::run_default(),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("biofish: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

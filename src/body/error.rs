@@ -1,0 +1,8 @@
+use thiserror::Error;
+
+/// Errors of this subsystem.
+#[derive(Debug, Error)]
+pub enum BodyError {
+    #[error("invalid parameter `{name}` = {value}: {limit}")]
+    InvalidParameter { name: &'static str, value: String, limit: String },
+}

@@ -1,0 +1,4 @@
+//! See the crate documentation and DESIGN.md.
+
+mod error;
+pub use error::BodyError;

@@ -1,0 +1,1 @@
+//! Maneuvers (Eq. 1 ramps, C-start), guidance laws and networks.

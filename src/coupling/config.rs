@@ -1,0 +1,182 @@
+//! User-facing parameters of a coupled run: one flat struct, SI units.
+
+use serde::{Deserialize, Serialize};
+
+use super::CouplingError;
+
+/// How fluid loads and structure are coupled in time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CouplingScheme {
+    /// The fluid's added-mass matrix is solved together with the structure
+    /// (the default; stable for any mass ratio).
+    AddedMassImplicit,
+    /// The seed's explicit staggered scheme (its ref. 23): loads lag one step.
+    /// Unstable once the added mass exceeds the structural mass; kept for comparison.
+    Explicit,
+}
+
+/// Skin-friction drag added to the inviscid loads.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "model")]
+pub enum DragModel {
+    /// No friction: the seed's inviscid model.
+    Paper,
+    /// ITTC-57 friction line on the wetted length times a form factor.
+    Ittc57 { form_factor: f64, kinematic_viscosity: f64 },
+}
+
+/// Parameters of a coupled run. Unknown fields are an error when loaded.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimConfig {
+    /// Vehicle mass, kg (seed: 10).
+    pub mass: f64,
+    /// Yaw inertia about the centre of mass, kg·m² (seed: 0.5).
+    pub inertia: f64,
+    /// Centre of mass behind the leading edge, as a fraction of chord (seed: 0.12).
+    pub com_fraction: f64,
+    /// Body length, m.
+    pub chord: f64,
+    /// Span that turns 2-D loads per unit span into forces, m. 0.1217 m makes the
+    /// 10 kg NACA 0012 vehicle neutrally buoyant in water.
+    pub span: f64,
+    /// Fluid density, kg/m³.
+    pub fluid_density: f64,
+    /// Number of surface panels.
+    pub panels: usize,
+    /// Internal time step, s.
+    pub dt: f64,
+    /// Torsional stiffness of each tail joint, N·m/rad.
+    pub tail_stiffness: f64,
+    /// Torsional damping of each tail joint, N·m·s/rad.
+    pub tail_damping: f64,
+    /// Initial forward speed, m/s.
+    pub initial_speed: f64,
+    /// Initial heading (body pitch) in the inertial frame, rad.
+    pub initial_heading: f64,
+    /// Initial position of the leading edge, m.
+    pub initial_x: f64,
+    pub initial_y: f64,
+    /// Skin-friction model.
+    pub drag: DragModel,
+    /// Fluid–structure coupling scheme.
+    pub coupling: CouplingScheme,
+    /// Natural frequency of the servo that makes the actuated joints follow
+    /// joint-angle setpoints, rad/s (critically damped).
+    pub servo_frequency: f64,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            mass: 10.0,
+            inertia: 0.5,
+            com_fraction: 0.12,
+            chord: 1.0,
+            span: 0.1217,
+            fluid_density: 1000.0,
+            panels: 40,
+            dt: 0.0025,
+            tail_stiffness: 2.0,
+            tail_damping: 0.05,
+            initial_speed: 1.14,
+            initial_heading: 0.0,
+            initial_x: 0.0,
+            initial_y: 0.0,
+            drag: DragModel::Paper,
+            coupling: CouplingScheme::AddedMassImplicit,
+            servo_frequency: 40.0,
+        }
+    }
+}
+
+impl SimConfig {
+    /// Checks every field; the error names the field and its limit.
+    pub fn validate(&self) -> Result<(), CouplingError> {
+        let positive = [
+            ("mass", self.mass),
+            ("inertia", self.inertia),
+            ("chord", self.chord),
+            ("span", self.span),
+            ("dt", self.dt),
+            ("servo_frequency", self.servo_frequency),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(invalid(name, value, "must be finite and > 0"));
+            }
+        }
+        let non_negative = [
+            ("fluid_density", self.fluid_density),
+            ("tail_stiffness", self.tail_stiffness),
+            ("tail_damping", self.tail_damping),
+            ("initial_speed", self.initial_speed),
+        ];
+        for (name, value) in non_negative {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(invalid(name, value, "must be finite and >= 0"));
+            }
+        }
+        for (name, value) in [
+            ("initial_heading", self.initial_heading),
+            ("initial_x", self.initial_x),
+            ("initial_y", self.initial_y),
+        ] {
+            if !value.is_finite() {
+                return Err(invalid(name, value, "must be finite"));
+            }
+        }
+        if !(self.com_fraction > 0.0 && self.com_fraction < 1.0) {
+            return Err(invalid("com_fraction", self.com_fraction, "must lie in (0, 1)"));
+        }
+        if self.panels < 16 {
+            return Err(CouplingError::InvalidParameter {
+                name: "panels",
+                value: self.panels.to_string(),
+                limit: "must be at least 16".into(),
+            });
+        }
+        if let DragModel::Ittc57 { form_factor, kinematic_viscosity } = self.drag {
+            if !(form_factor.is_finite() && form_factor >= 1.0) {
+                return Err(invalid("drag.form_factor", form_factor, "must be finite and >= 1"));
+            }
+            if !(kinematic_viscosity.is_finite() && kinematic_viscosity > 0.0) {
+                return Err(invalid(
+                    "drag.kinematic_viscosity",
+                    kinematic_viscosity,
+                    "must be finite and > 0",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn invalid(name: &'static str, value: f64, limit: &str) -> CouplingError {
+    CouplingError::InvalidParameter { name, value: value.to_string(), limit: limit.into() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        SimConfig::default().validate().unwrap();
+    }
+
+    #[test]
+    fn unknown_field_is_an_error() {
+        let e = serde_json::from_str::<SimConfig>(r#"{"mass": 3.0, "colour": "red"}"#).unwrap_err();
+        assert!(e.to_string().contains("colour"), "{e}");
+    }
+
+    #[test]
+    fn bad_values_name_the_field() {
+        let c = SimConfig { dt: -1.0, ..SimConfig::default() };
+        assert!(c.validate().unwrap_err().to_string().contains("`dt`"));
+        let c = SimConfig { mass: f64::NAN, ..SimConfig::default() };
+        assert!(c.validate().unwrap_err().to_string().contains("`mass`"));
+    }
+}

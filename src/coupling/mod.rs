@@ -1,0 +1,12 @@
+//! The fluid–structure time loop and the [`Simulation`] facade that the CLI,
+//! the Lua layer and the FMU drive.
+
+mod command;
+mod config;
+mod error;
+mod simulation;
+
+pub use command::SpineCommand;
+pub use config::{CouplingScheme, DragModel, SimConfig};
+pub use error::CouplingError;
+pub use simulation::{Outputs, Simulation, STATE_FORMAT_VERSION};

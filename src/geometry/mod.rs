@@ -1,0 +1,8 @@
+//! Vehicle geometry: the camber-line link chain, NACA thickness, the spline
+//! skin and its panelling.
+
+mod chain;
+mod error;
+
+pub use chain::{LinkChain, N_ACTUATED, N_BASE};
+pub use error::GeometryError;

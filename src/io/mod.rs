@@ -1,0 +1,4 @@
+//! Results files (CSV, JSON), plots and configuration files.
+
+mod error;
+pub use error::IoError;

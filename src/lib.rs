@@ -1,0 +1,28 @@
+//! biofish: a simulator of a biomimetic, fish-like underwater vehicle.
+//!
+//! A six-vertebra actuated spine and a passive ten-link flexible tail swim in a
+//! 2-D unsteady panel-method flow with a free vortex wake, following Galls &
+//! Rediniotis, "Development of a Computational Hydrodynamic Model for a
+//! Biomimetic Underwater Autonomous Vehicle", AIAA J. 45(5), 2007.
+//!
+//! Layout (see `docs/` and the README): data apart from algorithms.
+//! - [`geometry`]: NACA thickness, link chain, spline skin, panelling;
+//! - [`hydro`]: the unsteady panel solver, wake and loads;
+//! - [`body`]: the `Vehicle` description (links, masses, springs) and shape kinematics;
+//! - [`dynamics`]: floating-base multibody (CRBA, RNEA, hybrid dynamics, integrators);
+//! - [`coupling`]: the fluid–structure time loop and the [`coupling::Simulation`] facade;
+//! - [`control`]: maneuvers, guidance laws and networks;
+//! - [`scripting`]: the embedded Lua;
+//! - [`io`]: results files, plots and configuration.
+
+pub mod body;
+pub mod control;
+pub mod coupling;
+pub mod dynamics;
+pub mod error;
+pub mod geometry;
+pub mod hydro;
+pub mod io;
+pub mod scripting;
+
+pub use error::{Error, Result};
