@@ -23,7 +23,10 @@ pub enum DragModel {
     /// No friction: the seed's inviscid model.
     Paper,
     /// ITTC-57 friction line on the wetted length times a form factor.
-    Ittc57 { form_factor: f64, kinematic_viscosity: f64 },
+    Ittc57 {
+        form_factor: f64,
+        kinematic_viscosity: f64,
+    },
 }
 
 /// Parameters of a coupled run. Unknown fields are an error when loaded.
@@ -128,7 +131,11 @@ impl SimConfig {
             }
         }
         if !(self.com_fraction > 0.0 && self.com_fraction < 1.0) {
-            return Err(invalid("com_fraction", self.com_fraction, "must lie in (0, 1)"));
+            return Err(invalid(
+                "com_fraction",
+                self.com_fraction,
+                "must lie in (0, 1)",
+            ));
         }
         if self.panels < 16 {
             return Err(CouplingError::InvalidParameter {
@@ -137,9 +144,17 @@ impl SimConfig {
                 limit: "must be at least 16".into(),
             });
         }
-        if let DragModel::Ittc57 { form_factor, kinematic_viscosity } = self.drag {
+        if let DragModel::Ittc57 {
+            form_factor,
+            kinematic_viscosity,
+        } = self.drag
+        {
             if !(form_factor.is_finite() && form_factor >= 1.0) {
-                return Err(invalid("drag.form_factor", form_factor, "must be finite and >= 1"));
+                return Err(invalid(
+                    "drag.form_factor",
+                    form_factor,
+                    "must be finite and >= 1",
+                ));
             }
             if !(kinematic_viscosity.is_finite() && kinematic_viscosity > 0.0) {
                 return Err(invalid(
@@ -154,7 +169,11 @@ impl SimConfig {
 }
 
 fn invalid(name: &'static str, value: f64, limit: &str) -> CouplingError {
-    CouplingError::InvalidParameter { name, value: value.to_string(), limit: limit.into() }
+    CouplingError::InvalidParameter {
+        name,
+        value: value.to_string(),
+        limit: limit.into(),
+    }
 }
 
 #[cfg(test)]
@@ -174,9 +193,15 @@ mod tests {
 
     #[test]
     fn bad_values_name_the_field() {
-        let c = SimConfig { dt: -1.0, ..SimConfig::default() };
+        let c = SimConfig {
+            dt: -1.0,
+            ..SimConfig::default()
+        };
         assert!(c.validate().unwrap_err().to_string().contains("`dt`"));
-        let c = SimConfig { mass: f64::NAN, ..SimConfig::default() };
+        let c = SimConfig {
+            mass: f64::NAN,
+            ..SimConfig::default()
+        };
         assert!(c.validate().unwrap_err().to_string().contains("`mass`"));
     }
 }

@@ -5,7 +5,11 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum CouplingError {
     #[error("invalid parameter `{name}` = {value}: {limit}")]
-    InvalidParameter { name: &'static str, value: String, limit: String },
+    InvalidParameter {
+        name: &'static str,
+        value: String,
+        limit: String,
+    },
     #[error("invalid command at t = {t} s: {message}")]
     InvalidCommand { t: f64, message: String },
     #[error("non-finite state at t = {t} s: {what}")]

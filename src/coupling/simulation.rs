@@ -115,7 +115,10 @@ impl Simulation {
                 }
                 self.setpoint = [angle / 6.0; 6];
             }
-            SpineCommand::CStart { theta_max, duration } => {
+            SpineCommand::CStart {
+                theta_max,
+                duration,
+            } => {
                 if !theta_max.is_finite() || theta_max.abs() > 80f64.to_radians() {
                     return Err(bad(format!("C-start θmax {theta_max} rad exceeds ±80°")));
                 }
@@ -209,7 +212,8 @@ mod tests {
     #[test]
     fn state_round_trips_bit_identically() {
         let mut sim = Simulation::new(SimConfig::default()).unwrap();
-        sim.command(SpineCommand::JointAngles { angles: [0.1; 6] }).unwrap();
+        sim.command(SpineCommand::JointAngles { angles: [0.1; 6] })
+            .unwrap();
         for _ in 0..10 {
             sim.step().unwrap();
         }

@@ -45,7 +45,11 @@ impl LinkChain {
             return Err(invalid("chord", chord, "must be finite and > 0"));
         }
         if !(body_fraction.is_finite() && body_fraction > 0.0 && body_fraction < 1.0) {
-            return Err(invalid("body_fraction", body_fraction, "must lie in (0, 1)"));
+            return Err(invalid(
+                "body_fraction",
+                body_fraction,
+                "must lie in (0, 1)",
+            ));
         }
         if n_body == 0 || n_tail == 0 {
             return Err(GeometryError::InvalidParameter {
@@ -77,7 +81,11 @@ impl LinkChain {
             });
         }
         if let Some(&l) = lengths.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
-            return Err(invalid("lengths", l, "every link length must be finite and > 0"));
+            return Err(invalid(
+                "lengths",
+                l,
+                "every link length must be finite and > 0",
+            ));
         }
         Ok(Self { lengths })
     }
@@ -136,7 +144,11 @@ impl LinkChain {
 }
 
 fn invalid(name: &'static str, value: f64, limit: &str) -> GeometryError {
-    GeometryError::InvalidParameter { name, value: value.to_string(), limit: limit.into() }
+    GeometryError::InvalidParameter {
+        name,
+        value: value.to_string(),
+        limit: limit.into(),
+    }
 }
 
 #[cfg(test)]

@@ -3,6 +3,10 @@
 
 mod chain;
 mod error;
+mod naca;
+mod panels;
 
 pub use chain::{LinkChain, N_ACTUATED, N_BASE};
 pub use error::GeometryError;
+pub use naca::NacaSection;
+pub use panels::BodyGeometry;

@@ -4,5 +4,9 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum ScriptError {
     #[error("invalid parameter `{name}` = {value}: {limit}")]
-    InvalidParameter { name: &'static str, value: String, limit: String },
+    InvalidParameter {
+        name: &'static str,
+        value: String,
+        limit: String,
+    },
 }

@@ -20,5 +20,9 @@ fn test() -> ExitCode {
         .status()
         .map(|s| s.success())
         .unwrap_or(false);
-    if ok { ExitCode::SUCCESS } else { ExitCode::FAILURE }
+    if ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
 }

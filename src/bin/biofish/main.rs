@@ -10,7 +10,11 @@ mod run;
 mod validate;
 
 #[derive(Parser)]
-#[command(name = "biofish", version, about = "Simulator of a biomimetic fish-like underwater vehicle")]
+#[command(
+    name = "biofish",
+    version,
+    about = "Simulator of a biomimetic fish-like underwater vehicle"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,

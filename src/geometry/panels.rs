@@ -1,0 +1,165 @@
+//! A closed panelled body at one instant, with the sensitivity of every point
+//! to the generalised coordinates.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::GeometryError;
+
+/// Straight panels between nodes ordered clockwise in the usual airfoil sense:
+/// from the trailing edge along the lower surface to the leading edge and back
+/// along the upper surface (TE → LE → TE). The last node equals the first, so
+/// `nodes.len() == n_panels + 1`. Normals point out of the body into the fluid.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct BodyGeometry {
+    pub nodes: Vec<Vector2<f64>>,
+    /// Panel midpoints.
+    pub control_points: Vec<Vector2<f64>>,
+    pub normals: Vec<Vector2<f64>>,
+    /// Unit tangents, from node k to node k+1.
+    pub tangents: Vec<Vector2<f64>>,
+    pub lengths: Vec<f64>,
+    /// `node_jacobian[k][j]` = ∂(node k)/∂Q_j.
+    pub node_jacobian: Vec<Vec<Vector2<f64>>>,
+    /// `jacobian[k][j]` = ∂(control point k)/∂Q_j; the velocity of control
+    /// point k is Σ_j jacobian[k][j] Q̇_j.
+    pub jacobian: Vec<Vec<Vector2<f64>>>,
+    /// The link each panel's control point is carried by (for load transfer);
+    /// empty when the body is not a link chain.
+    pub link_of_panel: Vec<usize>,
+}
+
+impl BodyGeometry {
+    /// Builds panels from a closed node loop (last node == first) and the
+    /// node sensitivities. Rejects degenerate panels and a wrong orientation.
+    pub fn from_nodes(
+        nodes: Vec<Vector2<f64>>,
+        node_jacobian: Vec<Vec<Vector2<f64>>>,
+        link_of_panel: Vec<usize>,
+    ) -> Result<Self, GeometryError> {
+        let n = nodes.len().saturating_sub(1);
+        let invalid = |limit: String| GeometryError::InvalidParameter {
+            name: "nodes",
+            value: format!("{} nodes", nodes.len()),
+            limit,
+        };
+        if n < 3 {
+            return Err(invalid("a closed loop needs at least 4 nodes".into()));
+        }
+        if node_jacobian.len() != nodes.len() {
+            return Err(invalid(format!(
+                "node_jacobian has {} rows",
+                node_jacobian.len()
+            )));
+        }
+        if nodes.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
+            return Err(invalid("every node must be finite".into()));
+        }
+        let mut control_points = Vec::with_capacity(n);
+        let mut normals = Vec::with_capacity(n);
+        let mut tangents = Vec::with_capacity(n);
+        let mut lengths = Vec::with_capacity(n);
+        let mut jacobian = Vec::with_capacity(n);
+        let mut signed_area = 0.0;
+        for k in 0..n {
+            let (a, b) = (nodes[k], nodes[k + 1]);
+            let d = b - a;
+            let l = d.norm();
+            if !(l > 0.0) {
+                return Err(invalid(format!("panel {k} has zero length")));
+            }
+            let t = d / l;
+            control_points.push(0.5 * (a + b));
+            tangents.push(t);
+            // Clockwise loop: the outward normal is the tangent turned by +90°.
+            normals.push(Vector2::new(-t.y, t.x));
+            lengths.push(l);
+            jacobian.push(
+                node_jacobian[k]
+                    .iter()
+                    .zip(&node_jacobian[k + 1])
+                    .map(|(ja, jb)| 0.5 * (ja + jb))
+                    .collect(),
+            );
+            signed_area += a.x * b.y - b.x * a.y;
+        }
+        if signed_area >= 0.0 {
+            return Err(invalid(
+                "nodes must run clockwise (TE → lower → LE → upper → TE)".into(),
+            ));
+        }
+        Ok(Self {
+            nodes,
+            control_points,
+            normals,
+            tangents,
+            lengths,
+            node_jacobian,
+            jacobian,
+            link_of_panel,
+        })
+    }
+
+    pub fn n_panels(&self) -> usize {
+        self.lengths.len()
+    }
+
+    /// Number of generalised coordinates the Jacobian spans.
+    pub fn n_coords(&self) -> usize {
+        self.node_jacobian.first().map_or(0, Vec::len)
+    }
+
+    /// Velocity of control point k for generalised velocities `qdot`.
+    pub fn control_point_velocity(&self, k: usize, qdot: &[f64]) -> Vector2<f64> {
+        self.jacobian[k].iter().zip(qdot).map(|(j, v)| j * *v).sum()
+    }
+
+    /// Enclosed area (positive).
+    pub fn area(&self) -> f64 {
+        -0.5 * self
+            .nodes
+            .windows(2)
+            .map(|w| w[0].x * w[1].y - w[1].x * w[0].y)
+            .sum::<f64>()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// A unit circle, clockwise, translating with Q = (x, y).
+    fn circle(n: usize) -> BodyGeometry {
+        let nodes: Vec<_> = (0..=n)
+            .map(|k| {
+                let a = -2.0 * PI * k as f64 / n as f64;
+                Vector2::new(a.cos(), a.sin())
+            })
+            .collect();
+        let jac = vec![vec![Vector2::x(), Vector2::y()]; n + 1];
+        BodyGeometry::from_nodes(nodes, jac, vec![]).unwrap()
+    }
+
+    #[test]
+    fn circle_normals_point_outwards_and_area_converges() {
+        let g = circle(64);
+        for (c, n) in g.control_points.iter().zip(&g.normals) {
+            assert!((c.normalize() - n).norm() < 1e-12);
+        }
+        // Inscribed polygon area: (n/2) sin(2π/n).
+        let exact = 32.0 * (2.0 * PI / 64.0).sin();
+        assert!((g.area() - exact).abs() < 1e-12);
+        let v = g.control_point_velocity(3, &[2.0, -1.0]);
+        assert_eq!(v, Vector2::new(2.0, -1.0));
+    }
+
+    #[test]
+    fn counter_clockwise_loop_is_rejected() {
+        let g = circle(16);
+        let mut nodes = g.nodes.clone();
+        nodes.reverse();
+        let e = BodyGeometry::from_nodes(nodes, g.node_jacobian.clone(), vec![]).unwrap_err();
+        assert!(e.to_string().contains("clockwise"));
+    }
+}
