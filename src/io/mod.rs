@@ -3,6 +3,8 @@
 mod csv;
 mod error;
 pub mod plot;
+mod trajectory;
 
 pub use csv::CsvWriter;
 pub use error::IoError;
+pub use trajectory::{outputs_header, outputs_row, TrajectoryWriter};
