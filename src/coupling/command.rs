@@ -15,4 +15,7 @@ pub enum SpineCommand {
     TailRoot { angle: f64, ramp_time: f64 },
     /// The C-start burst: +θmax, −θmax, +θmax/2, 0 over `duration` (ΔTa).
     CStart { theta_max: f64, duration: f64 },
+    /// Continuous undulation: the tail-root deflection θ_TEroot = amplitude·sin(2π f t′)
+    /// (t′ from the command), the spine shaped by Eq. 1 (navigation limit ±60°).
+    Undulate { amplitude: f64, frequency: f64 },
 }

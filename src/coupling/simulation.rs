@@ -126,6 +126,19 @@ impl Simulation {
                     return Err(bad(format!("duration {duration} must be > 0")));
                 }
             }
+            SpineCommand::Undulate {
+                amplitude,
+                frequency,
+            } => {
+                if !amplitude.is_finite() || amplitude.abs() > 60f64.to_radians() {
+                    return Err(bad(format!(
+                        "undulation amplitude {amplitude} rad exceeds ±60°"
+                    )));
+                }
+                if !(frequency.is_finite() && frequency > 0.0) {
+                    return Err(bad(format!("frequency {frequency} must be > 0")));
+                }
+            }
         }
         Ok(())
     }

@@ -7,28 +7,64 @@ use crate::coupling::Outputs;
 
 /// Column names, in the order [`outputs_row`] writes them.
 pub fn outputs_header() -> Vec<String> {
-    let mut h: Vec<String> = ["t", "x", "y", "theta", "u", "v", "omega", "speed", "tail_root"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut h: Vec<String> = [
+        "t",
+        "x",
+        "y",
+        "theta",
+        "u",
+        "v",
+        "omega",
+        "speed",
+        "tail_root",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     h.extend((1..=6).map(|i| format!("q{i}")));
     h.extend((7..=16).map(|i| format!("q{i}")));
     h.extend((1..=6).map(|i| format!("torque{i}")));
     h.extend(
-        ["force_x", "force_y", "moment", "power", "energy", "gamma_total", "n_wake"]
-            .iter()
-            .map(|s| s.to_string()),
+        [
+            "force_x",
+            "force_y",
+            "moment",
+            "power",
+            "energy",
+            "gamma_total",
+            "n_wake",
+        ]
+        .iter()
+        .map(|s| s.to_string()),
     );
     h
 }
 
 /// The values of one row, matching [`outputs_header`].
 pub fn outputs_row(o: &Outputs) -> Vec<f64> {
-    let mut r = vec![o.t, o.x, o.y, o.theta, o.u, o.v, o.omega, o.speed, o.tail_root];
+    let mut r = vec![
+        o.t,
+        o.x,
+        o.y,
+        o.theta,
+        o.u,
+        o.v,
+        o.omega,
+        o.speed,
+        o.tail_root,
+    ];
     r.extend(o.joint_angles);
     r.extend(o.tail_angles);
     r.extend(o.joint_torques);
-    r.extend([o.force_x, o.force_y, o.moment, o.power, o.energy, o.gamma_total, o.n_wake as f64]);
+    r.extend([
+        o.force_x,
+        o.force_y,
+        o.moment,
+        o.power,
+        o.energy,
+        o.gamma_total,
+        o.n_wake as f64,
+    ]);
     r
 }
 
@@ -51,7 +87,10 @@ mod tests {
 
     #[test]
     fn header_and_row_have_the_same_width() {
-        assert_eq!(outputs_header().len(), outputs_row(&Outputs::default()).len());
+        assert_eq!(
+            outputs_header().len(),
+            outputs_row(&Outputs::default()).len()
+        );
         assert!(outputs_header().contains(&"torque6".to_string()));
     }
 }

@@ -1,10 +1,315 @@
-//! Not available in this build yet.
+//! `biofish maneuver turn|cstart|swim|cruise`: the vehicle's canonical maneuvers.
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-#[derive(clap::Args)]
-pub struct Args {}
+use biofish::coupling::{CouplingScheme, DragModel, Outputs, SimConfig, Simulation, SpineCommand};
+use biofish::io::plot::{line_chart, Chart, Series};
+use biofish::io::TrajectoryWriter;
+use clap::ValueEnum;
+use indicatif::{ProgressBar, ProgressStyle};
 
-pub fn run(_args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
-    Err("this subcommand is not available in this build yet".into())
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Kind {
+    /// Tail root ramped to a fixed deflection; the vehicle settles into a steady turn.
+    Turn,
+    /// The seed's fast start (acceleration case 1): +θmax, −θmax, +θmax/2, 0 over ΔTa.
+    Cstart,
+    /// A swimming start: continuous undulation of the tail root.
+    Swim,
+    /// Straight cruise with the spine straight and the tail passive.
+    Cruise,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Scheme {
+    /// Added mass solved with the structure (stable for any mass ratio).
+    Implicit,
+    /// The seed's explicit staggered scheme (diverges once added mass > structural mass).
+    Explicit,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Drag {
+    /// No skin friction (the seed's inviscid model).
+    Paper,
+    /// ITTC-57 friction line × form factor 1.25 on the wetted surface.
+    Ittc,
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Which maneuver.
+    #[arg(value_enum)]
+    kind: Kind,
+    /// Results CSV, one row per time step.
+    #[arg(long)]
+    csv: PathBuf,
+    /// Folder for the SVG plots (trajectory, tail root, joint-6 torque, speed).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Simulated time, s [default: turn 12, cstart 4, swim 4, cruise 5].
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Internal time step, s.
+    #[arg(long, default_value_t = 0.0025)]
+    dt: f64,
+    /// Surface panels.
+    #[arg(long, default_value_t = 40)]
+    panels: usize,
+    /// Initial speed, m/s [default: cstart and swim 0.11, turn and cruise 1.14].
+    #[arg(long)]
+    initial_speed: Option<f64>,
+    /// Turn: tail-root deflection, degrees (limit ±60).
+    #[arg(long, default_value_t = 30.0)]
+    angle_deg: f64,
+    /// Turn: time to ramp the tail root to its deflection, s.
+    #[arg(long, default_value_t = 1.0)]
+    ramp_time: f64,
+    /// C-start: θmax, degrees (limit ±80).
+    #[arg(long, default_value_t = 80.0)]
+    theta_max_deg: f64,
+    /// C-start: maneuver time ΔTa, s; it starts at 0.25 s so +θmax is reached at 0.75 s.
+    #[arg(long, default_value_t = 2.0)]
+    maneuver_time: f64,
+    /// Swim: tail-root amplitude, degrees (limit ±60).
+    #[arg(long, default_value_t = 30.0)]
+    amplitude_deg: f64,
+    /// Swim: tail-beat frequency, Hz.
+    #[arg(long, default_value_t = 1.0)]
+    frequency: f64,
+    /// Coupling scheme.
+    #[arg(long, value_enum, default_value_t = Scheme::Implicit)]
+    scheme: Scheme,
+    /// Skin-friction model.
+    #[arg(long, value_enum, default_value_t = Drag::Paper)]
+    drag: Drag,
+    /// A JSON or TOML file of simulation parameters (SimConfig fields); the options
+    /// above override it.
+    #[arg(long)]
+    config: Option<PathBuf>,
+}
+
+/// When the C-start begins, s: +θmax is then reached a quarter of ΔTa later (0.75 s).
+const CSTART_BEGIN: f64 = 0.25;
+
+pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let mut config = match &args.config {
+        Some(path) => load_config(path)?,
+        None => SimConfig::default(),
+    };
+    config.dt = args.dt;
+    config.panels = args.panels;
+    config.initial_speed = args.initial_speed.unwrap_or(match args.kind {
+        Kind::Cstart | Kind::Swim => 0.11,
+        Kind::Turn | Kind::Cruise => 1.14,
+    });
+    config.coupling = match args.scheme {
+        Scheme::Implicit => CouplingScheme::AddedMassImplicit,
+        Scheme::Explicit => CouplingScheme::Explicit,
+    };
+    if let Drag::Ittc = args.drag {
+        config.drag = DragModel::Ittc57 {
+            form_factor: 1.25,
+            kinematic_viscosity: 1.0e-6,
+        };
+    }
+    let duration = args.duration.unwrap_or(match args.kind {
+        Kind::Turn => 12.0,
+        Kind::Cstart | Kind::Swim => 4.0,
+        Kind::Cruise => 5.0,
+    });
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(format!("--duration {duration} must be finite and > 0").into());
+    }
+
+    let mut sim = Simulation::new(config)?;
+    let mut schedule = commands(&args);
+    let mut writer = TrajectoryWriter::create(&args.csv)?;
+    let mut history = vec![sim.outputs().clone()];
+    writer.write(sim.outputs())?;
+    let steps = (duration / sim.dt()).round() as u64;
+    let progress = progress_bar(steps);
+    let mut failure = None;
+    for _ in 0..steps {
+        while let Some((t, _)) = schedule.first() {
+            if *t > sim.time() + 1e-9 {
+                break;
+            }
+            sim.command(schedule.remove(0).1)?;
+        }
+        if let Err(e) = sim.step() {
+            failure = Some(e);
+            break;
+        }
+        writer.write(sim.outputs())?;
+        history.push(sim.outputs().clone());
+        progress.inc(1);
+    }
+    progress.finish_and_clear();
+    if let Some(dir) = &args.plot {
+        plots(dir, &history)?;
+    }
+    report(args.kind, &history);
+    match failure {
+        Some(e) => {
+            eprintln!(
+                "biofish: the run stopped: {e}; results up to then are in {}",
+                args.csv.display()
+            );
+            Ok(ExitCode::FAILURE)
+        }
+        None => Ok(ExitCode::SUCCESS),
+    }
+}
+
+/// Timed commands of each maneuver, in time order.
+fn commands(args: &Args) -> Vec<(f64, SpineCommand)> {
+    match args.kind {
+        Kind::Turn => vec![(
+            0.0,
+            SpineCommand::TailRoot {
+                angle: args.angle_deg.to_radians(),
+                ramp_time: args.ramp_time,
+            },
+        )],
+        Kind::Cstart => vec![(
+            CSTART_BEGIN,
+            SpineCommand::CStart {
+                theta_max: args.theta_max_deg.to_radians(),
+                duration: args.maneuver_time,
+            },
+        )],
+        Kind::Swim => vec![(
+            0.0,
+            SpineCommand::Undulate {
+                amplitude: args.amplitude_deg.to_radians(),
+                frequency: args.frequency,
+            },
+        )],
+        Kind::Cruise => vec![],
+    }
+}
+
+fn load_config(path: &Path) -> Result<SimConfig, Box<dyn std::error::Error>> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let config: SimConfig = match path.extension().and_then(|e| e.to_str()) {
+        Some("toml") => toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?,
+        _ => serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?,
+    };
+    Ok(config)
+}
+
+fn progress_bar(steps: u64) -> ProgressBar {
+    // Short runs finish before a bar is worth drawing.
+    if steps < 400 {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(steps);
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {elapsed} (eta {eta})")
+    {
+        bar.set_style(style);
+    }
+    bar
+}
+
+fn plots(dir: &Path, h: &[Outputs]) -> Result<(), Box<dyn std::error::Error>> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let series = |f: fn(&Outputs) -> (f64, f64)| h.iter().map(f).collect::<Vec<_>>();
+    let path = series(|o| (o.x, o.y));
+    let tail = series(|o| (o.t, o.tail_root.to_degrees()));
+    let torque = series(|o| (o.t, o.joint_torques[5]));
+    let speed = series(|o| (o.t, o.speed));
+    let charts = [
+        (
+            "trajectory.svg",
+            "Centre-of-mass trajectory",
+            "x (m)",
+            "y (m)",
+            true,
+            &path,
+        ),
+        (
+            "tail_root.svg",
+            "Tail-root deflection",
+            "t (s)",
+            "θ_TEroot (deg)",
+            false,
+            &tail,
+        ),
+        (
+            "torque6.svg",
+            "Joint-6 actuator torque",
+            "t (s)",
+            "Q6 (N·m)",
+            false,
+            &torque,
+        ),
+        ("speed.svg", "Speed", "t (s)", "speed (m/s)", false, &speed),
+    ];
+    for (file, title, x_label, y_label, equal_axes, points) in charts {
+        let chart = Chart {
+            title,
+            x_label,
+            y_label,
+            equal_axes,
+        };
+        line_chart(
+            &dir.join(file),
+            &chart,
+            &[Series {
+                name: title,
+                points,
+            }],
+        )?;
+    }
+    Ok(())
+}
+
+/// Prints the maneuver's key numbers.
+fn report(kind: Kind, h: &[Outputs]) {
+    let Some(last) = h.last() else { return };
+    let peak_torque = h
+        .iter()
+        .map(|o| o.joint_torques[5].abs())
+        .fold(0.0, f64::max);
+    println!(
+        "t = {:.3} s: speed {:.4} m/s, energy {:.4} J, |Q6| max {:.4} N·m",
+        last.t, last.speed, last.energy, peak_torque
+    );
+    match kind {
+        Kind::Turn => {
+            let tail: Vec<_> = h[h.len() * 3 / 5..].iter().map(|o| (o.x, o.y)).collect();
+            match biofish::control::fit_circle(&tail) {
+                Some((_, r)) => {
+                    println!("turning radius {r:.4} m (circle fit over the last 40 % of the run)")
+                }
+                None => println!("turning radius: the path is straight"),
+            }
+        }
+        Kind::Cstart | Kind::Swim => {
+            let at = |t: f64| {
+                h.iter()
+                    .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+            };
+            if let Some(o) = at(2.25) {
+                println!(
+                    "speed at t = {:.3} s: {:.4} m/s (seed, fast start: 3.76 c/s)",
+                    o.t, o.speed
+                );
+            }
+            let accel = h
+                .windows(2)
+                .map(|w| (w[1].speed - w[0].speed) / (w[1].t - w[0].t))
+                .fold(f64::NEG_INFINITY, f64::max);
+            println!("peak acceleration {accel:.4} m/s²");
+        }
+        Kind::Cruise => {
+            println!(
+                "speed change {:.4} m/s over the run",
+                last.speed - h[0].speed
+            );
+        }
+    }
 }
