@@ -9,4 +9,10 @@ pub enum GeometryError {
         value: String,
         limit: String,
     },
+    /// The joint angles bend the body so far that its skin crosses itself.
+    #[error(
+        "joint angles `q` make the skin intersect itself ({detail}); \
+         the bend must stay below the point where the skin folds or touches"
+    )]
+    SelfIntersection { detail: String },
 }

@@ -3,10 +3,14 @@
 
 mod chain;
 mod error;
+mod intersect;
 mod naca;
 mod panels;
+mod skin;
+mod spline;
 
 pub use chain::{LinkChain, N_ACTUATED, N_BASE};
 pub use error::GeometryError;
 pub use naca::NacaSection;
 pub use panels::BodyGeometry;
+pub use skin::{build_skin, SkinBuilder, SkinParams, JOINT_FD_STEP, MAX_PANELS, MIN_PANELS};

@@ -1,0 +1,374 @@
+//! The deforming skin: NACA thickness laid over the link chain, re-fitted with
+//! arc-length splines and panelled, with the nodes' sensitivity to `Q`.
+//!
+//! # Method
+//!
+//! 1. **Camber line.** A clamped cubic spline `c(s)` through the joint points
+//!    (nose, joints, trailing edge) against their arc length along the chain,
+//!    with the end slopes set to the directions of the head and last links. It
+//!    passes through every joint point, is C² across the joints (so the
+//!    thickness normal turns smoothly there instead of jumping by the joint
+//!    angle), and is exactly the straight chain when all joints are straight.
+//!    Fitting a spline first was preferred to blending link directions near each
+//!    joint: a blended normal still leaves the offset skin with a kink where the
+//!    polyline's tangent jumps.
+//! 2. **Stations.** `M` cosine-spaced chord fractions `ξ_i` per side (ξ = 0 at
+//!    the nose, 1 at the TE, dense at both ends). Each is placed on the camber
+//!    line by arc length, `s = ξ L` (`L` = chain length = chord), and offset by
+//!    `± L y_t(ξ)` along the unit normal `n = ẑ × c′/|c′|` (upper side `+`).
+//!    The trailing-edge station has zero thickness: closed TE.
+//! 3. **Skin splines.** Each side's stations, LE → TE, get a cubic spline of
+//!    `x(σ), y(σ)` against the cumulative chord length σ of the stations
+//!    (clamped at the LE to the surface tangent `∓n`, natural at the TE). The two
+//!    sides meet at the LE with a common tangent, so the loop
+//!    TE → lower → LE → upper → TE described in the seed is C¹ at the nose and
+//!    open only at the TE corner. Fitting each side from the LE (rather than one
+//!    spline round the loop) makes the construction commute exactly with a
+//!    mirror reflection.
+//! 4. **Nodes.** `N/2 + 1` nodes per side at the fixed fractions
+//!    `f_j = (1 − cos(π j / (N/2))) / 2` of that side's σ-length (cosine
+//!    clustering at LE and TE; the LE and TE are nodes). Node `k` is therefore
+//!    the same material-like point of the skin at every step, and every stage is
+//!    a smooth function of `Q`: no search, no branch switch.
+//!
+//! The Jacobian `∂node_k/∂Q_j` is analytic for the base coordinates (unit
+//! vectors for `x0, y0`; `ẑ × (p − nose)` for `θ`: the construction is
+//! rigid-motion equivariant) and a central finite difference, step
+//! [`JOINT_FD_STEP`], for the joint angles.
+//!
+//! Validity: the skin must not fold (at every station `y_t |κ| < 1`, κ the camber
+//! curvature; beyond it the thickness normals cross on the inside of the bend)
+//! and no two non-adjacent panels may meet.
+//!
+//! ## Reference
+//! Galls & Rediniotis, AIAA J. 45(5), 2007, section "Structure" (skin fitted by
+//! splines of the coordinates against surface distance TE → LE → TE);
+//! Abbott & von Doenhoff, *Theory of Wing Sections*, §6.4 (thickness laid off
+//! normal to the camber line).
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::intersect::first_crossing;
+use super::spline::{End, Spline};
+use super::{BodyGeometry, GeometryError, LinkChain, NacaSection, N_BASE};
+
+/// Fewest panels accepted: 8 per side still resolves the nose and the
+/// trailing edge with cosine clustering; fewer makes the panel method's
+/// quadrature meaningless.
+pub const MIN_PANELS: usize = 16;
+/// Most panels accepted: bounds the O(N²) self-intersection test and the
+/// solver's dense N × N system.
+pub const MAX_PANELS: usize = 2000;
+/// Fewest skin stations per side (LE and TE included); the count is
+/// `max(MIN_STATIONS, N) + 1` so stations stay denser than panel nodes.
+const MIN_STATIONS: usize = 96;
+/// Central-difference step for the joint columns of the Jacobian, rad. Near the
+/// optimum `(3ε)^(1/3) ≈ 1e-5` for an O(1) lever: truncation `h² |p‴| / 6` and
+/// round-off `ε |p| / h` are both ≈ 2e-11 m per metre of chord.
+pub const JOINT_FD_STEP: f64 = 1e-5;
+
+/// Section and panel count of the skin.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SkinParams {
+    /// Thickness distribution laid over the camber line (default NACA 0012).
+    pub section: NacaSection,
+    /// Number of panels N: even, in `MIN_PANELS..=MAX_PANELS` (default 40).
+    pub panels: usize,
+}
+
+impl Default for SkinParams {
+    fn default() -> Self {
+        Self {
+            section: NacaSection::naca0012(),
+            panels: 40,
+        }
+    }
+}
+
+impl SkinParams {
+    /// Checks the panel count (even, within limits) and the section.
+    pub fn validate(&self) -> Result<(), GeometryError> {
+        let n = self.panels;
+        if !(MIN_PANELS..=MAX_PANELS).contains(&n) || n % 2 != 0 {
+            return Err(GeometryError::InvalidParameter {
+                name: "panels",
+                value: n.to_string(),
+                limit: format!(
+                    "must be even and in {MIN_PANELS}..={MAX_PANELS} \
+                     (even so the LE and TE are nodes)"
+                ),
+            });
+        }
+        NacaSection::new(self.section.thickness)?;
+        Ok(())
+    }
+
+    fn stations_per_side(&self) -> usize {
+        MIN_STATIONS.max(self.panels) + 1
+    }
+}
+
+/// Cosine spacing on [0, 1] with `count + 1` points, exact at both ends.
+fn cosine_fractions(count: usize) -> Vec<f64> {
+    (0..=count)
+        .map(|j| match j {
+            0 => 0.0,
+            j if j == count => 1.0,
+            j => 0.5 * (1.0 - (std::f64::consts::PI * j as f64 / count as f64).cos()),
+        })
+        .collect()
+}
+
+/// Builds the panelled skin for `Q = [x0, y0, θ, q1..qn]`.
+///
+/// A convenience over [`SkinBuilder`]; a time loop should keep one builder.
+pub fn build_skin(
+    chain: &LinkChain,
+    q: &[f64],
+    params: &SkinParams,
+) -> Result<BodyGeometry, GeometryError> {
+    SkinBuilder::new(chain, params)?.build(q)
+}
+
+/// Builds skins for one chain and one set of parameters, reusing its buffers.
+#[derive(Clone, Debug)]
+pub struct SkinBuilder {
+    chain: LinkChain,
+    params: SkinParams,
+    /// Camber spline; its knots are the joints' arc lengths (fixed).
+    camber: Spline,
+    /// Station chord fractions and half-thicknesses (fraction of chord).
+    xi: Vec<f64>,
+    half: Vec<f64>,
+    /// Skin splines of the lower and upper side, LE → TE.
+    sides: [Spline; 2],
+    /// Node fractions of a side's σ-length, LE → TE.
+    node_frac: Vec<f64>,
+    /// Nodes of the last shape evaluation, TE → lower → LE → upper → TE.
+    nodes: Vec<Vector2<f64>>,
+    /// Largest `y_t |κ|` over the stations of the last shape evaluation.
+    max_fold: (f64, f64),
+    q_work: Vec<f64>,
+    nodes_plus: Vec<Vector2<f64>>,
+}
+
+impl SkinBuilder {
+    pub fn new(chain: &LinkChain, params: &SkinParams) -> Result<Self, GeometryError> {
+        params.validate()?;
+        let m = params.stations_per_side();
+        let xi = cosine_fractions(m - 1);
+        let mut half: Vec<f64> = xi
+            .iter()
+            .map(|&x| params.section.half_thickness(x))
+            .collect();
+        half[m - 1] = 0.0; // closed trailing edge, exactly
+        let camber = Spline::new(chain.joint_arc_lengths(), Vec::new());
+        let side = Spline::new(vec![0.0; m], vec![Vector2::zeros(); m]);
+        Ok(Self {
+            chain: chain.clone(),
+            params: *params,
+            camber,
+            xi,
+            half,
+            sides: [side.clone(), side],
+            node_frac: cosine_fractions(params.panels / 2),
+            nodes: vec![Vector2::zeros(); params.panels + 1],
+            max_fold: (0.0, 0.0),
+            q_work: Vec::with_capacity(chain.n_coords()),
+            nodes_plus: vec![Vector2::zeros(); params.panels + 1],
+        })
+    }
+
+    pub fn params(&self) -> &SkinParams {
+        &self.params
+    }
+
+    /// The skin for `Q`, with its Jacobian and the link carrying each panel.
+    pub fn build(&mut self, q: &[f64]) -> Result<BodyGeometry, GeometryError> {
+        let nc = self.chain.n_coords();
+        if q.len() != nc {
+            return Err(GeometryError::InvalidParameter {
+                name: "q",
+                value: format!("{} coordinates", q.len()),
+                limit: format!(
+                    "Q = [x0, y0, θ, q1..q{}] must have {nc} entries",
+                    self.chain.n_links()
+                ),
+            });
+        }
+        if let Some((i, v)) = q.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(GeometryError::InvalidParameter {
+                name: "q",
+                value: format!("Q[{i}] = {v}"),
+                limit: "every generalised coordinate must be finite".into(),
+            });
+        }
+        self.shape(q);
+        self.check_valid()?;
+        let nodes = self.nodes.clone();
+        let link_of_panel = self.link_of_panel();
+        let node_jacobian = self.jacobian(q);
+        BodyGeometry::from_nodes(nodes, node_jacobian, link_of_panel)
+    }
+
+    /// Fold and crossing checks on the last shape.
+    fn check_valid(&self) -> Result<(), GeometryError> {
+        let (fold, at) = self.max_fold;
+        if fold.is_nan() || fold >= 1.0 {
+            return Err(GeometryError::SelfIntersection {
+                detail: format!(
+                    "the skin folds on the inside of the bend at chord fraction {at:.3}: \
+                     half-thickness × camber curvature = {fold:.3}, limit < 1"
+                ),
+            });
+        }
+        if let Some((i, j)) = first_crossing(&self.nodes) {
+            return Err(GeometryError::SelfIntersection {
+                detail: format!("panels {i} and {j} meet"),
+            });
+        }
+        Ok(())
+    }
+
+    /// Evaluates the node positions for `q` into `self.nodes` (no checks).
+    fn shape(&mut self, q: &[f64]) {
+        // Joint points and end-link directions.
+        let mut angle = q[2];
+        let mut p = Vector2::new(q[0], q[1]);
+        self.camber.p.clear();
+        self.camber.p.push(p);
+        let mut first_dir = Vector2::zeros();
+        let mut dir = Vector2::zeros();
+        for (i, (l, qi)) in self.chain.lengths.iter().zip(&q[N_BASE..]).enumerate() {
+            angle += qi;
+            dir = Vector2::new(angle.cos(), angle.sin());
+            if i == 0 {
+                first_dir = dir;
+            }
+            p += dir * *l;
+            self.camber.p.push(p);
+        }
+        self.camber.fit(End::Clamped(first_dir), End::Clamped(dir));
+
+        // Stations on both sides.
+        let length = self.camber.t_end();
+        let mut fold = (0.0, 0.0);
+        let mut nose_normal = Vector2::zeros();
+        let [lower, upper] = &mut self.sides;
+        for (i, (&xi, &half)) in self.xi.iter().zip(&self.half).enumerate() {
+            let s = if i + 1 == self.xi.len() {
+                length
+            } else {
+                xi * length
+            };
+            let (c, dc, ddc) = self.camber.eval(s);
+            let speed = dc.norm();
+            let t = dc / speed;
+            let n = Vector2::new(-t.y, t.x);
+            if i == 0 {
+                nose_normal = n;
+            }
+            let yt = half * length;
+            let kappa = dc.perp(&ddc) / (speed * speed * speed);
+            let f = yt * kappa.abs();
+            if f.is_nan() || f > fold.0 {
+                fold = (f, xi);
+            }
+            lower.p[i] = c - n * yt;
+            upper.p[i] = c + n * yt;
+        }
+        self.max_fold = fold;
+
+        // Arc-length splines of each side, LE → TE.
+        for (side, le_tangent) in [(lower, -nose_normal), (upper, nose_normal)] {
+            side.t[0] = 0.0;
+            for i in 1..side.p.len() {
+                side.t[i] = side.t[i - 1] + (side.p[i] - side.p[i - 1]).norm();
+            }
+            side.fit(End::Clamped(le_tangent), End::Natural);
+        }
+
+        // Nodes at fixed fractions of each side's length.
+        let half_n = self.params.panels / 2;
+        let [lower, upper] = &self.sides;
+        let (s_lower, s_upper) = (lower.t_end(), upper.t_end());
+        for (j, &f) in self.node_frac.iter().enumerate() {
+            let (pl, pu) = if j == half_n {
+                (lower.p[lower.p.len() - 1], upper.p[upper.p.len() - 1])
+            } else {
+                (lower.eval(f * s_lower).0, upper.eval(f * s_upper).0)
+            };
+            self.nodes[half_n - j] = pl;
+            self.nodes[half_n + j] = pu;
+        }
+    }
+
+    /// Link carrying each panel's control point, from the chord fraction of
+    /// its two nodes (interpolated linearly in σ between stations).
+    fn link_of_panel(&self) -> Vec<usize> {
+        let half_n = self.params.panels / 2;
+        let xi_of = |side: &Spline, f: f64| -> f64 {
+            let sigma = f * side.t_end();
+            let i = side.t[1..side.t.len() - 1].partition_point(|&t| t <= sigma);
+            let w = ((sigma - side.t[i]) / (side.t[i + 1] - side.t[i])).clamp(0.0, 1.0);
+            self.xi[i] + w * (self.xi[i + 1] - self.xi[i])
+        };
+        let node_xi: Vec<f64> = (0..=self.params.panels)
+            .map(|k| {
+                if k <= half_n {
+                    xi_of(&self.sides[0], self.node_frac[half_n - k])
+                } else {
+                    xi_of(&self.sides[1], self.node_frac[k - half_n])
+                }
+            })
+            .collect();
+        let joints = &self.camber.t;
+        let length = self.camber.t_end();
+        let n_links = self.chain.n_links();
+        node_xi
+            .windows(2)
+            .map(|w| {
+                let s = 0.5 * (w[0] + w[1]) * length;
+                joints[1..n_links].partition_point(|&sj| sj <= s)
+            })
+            .collect()
+    }
+
+    /// `∂node_k/∂Q_j`: analytic for the base, central differences for the
+    /// joints. Leaves `self.nodes` holding the shape at `q`.
+    fn jacobian(&mut self, q: &[f64]) -> Vec<Vec<Vector2<f64>>> {
+        let nc = q.len();
+        let nose = Vector2::new(q[0], q[1]);
+        let mut jac: Vec<Vec<Vector2<f64>>> = self
+            .nodes
+            .iter()
+            .map(|p| {
+                let mut row = vec![Vector2::zeros(); nc];
+                row[0] = Vector2::x();
+                row[1] = Vector2::y();
+                let r = p - nose;
+                row[2] = Vector2::new(-r.y, r.x);
+                row
+            })
+            .collect();
+        let h = JOINT_FD_STEP;
+        self.q_work.clear();
+        self.q_work.extend_from_slice(q);
+        for j in N_BASE..nc {
+            let mut qw = std::mem::take(&mut self.q_work);
+            qw[j] = q[j] + h;
+            self.shape(&qw);
+            std::mem::swap(&mut self.nodes, &mut self.nodes_plus);
+            qw[j] = q[j] - h;
+            self.shape(&qw);
+            for (row, (pp, pm)) in jac.iter_mut().zip(self.nodes_plus.iter().zip(&self.nodes)) {
+                row[j] = (pp - pm) / (2.0 * h);
+            }
+            qw[j] = q[j];
+            self.q_work = qw;
+        }
+        self.shape(q);
+        jac
+    }
+}
