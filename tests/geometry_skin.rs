@@ -135,11 +135,13 @@ fn straight_chain_nodes_lie_on_the_naca_0012_section() {
             .iter()
             .map(|p| distance_to_polyline(Vector2::new(p.x, p.y.abs()), &upper))
             .fold(0.0, f64::max);
-        // The skin spline interpolates ≥ 97 stations per side; its error is that
-        // of the spline between stations, < 2e-6 c (the dense reference polyline
-        // itself is within 1e-8 c of the section).
+        // The skin spline interpolates ≥ 97 stations per side (measured 3.5e-8 c
+        // at 40 panels, 1.5e-8 c at 160). The bound 1e-7 c leaves room for the
+        // dense reference polyline's own chord error (≈ 1e-8 c at the nose) and
+        // is 1e-4 of the nose radius: a misplaced node would exceed it at once.
+        println!("{panels} panels: nodes off the section by at most {worst:.2e} c");
         assert!(
-            worst < 2e-6,
+            worst < 1e-7,
             "{panels} panels: off the section by {worst:e}"
         );
         // LE at the nose, TE at one chord, and the two sides mirror each other.
@@ -318,6 +320,51 @@ fn jacobian_matches_finite_differences_of_the_nodes() {
         .map(|j| (g.node_jacobian[7][j] + g.node_jacobian[8][j]) * (0.5 * qdot[j]))
         .sum();
     assert!((v - va).norm() < 1e-14);
+}
+
+/// Node k is the same surface point from step to step: its displacement over a
+/// time step of a travelling wave is the Jacobian times Q̇ to second order in dt.
+#[test]
+fn nodes_follow_the_motion_given_by_the_jacobian() {
+    let chain = chain();
+    let p = params(40);
+    // Wave of period 1 s sampled at t = 0.3 s; Q̇ by a central difference with
+    // dt_q = 1e-6 s (error ~1e-12).
+    let q_at = |t: f64| travelling_wave(&chain, t);
+    let dt_q = 1e-6;
+    let qdot: Vec<f64> = q_at(0.3 + dt_q)
+        .iter()
+        .zip(q_at(0.3 - dt_q))
+        .map(|(a, b)| (a - b) / (2.0 * dt_q))
+        .collect();
+    let g = build_skin(&chain, &q_at(0.3), &p).unwrap();
+    let mut errors = Vec::new();
+    for dt in [4e-3, 2e-3, 1e-3] {
+        let plus = build_skin(&chain, &q_at(0.3 + dt), &p).unwrap();
+        let minus = build_skin(&chain, &q_at(0.3 - dt), &p).unwrap();
+        let worst = (0..=g.n_panels())
+            .map(|k| {
+                let v: Vector2<f64> = g.node_jacobian[k]
+                    .iter()
+                    .zip(&qdot)
+                    .map(|(j, qd)| j * *qd)
+                    .sum();
+                ((plus.nodes[k] - minus.nodes[k]) / (2.0 * dt) - v).norm()
+            })
+            .fold(0.0, f64::max);
+        errors.push(worst);
+    }
+    println!(
+        "node velocity error for dt = 4, 2, 1 ms: {:.3e} {:.3e} {:.3e} m/s",
+        errors[0], errors[1], errors[2]
+    );
+    // A smooth path: the central-difference error falls as dt² (÷4 per halving;
+    // > 3 allows for the sub-leading terms). A node jumping between surface
+    // points would leave an O(1/dt) error instead.
+    for w in errors.windows(2) {
+        assert!(w[0] / w[1] > 3.0, "{errors:?}");
+    }
+    assert!(errors[2] < 1e-3, "{errors:?}");
 }
 
 #[test]

@@ -372,3 +372,61 @@ impl SkinBuilder {
         jac
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_params_are_naca_0012_with_40_panels_and_valid() {
+        let p = SkinParams::default();
+        assert_eq!(p.section.thickness, 0.12);
+        assert_eq!(p.panels, 40);
+        p.validate().unwrap();
+    }
+
+    #[test]
+    fn panel_count_limits_are_enforced() {
+        let with = |panels| SkinParams {
+            panels,
+            ..SkinParams::default()
+        };
+        assert!(with(MIN_PANELS).validate().is_ok());
+        assert!(with(MAX_PANELS).validate().is_ok());
+        for bad in [MIN_PANELS - 2, MIN_PANELS + 1, MAX_PANELS + 2] {
+            let e = with(bad).validate().unwrap_err().to_string();
+            assert!(
+                e.contains("`panels`") && e.contains(&bad.to_string()),
+                "{e}"
+            );
+        }
+    }
+
+    #[test]
+    fn cosine_fractions_are_exact_at_the_ends_and_symmetric() {
+        let f = cosine_fractions(20);
+        assert_eq!((f[0], f[20]), (0.0, 1.0));
+        for j in 0..=20 {
+            assert!((f[j] + f[20 - j] - 1.0).abs() < 1e-15);
+        }
+    }
+
+    /// The builder gives the same skin as the one-shot function, call after
+    /// call (its buffers carry no state between builds).
+    #[test]
+    fn builder_reuse_is_stateless() {
+        let chain = LinkChain::default_vehicle();
+        let p = SkinParams::default();
+        let mut q = vec![0.0; chain.n_coords()];
+        q[9] = 0.2;
+        let mut b = SkinBuilder::new(&chain, &p).unwrap();
+        let first = b.build(&q).unwrap();
+        let mut other = q.clone();
+        other[4] = -0.3;
+        b.build(&other).unwrap();
+        let again = b.build(&q).unwrap();
+        assert_eq!(first.nodes, again.nodes);
+        assert_eq!(first.node_jacobian, again.node_jacobian);
+        assert_eq!(first.nodes, build_skin(&chain, &q, &p).unwrap().nodes);
+    }
+}
