@@ -33,8 +33,9 @@
 //!
 //! The Jacobian `∂node_k/∂Q_j` is analytic for the base coordinates (unit
 //! vectors for `x0, y0`; `ẑ × (p − nose)` for `θ`: the construction is
-//! rigid-motion equivariant) and a central finite difference, step
-//! [`JOINT_FD_STEP`], for the joint angles.
+//! rigid-motion equivariant) and for joint 1 (which enters only through
+//! `θ + q1`, so its column is θ's), and a central finite difference, step
+//! [`JOINT_FD_STEP`], for joints 2…n (accurate to ≈ 1e-10 m/rad).
 //!
 //! Validity: the skin must not fold (at every station `y_t |κ| < 1`, κ the camber
 //! curvature; beyond it the thickness normals cross on the inside of the bend)
@@ -355,7 +356,12 @@ impl SkinBuilder {
         let h = JOINT_FD_STEP;
         self.q_work.clear();
         self.q_work.extend_from_slice(q);
-        for j in N_BASE..nc {
+        // θ and q1 enter the shape only through their sum θ + q1 (the head
+        // link's inertial angle), so the q1 column is the θ column, exactly.
+        for row in &mut jac {
+            row[N_BASE] = row[2];
+        }
+        for j in N_BASE + 1..nc {
             let mut qw = std::mem::take(&mut self.q_work);
             qw[j] = q[j] + h;
             self.shape(&qw);
