@@ -254,6 +254,23 @@ fn mirrored_coordinates_give_the_mirrored_skin_exactly() {
     for k in 0..=n {
         let r = g.nodes[n - k];
         assert_eq!(gm.nodes[k], Vector2::new(r.x, -r.y), "node {k}");
+        // Node velocities mirror too (what a symmetric motion's zero lift needs):
+        // ∂/∂x0 reflects, ∂/∂y0 and every angle column reflect with a sign.
+        for (j, (a, b)) in gm.node_jacobian[k]
+            .iter()
+            .zip(&g.node_jacobian[n - k])
+            .enumerate()
+        {
+            let expected = if j == 0 {
+                Vector2::new(b.x, -b.y)
+            } else {
+                Vector2::new(-b.x, b.y)
+            };
+            assert_eq!(*a, expected, "node {k}, column {j}");
+        }
+    }
+    for k in 0..n {
+        assert_eq!(gm.link_of_panel[k], g.link_of_panel[n - 1 - k]);
     }
 }
 
