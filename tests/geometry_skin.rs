@@ -195,6 +195,7 @@ fn travelling_wave_keeps_the_skin_watertight_smooth_and_its_area() {
         .map(|a| a.abs())
         .fold(0.0, f64::max);
     let mut worst_area: f64 = 0.0;
+    let mut worst_turn: f64 = 0.0;
     for step in 0..16 {
         let q = travelling_wave(&chain, step as f64 / 16.0);
         let g = build_skin(&chain, &q, &p).unwrap();
@@ -205,6 +206,7 @@ fn travelling_wave_keeps_the_skin_watertight_smooth_and_its_area() {
         let turns = turning_angles(&g);
         let inner = &turns[1..turns.len() - 1];
         let worst = inner.iter().map(|a| a.abs()).fold(0.0, f64::max);
+        worst_turn = worst_turn.max(worst);
         assert!(
             worst < 1.1 * rest_turn,
             "phase {step}: turning {worst} vs {rest_turn}"
@@ -214,25 +216,34 @@ fn travelling_wave_keeps_the_skin_watertight_smooth_and_its_area() {
     // bending; it changes only through the camber spline's stretch between
     // joints (|c′| − 1 = O(q²)) and the panelling, measured < 0.5 %.
     println!("largest relative area change over the wave: {worst_area:.3e}");
+    println!("largest turning angle: {worst_turn:.4} rad bent, {rest_turn:.4} rad straight");
     assert!(worst_area < 5e-3, "{worst_area}");
 }
 
 /// A kink (a corner at a joint) keeps a finite turning angle however fine the
 /// panelling; a smooth skin's turning angle halves when the panels are halved.
+/// The nose (within 0.05 c) and the TE corner (within 0.02 c) are left out so
+/// that the body and tail, where the joints are, set the maximum.
 #[test]
 fn bent_skin_has_no_kinks_at_the_joints() {
     let chain = chain();
     let q = travelling_wave(&chain, 0.3);
     let max_turn = |n: usize| {
         let g = build_skin(&chain, &q, &params(n)).unwrap();
-        let turns = turning_angles(&g);
-        turns[1..turns.len() - 1]
+        let nose = Vector2::new(q[0], q[1]);
+        let te = g.nodes[0];
+        turning_angles(&g)
             .iter()
-            .map(|a| a.abs())
+            .enumerate()
+            .filter(|(i, _)| {
+                let p = g.nodes[i + 1];
+                (p - nose).norm() > 0.05 && (p - te).norm() > 0.02
+            })
+            .map(|(_, a)| a.abs())
             .fold(0.0, f64::max)
     };
     let (coarse, fine) = (max_turn(200), max_turn(400));
-    println!("max turning angle: {coarse:.4e} (N=200), {fine:.4e} (N=400)");
+    println!("max turning angle on body and tail: {coarse:.4e} (N=200), {fine:.4e} (N=400)");
     assert!(fine / coarse < 0.6, "ratio {}", fine / coarse);
 }
 

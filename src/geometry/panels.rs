@@ -65,7 +65,7 @@ impl BodyGeometry {
             let (a, b) = (nodes[k], nodes[k + 1]);
             let d = b - a;
             let l = d.norm();
-            if !(l > 0.0) {
+            if l.is_nan() || l <= 0.0 {
                 return Err(invalid(format!("panel {k} has zero length")));
             }
             let t = d / l;
