@@ -1,0 +1,219 @@
+//! Rigid panelled bodies for validation and the `airfoil` command: a NACA 00TT
+//! foil with cosine spacing, a circle and an ellipse.
+//!
+//! Each shape is stored once in its own local frame and placed by the rigid
+//! coordinates `Q = [x_pivot, y_pivot, α]`: a local point ξ sits at
+//! `X_pivot + R(α)(ξ − ξ_pivot)`, with `R(α)` the counter-clockwise rotation
+//! (α is the mathematical angle; for a foil flying towards −x with its nose on
+//! the left, nose-up incidence is −α). The Jacobian of a point is
+//! `[x̂, ŷ, ẑ × (x − X_pivot)]`.
+//!
+//! Nodes run clockwise from node 0, the trailing edge (for a foil: TE → lower
+//! surface → LE → upper surface → TE), as [`BodyGeometry`] requires. The
+//! circle and the ellipse start at their +x end, which plays the trailing edge
+//! for a body moving towards −x.
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use super::{BodyGeometry, GeometryError, NacaSection};
+
+/// Smallest panel count a rigid shape accepts.
+pub const MIN_RIGID_PANELS: usize = 8;
+
+/// A rigid closed shape in its local frame, with the pivot of its rotation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RigidShape {
+    /// Closed clockwise node loop (last node equals the first), local frame, m.
+    local_nodes: Vec<Vector2<f64>>,
+    /// The point the rigid coordinates place and rotate about, local frame, m.
+    pivot: Vector2<f64>,
+}
+
+impl RigidShape {
+    /// A symmetric NACA section of chord `chord` with its leading edge at the
+    /// local origin and the chord along +x. `n_panels` (even, at least
+    /// [`MIN_RIGID_PANELS`]) are cosine-spaced, `n_panels / 2` on each side,
+    /// clustered at the leading and trailing edges. The pivot lies on the chord
+    /// at `pivot_fraction · chord` from the leading edge.
+    pub fn naca(
+        section: NacaSection,
+        chord: f64,
+        n_panels: usize,
+        pivot_fraction: f64,
+    ) -> Result<Self, GeometryError> {
+        positive("chord", chord)?;
+        check_panels(n_panels)?;
+        if n_panels % 2 != 0 {
+            return Err(GeometryError::InvalidParameter {
+                name: "panels",
+                value: n_panels.to_string(),
+                limit: "a foil needs an even panel count (half on each side)".into(),
+            });
+        }
+        if !pivot_fraction.is_finite() || pivot_fraction.abs() > 100.0 {
+            return Err(GeometryError::InvalidParameter {
+                name: "pivot",
+                value: pivot_fraction.to_string(),
+                limit: "must be finite, within ±100 chords of the leading edge".into(),
+            });
+        }
+        let m = n_panels / 2;
+        let station = |i: usize| {
+            let x = 0.5 * (1.0 - (PI * i as f64 / m as f64).cos());
+            (chord * x, chord * section.half_thickness(x))
+        };
+        let mut nodes = Vec::with_capacity(n_panels + 1);
+        for i in (0..=m).rev() {
+            let (x, y) = station(i);
+            nodes.push(Vector2::new(x, -y));
+        }
+        for i in 1..=m {
+            let (x, y) = station(i);
+            nodes.push(Vector2::new(x, y));
+        }
+        // The closed trailing edge: the two end nodes are the same point exactly.
+        nodes[0] = Vector2::new(chord, 0.0);
+        nodes[n_panels] = nodes[0];
+        Ok(Self {
+            local_nodes: nodes,
+            pivot: Vector2::new(pivot_fraction * chord, 0.0),
+        })
+    }
+
+    /// A circle of radius `radius` about the local origin (the pivot), with
+    /// `n_panels` equal panels.
+    pub fn circle(radius: f64, n_panels: usize) -> Result<Self, GeometryError> {
+        positive("radius", radius)?;
+        Self::ellipse(radius, radius, n_panels)
+    }
+
+    /// An ellipse with semi-axes `semi_x` along x and `semi_y` along y about the
+    /// local origin (the pivot). Nodes are equally spaced in the parametric
+    /// angle, which clusters them at the ends of the major axis.
+    pub fn ellipse(semi_x: f64, semi_y: f64, n_panels: usize) -> Result<Self, GeometryError> {
+        positive("semi_x", semi_x)?;
+        positive("semi_y", semi_y)?;
+        check_panels(n_panels)?;
+        let mut nodes: Vec<_> = (0..=n_panels)
+            .map(|k| {
+                let tau = 2.0 * PI * k as f64 / n_panels as f64;
+                Vector2::new(semi_x * tau.cos(), -semi_y * tau.sin())
+            })
+            .collect();
+        nodes[n_panels] = nodes[0];
+        Ok(Self {
+            local_nodes: nodes,
+            pivot: Vector2::zeros(),
+        })
+    }
+
+    pub fn n_panels(&self) -> usize {
+        self.local_nodes.len() - 1
+    }
+
+    /// The closed node loop in the local frame.
+    pub fn local_nodes(&self) -> &[Vector2<f64>] {
+        &self.local_nodes
+    }
+
+    /// The pivot in the local frame.
+    pub fn pivot(&self) -> Vector2<f64> {
+        self.pivot
+    }
+
+    /// Inertial position of a local point for rigid coordinates `q`.
+    pub fn place(&self, q: &[f64; 3], local: Vector2<f64>) -> Vector2<f64> {
+        let (s, c) = q[2].sin_cos();
+        let r = local - self.pivot;
+        Vector2::new(q[0] + c * r.x - s * r.y, q[1] + s * r.x + c * r.y)
+    }
+
+    /// The panelled body placed at rigid coordinates `q = [x_pivot, y_pivot, α]`.
+    pub fn geometry(&self, q: &[f64; 3]) -> Result<BodyGeometry, GeometryError> {
+        if let Some(v) = q.iter().find(|v| !v.is_finite()) {
+            return Err(GeometryError::InvalidParameter {
+                name: "q",
+                value: v.to_string(),
+                limit: "rigid coordinates must be finite".into(),
+            });
+        }
+        let origin = Vector2::new(q[0], q[1]);
+        let nodes: Vec<_> = self.local_nodes.iter().map(|p| self.place(q, *p)).collect();
+        let jacobian = nodes
+            .iter()
+            .map(|p| {
+                let r = p - origin;
+                vec![Vector2::x(), Vector2::y(), Vector2::new(-r.y, r.x)]
+            })
+            .collect();
+        BodyGeometry::from_nodes(nodes, jacobian, vec![])
+    }
+}
+
+fn positive(name: &'static str, value: f64) -> Result<(), GeometryError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(GeometryError::InvalidParameter {
+            name,
+            value: value.to_string(),
+            limit: "must be finite and > 0".into(),
+        })
+    }
+}
+
+fn check_panels(n_panels: usize) -> Result<(), GeometryError> {
+    if n_panels < MIN_RIGID_PANELS {
+        return Err(GeometryError::InvalidParameter {
+            name: "panels",
+            value: n_panels.to_string(),
+            limit: format!("must be at least {MIN_RIGID_PANELS}"),
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn naca_foil_is_closed_clockwise_and_has_its_area() {
+        let shape = RigidShape::naca(NacaSection::naca0012(), 1.0, 200, 0.25).unwrap();
+        let g = shape.geometry(&[0.0, 0.0, 0.0]).unwrap();
+        // NACA 0012 area ≈ 0.0822 c² (closed-TE variant, polygon of 200 panels).
+        assert!((g.area() - 0.0822).abs() < 5e-4, "{}", g.area());
+        assert!((g.nodes[100] - Vector2::zeros()).norm() < 1e-15);
+    }
+
+    #[test]
+    fn rotation_jacobian_matches_finite_differences() {
+        let shape = RigidShape::naca(NacaSection::naca0012(), 2.0, 20, 0.3).unwrap();
+        let q = [0.4, -0.2, 0.3];
+        let h = 1e-6;
+        let g0 = shape.geometry(&q).unwrap();
+        let g1 = shape.geometry(&[q[0], q[1], q[2] + h]).unwrap();
+        for k in 0..g0.nodes.len() {
+            let fd = (g1.nodes[k] - g0.nodes[k]) / h;
+            assert!((fd - g0.node_jacobian[k][2]).norm() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn bad_shapes_name_the_parameter() {
+        let e = RigidShape::naca(NacaSection::naca0012(), 1.0, 6, 0.25).unwrap_err();
+        assert!(e.to_string().contains("`panels`"), "{e}");
+        let e = RigidShape::naca(NacaSection::naca0012(), 1.0, 41, 0.25).unwrap_err();
+        assert!(e.to_string().contains("even"), "{e}");
+        let e = RigidShape::ellipse(1.0, -0.1, 40).unwrap_err();
+        assert!(e.to_string().contains("`semi_y`"), "{e}");
+        let e = RigidShape::circle(1.0, 40)
+            .unwrap()
+            .geometry(&[f64::NAN, 0.0, 0.0])
+            .unwrap_err();
+        assert!(e.to_string().contains("`q`"), "{e}");
+    }
+}

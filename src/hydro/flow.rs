@@ -1,0 +1,131 @@
+//! The flow state carried from step to step.
+
+use nalgebra::{DMatrix, Vector2};
+use serde::{Deserialize, Serialize};
+
+use super::{FlowParams, HydroError};
+
+/// A free wake vortex: position in the inertial frame (m) and circulation
+/// (m²/s, counter-clockwise positive).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PointVortex {
+    pub position: Vector2<f64>,
+    pub gamma: f64,
+}
+
+/// What the last committed step leaves for the time derivative of the surface
+/// potential in the next one.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct SurfaceHistory {
+    /// Trailing-edge position (node 0).
+    pub te: Vector2<f64>,
+    /// Unit (Kirchhoff) potentials at the control points, N × nQ.
+    pub unit_potentials: DMatrix<f64>,
+    /// Circulatory part of the surface potential, φ − Σ_j Q̇_j φ_j.
+    pub circulatory: Vec<f64>,
+    pub gamma_bound: f64,
+}
+
+/// Everything carried from step to step: the free wake (oldest vortex first),
+/// each vortex's velocity at the current time (the predictor of the next
+/// convection step), and the surface potentials of the last committed step.
+/// Serialises bit-exactly through serde_json.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Flow {
+    params: FlowParams,
+    steps: u64,
+    vortices: Vec<PointVortex>,
+    velocities: Vec<Vector2<f64>>,
+    previous: Option<SurfaceHistory>,
+    max_shed: f64,
+}
+
+impl Flow {
+    /// Fluid at rest, no wake, no circulation.
+    pub fn new(params: FlowParams) -> Result<Flow, HydroError> {
+        params.validate()?;
+        Ok(Self {
+            params,
+            steps: 0,
+            vortices: Vec::new(),
+            velocities: Vec::new(),
+            previous: None,
+            max_shed: 0.0,
+        })
+    }
+
+    pub fn params(&self) -> &FlowParams {
+        &self.params
+    }
+
+    /// Number of committed steps.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    pub fn n_wake(&self) -> usize {
+        self.vortices.len()
+    }
+
+    /// Total circulation in the wake.
+    pub fn wake_circulation(&self) -> f64 {
+        self.vortices.iter().map(|v| v.gamma).sum()
+    }
+
+    /// Bound circulation of the last committed solution (0 before the first).
+    pub fn bound_circulation(&self) -> f64 {
+        self.previous.as_ref().map_or(0.0, |p| p.gamma_bound)
+    }
+
+    /// Largest |Γ| of any vortex shed so far (the scale for Kelvin's theorem).
+    pub fn max_shed_circulation(&self) -> f64 {
+        self.max_shed
+    }
+
+    /// The free wake vortices, oldest first.
+    pub fn vortices(&self) -> &[PointVortex] {
+        &self.vortices
+    }
+
+    /// Velocity of each wake vortex at the current time, m/s.
+    pub fn vortex_velocities(&self) -> &[Vector2<f64>] {
+        &self.velocities
+    }
+
+    pub(crate) fn previous(&self) -> Option<&SurfaceHistory> {
+        self.previous.as_ref()
+    }
+
+    /// Predictor positions x + Δt u of the wake after `dt` (first half of Heun's step).
+    pub(crate) fn predict(&self, dt: f64, out: &mut Vec<Vector2<f64>>) {
+        out.clear();
+        out.extend(
+            self.vortices
+                .iter()
+                .zip(&self.velocities)
+                .map(|(v, u)| v.position + dt * u),
+        );
+    }
+
+    /// Commits a step: new wake positions and velocities, the newly shed vortex
+    /// (with its velocity) and the surface history.
+    pub(crate) fn commit(
+        &mut self,
+        positions: &[Vector2<f64>],
+        velocities: &[Vector2<f64>],
+        shed: PointVortex,
+        history: SurfaceHistory,
+    ) {
+        debug_assert_eq!(positions.len(), self.vortices.len());
+        debug_assert_eq!(velocities.len(), self.vortices.len() + 1);
+        for (v, p) in self.vortices.iter_mut().zip(positions) {
+            v.position = *p;
+        }
+        self.vortices.push(shed);
+        self.velocities.clear();
+        self.velocities.extend_from_slice(velocities);
+        self.max_shed = self.max_shed.max(shed.gamma.abs());
+        self.previous = Some(history);
+        self.steps += 1;
+    }
+}

@@ -1,0 +1,118 @@
+//! Influence of constant-strength straight panels and of desingularised point
+//! vortices in 2-D.
+//!
+//! For a panel from `a` to `b` with unit tangent t and normal n = t rotated by
+//! +90° (its left side), in local coordinates (ξ along t from `a`, η along n):
+//!
+//! - unit source, φ = (1/2π) ∫ ln r ds
+//!   = (1/2π) [u₂ ln r₂ − u₁ ln r₁ − l + η β], with u₁ = −ξ, u₂ = l − ξ,
+//!   r₁ = |x − a|, r₂ = |x − b| and β the angle the panel subtends at x
+//!   (positive on the left side); its velocity is (1/2π)[ln(r₁/r₂) t + β n];
+//! - unit doublet (normal n), φ = β / 2π: it jumps by +1 from the right side to
+//!   the left side, and equals a vortex of circulation +1 at `b` and −1 at `a`.
+//!
+//! ## Reference
+//! Katz, J. & Plotkin, A., *Low-Speed Aerodynamics*, 2nd ed., Cambridge UP 2001,
+//! §10.2 (constant-strength source and doublet elements).
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector2;
+
+pub(crate) const INV_2PI: f64 = 0.5 / PI;
+
+#[inline]
+pub(crate) fn cross(a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// Angle subtended at `x` by the segment `a → b`, in (−π, π], positive when
+/// `x` lies on the left of the segment.
+#[inline]
+pub(crate) fn subtended_angle(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
+    let ra = x - a;
+    let rb = x - b;
+    cross(&ra, &rb).atan2(ra.dot(&rb))
+}
+
+/// Potential at `x` of a unit doublet panel `a → b` (normal on its left).
+#[inline]
+pub(crate) fn doublet_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
+    INV_2PI * subtended_angle(a, b, x)
+}
+
+/// Potential at `x` of a unit source panel `a → b`.
+#[inline]
+pub(crate) fn source_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
+    let d = b - a;
+    let l = d.norm();
+    let t = d / l;
+    let r = x - a;
+    let xi = r.dot(&t);
+    let eta = cross(&t, &r);
+    let r1s = r.norm_squared();
+    let r2s = (x - b).norm_squared();
+    let log_term = |u: f64, rs: f64| if rs > 0.0 { 0.5 * u * rs.ln() } else { 0.0 };
+    let beta = if eta == 0.0 {
+        0.0
+    } else {
+        subtended_angle(a, b, x)
+    };
+    INV_2PI * (log_term(l - xi, r2s) - log_term(-xi, r1s) - l + eta * beta)
+}
+
+/// Velocity at `x` induced by a unit source panel `a → b`.
+#[inline]
+pub(crate) fn source_velocity(
+    a: &Vector2<f64>,
+    b: &Vector2<f64>,
+    x: &Vector2<f64>,
+) -> Vector2<f64> {
+    let d = b - a;
+    let t = d / d.norm();
+    let n = Vector2::new(-t.y, t.x);
+    let r1s = (x - a).norm_squared().max(f64::MIN_POSITIVE);
+    let r2s = (x - b).norm_squared().max(f64::MIN_POSITIVE);
+    INV_2PI * (0.5 * (r1s / r2s).ln() * t + subtended_angle(a, b, x) * n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn source_velocity_is_the_gradient_of_its_potential() {
+        let (a, b) = (Vector2::new(0.2, -0.1), Vector2::new(1.0, 0.4));
+        let h = 1e-6;
+        for x in [
+            Vector2::new(0.3, 0.8),
+            Vector2::new(1.5, -0.7),
+            Vector2::new(0.6, 0.1),
+        ] {
+            let gx = (source_potential(&a, &b, &(x + Vector2::x() * h))
+                - source_potential(&a, &b, &(x - Vector2::x() * h)))
+                / (2.0 * h);
+            let gy = (source_potential(&a, &b, &(x + Vector2::y() * h))
+                - source_potential(&a, &b, &(x - Vector2::y() * h)))
+                / (2.0 * h);
+            let v = source_velocity(&a, &b, &x);
+            assert!((v - Vector2::new(gx, gy)).norm() < 1e-7, "{v} vs {gx} {gy}");
+        }
+    }
+
+    #[test]
+    fn doublet_jumps_by_one_and_source_flux_is_one() {
+        let (a, b) = (Vector2::new(0.0, 0.0), Vector2::new(1.0, 0.0));
+        let e = 1e-9;
+        let left = doublet_potential(&a, &b, &Vector2::new(0.4, e));
+        let right = doublet_potential(&a, &b, &Vector2::new(0.4, -e));
+        assert!((left - 0.5).abs() < 1e-8 && (right + 0.5).abs() < 1e-8);
+        let up = source_velocity(&a, &b, &Vector2::new(0.4, e)).y;
+        let down = source_velocity(&a, &b, &Vector2::new(0.4, -e)).y;
+        assert!((up - down - 1.0).abs() < 1e-8);
+        // Far away a unit source panel of length 1 looks like a point source.
+        let x = Vector2::new(300.0, 400.0);
+        let far = source_potential(&a, &b, &x);
+        assert!((far - INV_2PI * (x - Vector2::new(0.5, 0.0)).norm().ln()).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,63 @@
+//! Parameters of the flow solver: a plain struct, SI units, documented defaults.
+
+use serde::{Deserialize, Serialize};
+
+use super::HydroError;
+
+/// Fluid and wake-model parameters. Unknown fields are an error when loaded.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FlowParams {
+    /// Fluid density ρ, kg/m³ (default 1000, water).
+    pub density: f64,
+    /// Core radius δ of the desingularised (Krasny-blob) wake vortices, m
+    /// (default 0.02, i.e. 2 % of the default 1 m chord). The induced velocity of a
+    /// vortex Γ at distance r is Γ r / (2π (r² + δ²)). It should exceed the spacing of
+    /// the shed vortices (≈ U Δt) so that the discrete sheet rolls up smoothly.
+    pub core_radius: f64,
+    /// Where the vortex shed during a step is put on the path of the trailing edge
+    /// over that step, as a fraction of the way back from the current trailing edge
+    /// (default 0.5: the centroid of the vorticity shed along the path).
+    pub shed_fraction: f64,
+}
+
+impl Default for FlowParams {
+    fn default() -> Self {
+        Self {
+            density: 1000.0,
+            core_radius: 0.02,
+            shed_fraction: 0.5,
+        }
+    }
+}
+
+impl FlowParams {
+    /// Checks every field; the error names the field and its limit.
+    pub fn validate(&self) -> Result<(), HydroError> {
+        if !(self.density.is_finite() && self.density > 0.0) {
+            return Err(HydroError::invalid(
+                "density",
+                self.density,
+                "must be finite and > 0",
+            ));
+        }
+        if !(self.core_radius.is_finite() && self.core_radius > 0.0) {
+            return Err(HydroError::invalid(
+                "core_radius",
+                self.core_radius,
+                "must be finite and > 0",
+            ));
+        }
+        if !(self.shed_fraction.is_finite()
+            && self.shed_fraction > 0.0
+            && self.shed_fraction <= 1.0)
+        {
+            return Err(HydroError::invalid(
+                "shed_fraction",
+                self.shed_fraction,
+                "must lie in (0, 1]",
+            ));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,477 @@
+//! The unsteady Dirichlet source–doublet panel solve with a linear (Morino)
+//! Kutta condition, the Kirchhoff unit potentials on the same factorisation,
+//! and unsteady Bernoulli pressures. See the module documentation of
+//! [`crate::hydro`] for the formulation.
+
+use nalgebra::{DMatrix, DVector, Vector2};
+use rayon::prelude::*;
+
+use super::influence::{cross, doublet_potential, source_potential, INV_2PI};
+use super::lu::Lu;
+use super::{Flow, FlowParams, FlowSolution, HydroError};
+use crate::geometry::BodyGeometry;
+
+/// Smallest panel count the solver accepts (the surface gradient needs three
+/// control points on each side of the trailing edge).
+pub const MIN_PANELS: usize = 6;
+
+/// Scratch buffers of the panel solver; they are reused from step to step.
+#[derive(Clone, Debug, Default)]
+pub struct FlowSolver {
+    /// Doublet influence matrix D, factorised in place.
+    lu: Lu,
+    /// Source influence matrix S, N × N row-major.
+    src: Vec<f64>,
+    /// n_i · J_ij, N × nQ row-major.
+    normal_jac: Vec<f64>,
+    col: Vec<f64>,
+    kutta: Vec<f64>,
+    rhs: Vec<f64>,
+    arc: Vec<f64>,
+    /// Predicted wake positions and the chain's cumulative doublet strengths.
+    pub(crate) wake_pos: Vec<Vector2<f64>>,
+    wake_mu: Vec<f64>,
+    /// Wake-sum buffers (used by `advance`).
+    pub(crate) targets: Vec<Vector2<f64>>,
+    pub(crate) target_vel: Vec<Vector2<f64>>,
+    pub(crate) src_x: Vec<f64>,
+    pub(crate) src_y: Vec<f64>,
+    pub(crate) src_g: Vec<f64>,
+    pub(crate) new_pos: Vec<Vector2<f64>>,
+}
+
+/// How the wake enters a solve.
+enum WakeMode<'a> {
+    /// A semi-infinite straight wake of constant doublet strength along `dir`.
+    Steady { dir: Vector2<f64> },
+    /// A shed panel from the trailing edge to `shed`, then the free wake.
+    Unsteady {
+        flow: &'a Flow,
+        shed: Vector2<f64>,
+        dt: f64,
+    },
+}
+
+impl FlowSolver {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Solves the flow about `geom` (the body a time `dt` after the state in
+    /// `flow`), moving with generalised velocities `qdot`. Does not mutate `flow`.
+    pub fn solve(
+        &mut self,
+        flow: &Flow,
+        geom: &BodyGeometry,
+        qdot: &[f64],
+        dt: f64,
+    ) -> Result<FlowSolution, HydroError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(HydroError::invalid("dt", dt, "must be finite and > 0"));
+        }
+        check_inputs(flow.params(), geom, qdot)?;
+        if let Some(prev) = flow.previous() {
+            if prev.unit_potentials.shape() != (geom.n_panels(), geom.n_coords()) {
+                return Err(HydroError::invalid(
+                    "geom",
+                    format!(
+                        "{} panels, {} coordinates",
+                        geom.n_panels(),
+                        geom.n_coords()
+                    ),
+                    format!(
+                        "must keep the {} panels and {} coordinates of the previous step",
+                        prev.unit_potentials.nrows(),
+                        prev.unit_potentials.ncols()
+                    ),
+                ));
+            }
+        }
+        let te = geom.nodes[0];
+        let te_prev = match flow.previous() {
+            Some(p) => p.te,
+            None => te - dt * node_velocity(geom, 0, qdot),
+        };
+        let shed = shed_point(geom, te, te_prev, flow.params().shed_fraction);
+        flow.predict(dt, &mut self.wake_pos);
+        self.run(
+            flow.params(),
+            geom,
+            qdot,
+            WakeMode::Unsteady { flow, shed, dt },
+        )
+    }
+
+    /// Steady flow about `geom` moving with constant `qdot` (a translation;
+    /// rotation rates are allowed but the wake is straight), with a straight
+    /// semi-infinite wake leaving the trailing edge opposite to its velocity.
+    /// ∂φ/∂t = 0 in the body frame. The result cannot be committed.
+    pub fn solve_steady(
+        &mut self,
+        params: &FlowParams,
+        geom: &BodyGeometry,
+        qdot: &[f64],
+    ) -> Result<FlowSolution, HydroError> {
+        params.validate()?;
+        check_inputs(params, geom, qdot)?;
+        let v = node_velocity(geom, 0, qdot);
+        if !(v.norm() > 0.0) {
+            return Err(HydroError::invalid(
+                "qdot",
+                "a trailing edge at rest",
+                "a steady solution needs a moving trailing edge",
+            ));
+        }
+        self.wake_pos.clear();
+        self.run(params, geom, qdot, WakeMode::Steady { dir: -v / v.norm() })
+    }
+
+    fn run(
+        &mut self,
+        params: &FlowParams,
+        geom: &BodyGeometry,
+        qdot: &[f64],
+        mode: WakeMode<'_>,
+    ) -> Result<FlowSolution, HydroError> {
+        let n = geom.n_panels();
+        let nq = geom.n_coords();
+        let rho = params.density;
+        self.assemble(geom)?;
+
+        // n·J and the source strengths σ = n·v_s.
+        self.normal_jac.clear();
+        for k in 0..n {
+            for j in 0..nq {
+                self.normal_jac
+                    .push(geom.normals[k].dot(&geom.jacobian[k][j]));
+            }
+        }
+        let sigma: Vec<f64> = (0..n)
+            .map(|k| (0..nq).map(|j| self.normal_jac[k * nq + j] * qdot[j]).sum())
+            .collect();
+
+        // Kirchhoff potentials: D Φ_j = −S (n·J_j), no circulation, no wake.
+        let mut unit = DMatrix::zeros(n, nq);
+        for j in 0..nq {
+            self.col.clear();
+            for i in 0..n {
+                let s: f64 = (0..n)
+                    .map(|k| self.src[i * n + k] * self.normal_jac[k * nq + j])
+                    .sum();
+                self.col.push(-s);
+            }
+            self.lu.solve(&mut self.col);
+            for i in 0..n {
+                unit[(i, j)] = self.col[i];
+            }
+        }
+
+        // Right-hand side −S σ − (free-wake potential), and the Kutta column:
+        // the potential of the unit wake doublet at the trailing edge.
+        let te = geom.nodes[0];
+        self.rhs.clear();
+        for i in 0..n {
+            let s: f64 = (0..n).map(|k| self.src[i * n + k] * sigma[k]).sum();
+            self.rhs.push(-s);
+        }
+        self.kutta.clear();
+        let (shed, dt, n_wake) = match &mode {
+            WakeMode::Steady { dir } => {
+                for cp in &geom.control_points {
+                    let a = cp - te;
+                    let b = -dir;
+                    self.kutta.push(INV_2PI * cross(&a, &b).atan2(a.dot(&b)));
+                }
+                (te, 0.0, 0)
+            }
+            WakeMode::Unsteady { flow, shed, dt } => {
+                for cp in &geom.control_points {
+                    self.kutta.push(doublet_potential(&te, shed, cp));
+                }
+                self.free_wake_potential(flow, *shed, geom);
+                (*shed, *dt, flow.n_wake())
+            }
+        };
+
+        // Sherman–Morrison on the one factorisation: (D + c eᵀ) μ = r with
+        // eᵀμ = μ_upper − μ_lower = μ_N−1 − μ_0 (Morino's Kutta condition).
+        self.lu.solve(&mut self.rhs);
+        self.lu.solve(&mut self.kutta);
+        let e_y = self.rhs[n - 1] - self.rhs[0];
+        let e_z = self.kutta[n - 1] - self.kutta[0];
+        let denom = 1.0 + e_z;
+        if !(denom.abs() > 1e-12) {
+            return Err(HydroError::Singular(
+                "the Kutta condition is degenerate for this trailing edge".into(),
+            ));
+        }
+        let factor = e_y / denom;
+        let mu: Vec<f64> = self
+            .rhs
+            .iter()
+            .zip(&self.kutta)
+            .map(|(y, z)| y - z * factor)
+            .collect();
+        let wake_doublet = mu[n - 1] - mu[0];
+        let gamma_bound = -wake_doublet;
+        let shed_gamma = match &mode {
+            WakeMode::Steady { .. } => 0.0,
+            WakeMode::Unsteady { flow, .. } => wake_doublet - flow.wake_circulation(),
+        };
+
+        // Circulatory potential and the surface velocity of the fluid.
+        let circ: Vec<f64> = (0..n)
+            .map(|i| mu[i] - (0..nq).map(|j| unit[(i, j)] * qdot[j]).sum::<f64>())
+            .collect();
+        let fluid: Vec<Vector2<f64>> = (0..n)
+            .map(|i| {
+                let dmu = surface_derivative(&self.arc, &mu, i);
+                dmu * geom.tangents[i] + sigma[i] * geom.normals[i]
+            })
+            .collect();
+        let vs: Vec<Vector2<f64>> = (0..n)
+            .map(|k| geom.control_point_velocity(k, qdot))
+            .collect();
+
+        // dφ/dt following each control point, without the Σ Q̈_j φ_j part.
+        let dphi: Vec<f64> = match &mode {
+            WakeMode::Steady { .. } => vec![0.0; n],
+            WakeMode::Unsteady { flow, dt, .. } => match flow.previous() {
+                Some(prev) => (0..n)
+                    .map(|i| {
+                        let geo: f64 = (0..nq)
+                            .map(|j| qdot[j] * (unit[(i, j)] - prev.unit_potentials[(i, j)]))
+                            .sum();
+                        (geo + circ[i] - prev.circulatory[i]) / dt
+                    })
+                    .collect(),
+                // From rest: the unit potentials had no history to change from,
+                // the circulatory potential rises from zero.
+                None => circ.iter().map(|c| c / dt).collect(),
+            },
+        };
+        let pressure_rest: Vec<f64> = (0..n)
+            .map(|i| {
+                let g = fluid[i];
+                -rho * (dphi[i] - vs[i].dot(&g) + 0.5 * g.norm_squared())
+            })
+            .collect();
+
+        // Added mass M_jk = −ρ Σ_i φ_j,i (n·J_k)_i l_i, then symmetrised.
+        let mut m = DMatrix::zeros(nq, nq);
+        for jj in 0..nq {
+            for kk in 0..nq {
+                m[(jj, kk)] = -rho
+                    * (0..n)
+                        .map(|i| unit[(i, jj)] * self.normal_jac[i * nq + kk] * geom.lengths[i])
+                        .sum::<f64>();
+            }
+        }
+        let norm = m.norm();
+        let asym = if norm > 0.0 {
+            (&m - m.transpose()).norm() / norm
+        } else {
+            0.0
+        };
+        let added_mass = 0.5 * (&m + m.transpose());
+        let load_rest = DVector::from_fn(nq, |j, _| {
+            -(0..n)
+                .map(|k| pressure_rest[k] * geom.lengths[k] * self.normal_jac[k * nq + j])
+                .sum::<f64>()
+        });
+
+        if mu.iter().chain(&pressure_rest).any(|v| !v.is_finite()) {
+            return Err(HydroError::NonFinite {
+                what: "surface potential or pressure",
+            });
+        }
+        Ok(FlowSolution {
+            added_mass,
+            unit_potentials: unit,
+            pressure_rest,
+            load_rest,
+            gamma_bound,
+            potential: mu,
+            circulatory_potential: circ,
+            source_strength: sigma,
+            surface_velocity: vs,
+            fluid_velocity: fluid,
+            shed_gamma,
+            shed_position: shed,
+            wake_doublet,
+            added_mass_asymmetry: asym,
+            density: rho,
+            dt,
+            n_wake,
+            steady: matches!(mode, WakeMode::Steady { .. }),
+        })
+    }
+
+    /// Builds the doublet (factorised) and source influence matrices and the
+    /// arc length of every control point.
+    fn assemble(&mut self, geom: &BodyGeometry) -> Result<(), HydroError> {
+        let n = geom.n_panels();
+        self.lu.reset(n);
+        self.src.clear();
+        self.src.resize(n * n, 0.0);
+        let nodes = &geom.nodes;
+        for (i, cp) in geom.control_points.iter().enumerate() {
+            for k in 0..n {
+                let (a, b) = (&nodes[k], &nodes[k + 1]);
+                // The control point sits just inside the body: the doublet's own
+                // panel contributes −1/2 there.
+                let d = if i == k {
+                    -0.5
+                } else {
+                    doublet_potential(a, b, cp)
+                };
+                self.lu.set(i, k, d);
+                self.src[i * n + k] = source_potential(a, b, cp);
+            }
+        }
+        self.lu.factor().map_err(|k| {
+            HydroError::Singular(format!(
+                "zero pivot at panel {k}: the body is degenerate or intersects itself"
+            ))
+        })?;
+        self.arc.clear();
+        let mut s = 0.5 * geom.lengths[0];
+        self.arc.push(s);
+        for k in 1..n {
+            s += 0.5 * (geom.lengths[k - 1] + geom.lengths[k]);
+            self.arc.push(s);
+        }
+        Ok(())
+    }
+
+    /// Adds −(potential of the free wake) to `rhs`. The wake is a chain of
+    /// doublet panels trailing edge → shed point → newest vortex → … → oldest,
+    /// each carrying the circulation of everything beyond it; it is the same
+    /// field as the point vortices with their branch cuts along the chain.
+    fn free_wake_potential(&mut self, flow: &Flow, shed: Vector2<f64>, geom: &BodyGeometry) {
+        let m = flow.n_wake();
+        if m == 0 {
+            return;
+        }
+        self.wake_mu.clear();
+        let mut acc = 0.0;
+        for v in flow.vortices() {
+            acc += v.gamma;
+            self.wake_mu.push(acc);
+        }
+        let pos = &self.wake_pos;
+        let mu = &self.wake_mu;
+        self.rhs
+            .par_iter_mut()
+            .zip(geom.control_points.par_iter())
+            .for_each(|(r, cp)| {
+                let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
+                for j in (1..m).rev() {
+                    w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
+                }
+                *r -= w;
+            });
+    }
+}
+
+/// Velocity of node k for generalised velocities `qdot`.
+pub(crate) fn node_velocity(geom: &BodyGeometry, k: usize, qdot: &[f64]) -> Vector2<f64> {
+    geom.node_jacobian[k]
+        .iter()
+        .zip(qdot)
+        .map(|(j, v)| j * *v)
+        .sum()
+}
+
+fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Result<(), HydroError> {
+    params.validate()?;
+    let n = geom.n_panels();
+    if n < MIN_PANELS {
+        return Err(HydroError::invalid(
+            "panels",
+            n,
+            format!("must be at least {MIN_PANELS}"),
+        ));
+    }
+    if geom.jacobian.len() != n || geom.jacobian.iter().any(|r| r.len() != geom.n_coords()) {
+        return Err(HydroError::invalid(
+            "geom",
+            "inconsistent Jacobian",
+            "one row of nQ entries per control point",
+        ));
+    }
+    if qdot.len() != geom.n_coords() {
+        return Err(HydroError::invalid(
+            "qdot",
+            format!("{} entries", qdot.len()),
+            format!(
+                "must have one per generalised coordinate ({})",
+                geom.n_coords()
+            ),
+        ));
+    }
+    if let Some(v) = qdot.iter().find(|v| !v.is_finite()) {
+        return Err(HydroError::invalid("qdot", v, "must be finite"));
+    }
+    Ok(())
+}
+
+/// Where the vortex shed over the last step is born: a fraction of the way
+/// from the trailing edge back along its path; along the trailing-edge bisector
+/// when the trailing edge has not moved.
+fn shed_point(
+    geom: &BodyGeometry,
+    te: Vector2<f64>,
+    te_prev: Vector2<f64>,
+    fraction: f64,
+) -> Vector2<f64> {
+    let n = geom.n_panels();
+    let d = te_prev - te;
+    let scale = geom.lengths[0].min(geom.lengths[n - 1]);
+    if d.norm() > 1e-6 * scale {
+        te + fraction * d
+    } else {
+        let b = geom.tangents[n - 1] - geom.tangents[0];
+        let b = if b.norm() > 0.0 {
+            b / b.norm()
+        } else {
+            geom.normals[0]
+        };
+        te + 0.5 * scale * b
+    }
+}
+
+/// dμ/ds at control point i by the three-point formula on the arc lengths,
+/// one-sided at the two trailing-edge panels (μ jumps across the trailing edge).
+fn surface_derivative(s: &[f64], f: &[f64], i: usize) -> f64 {
+    let n = f.len();
+    if i == 0 {
+        let (h1, h2) = (s[1] - s[0], s[2] - s[1]);
+        -(2.0 * h1 + h2) / (h1 * (h1 + h2)) * f[0] + (h1 + h2) / (h1 * h2) * f[1]
+            - h1 / (h2 * (h1 + h2)) * f[2]
+    } else if i == n - 1 {
+        let (h1, h2) = (s[n - 2] - s[n - 3], s[n - 1] - s[n - 2]);
+        h2 / (h1 * (h1 + h2)) * f[n - 3] - (h1 + h2) / (h1 * h2) * f[n - 2]
+            + (h1 + 2.0 * h2) / (h2 * (h1 + h2)) * f[n - 1]
+    } else {
+        let (h1, h2) = (s[i] - s[i - 1], s[i + 1] - s[i]);
+        -h2 / (h1 * (h1 + h2)) * f[i - 1]
+            + (h2 - h1) / (h1 * h2) * f[i]
+            + h1 / (h2 * (h1 + h2)) * f[i + 1]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn surface_derivative_is_exact_for_quadratics() {
+        let s = [0.1, 0.3, 0.7, 1.2, 1.3];
+        let f: Vec<f64> = s.iter().map(|x| 2.0 * x * x - x + 3.0).collect();
+        for i in 0..s.len() {
+            let d = surface_derivative(&s, &f, i);
+            assert!((d - (4.0 * s[i] - 1.0)).abs() < 1e-12, "{i}: {d}");
+        }
+    }
+}
