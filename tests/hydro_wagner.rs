@@ -29,8 +29,15 @@ fn impulsive_start_lift_follows_wagner() {
     for (s, exact) in [(1.0, 0.601), (2.0, 0.669), (4.0, 0.758), (10.0, 0.875)] {
         // s = 2Ut/c.
         let t = s / 2.0;
-        let r = run.iter().min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs())).unwrap();
+        let r = run
+            .iter()
+            .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+            .unwrap();
         let ratio = r.cl / steady;
-        println!("s {s}: {ratio:.4} exact {exact} jones {:.4} (t {})", wagner_jones(s), r.t);
+        println!(
+            "s {s}: {ratio:.4} exact {exact} jones {:.4} (t {})",
+            wagner_jones(s),
+            r.t
+        );
     }
 }

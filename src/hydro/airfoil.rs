@@ -184,7 +184,12 @@ impl AirfoilCase {
         let shape = RigidShape::naca(self.section, self.chord, self.panels, self.pivot)?;
         let mut solver = FlowSolver::new();
         let q_inf = 0.5 * self.flow.density * self.speed * self.speed * self.chord;
-        let sample = |t: f64, q: &[f64; 3], qd: &[f64; 3], p: &[f64], geom: &BodyGeometry, flow: (f64, f64, usize)| {
+        let sample = |t: f64,
+                      q: &[f64; 3],
+                      qd: &[f64; 3],
+                      p: &[f64],
+                      geom: &BodyGeometry,
+                      flow: (f64, f64, usize)| {
             let quarter = shape.place(q, Vector2::new(0.25 * self.chord, 0.0));
             let loads = integrate_loads(geom, p, qd, &[], quarter)?;
             Ok::<_, crate::Error>(AirfoilSample {
@@ -206,7 +211,14 @@ impl AirfoilCase {
             let sol = solver.solve_steady(&self.flow, &geom, &qd)?;
             let g = sol.gamma_bound;
             progress(1, 1);
-            return Ok(vec![sample(0.0, &q, &qd, &sol.pressure_rest, &geom, (g, -g, 0))?]);
+            return Ok(vec![sample(
+                0.0,
+                &q,
+                &qd,
+                &sol.pressure_rest,
+                &geom,
+                (g, -g, 0),
+            )?]);
         }
         let steps = (self.duration / self.dt).round().max(1.0) as usize;
         let mut flow = Flow::new(self.flow.clone())?;

@@ -41,6 +41,30 @@ pub(crate) fn doublet_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<
     INV_2PI * subtended_angle(a, b, x)
 }
 
+/// Potential at `x` of a doublet panel `a → b` whose strength varies linearly
+/// from μ_a at `a` to μ_b at `b`, as the coefficients `(of μ_a, of μ_b)`:
+/// φ = (1/2π)[μ_a β + (μ_b − μ_a)(ξ β + η ln(r₂/r₁)) / l]. It equals a uniform
+/// vortex sheet of circulation μ_a − μ_b with point vortices −μ_a at `a` and
+/// +μ_b at `b`.
+#[inline]
+pub(crate) fn linear_doublet_potential(
+    a: &Vector2<f64>,
+    b: &Vector2<f64>,
+    x: &Vector2<f64>,
+) -> (f64, f64) {
+    let d = b - a;
+    let l = d.norm();
+    let t = d / l;
+    let r = x - a;
+    let xi = r.dot(&t);
+    let eta = cross(&t, &r);
+    let beta = subtended_angle(a, b, x);
+    let r1s = r.norm_squared().max(f64::MIN_POSITIVE);
+    let r2s = (x - b).norm_squared().max(f64::MIN_POSITIVE);
+    let ramp = (xi * beta + 0.5 * eta * (r2s / r1s).ln()) / l;
+    (INV_2PI * (beta - ramp), INV_2PI * ramp)
+}
+
 /// Potential at `x` of a unit source panel `a → b`.
 #[inline]
 pub(crate) fn source_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
@@ -114,5 +138,24 @@ mod tests {
         let x = Vector2::new(300.0, 400.0);
         let far = source_potential(&a, &b, &x);
         assert!((far - INV_2PI * (x - Vector2::new(0.5, 0.0)).norm().ln()).abs() < 1e-6);
+    }
+
+    #[test]
+    fn linear_doublet_reduces_to_constant_and_matches_quadrature() {
+        let (a, b) = (Vector2::new(0.1, 0.2), Vector2::new(0.9, -0.3));
+        let x = Vector2::new(0.7, 0.6);
+        let (pa, pb) = linear_doublet_potential(&a, &b, &x);
+        assert!((pa + pb - doublet_potential(&a, &b, &x)).abs() < 1e-14);
+        // Midpoint quadrature of (1/2π) ∫ μ(s) n·(x − ξ)/|x − ξ|² ds with μ = s/l.
+        let (d, m) = (b - a, 20000);
+        let n = Vector2::new(-d.y, d.x) / d.norm();
+        let q: f64 = (0..m)
+            .map(|i| {
+                let f = (i as f64 + 0.5) / m as f64;
+                let r = x - (a + f * d);
+                f * n.dot(&r) / r.norm_squared() * d.norm() / m as f64
+            })
+            .sum();
+        assert!((INV_2PI * q - pb).abs() < 1e-8, "{} {}", INV_2PI * q, pb);
     }
 }

@@ -15,9 +15,10 @@ pub struct FlowParams {
     /// vortex Γ at distance r is Γ r / (2π (r² + δ²)). It should exceed the spacing of
     /// the shed vortices (≈ U Δt) so that the discrete sheet rolls up smoothly.
     pub core_radius: f64,
-    /// Where the vortex shed during a step is put on the path of the trailing edge
-    /// over that step, as a fraction of the way back from the current trailing edge
-    /// (default 0.5: the centroid of the vorticity shed along the path).
+    /// Length of the element shed over a step (a uniform vortex sheet attached to
+    /// the trailing edge, Basu & Hancock's shed element), as a fraction of the path
+    /// of the trailing edge over that step (default 1). When committed, its
+    /// circulation becomes one vortex at its midpoint.
     pub shed_fraction: f64,
 }
 
@@ -26,7 +27,7 @@ impl Default for FlowParams {
         Self {
             density: 1000.0,
             core_radius: 0.02,
-            shed_fraction: 0.5,
+            shed_fraction: 1.0,
         }
     }
 }

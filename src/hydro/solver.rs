@@ -6,7 +6,9 @@
 use nalgebra::{DMatrix, DVector, Vector2};
 use rayon::prelude::*;
 
-use super::influence::{cross, doublet_potential, source_potential, INV_2PI};
+use super::influence::{
+    cross, doublet_potential, linear_doublet_potential, source_potential, INV_2PI,
+};
 use super::lu::Lu;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
 use crate::geometry::BodyGeometry;
@@ -44,7 +46,7 @@ pub struct FlowSolver {
 enum WakeMode<'a> {
     /// A semi-infinite straight wake of constant doublet strength along `dir`.
     Steady { dir: Vector2<f64> },
-    /// A shed panel from the trailing edge to `shed`, then the free wake.
+    /// A shed sheet from the trailing edge to `shed`, then the free wake.
     Unsteady {
         flow: &'a Flow,
         shed: Vector2<f64>,
@@ -185,11 +187,17 @@ impl FlowSolver {
                 (te, 0.0, 0)
             }
             WakeMode::Unsteady { flow, shed, dt } => {
-                for cp in &geom.control_points {
-                    self.kutta.push(doublet_potential(&te, shed, cp));
+                // The element shed over this step: a doublet panel from the
+                // trailing edge (μ_w, unknown) falling linearly to the wake's
+                // total at its far end, i.e. a uniform vortex sheet.
+                let mu_far = flow.wake_circulation();
+                for (cp, r) in geom.control_points.iter().zip(&mut self.rhs) {
+                    let (pa, pb) = linear_doublet_potential(&te, shed, cp);
+                    self.kutta.push(pa);
+                    *r -= mu_far * pb;
                 }
                 self.free_wake_potential(flow, *shed, geom);
-                (*shed, *dt, flow.n_wake())
+                (te + 0.5 * (shed - te), *dt, flow.n_wake())
             }
         };
 
@@ -416,9 +424,10 @@ fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Resul
     Ok(())
 }
 
-/// Where the vortex shed over the last step is born: a fraction of the way
+/// The far end of the element shed over the last step: a fraction of the way
 /// from the trailing edge back along its path; along the trailing-edge bisector
-/// when the trailing edge has not moved.
+/// when the trailing edge has not moved. The element's vorticity is committed
+/// as one vortex at its midpoint.
 fn shed_point(
     geom: &BodyGeometry,
     te: Vector2<f64>,
