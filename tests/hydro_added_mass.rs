@@ -46,7 +46,11 @@ fn thin_ellipse_added_mass_matches_every_mode() {
     ];
     for i in 0..3 {
         let r = m[(i, i)] / exact[i];
-        println!("ellipse mode {i}: {:.6e} / exact {:.6e} = {r:.5}", m[(i, i)], exact[i]);
+        println!(
+            "ellipse mode {i}: {:.6e} / exact {:.6e} = {r:.5}",
+            m[(i, i)],
+            exact[i]
+        );
         assert!((r - 1.0).abs() < 0.01, "mode {i}: ratio {r}");
     }
     assert!(asym < 0.01, "{asym}");

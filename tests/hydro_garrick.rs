@@ -40,8 +40,15 @@ fn thin_section_plunge_thrust_is_within_ten_percent_of_garrick() {
         let c = theodorsen(k);
         let eta_garrick = c.norm_sqr() / c.re;
         println!("NACA 0004, k = {k}: C_T = {ct:.5}, Garrick {garrick:.5}, ratio {:.3}; efficiency {eta:.3} (Garrick {eta_garrick:.3})", ct / garrick);
-        assert!((ct / garrick - 1.0).abs() < 0.10, "k = {k}: {}", ct / garrick);
-        assert!((eta / eta_garrick - 1.0).abs() < 0.10, "k = {k}: efficiency {eta}");
+        assert!(
+            (ct / garrick - 1.0).abs() < 0.10,
+            "k = {k}: {}",
+            ct / garrick
+        );
+        assert!(
+            (eta / eta_garrick - 1.0).abs() < 0.10,
+            "k = {k}: efficiency {eta}"
+        );
     }
 }
 
@@ -58,7 +65,10 @@ fn naca0012_plunge_thrust_ratio_and_its_panel_convergence() {
         .into_iter()
         .map(|n| {
             let (ct, eta) = mean_thrust(0.12, n, 0.5, 0.2);
-            println!("NACA 0012, {n} panels: C_T = {ct:.5}, ratio to Garrick {:.3}, efficiency {eta:.3}", ct / garrick);
+            println!(
+                "NACA 0012, {n} panels: C_T = {ct:.5}, ratio to Garrick {:.3}, efficiency {eta:.3}",
+                ct / garrick
+            );
             ct / garrick
         })
         .collect();

@@ -12,7 +12,9 @@ use std::f64::consts::PI;
 fn steady_cl(alpha_deg: f64, panels: usize) -> (f64, f64) {
     let params = FlowParams::default();
     let shape = RigidShape::naca(NacaSection::naca0012(), 1.0, panels, 0.25).unwrap();
-    let geom = shape.geometry(&[0.25, 0.0, -alpha_deg.to_radians()]).unwrap();
+    let geom = shape
+        .geometry(&[0.25, 0.0, -alpha_deg.to_radians()])
+        .unwrap();
     let qdot = [-1.0, 0.0, 0.0];
     let sol = FlowSolver::new()
         .solve_steady(&params, &geom, &qdot)

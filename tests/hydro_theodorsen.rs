@@ -9,7 +9,14 @@ use std::f64::consts::PI;
 
 /// Plunge of a unit-chord foil at unit speed: y = H sin ωt, so the downward
 /// plunge of Theodorsen's convention is h = −H sin ωt = Re[i H e^{iωt}].
-pub fn plunge(thickness: f64, panels: usize, k: f64, h_star: f64, steps_per_cycle: f64, cycles: f64) -> (AirfoilCase, Vec<AirfoilSample>) {
+pub fn plunge(
+    thickness: f64,
+    panels: usize,
+    k: f64,
+    h_star: f64,
+    steps_per_cycle: f64,
+    cycles: f64,
+) -> (AirfoilCase, Vec<AirfoilSample>) {
     let period = PI / k;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
@@ -53,7 +60,10 @@ fn plunge_lift_follows_theodorsen_at_k_0_1_0_5_and_1() {
         let dphase = (got / theory).arg().to_degrees();
         println!("k = {k}: |C_L|/h* = {:.4} (Theodorsen {:.4}, ratio {ratio:.4}), phase {:.2}° (Theodorsen {:.2}°)",
             got.norm(), theory.norm(), got.arg().to_degrees(), theory.arg().to_degrees());
-        assert!((ratio - 1.0).abs() < 0.05, "k = {k}: amplitude ratio {ratio}");
+        assert!(
+            (ratio - 1.0).abs() < 0.05,
+            "k = {k}: amplitude ratio {ratio}"
+        );
         assert!(dphase.abs() < 5.0, "k = {k}: phase error {dphase}°");
     }
 }

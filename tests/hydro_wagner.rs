@@ -49,10 +49,17 @@ const EXACT: [f64; 4] = [0.601, 0.669, 0.758, 0.875];
 fn thin_section_lift_follows_wagner_within_five_percent() {
     let r = wagner_ratios(0.04, 160);
     for (i, (got, exact)) in r.iter().zip(EXACT).enumerate() {
-        println!("NACA 0004, s = {}: {got:.4} (Wagner {exact}, Jones {:.4})", [1, 2, 4, 10][i], wagner_jones([1.0, 2.0, 4.0, 10.0][i]));
+        println!(
+            "NACA 0004, s = {}: {got:.4} (Wagner {exact}, Jones {:.4})",
+            [1, 2, 4, 10][i],
+            wagner_jones([1.0, 2.0, 4.0, 10.0][i])
+        );
         // Measured within 1 %: the discrete start (the first shed sheet spans one
         // step) and the 4 % thickness account for it.
-        assert!((got / exact - 1.0).abs() < 0.05, "s index {i}: {got} vs {exact}");
+        assert!(
+            (got / exact - 1.0).abs() < 0.05,
+            "s index {i}: {got} vs {exact}"
+        );
     }
 }
 
@@ -60,7 +67,10 @@ fn thin_section_lift_follows_wagner_within_five_percent() {
 fn thick_section_lift_lags_wagner_by_the_thickness_effect() {
     let r = wagner_ratios(0.12, 80);
     for (i, (got, exact)) in r.iter().zip(EXACT).enumerate() {
-        println!("NACA 0012, s = {}: {got:.4} (Wagner {exact})", [1, 2, 4, 10][i]);
+        println!(
+            "NACA 0012, s = {}: {got:.4} (Wagner {exact})",
+            [1, 2, 4, 10][i]
+        );
     }
     // A 12 % section builds up its circulation more slowly than the flat plate:
     // measured −6.2 %, −4.9 %, −3.6 %, −1.9 % at s = 1, 2, 4, 10 (unchanged by

@@ -421,7 +421,36 @@ fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Resul
     if let Some(v) = qdot.iter().find(|v| !v.is_finite()) {
         return Err(HydroError::invalid("qdot", v, "must be finite"));
     }
+    if let Some((a, b)) = crossing_panels(geom) {
+        return Err(HydroError::invalid(
+            "geom",
+            format!("panels {a} and {b} cross"),
+            "the body surface must not intersect itself",
+        ));
+    }
     Ok(())
+}
+
+/// The first pair of non-adjacent panels that cross, if any (O(N²), small
+/// against the influence matrices).
+fn crossing_panels(geom: &BodyGeometry) -> Option<(usize, usize)> {
+    let n = geom.n_panels();
+    let p = &geom.nodes;
+    let orient = |a: &Vector2<f64>, b: &Vector2<f64>, c: &Vector2<f64>| cross(&(b - a), &(c - a));
+    for i in 0..n {
+        for j in i + 2..n {
+            if i == 0 && j == n - 1 {
+                continue;
+            }
+            let (a, b, c, d) = (&p[i], &p[i + 1], &p[j], &p[j + 1]);
+            let (d1, d2) = (orient(a, b, c), orient(a, b, d));
+            let (d3, d4) = (orient(c, d, a), orient(c, d, b));
+            if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+                return Some((i, j));
+            }
+        }
+    }
+    None
 }
 
 /// The far end of the element shed over the last step: a fraction of the way
