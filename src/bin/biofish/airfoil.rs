@@ -1,10 +1,163 @@
-//! Not available in this build yet.
+//! `biofish airfoil`: a rigid symmetric NACA section in canonical motions,
+//! written as CSV.
 
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-#[derive(clap::Args)]
-pub struct Args {}
+use biofish::geometry::NacaSection;
+use biofish::hydro::{AirfoilCase, AirfoilMotion, FlowParams};
+use clap::ValueEnum;
 
-pub fn run(_args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
-    Err("this subcommand is not available in this build yet".into())
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Motion {
+    /// The steady solution at --alpha-deg (a straight wake to infinity; one row at t = 0).
+    Steady,
+    /// Impulsive start from rest to --speed at --alpha-deg (Wagner's problem).
+    Impulsive,
+    /// Harmonic plunge y = H sin(ωt) of the pivot (positive up), H = --amplitude.
+    Plunge,
+    /// Harmonic pitch α = A + P sin(ωt) about --pivot, P = --pitch-amplitude-deg.
+    Pitch,
+}
+
+const COLUMNS: &str = "\
+The foil flies at --speed towards −x through still water and starts impulsively
+from rest at t = 0. CSV columns:
+  t            time, s
+  cl, ct       lift and thrust (= −drag) on ½ρU²c
+  cm           moment about the quarter chord, nose-up positive, on ½ρU²c²
+  gamma_bound  bound circulation, m²/s (counter-clockwise positive)
+  gamma_wake   total wake circulation, m²/s
+  n_wake       number of wake vortices
+  cpow         power put into the fluid on ½ρU³c
+  h            pivot height, m
+  alpha_deg    nose-up incidence, degrees";
+
+#[derive(clap::Args, Debug)]
+#[command(after_long_help = COLUMNS)]
+pub struct Args {
+    /// The prescribed motion.
+    #[arg(long, value_enum)]
+    motion: Motion,
+    /// Mean nose-up incidence, degrees.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    alpha_deg: f64,
+    /// Plunge amplitude H of the pivot, metres (plunge).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    amplitude: f64,
+    /// Pitch amplitude P, degrees (pitch).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pitch_amplitude_deg: f64,
+    /// Pivot of the pitch (and the point the plunge moves) as a fraction of chord from the LE.
+    #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
+    pivot: f64,
+    /// Reduced frequency k = ωc/2U (plunge, pitch).
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    reduced_frequency: f64,
+    /// Symmetric NACA 4-digit section 00TT.
+    #[arg(long, default_value = "0012")]
+    naca: String,
+    /// Flight speed U, m/s.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    speed: f64,
+    /// Chord c, m.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    chord: f64,
+    /// Number of surface panels (even, at least 8), cosine-clustered at LE and TE.
+    #[arg(long, default_value_t = 80)]
+    panels: usize,
+    /// Time step, s [default: 0.02 c/U, and at most a 64th of the period].
+    #[arg(long, allow_negative_numbers = true)]
+    dt: Option<f64>,
+    /// Simulated time, s [default: 10 c/U for impulsive, 4 periods for plunge and pitch].
+    #[arg(long, allow_negative_numbers = true)]
+    duration: Option<f64>,
+    /// Core radius of the wake vortices as a fraction of chord.
+    #[arg(long, default_value_t = 0.02, allow_negative_numbers = true)]
+    core_radius: f64,
+    /// Fluid density, kg/m³.
+    #[arg(long, default_value_t = 1000.0, allow_negative_numbers = true)]
+    density: f64,
+    /// Output CSV file.
+    #[arg(long)]
+    csv: PathBuf,
+}
+
+pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let motion = match args.motion {
+        Motion::Steady => AirfoilMotion::Steady,
+        Motion::Impulsive => AirfoilMotion::Impulsive,
+        Motion::Plunge => AirfoilMotion::Plunge,
+        Motion::Pitch => AirfoilMotion::Pitch,
+    };
+    let section = NacaSection::from_designation(&args.naca)?;
+    let mut case = AirfoilCase {
+        motion,
+        section,
+        chord: args.chord,
+        speed: args.speed,
+        panels: args.panels,
+        dt: 0.0,
+        duration: 0.0,
+        alpha: args.alpha_deg.to_radians(),
+        plunge_amplitude: args.amplitude,
+        pitch_amplitude: args.pitch_amplitude_deg.to_radians(),
+        pivot: args.pivot,
+        reduced_frequency: args.reduced_frequency,
+        flow: FlowParams {
+            density: args.density,
+            core_radius: args.core_radius * args.chord,
+            ..FlowParams::default()
+        },
+    };
+    let convective = args.chord / args.speed;
+    let oscillating = matches!(motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch);
+    let period = 2.0 * std::f64::consts::PI / case.omega();
+    case.dt = args.dt.unwrap_or(if oscillating {
+        (0.02 * convective).min(period / 64.0)
+    } else {
+        0.02 * convective
+    });
+    case.duration = args.duration.unwrap_or(if oscillating {
+        4.0 * period
+    } else {
+        10.0 * convective
+    });
+    case.validate()?;
+
+    let bar = indicatif::ProgressBar::new(1);
+    let samples = case.run(|step, steps| {
+        bar.set_length(steps as u64);
+        bar.set_position(step as u64);
+    })?;
+    bar.finish_and_clear();
+
+    let mut out = BufWriter::new(
+        File::create(&args.csv)
+            .map_err(|e| format!("cannot create --csv {}: {e}", args.csv.display()))?,
+    );
+    writeln!(
+        out,
+        "t,cl,ct,cm,gamma_bound,gamma_wake,n_wake,cpow,h,alpha_deg"
+    )?;
+    for s in &samples {
+        writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{}",
+            s.t,
+            s.cl,
+            s.ct,
+            s.cm,
+            s.gamma_bound,
+            s.gamma_wake,
+            s.n_wake,
+            s.cpow,
+            s.h,
+            s.alpha.to_degrees()
+        )?;
+    }
+    out.flush()?;
+    Ok(ExitCode::SUCCESS)
 }
