@@ -1,6 +1,6 @@
 use thiserror::Error;
 
-/// Errors of this subsystem.
+/// Errors of the multibody solvers.
 #[derive(Debug, Error)]
 pub enum DynamicsError {
     #[error("invalid parameter `{name}` = {value}: {limit}")]
@@ -9,4 +9,22 @@ pub enum DynamicsError {
         value: String,
         limit: String,
     },
+    #[error("`{what}` has length {got}, expected {expected}")]
+    Dimension {
+        what: &'static str,
+        expected: usize,
+        got: usize,
+    },
+    #[error("`{what}`[{index}] = {value} is not finite")]
+    NonFinite {
+        what: &'static str,
+        index: usize,
+        value: f64,
+    },
+    #[error(
+        "prescribed coordinate {index} is out of range or listed twice (model has {n} coordinates)"
+    )]
+    BadPrescribed { index: usize, n: usize },
+    #[error("the {what} mass matrix is not positive definite")]
+    NotPositiveDefinite { what: &'static str },
 }

@@ -1,0 +1,44 @@
+//! Joint-space mass matrix by the composite-rigid-body algorithm (CRBA).
+//!
+//! For a serial chain the composite inertia of the subtree at joint j is
+//! `I^c_j = Σ_{k≥j} I_k`; the force needed to accelerate that subtree along
+//! joint j's axis is `F_j = I^c_j S_j`, and `M_ij = S_iᵀ F_j` for `i ≤ j`.
+//! All inertias are world-frame planar inertias, so no transforms are needed.
+//!
+//! ## Reference
+//! R. Featherstone, *Rigid Body Dynamics Algorithms*, Springer 2008, §6.2.
+
+use nalgebra::DMatrix;
+
+use super::model::{positions, PlanarModel, Workspace};
+use super::DynamicsError;
+
+/// The symmetric positive definite mass matrix `M(q)`.
+pub fn mass_matrix(
+    model: &PlanarModel,
+    ws: &mut Workspace,
+    q: &[f64],
+) -> Result<DMatrix<f64>, DynamicsError> {
+    model.check("q", q)?;
+    Ok(crba_unchecked(model, ws, q))
+}
+
+pub(crate) fn crba_unchecked(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) -> DMatrix<f64> {
+    let n = model.n_coords();
+    positions(model, ws, q);
+    let mut composite = nalgebra::Matrix3::zeros();
+    for k in (0..n).rev() {
+        composite += ws.inertia[k];
+        ws.comp[k] = composite;
+    }
+    let mut m = DMatrix::zeros(n, n);
+    for j in 0..n {
+        let f = ws.comp[j] * ws.axis[j];
+        for i in 0..=j {
+            let mij = ws.axis[i].dot(&f);
+            m[(i, j)] = mij;
+            m[(j, i)] = mij;
+        }
+    }
+    m
+}

@@ -1,0 +1,121 @@
+//! Hybrid dynamics: some coordinates prescribed, the rest free.
+//!
+//! Partition `Q` into prescribed rows P (the actuated spine, whose `q̈` the
+//! maneuver dictates) and free rows F (the base pose and the passive tail).
+//! With `M = M_s + M_extra` (the structure's CRBA mass matrix plus, e.g., the
+//! fluid's added mass) and `h` from RNEA,
+//!
+//! ```text
+//! M_FF q̈_F = τ_F + f_F − h_F − M_FP q̈_P           (Cholesky of M_FF)
+//! τ_P      = M_PF q̈_F + M_PP q̈_P + h_P − f_P − τ_applied,P
+//! ```
+//!
+//! `τ_P` is the actuator torque the seed computes with its Featherstone
+//! recursion (Q_i, Eq. 21); here it also carries the actuators' share of the
+//! added-mass reaction when `M_extra` is given, which the seed's explicit
+//! scheme lags by one step.
+//!
+//! ## Reference
+//! R. Featherstone, *Rigid Body Dynamics Algorithms*, Springer 2008, §9.2.
+//! Galls & Rediniotis, AIAA J. 45(5) 2007, Eqs. 8–21 (actuated), 22–34 (tail).
+
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+use super::crba::crba_unchecked;
+use super::model::{PlanarModel, Workspace};
+use super::rnea::rnea_unchecked;
+use super::DynamicsError;
+
+/// Result of [`hybrid_dynamics`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HybridSolution {
+    /// Accelerations of every coordinate (the prescribed ones as given).
+    pub qdd: DVector<f64>,
+    /// Actuator generalised forces of the prescribed coordinates, in the order given.
+    pub torques: Vec<f64>,
+}
+
+/// Solves the hybrid problem. `prescribed_qdd` lists `(coordinate, q̈)`;
+/// `tau_free` is the applied generalised force on every row (springs, dampers;
+/// its prescribed rows are applied torques on top of which the actuators act);
+/// `f_ext` the external generalised force; `extra_mass` an added mass matrix.
+pub fn hybrid_dynamics(
+    model: &PlanarModel,
+    ws: &mut Workspace,
+    q: &[f64],
+    qd: &[f64],
+    prescribed_qdd: &[(usize, f64)],
+    tau_free: &DVector<f64>,
+    f_ext: &DVector<f64>,
+    extra_mass: Option<&DMatrix<f64>>,
+) -> Result<HybridSolution, DynamicsError> {
+    let n = model.n_coords();
+    model.check("q", q)?;
+    model.check("qd", qd)?;
+    model.check("tau_free", tau_free.as_slice())?;
+    model.check("f_ext", f_ext.as_slice())?;
+    let mut is_prescribed = vec![false; n];
+    for &(i, a) in prescribed_qdd {
+        if i >= n || is_prescribed[i] {
+            return Err(DynamicsError::BadPrescribed { index: i, n });
+        }
+        if !a.is_finite() {
+            return Err(DynamicsError::NonFinite {
+                what: "prescribed_qdd",
+                index: i,
+                value: a,
+            });
+        }
+        is_prescribed[i] = true;
+    }
+    let mut m = crba_unchecked(model, ws, q);
+    if let Some(extra) = extra_mass {
+        if extra.nrows() != n || extra.ncols() != n {
+            return Err(DynamicsError::Dimension {
+                what: "extra_mass",
+                expected: n,
+                got: extra.nrows().max(extra.ncols()),
+            });
+        }
+        if let Some(v) = extra.iter().find(|v| !v.is_finite()) {
+            return Err(DynamicsError::NonFinite {
+                what: "extra_mass",
+                index: 0,
+                value: *v,
+            });
+        }
+        m += extra;
+    }
+    let zero = vec![0.0; n];
+    let h = rnea_unchecked(model, ws, q, qd, &zero);
+    let free: Vec<usize> = (0..n).filter(|&i| !is_prescribed[i]).collect();
+    let mut qdd = DVector::zeros(n);
+    for &(i, a) in prescribed_qdd {
+        qdd[i] = a;
+    }
+    if !free.is_empty() {
+        let nf = free.len();
+        let mut mff = DMatrix::zeros(nf, nf);
+        let mut rhs = DVector::zeros(nf);
+        for (a, &i) in free.iter().enumerate() {
+            for (b, &j) in free.iter().enumerate() {
+                mff[(a, b)] = m[(i, j)];
+            }
+            let coupling: f64 = prescribed_qdd.iter().map(|&(j, aj)| m[(i, j)] * aj).sum();
+            rhs[a] = tau_free[i] + f_ext[i] - h[i] - coupling;
+        }
+        let chol = mff.cholesky().ok_or(DynamicsError::NotPositiveDefinite {
+            what: "free-coordinate",
+        })?;
+        let x = chol.solve(&rhs);
+        for (a, &i) in free.iter().enumerate() {
+            qdd[i] = x[a];
+        }
+    }
+    let torques = prescribed_qdd
+        .iter()
+        .map(|&(i, _)| m.row(i).dot(&qdd.transpose()) + h[i] - f_ext[i] - tau_free[i])
+        .collect();
+    Ok(HybridSolution { qdd, torques })
+}

@@ -1,0 +1,269 @@
+//! The planar multibody model (immutable data) and its workspace (scratch).
+//!
+//! One serial chain of joints, each carrying one rigid body. A fixed-base chain
+//! (a pendulum, RBDL's planar chains) is a list of revolute joints; the
+//! floating vehicle is `PrismaticX, PrismaticY, Revolute` (the base pose
+//! `x0, y0, θ`, the first two bodies massless, the third the vehicle's base body)
+//! followed by one revolute joint per link. Coordinate `k` of `Q` belongs to
+//! joint `k`, so the model covers `Q = [x0, y0, θ, q1..q16]` of
+//! `geometry::chain` exactly.
+
+use nalgebra::{DVector, Matrix3, Vector2};
+use serde::{Deserialize, Serialize};
+
+use super::spatial::{self, Force, Motion};
+use super::DynamicsError;
+
+/// Kind of a one-degree-of-freedom joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JointKind {
+    /// Translation along the parent frame's x axis.
+    PrismaticX,
+    /// Translation along the parent frame's y axis.
+    PrismaticY,
+    /// Rotation about the joint point.
+    Revolute,
+}
+
+/// Mass properties of one rigid body, in its own frame.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RigidBody {
+    /// kg (0 for the massless frames of a floating base).
+    pub mass: f64,
+    /// Centre of mass in the body frame, m.
+    pub com: Vector2<f64>,
+    /// Rotational inertia about the centre of mass, kg·m².
+    pub inertia: f64,
+}
+
+impl RigidBody {
+    pub const MASSLESS: RigidBody = RigidBody {
+        mass: 0.0,
+        com: Vector2::new(0.0, 0.0),
+        inertia: 0.0,
+    };
+}
+
+/// A joint and the body it carries.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Joint {
+    pub kind: JointKind,
+    /// Joint point in the parent body's frame, m.
+    pub offset: Vector2<f64>,
+    pub body: RigidBody,
+}
+
+/// A planar serial chain. `Q[k]` is the coordinate of `joints[k]`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlanarModel {
+    pub joints: Vec<Joint>,
+    /// Position and orientation of the root frame (the parent of joint 0).
+    pub root_origin: Vector2<f64>,
+    pub root_angle: f64,
+    /// Gravitational acceleration, m/s² (zero for a neutrally buoyant vehicle).
+    pub gravity: Vector2<f64>,
+}
+
+impl PlanarModel {
+    /// A fixed-base chain of revolute joints: `bodies[i]` hangs from joint i,
+    /// which sits `offsets[i]` along the x axis of body i−1 (of the root frame for i = 0).
+    pub fn fixed_chain(
+        root_angle: f64,
+        offsets: &[f64],
+        bodies: &[RigidBody],
+        gravity: Vector2<f64>,
+    ) -> Result<Self, DynamicsError> {
+        if offsets.len() != bodies.len() {
+            return Err(DynamicsError::Dimension {
+                what: "offsets",
+                expected: bodies.len(),
+                got: offsets.len(),
+            });
+        }
+        let joints = offsets
+            .iter()
+            .zip(bodies)
+            .map(|(&o, &body)| Joint {
+                kind: JointKind::Revolute,
+                offset: Vector2::new(o, 0.0),
+                body,
+            })
+            .collect();
+        let model = Self {
+            joints,
+            root_origin: Vector2::zeros(),
+            root_angle,
+            gravity,
+        };
+        model.validate()?;
+        Ok(model)
+    }
+
+    /// Number of generalised coordinates (= joints).
+    pub fn n_coords(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// Checks masses, inertias and offsets: finite, non-negative, and every
+    /// joint must move some mass (otherwise the mass matrix is singular).
+    pub fn validate(&self) -> Result<(), DynamicsError> {
+        if self.joints.is_empty() {
+            return Err(DynamicsError::InvalidParameter {
+                name: "joints",
+                value: "[]".into(),
+                limit: "at least one joint".into(),
+            });
+        }
+        for (k, j) in self.joints.iter().enumerate() {
+            let b = &j.body;
+            let finite = [b.mass, b.com.x, b.com.y, b.inertia, j.offset.x, j.offset.y]
+                .iter()
+                .all(|v| v.is_finite());
+            if !finite || b.mass < 0.0 || b.inertia < 0.0 {
+                return Err(DynamicsError::InvalidParameter {
+                    name: "joints.body",
+                    value: format!("joint {k}: {b:?}"),
+                    limit: "mass and inertia must be finite and >= 0".into(),
+                });
+            }
+        }
+        let last = self.joints.last().expect("non-empty").body;
+        if !(last.mass > 0.0 && last.inertia > 0.0) {
+            return Err(DynamicsError::InvalidParameter {
+                name: "joints.body",
+                value: format!("last body {last:?}"),
+                limit: "the outermost body needs mass > 0 and inertia > 0".into(),
+            });
+        }
+        if !(self.gravity.x.is_finite() && self.gravity.y.is_finite()) {
+            return Err(DynamicsError::InvalidParameter {
+                name: "gravity",
+                value: format!("{:?}", self.gravity),
+                limit: "must be finite".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Checks the length and finiteness of a coordinate-sized vector.
+    pub(crate) fn check(&self, what: &'static str, v: &[f64]) -> Result<(), DynamicsError> {
+        if v.len() != self.n_coords() {
+            return Err(DynamicsError::Dimension {
+                what,
+                expected: self.n_coords(),
+                got: v.len(),
+            });
+        }
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            return Err(DynamicsError::NonFinite {
+                what,
+                index: i,
+                value: v[i],
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Scratch space of the recursions; holds nothing between calls that matters.
+#[derive(Clone, Debug)]
+pub struct Workspace {
+    /// World position and orientation of each body frame.
+    pub(crate) origin: Vec<Vector2<f64>>,
+    pub(crate) angle: Vec<f64>,
+    /// Joint axis (world Plücker coordinates).
+    pub(crate) axis: Vec<Motion>,
+    /// Body inertia at the world origin.
+    pub(crate) inertia: Vec<Matrix3<f64>>,
+    /// Body velocity, velocity-product acceleration `v ×ₘ S q̇`, acceleration, force.
+    pub(crate) vel: Vec<Motion>,
+    pub(crate) cor: Vec<Motion>,
+    pub(crate) acc: Vec<Motion>,
+    pub(crate) force: Vec<Force>,
+    /// Composite or articulated inertia.
+    pub(crate) comp: Vec<Matrix3<f64>>,
+}
+
+impl Workspace {
+    pub fn new(model: &PlanarModel) -> Self {
+        let n = model.n_coords();
+        Self {
+            origin: vec![Vector2::zeros(); n],
+            angle: vec![0.0; n],
+            axis: vec![Motion::zeros(); n],
+            inertia: vec![Matrix3::zeros(); n],
+            vel: vec![Motion::zeros(); n],
+            cor: vec![Motion::zeros(); n],
+            acc: vec![Motion::zeros(); n],
+            force: vec![Force::zeros(); n],
+            comp: vec![Matrix3::zeros(); n],
+        }
+    }
+
+    /// World centre of mass of body `k` after the last kinematics pass.
+    pub fn body_com(&self, model: &PlanarModel, k: usize) -> Vector2<f64> {
+        rotate(self.angle[k], &model.joints[k].body.com) + self.origin[k]
+    }
+
+    /// World frame (origin, angle) of body `k` after the last kinematics pass.
+    pub fn body_frame(&self, k: usize) -> (Vector2<f64>, f64) {
+        (self.origin[k], self.angle[k])
+    }
+}
+
+pub(crate) fn rotate(angle: f64, v: &Vector2<f64>) -> Vector2<f64> {
+    let (s, c) = angle.sin_cos();
+    Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+/// Position pass: frames, joint axes and world inertias from `q`.
+pub(crate) fn positions(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) {
+    let mut origin = model.root_origin;
+    let mut angle = model.root_angle;
+    for (k, j) in model.joints.iter().enumerate() {
+        let p = origin + rotate(angle, &j.offset);
+        match j.kind {
+            JointKind::Revolute => {
+                ws.axis[k] = spatial::revolute_axis(&p);
+                origin = p;
+                angle += q[k];
+            }
+            JointKind::PrismaticX | JointKind::PrismaticY => {
+                let local = if j.kind == JointKind::PrismaticX {
+                    Vector2::new(1.0, 0.0)
+                } else {
+                    Vector2::new(0.0, 1.0)
+                };
+                let e = rotate(angle, &local);
+                ws.axis[k] = spatial::prismatic_axis(&e);
+                origin = p + q[k] * e;
+            }
+        }
+        ws.origin[k] = origin;
+        ws.angle[k] = angle;
+        let com = origin + rotate(angle, &j.body.com);
+        ws.inertia[k] = spatial::inertia_at_origin(j.body.mass, &com, j.body.inertia);
+    }
+}
+
+/// Position and velocity pass: also body velocities and `v ×ₘ S q̇`.
+pub(crate) fn velocities(model: &PlanarModel, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
+    positions(model, ws, q);
+    let mut v = Motion::zeros();
+    for k in 0..model.n_coords() {
+        let s = ws.axis[k] * qd[k];
+        v += s;
+        ws.vel[k] = v;
+        ws.cor[k] = spatial::cross_motion(&v, &s);
+    }
+}
+
+/// The gravity field as a fictitious acceleration of the root.
+pub(crate) fn root_acceleration(model: &PlanarModel) -> Motion {
+    Motion::new(0.0, -model.gravity.x, -model.gravity.y)
+}
+
+pub(crate) fn to_dvector(v: &[f64]) -> DVector<f64> {
+    DVector::from_column_slice(v)
+}
