@@ -1,1 +1,9 @@
 //! Maneuvers (Eq. 1 ramps, C-start), guidance laws and networks.
+
+mod ramp;
+mod schedule;
+mod spine;
+
+pub use ramp::{fifth_order_ramp, QuinticSegment};
+pub use schedule::{AngleProfile, SpineSchedule, FAST_START_LIMIT_DEG, NAVIGATION_LIMIT_DEG};
+pub use spine::{SpineShape, SpineState};

@@ -1,27 +1,44 @@
-//! Time integrators for `q̈ = a(t, q, q̇)`, generic over a fallible acceleration closure.
+//! Time integrators for `M(q) q̈ = F(t, q, q̇)`, generic over a fallible
+//! acceleration closure.
 //!
 //! - [`Integrator::ExplicitEuler`]: the seed's scheme (Eqs. 2–5, 23–24): position
-//!   and velocity both advanced with the rates at the start of the step. First order;
-//!   its energy grows for an oscillator.
+//!   and velocity both advanced with the rates at the start of the step. First
+//!   order; the energy of an oscillator grows.
 //! - [`Integrator::SemiImplicitEuler`]: velocity first, then position with the new
-//!   velocity. First order but symplectic: the energy error stays bounded.
-//! - [`Integrator::Heun`]: the explicit trapezoidal rule, second order, two
-//!   acceleration evaluations per step.
-//! - [`Integrator::Rk4`]: classical fourth-order Runge–Kutta, four evaluations. The
-//!   default: with the actuated joints prescribed by smooth ramps and the tail stiff,
-//!   RK4 keeps the integration error far below the modelling error at the seed's
-//!   Δt = 0.0025 s; its stability interval (|λΔt| < 2.8 on the imaginary axis) covers
-//!   the stiffest tail mode at that step. A coupled loop that must solve the flow at
-//!   every stage may prefer [`Integrator::Heun`] (half the flow solves).
+//!   velocity. First order, symplectic: the energy error stays bounded.
+//! - [`Integrator::Heun`]: the explicit trapezoidal rule; second order, two stages.
+//! - [`Integrator::Rk4`]: classical Runge–Kutta; fourth order, four stages.
+//! - [`Integrator::LinearlyImplicitMidpoint`] (the default): the implicit midpoint
+//!   rule for the linear passive forces `−K q − D q̇` of the tail, the rest explicit
+//!   with a predictor–corrector; second order, two stages. The tail is stiff: its ten
+//!   links taper to a trailing-edge link a thousand times lighter (with its added
+//!   mass) than the root, so its highest mode in water lies near 1 kHz with the default
+//!   springs, and every explicit scheme above is unstable at the seed's Δt = 0.0025 s
+//!   (RK4 needs |λΔt| < 2.8). The implicit midpoint rule is A-stable and, for the
+//!   linear undamped part, conserves energy. Explicit schemes remain right for
+//!   systems without stiff springs (the pendulum, a vacuum test).
+//!
+//! ## The linearly implicit midpoint step
+//! With `W = (Δt/2) D + (Δt²/4) K`, each stage solves `(M + W) a = F(q̃, ṽ) + W a_ref`:
+//! stage 1 at `q̃ = q + (Δt/2) q̇`, `ṽ = q̇`, `a_ref = 0`; stage 2 at
+//! `q̃ = q + (Δt/2) q̇ + (Δt²/4) a₁`, `ṽ = q̇ + (Δt/2) a₁`, `a_ref = a₁`. Then
+//! `q̇ₙ₊₁ = q̇ + Δt a₂`, `qₙ₊₁ = q + Δt q̇ + (Δt²/2) a₂`. For a linear system both stages
+//! give exactly the implicit midpoint rule; for the nonlinear part stage 2 is the
+//! midpoint rule with a first-order predictor, hence second order overall. The
+//! closure receives `W`'s weights in [`Stage::implicit`] and is responsible for adding
+//! `W` to the mass matrix (e.g. as part of `extra_mass` in
+//! [`hybrid_dynamics`](super::hybrid_dynamics)) and `W a_ref` to the applied force;
+//! [`Implicit::apply`] does both for diagonal `K`, `D`.
 //!
 //! Each scheme's convergence order is measured in `tests/dynamics_integrators.rs`.
 //!
 //! ## Reference
 //! E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential Equations I*,
-//! Springer 1993, §II.1; Hairer, Lubich, Wanner, *Geometric Numerical Integration*,
-//! §I.1.2 (symplectic Euler).
+//! Springer 1993, §II.1; E. Hairer, G. Wanner, *Solving ODEs II*, §IV.7 (linearly
+//! implicit methods); E. Hairer, C. Lubich, G. Wanner, *Geometric Numerical
+//! Integration*, §I.1 (symplectic Euler, implicit midpoint).
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 /// A one-step scheme for second-order systems.
@@ -31,24 +48,63 @@ pub enum Integrator {
     ExplicitEuler,
     SemiImplicitEuler,
     Heun,
-    #[default]
     Rk4,
+    #[default]
+    LinearlyImplicitMidpoint,
+}
+
+/// Weights of the implicit linear part at one stage: the closure must solve
+/// `(M + W) q̈ = F + W a_ref` with `W = damping_weight · D + stiffness_weight · K`.
+#[derive(Clone, Copy, Debug)]
+pub struct Implicit<'a> {
+    pub damping_weight: f64,
+    pub stiffness_weight: f64,
+    pub a_ref: &'a DVector<f64>,
+}
+
+impl Implicit<'_> {
+    /// For diagonal `K`, `D` (full coordinate length): adds `W` to `mass` and
+    /// `W a_ref` to `force`.
+    pub fn apply(
+        &self,
+        stiffness: &DVector<f64>,
+        damping: &DVector<f64>,
+        mass: &mut DMatrix<f64>,
+        force: &mut DVector<f64>,
+    ) {
+        for i in 0..stiffness.len() {
+            let w = self.damping_weight * damping[i] + self.stiffness_weight * stiffness[i];
+            mass[(i, i)] += w;
+            force[i] += w * self.a_ref[i];
+        }
+    }
+}
+
+/// One evaluation of the acceleration.
+#[derive(Clone, Copy, Debug)]
+pub struct Stage<'a> {
+    pub t: f64,
+    pub q: &'a DVector<f64>,
+    pub qd: &'a DVector<f64>,
+    /// `None` for explicit schemes.
+    pub implicit: Option<Implicit<'a>>,
 }
 
 impl Integrator {
-    /// Every scheme, first-order ones first.
-    pub const ALL: [Integrator; 4] = [
+    /// Every scheme.
+    pub const ALL: [Integrator; 5] = [
         Integrator::ExplicitEuler,
         Integrator::SemiImplicitEuler,
         Integrator::Heun,
         Integrator::Rk4,
+        Integrator::LinearlyImplicitMidpoint,
     ];
 
     /// Global order of accuracy.
     pub fn order(self) -> u32 {
         match self {
             Integrator::ExplicitEuler | Integrator::SemiImplicitEuler => 1,
-            Integrator::Heun => 2,
+            Integrator::Heun | Integrator::LinearlyImplicitMidpoint => 2,
             Integrator::Rk4 => 4,
         }
     }
@@ -57,7 +113,7 @@ impl Integrator {
     pub fn stages(self) -> usize {
         match self {
             Integrator::ExplicitEuler | Integrator::SemiImplicitEuler => 1,
-            Integrator::Heun => 2,
+            Integrator::Heun | Integrator::LinearlyImplicitMidpoint => 2,
             Integrator::Rk4 => 4,
         }
     }
@@ -69,10 +125,11 @@ impl Integrator {
             Integrator::SemiImplicitEuler => "semi-implicit-euler",
             Integrator::Heun => "heun",
             Integrator::Rk4 => "rk4",
+            Integrator::LinearlyImplicitMidpoint => "implicit-midpoint",
         }
     }
 
-    /// Advances `(q, q̇)` from `t` to `t + dt`. `accel(t, q, q̇)` returns `q̈`.
+    /// Advances `(q, q̇)` from `t` to `t + dt`; `accel(stage)` returns `q̈`.
     pub fn step<E, F>(
         self,
         t: f64,
@@ -82,38 +139,71 @@ impl Integrator {
         mut accel: F,
     ) -> Result<(DVector<f64>, DVector<f64>), E>
     where
-        F: FnMut(f64, &DVector<f64>, &DVector<f64>) -> Result<DVector<f64>, E>,
+        F: FnMut(&Stage) -> Result<DVector<f64>, E>,
     {
+        let mut explicit = |t: f64, q: &DVector<f64>, qd: &DVector<f64>| {
+            accel(&Stage {
+                t,
+                q,
+                qd,
+                implicit: None,
+            })
+        };
         match self {
             Integrator::ExplicitEuler => {
-                let a = accel(t, q, qd)?;
+                let a = explicit(t, q, qd)?;
                 Ok((q + qd * dt, qd + a * dt))
             }
             Integrator::SemiImplicitEuler => {
-                let a = accel(t, q, qd)?;
+                let a = explicit(t, q, qd)?;
                 let v = qd + a * dt;
                 Ok((q + &v * dt, v))
             }
             Integrator::Heun => {
-                let a1 = accel(t, q, qd)?;
+                let a1 = explicit(t, q, qd)?;
                 let q2 = q + qd * dt;
                 let v2 = qd + &a1 * dt;
-                let a2 = accel(t + dt, &q2, &v2)?;
+                let a2 = explicit(t + dt, &q2, &v2)?;
                 Ok((q + (qd + &v2) * (0.5 * dt), qd + (a1 + a2) * (0.5 * dt)))
             }
             Integrator::Rk4 => {
                 let h = 0.5 * dt;
-                let a1 = accel(t, q, qd)?;
+                let a1 = explicit(t, q, qd)?;
                 let (q2, v2) = (q + qd * h, qd + &a1 * h);
-                let a2 = accel(t + h, &q2, &v2)?;
+                let a2 = explicit(t + h, &q2, &v2)?;
                 let (q3, v3) = (q + &v2 * h, qd + &a2 * h);
-                let a3 = accel(t + h, &q3, &v3)?;
+                let a3 = explicit(t + h, &q3, &v3)?;
                 let (q4, v4) = (q + &v3 * dt, qd + &a3 * dt);
-                let a4 = accel(t + dt, &q4, &v4)?;
+                let a4 = explicit(t + dt, &q4, &v4)?;
                 let s = dt / 6.0;
                 let qn = q + (qd + &v2 * 2.0 + &v3 * 2.0 + &v4) * s;
                 let vn = qd + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * s;
                 Ok((qn, vn))
+            }
+            Integrator::LinearlyImplicitMidpoint => {
+                let h = 0.5 * dt;
+                let zero = DVector::zeros(q.len());
+                let weights = |a_ref| Implicit {
+                    damping_weight: h,
+                    stiffness_weight: h * h,
+                    a_ref,
+                };
+                let q1 = q + qd * h;
+                let a1 = accel(&Stage {
+                    t: t + h,
+                    q: &q1,
+                    qd,
+                    implicit: Some(weights(&zero)),
+                })?;
+                let q2 = &q1 + &a1 * (h * h);
+                let v2 = qd + &a1 * h;
+                let a2 = accel(&Stage {
+                    t: t + h,
+                    q: &q2,
+                    qd: &v2,
+                    implicit: Some(weights(&a1)),
+                })?;
+                Ok((q + qd * dt + &a2 * (0.5 * dt * dt), qd + a2 * dt))
             }
         }
     }

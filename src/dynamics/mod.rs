@@ -21,7 +21,7 @@ pub use aba::forward_dynamics;
 pub use crba::mass_matrix;
 pub use error::DynamicsError;
 pub use hybrid::{hybrid_dynamics, HybridSolution};
-pub use integrators::Integrator;
+pub use integrators::{Implicit, Integrator, Stage};
 pub use model::{Joint, JointKind, PlanarModel, RigidBody, Workspace};
 pub use momentum::{energy, generalised_force, momentum, PointLoad};
 pub use pendulum::{prescribed_motion, DoublePendulum};
