@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::CouplingError;
+use crate::dynamics::Integrator;
 
 /// How fluid loads and structure are coupled in time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -68,6 +69,9 @@ pub struct SimConfig {
     /// Natural frequency of the servo that makes the actuated joints follow
     /// joint-angle setpoints, rad/s (critically damped).
     pub servo_frequency: f64,
+    /// Time integrator of the structure. The default, the linearly implicit
+    /// midpoint rule, treats the stiff tail springs implicitly.
+    pub integrator: Integrator,
 }
 
 impl Default for SimConfig {
@@ -90,6 +94,7 @@ impl Default for SimConfig {
             drag: DragModel::Paper,
             coupling: CouplingScheme::AddedMassImplicit,
             servo_frequency: 40.0,
+            integrator: Integrator::default(),
         }
     }
 }

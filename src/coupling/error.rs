@@ -20,6 +20,8 @@ pub enum CouplingError {
     VortexInsideBody { t: f64, index: usize },
     #[error("at t = {t} s: {source}")]
     Solver { t: f64, source: Box<crate::Error> },
+    #[error("{0}")]
+    Setup(Box<crate::Error>),
     #[error("saved state: {0}")]
     State(String),
 }

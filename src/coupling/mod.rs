@@ -3,10 +3,13 @@
 
 mod command;
 mod config;
+mod drag;
+mod drive;
 mod error;
 mod simulation;
 
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig};
+pub use drag::ittc57;
 pub use error::CouplingError;
-pub use simulation::{Outputs, Simulation, STATE_FORMAT_VERSION};
+pub use simulation::{Outputs, Simulation, HEADING_OFFSET, STATE_FORMAT_VERSION};
