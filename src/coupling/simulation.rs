@@ -37,7 +37,9 @@ use super::drag::friction_load;
 use super::drive::{Prescribed, SpineDrive};
 use super::{CouplingError, CouplingScheme, SimConfig, SpineCommand};
 use crate::body::Vehicle;
-use crate::dynamics::{hybrid_dynamics, DynamicsError, Implicit, PlanarModel, Stage, Workspace};
+use crate::dynamics::{
+    hybrid_dynamics, impose_rates, DynamicsError, Implicit, PlanarModel, Stage, Workspace,
+};
 use crate::geometry::{BodyGeometry, GeometryError, SkinBuilder, SkinParams, N_ACTUATED, N_BASE};
 use crate::hydro::{integrate_loads, Flow, FlowParams, FlowSolution, FlowSolver, HydroError};
 
@@ -320,14 +322,30 @@ impl Simulation {
                 })?;
         // Prescribed kinematics hold exactly at the end of the step.
         let a = N_BASE..N_BASE + N_ACTUATED;
+        // The spine's rates are imposed by an impulse that leaves the momentum of
+        // the free coordinates unchanged, so imposing them does not push the body.
         if let Prescribed::Kinematics((qa, qda, _)) = self.drive.eval(
             t + dt,
             &q.as_slice()[a.clone()],
             &qd.as_slice()[a.clone()],
             self.config.servo_frequency,
         ) {
+            // Likewise the angles, with the base shifted so the centre of mass stays.
+            let before = self.vehicle.centre_of_mass(q.as_slice());
             q.as_mut_slice()[a.clone()].copy_from_slice(&qa);
-            qd.as_mut_slice()[a].copy_from_slice(&qda);
+            let shift = before - self.vehicle.centre_of_mass(q.as_slice());
+            q[0] += shift.x;
+            q[1] += shift.y;
+            let rates: Vec<(usize, f64)> = a.zip(qda).collect();
+            impose_rates(
+                &buffers.model,
+                &mut buffers.ws,
+                q.as_slice(),
+                &mut qd,
+                &rates,
+                None,
+            )
+            .map_err(|e| dynamics_error(t + dt, e))?;
         }
         if let Some(i) = (0..q.len()).find(|&i| !(q[i].is_finite() && qd[i].is_finite())) {
             return Err(CouplingError::NonFinite {
