@@ -79,7 +79,8 @@ fn a_mirrored_command_gives_a_mirrored_trajectory() {
     let b = run(cstart_config(), &cstart(-0.8), 0.8);
     // The skin is mirrored bit for bit, but the panel order runs the other way round
     // the mirrored body, so sums are taken in another order: agreement to round-off
-    // growing over the run, far below the motion itself (y ~ 0.1 m, θ ~ 1 rad).
+    // growing over the run (≈1e-8 after 80 steps: the wake roll-up amplifies
+    // round-off), seven orders below the motion itself (y ~ 0.1 m, θ ~ 1 rad).
     let mut worst: f64 = 0.0;
     for (p, m) in a.iter().zip(&b) {
         let diffs = [
@@ -99,7 +100,7 @@ fn a_mirrored_command_gives_a_mirrored_trajectory() {
         .map(|o| o.y.abs().max(o.theta.abs()))
         .fold(0.0, f64::max);
     assert!(scale > 0.05, "the maneuver turns the vehicle ({scale})");
-    assert!(worst < 1e-8, "mirror mismatch {worst}");
+    assert!(worst < 1e-7, "mirror mismatch {worst}");
 }
 
 #[test]
