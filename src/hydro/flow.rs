@@ -54,6 +54,26 @@ impl Flow {
         })
     }
 
+    /// Fluid carrying a prescribed free wake (oldest vortex first) and no bound
+    /// circulation, e.g. for benchmarks or a vortex meeting a body. The vortices
+    /// start with zero velocity, so the first convection step is first order.
+    pub fn with_wake(params: FlowParams, vortices: Vec<PointVortex>) -> Result<Flow, HydroError> {
+        if let Some(i) = vortices.iter().position(|v| {
+            !(v.gamma.is_finite() && v.position.x.is_finite() && v.position.y.is_finite())
+        }) {
+            return Err(HydroError::invalid(
+                "vortices",
+                format!("vortex {i}"),
+                "positions and circulations must be finite",
+            ));
+        }
+        let mut flow = Self::new(params)?;
+        flow.velocities = vec![Vector2::zeros(); vortices.len()];
+        flow.max_shed = vortices.iter().fold(0.0, |m, v| m.max(v.gamma.abs()));
+        flow.vortices = vortices;
+        Ok(flow)
+    }
+
     pub fn params(&self) -> &FlowParams {
         &self.params
     }

@@ -153,18 +153,35 @@ impl FlowSolver {
     }
 }
 
-/// Σ_k Γ_k ẑ × (x − x_k) / (2π(|x − x_k|² + δ²)).
+/// Σ_k Γ_k ẑ × (x − x_k) / (2π(|x − x_k|² + δ²)), with four independent
+/// accumulators so the loop vectorises.
 #[inline]
 fn vortex_sum(x: &Vector2<f64>, sx: &[f64], sy: &[f64], sg: &[f64], delta2: f64) -> Vector2<f64> {
-    let (mut u, mut v) = (0.0, 0.0);
-    for ((px, py), g) in sx.iter().zip(sy).zip(sg) {
-        let dx = x.x - px;
-        let dy = x.y - py;
-        let f = g / (dx * dx + dy * dy + delta2);
-        u -= dy * f;
-        v += dx * f;
+    const L: usize = 4;
+    let (mut u, mut v) = ([0.0; L], [0.0; L]);
+    let n = sx.len() / L * L;
+    for ((px, py), g) in sx[..n]
+        .chunks_exact(L)
+        .zip(sy[..n].chunks_exact(L))
+        .zip(sg[..n].chunks_exact(L))
+    {
+        for l in 0..L {
+            let dx = x.x - px[l];
+            let dy = x.y - py[l];
+            let f = g[l] / (dx * dx + dy * dy + delta2);
+            u[l] -= dy * f;
+            v[l] += dx * f;
+        }
     }
-    Vector2::new(u * INV_2PI, v * INV_2PI)
+    let (mut us, mut vs) = (u.iter().sum::<f64>(), v.iter().sum::<f64>());
+    for k in n..sx.len() {
+        let dx = x.x - sx[k];
+        let dy = x.y - sy[k];
+        let f = sg[k] / (dx * dx + dy * dy + delta2);
+        us -= dy * f;
+        vs += dx * f;
+    }
+    Vector2::new(us * INV_2PI, vs * INV_2PI)
 }
 
 /// Index of the first point inside the body polygon (even–odd rule), if any.
