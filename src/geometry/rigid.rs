@@ -184,9 +184,17 @@ mod tests {
     fn naca_foil_is_closed_clockwise_and_has_its_area() {
         let shape = RigidShape::naca(NacaSection::naca0012(), 1.0, 200, 0.25).unwrap();
         let g = shape.geometry(&[0.0, 0.0, 0.0]).unwrap();
-        // NACA 0012 area ≈ 0.0822 c² (closed-TE variant, polygon of 200 panels).
-        assert!((g.area() - 0.0822).abs() < 5e-4, "{}", g.area());
-        assert!((g.nodes[100] - Vector2::zeros()).norm() < 1e-15);
+        // Area = ∫ 2 y_t dx = 10 t (0.2969·2/3 − 0.1260/2 − 0.3516/3 + 0.2843/4
+        // − 0.1036/5) c² = 0.08171 c² for the closed-TE NACA 0012; the inscribed
+        // polygon of 200 cosine-spaced panels is within 1e-4 of it.
+        let exact = 1.2 * (0.2969 * 2.0 / 3.0 - 0.063 - 0.3516 / 3.0 + 0.2843 / 4.0 - 0.1036 / 5.0);
+        assert!(
+            g.area() < exact && exact - g.area() < 1e-4,
+            "{} vs {exact}",
+            g.area()
+        );
+        // The pivot (quarter chord) sits at the origin, the leading edge at −c/4.
+        assert!((g.nodes[100] - Vector2::new(-0.25, 0.0)).norm() < 1e-15);
     }
 
     #[test]

@@ -67,9 +67,9 @@ pub fn integrate_loads(
         link_moments: vec![0.0; n_links],
         ..Loads::default()
     };
-    for k in 0..n {
+    for (k, p) in pressure.iter().enumerate() {
         let c = geom.control_points[k];
-        let f = -pressure[k] * geom.lengths[k] * geom.normals[k];
+        let f = -p * geom.lengths[k] * geom.normals[k];
         loads.force += f;
         loads.moment += cross(&(c - moment_point), &f);
         let v = geom.control_point_velocity(k, qdot);

@@ -35,7 +35,7 @@ impl Lu {
                     (p, best) = (i, v);
                 }
             }
-            if !(best > 1e-14 * scale) {
+            if best.is_nan() || best <= 1e-14 * scale {
                 return Err(k);
             }
             self.piv[k] = p;

@@ -117,7 +117,7 @@ impl FlowSolver {
         params.validate()?;
         check_inputs(params, geom, qdot)?;
         let v = node_velocity(geom, 0, qdot);
-        if !(v.norm() > 0.0) {
+        if v.norm().is_nan() || v.norm() == 0.0 {
             return Err(HydroError::invalid(
                 "qdot",
                 "a trailing edge at rest",
@@ -208,7 +208,7 @@ impl FlowSolver {
         let e_y = self.rhs[n - 1] - self.rhs[0];
         let e_z = self.kutta[n - 1] - self.kutta[0];
         let denom = 1.0 + e_z;
-        if !(denom.abs() > 1e-12) {
+        if denom.is_nan() || denom.abs() <= 1e-12 {
             return Err(HydroError::Singular(
                 "the Kutta condition is degenerate for this trailing edge".into(),
             ));

@@ -108,8 +108,8 @@ impl FlowSolver {
             .zip(self.targets.par_iter())
             .for_each(|(u, x)| {
                 let mut v = vortex_sum(x, sx, sy, sg, delta2);
-                for k in 0..n {
-                    v += sigma[k] * source_velocity(&geom.nodes[k], &geom.nodes[k + 1], x);
+                for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
+                    v += *s * source_velocity(&w[0], &w[1], x);
                 }
                 *u = v;
             });
