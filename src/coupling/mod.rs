@@ -4,9 +4,11 @@
 mod command;
 mod config;
 mod error;
+mod free_plunge;
 mod simulation;
 
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig};
 pub use error::CouplingError;
+pub use free_plunge::{theodorsen_free_plunge, FreePlunge, FreePlungeCase, FreePlungeSample};
 pub use simulation::{Outputs, Simulation, STATE_FORMAT_VERSION};

@@ -1,0 +1,392 @@
+//! The seed's Fig. 4 validation case: a rigid NACA section flying at constant
+//! speed, pitched harmonically about its quarter chord and free in plunge,
+//! against Theodorsen's linear theory.
+//!
+//! # Model
+//!
+//! Rigid coordinates `Q = [x_pivot, y_pivot, α_geo]` of
+//! [`RigidShape`] with the pivot at the quarter chord, in the frame of the
+//! hydro module's airfoil driver ([`crate::hydro::AirfoilCase`]): the foil
+//! flies towards −x through still fluid, starting impulsively from rest at
+//! t = 0, and
+//!
+//! ```text
+//! x_pivot = −U t,   α = α₀ sin ωt (nose-up),  α_geo = −α,   ω = 2kU/c   (prescribed)
+//! (m + M_a,yy) ÿ = F_rest,y − M_a,yx ẍ − M_a,yα α̈                        (free, y up)
+//! ```
+//!
+//! per unit span, with m the foil's mass per unit span, M_a the panel method's
+//! added-mass matrix and F_rest the generalised load of the pressure without
+//! its Σ_j Q̈_j φ_j part ([`FlowSolution::added_mass`],
+//! [`FlowSolution::load_rest`]). Nothing holds the foil in plunge but the fluid.
+//!
+//! # Time integration
+//!
+//! The seed integrates the whole vehicle with explicit Euler (its Eqs. 2–5:
+//! V_{k+1} = V_k + F_k Δt/m, R_{k+1} = R_k + V_k Δt) and the loads of the
+//! previous step, i.e. the added-mass force lags one step. That multiplies an
+//! acceleration error by −M_a,yy/m every step and diverges at any Δt once
+//! the added mass exceeds the foil's mass (DESIGN.md, "Fluid–structure
+//! coupling"). [`CouplingScheme::AddedMassImplicit`] (the default) instead
+//! solves the added-mass force together with the foil's inertia, keeping only
+//! the velocity-dependent and wake parts of the pressure explicit. Step
+//! n → n+1 (Δt = h):
+//!
+//! ```text
+//! y_{n+1} = y_n + h ẏ_n + ½ h² ÿ_n                        (position, 2nd order)
+//! v⁽⁰⁾    = ẏ_n + h ÿ_n                                   (velocity predictor)
+//! repeat `corrector_solves` times:
+//!     solve the flow at Q_{n+1} with Q̇ = [ẋ, v, α̇]_{n+1}
+//!     ÿ_{n+1} = (F_rest,y − M_a,yx ẍ − M_a,yα α̈) / (m + M_a,yy)
+//!     v = ẏ_n + ½ h (ÿ_n + ÿ_{n+1})                       (trapezoidal corrector)
+//! ẏ_{n+1} = v; commit the last solution's shed vortex to the wake.
+//! ```
+//!
+//! [`CouplingScheme::Explicit`] runs the same steps with the seed's lagged
+//! added mass, m ÿ_{n+1} = F_rest,y − M_a,yy ÿ_n − M_a,yx ẍ − M_a,yα α̈, to
+//! show its divergence for a light foil.
+//!
+//! ## Reference
+//! - Galls, S. F. & Rediniotis, O. K., AIAA J. 45(5) (2007), "Whole Vehicle
+//!   State", Eqs. 2–5 and Fig. 4.
+//! - Theodorsen, T., NACA Report 496 (1935); Bisplinghoff, Ashley & Halfman,
+//!   *Aeroelasticity* (1955), §5-6.
+//! - Causin, P., Gerbeau, J.-F. & Nobile, F., Comput. Methods Appl. Mech.
+//!   Engrg. 194 (2005) 4506–4527 (the added-mass instability).
+
+use nalgebra::{Complex, Vector2};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+use super::{CouplingError, CouplingScheme};
+use crate::geometry::{NacaSection, RigidShape};
+use crate::hydro::theory::theodorsen;
+use crate::hydro::{Flow, FlowParams, FlowSolution, FlowSolver};
+
+/// Complex free-plunge amplitude per pitch amplitude, Y = y / (b α₀), of a
+/// thin aerofoil pitched harmonically at amplitude α₀ about the point `a`
+/// half-chords aft of mid-chord (a = −½ at the quarter chord), free in plunge
+/// with mass ratio μ = m / (ρπb²); y positive up, so y(t) = Im[Y b α₀ e^{iωt}]
+/// for α = α₀ sin ωt, and arg Y is the phase lead of the plunge over the pitch.
+///
+/// Derivation. Theodorsen's lift (positive up, plunge h positive down,
+/// α nose-up, k = ωb/U) is
+///
+/// ```text
+/// L = πρb²(ḧ + Uα̇ − b a α̈) + 2πρUb C(k) [ḣ + Uα + b(½ − a) α̇],
+/// ```
+///
+/// and the only force on the foil in plunge is the lift: m ḧ = −L. With
+/// h = h̄ e^{iωt}, α = α₀ e^{iωt} and U = ωb/k, dividing by πρb²ω²b:
+///
+/// ```text
+/// −μ η = −[−η + i/k + a + (2C/k)(iη + 1/k + i(½ − a))],   η = h̄ / (b α₀),
+/// η = [a + i/k + (2C/k)(1/k + i(½ − a))] / [1 + μ − 2iC/k],
+/// ```
+///
+/// and Y = −η (y = −h). For a heavy foil (μ → ∞) Y → −2C/(μk²): the foil
+/// sinks while its nose is up, the quasi-steady lift being in phase with α
+/// and the response of a free mass to it in antiphase.
+pub fn theodorsen_free_plunge(k: f64, a: f64, mass_ratio: f64) -> Complex<f64> {
+    let i = Complex::<f64>::i();
+    let c = theodorsen(k);
+    let forcing = Complex::new(a, 0.0) + i / k + c * (2.0 / k) * (1.0 / k + i * (0.5 - a));
+    let inertia = Complex::new(1.0 + mass_ratio, 0.0) - i * c * (2.0 / k);
+    -forcing / inertia
+}
+
+/// A rigid foil free in plunge, pitched about its pivot. SI units, per unit
+/// span, angles in radians.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FreePlungeCase {
+    pub section: NacaSection,
+    /// Chord c, m.
+    pub chord: f64,
+    /// Flight speed U, m/s.
+    pub speed: f64,
+    /// Number of panels (even).
+    pub panels: usize,
+    /// Time step, s.
+    pub dt: f64,
+    /// Simulated time, s.
+    pub duration: f64,
+    /// Pitch amplitude α₀, rad (nose-up).
+    pub pitch_amplitude: f64,
+    /// Reduced frequency k = ωc / 2U of the pitch.
+    pub reduced_frequency: f64,
+    /// Pivot as a fraction of chord from the leading edge (the seed: 0.25).
+    pub pivot: f64,
+    /// Mass of the foil per unit span, kg/m.
+    pub mass: f64,
+    /// Plunge velocity at t = 0 (positive up), m/s.
+    pub initial_velocity: f64,
+    pub scheme: CouplingScheme,
+    /// Flow solves per step (1: predictor only; 2: one trapezoidal correction).
+    pub corrector_solves: usize,
+    pub flow: FlowParams,
+}
+
+impl Default for FreePlungeCase {
+    fn default() -> Self {
+        Self {
+            section: NacaSection::naca0012(),
+            chord: 1.0,
+            speed: 1.0,
+            panels: 80,
+            dt: 0.05,
+            duration: 20.0,
+            pitch_amplitude: 2f64.to_radians(),
+            reduced_frequency: 0.3,
+            pivot: 0.25,
+            mass: 4.0 * 1000.0 * PI * 0.25,
+            initial_velocity: 0.0,
+            scheme: CouplingScheme::AddedMassImplicit,
+            corrector_solves: 2,
+            flow: FlowParams::default(),
+        }
+    }
+}
+
+/// One output row.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FreePlungeSample {
+    pub t: f64,
+    /// Pivot height, m (positive up).
+    pub y: f64,
+    /// Plunge velocity and acceleration, m/s, m/s².
+    pub vy: f64,
+    pub ay: f64,
+    /// Nose-up incidence, rad.
+    pub alpha: f64,
+    /// Lift coefficient F_y / (½ρU²c) of the full pressure.
+    pub cl: f64,
+    /// Added mass M_a,yy per unit span, kg/m.
+    pub added_mass: f64,
+    pub gamma_bound: f64,
+}
+
+impl FreePlungeCase {
+    /// Angular frequency ω = 2kU/c.
+    pub fn omega(&self) -> f64 {
+        2.0 * self.reduced_frequency * self.speed / self.chord
+    }
+
+    /// Mass ratio μ = m / (ρπb²), b = c/2.
+    pub fn mass_ratio(&self) -> f64 {
+        self.mass / (self.flow.density * PI * 0.25 * self.chord * self.chord)
+    }
+
+    /// Theodorsen's pivot position a = 2·pivot − 1 (half-chords aft of mid-chord).
+    pub fn theodorsen_a(&self) -> f64 {
+        2.0 * self.pivot - 1.0
+    }
+
+    /// The linear-theory plunge, y(t) = Im[Y b α₀ e^{iωt}], as a complex
+    /// amplitude in metres ([`theodorsen_free_plunge`]).
+    pub fn linear_amplitude(&self) -> Complex<f64> {
+        theodorsen_free_plunge(
+            self.reduced_frequency,
+            self.theodorsen_a(),
+            self.mass_ratio(),
+        ) * (0.5 * self.chord * self.pitch_amplitude)
+    }
+
+    /// The linear-theory plunge velocity at t = 0, ẏ(0) = ω Re[Y] b α₀: the
+    /// initial velocity that leaves no drift in linear theory.
+    pub fn linear_initial_velocity(&self) -> f64 {
+        self.omega() * self.linear_amplitude().re
+    }
+
+    /// Checks every field; the error names the field and its limit.
+    pub fn validate(&self) -> Result<(), CouplingError> {
+        self.flow
+            .validate()
+            .map_err(|e| invalid("flow", e.to_string(), "invalid flow parameters"))?;
+        for (name, v) in [
+            ("chord", self.chord),
+            ("speed", self.speed),
+            ("dt", self.dt),
+            ("duration", self.duration),
+            ("reduced_frequency", self.reduced_frequency),
+            ("mass", self.mass),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(invalid(name, v, "must be finite and > 0"));
+            }
+        }
+        for (name, v) in [
+            ("pitch_amplitude", self.pitch_amplitude),
+            ("pivot", self.pivot),
+            ("initial_velocity", self.initial_velocity),
+        ] {
+            if !v.is_finite() {
+                return Err(invalid(name, v, "must be finite"));
+            }
+        }
+        if self.pitch_amplitude.abs() > 0.5 {
+            return Err(invalid(
+                "pitch_amplitude",
+                self.pitch_amplitude,
+                "at most 0.5 rad (an attached-flow model)",
+            ));
+        }
+        if !(1..=10).contains(&self.corrector_solves) {
+            return Err(invalid(
+                "corrector_solves",
+                self.corrector_solves,
+                "must lie in 1..=10",
+            ));
+        }
+        if self.duration / self.dt > 1e6 {
+            return Err(invalid(
+                "duration",
+                self.duration,
+                format!("at most 1e6 steps of dt = {}", self.dt),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Prescribed x and α_geo (coordinates 0 and 2) with their rates and
+    /// accelerations at time t > 0.
+    fn prescribed(&self, t: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        let w = self.omega();
+        let (s, c) = (w * t).sin_cos();
+        let p = self.pitch_amplitude;
+        (
+            [-self.speed * t, -p * s],
+            [-self.speed, -p * w * c],
+            [0.0, p * w * w * s],
+        )
+    }
+
+    /// Runs the case to its duration.
+    pub fn run(&self) -> Result<Vec<FreePlungeSample>, crate::Error> {
+        let mut sim = FreePlunge::new(self.clone())?;
+        let steps = (self.duration / self.dt).round().max(1.0) as usize;
+        (0..steps).map(|_| sim.step()).collect()
+    }
+}
+
+/// The free-plunge time loop ([`FreePlungeCase`]), step by step.
+pub struct FreePlunge {
+    case: FreePlungeCase,
+    shape: RigidShape,
+    solver: FlowSolver,
+    flow: Flow,
+    step: u64,
+    y: f64,
+    vy: f64,
+    ay: f64,
+}
+
+impl FreePlunge {
+    pub fn new(case: FreePlungeCase) -> Result<Self, crate::Error> {
+        case.validate()?;
+        let shape = RigidShape::naca(case.section, case.chord, case.panels, case.pivot)?;
+        let flow = Flow::new(case.flow.clone())?;
+        let vy = case.initial_velocity;
+        Ok(Self {
+            case,
+            shape,
+            solver: FlowSolver::new(),
+            flow,
+            step: 0,
+            y: 0.0,
+            vy,
+            ay: 0.0,
+        })
+    }
+
+    pub fn case(&self) -> &FreePlungeCase {
+        &self.case
+    }
+
+    /// The wake and surface history.
+    pub fn flow(&self) -> &Flow {
+        &self.flow
+    }
+
+    /// Advances one time step (see the module documentation).
+    pub fn step(&mut self) -> Result<FreePlungeSample, crate::Error> {
+        let case = &self.case;
+        let h = case.dt;
+        let t = (self.step + 1) as f64 * h;
+        let ([x, a], [vx, va], [mut ax, mut aa]) = case.prescribed(t);
+        if self.step == 0 {
+            // The impulsive start: from rest to the prescribed motion within the
+            // first step, as in the airfoil driver.
+            ax = vx / h;
+            aa = va / h;
+        }
+        let y = self.y + h * self.vy + 0.5 * h * h * self.ay;
+        let q = [x, y, a];
+        let geom = self.shape.geometry(&q)?;
+        let mut v = self.vy + h * self.ay;
+        let mut last: Option<(FlowSolution, f64)> = None;
+        for _ in 0..case.corrector_solves {
+            let sol = self
+                .solver
+                .solve(&self.flow, &geom, &[vx, v, va], h)
+                .map_err(|e| solver_error(t, e.into()))?;
+            let m = &sol.added_mass;
+            let known = sol.load_rest[1] - m[(1, 0)] * ax - m[(1, 2)] * aa;
+            let acc = match case.scheme {
+                CouplingScheme::AddedMassImplicit => known / (case.mass + m[(1, 1)]),
+                CouplingScheme::Explicit => (known - m[(1, 1)] * self.ay) / case.mass,
+            };
+            v = self.vy + 0.5 * h * (self.ay + acc);
+            last = Some((sol, acc));
+        }
+        let (sol, acc) = last.expect("corrector_solves ≥ 1 is validated");
+        if !(y.is_finite() && v.is_finite() && acc.is_finite()) {
+            return Err(CouplingError::NonFinite {
+                t,
+                what: format!("plunge state y = {y}, ẏ = {v}, ÿ = {acc}"),
+            }
+            .into());
+        }
+        self.solver
+            .advance(&mut self.flow, &geom, &sol, h)
+            .map_err(|e| solver_error(t, e.into()))?;
+        let m = &sol.added_mass;
+        let qdd = [ax, acc, aa];
+        let force_y = sol.load_rest[1] - (0..3).map(|k| m[(1, k)] * qdd[k]).sum::<f64>();
+        let q_inf = 0.5 * case.flow.density * case.speed * case.speed * case.chord;
+        (self.y, self.vy, self.ay) = (y, v, acc);
+        self.step += 1;
+        Ok(FreePlungeSample {
+            t,
+            y,
+            vy: v,
+            ay: acc,
+            alpha: -a,
+            cl: force_y / q_inf,
+            added_mass: m[(1, 1)],
+            gamma_bound: sol.gamma_bound,
+        })
+    }
+
+    /// Position of the pivot now.
+    pub fn pivot_position(&self) -> Vector2<f64> {
+        let t = self.step as f64 * self.case.dt;
+        Vector2::new(-self.case.speed * t, self.y)
+    }
+}
+
+fn invalid(name: &'static str, value: impl ToString, limit: impl Into<String>) -> CouplingError {
+    CouplingError::InvalidParameter {
+        name,
+        value: value.to_string(),
+        limit: limit.into(),
+    }
+}
+
+fn solver_error(t: f64, source: crate::Error) -> crate::Error {
+    CouplingError::Solver {
+        t,
+        source: Box::new(source),
+    }
+    .into()
+}
