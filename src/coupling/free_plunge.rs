@@ -139,6 +139,7 @@ impl Default for FreePlungeCase {
             pitch_amplitude: 2f64.to_radians(),
             reduced_frequency: 0.3,
             pivot: 0.25,
+            // Mass ratio m/(ρπb²) = 4 for the unit chord in water.
             mass: 4.0 * 1000.0 * PI * 0.25,
             initial_velocity: 0.0,
             scheme: CouplingScheme::AddedMassImplicit,
@@ -199,10 +200,8 @@ impl FreePlungeCase {
     }
 
     /// Checks every field; the error names the field and its limit.
-    pub fn validate(&self) -> Result<(), CouplingError> {
-        self.flow
-            .validate()
-            .map_err(|e| invalid("flow", e.to_string(), "invalid flow parameters"))?;
+    pub fn validate(&self) -> Result<(), crate::Error> {
+        self.flow.validate()?;
         for (name, v) in [
             ("chord", self.chord),
             ("speed", self.speed),
@@ -212,7 +211,7 @@ impl FreePlungeCase {
             ("mass", self.mass),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(invalid(name, v, "must be finite and > 0"));
+                return Err(invalid(name, v, "must be finite and > 0").into());
             }
         }
         for (name, v) in [
@@ -221,7 +220,7 @@ impl FreePlungeCase {
             ("initial_velocity", self.initial_velocity),
         ] {
             if !v.is_finite() {
-                return Err(invalid(name, v, "must be finite"));
+                return Err(invalid(name, v, "must be finite").into());
             }
         }
         if self.pitch_amplitude.abs() > 0.5 {
@@ -229,21 +228,24 @@ impl FreePlungeCase {
                 "pitch_amplitude",
                 self.pitch_amplitude,
                 "at most 0.5 rad (an attached-flow model)",
-            ));
+            )
+            .into());
         }
         if !(1..=10).contains(&self.corrector_solves) {
             return Err(invalid(
                 "corrector_solves",
                 self.corrector_solves,
                 "must lie in 1..=10",
-            ));
+            )
+            .into());
         }
         if self.duration / self.dt > 1e6 {
             return Err(invalid(
                 "duration",
                 self.duration,
                 format!("at most 1e6 steps of dt = {}", self.dt),
-            ));
+            )
+            .into());
         }
         Ok(())
     }
@@ -389,4 +391,100 @@ fn solver_error(t: f64, source: crate::Error) -> crate::Error {
         source: Box::new(source),
     }
     .into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Theodorsen's lift, positive up, for h = h̄ e^{iωt} (down) and
+    /// α = α₀ e^{iωt}, written out dimensionally as in the module text.
+    fn lift(rho: f64, b: f64, u: f64, w: f64, a: f64, h: Complex<f64>, al: f64) -> Complex<f64> {
+        let i = Complex::<f64>::i();
+        let c = theodorsen(w * b / u);
+        let (hd, hdd) = (i * w * h, -w * w * h);
+        let (ad, add) = (i * w * al, -w * w * al);
+        (hdd + u * ad - b * a * add) * (PI * rho * b * b)
+            + c * (hd + u * al + b * (0.5 - a) * ad) * (2.0 * PI * rho * u * b)
+    }
+
+    #[test]
+    fn free_plunge_amplitude_satisfies_the_equation_of_motion() {
+        // m ḧ = −L with h = −y: the residual vanishes for dimensional values
+        // that are not the unit ones the formula is scaled on.
+        let (rho, b, u, a, mu, al) = (998.0, 0.37, 2.3, -0.5, 3.2, 0.05);
+        for k in [0.1, 0.3, 0.7, 1.5] {
+            let w = k * u / b;
+            let m = mu * rho * PI * b * b;
+            let h = -theodorsen_free_plunge(k, a, mu) * (b * al);
+            let residual = -m * w * w * h + lift(rho, b, u, w, a, h, al);
+            let scale = m * w * w * h.norm();
+            assert!(residual.norm() < 1e-12 * scale, "k = {k}: {residual}");
+        }
+    }
+
+    #[test]
+    fn heavy_foil_follows_the_quasi_steady_lift_in_antiphase() {
+        // μ → ∞: Y μ → −[a + i/k + (2C/k)(1/k + i(½ − a))]; at k → 0 the
+        // plunge lags the pitch by 180°.
+        let mu = 1e9;
+        let y = theodorsen_free_plunge(0.01, -0.5, mu) * mu;
+        assert!((y.arg().abs().to_degrees() - 180.0).abs() < 2.0, "{y}");
+        let c = theodorsen(0.01);
+        assert!((y.re + 2.0 * c.re / 1e-4).abs() < 1e-3 * y.norm(), "{y}");
+    }
+
+    #[test]
+    fn bad_cases_name_the_parameter() {
+        let check = |case: FreePlungeCase, name: &str| {
+            let e = FreePlunge::new(case).err().expect("must be rejected");
+            assert!(e.to_string().contains(&format!("`{name}`")), "{name}: {e}");
+        };
+        let ok = FreePlungeCase::default();
+        check(
+            FreePlungeCase {
+                mass: 0.0,
+                ..ok.clone()
+            },
+            "mass",
+        );
+        check(
+            FreePlungeCase {
+                dt: f64::NAN,
+                ..ok.clone()
+            },
+            "dt",
+        );
+        check(
+            FreePlungeCase {
+                corrector_solves: 0,
+                ..ok.clone()
+            },
+            "corrector_solves",
+        );
+        check(
+            FreePlungeCase {
+                pitch_amplitude: 1.0,
+                ..ok.clone()
+            },
+            "pitch_amplitude",
+        );
+        check(
+            FreePlungeCase {
+                initial_velocity: f64::INFINITY,
+                ..ok.clone()
+            },
+            "initial_velocity",
+        );
+        check(
+            FreePlungeCase {
+                panels: 41,
+                ..ok.clone()
+            },
+            "panels",
+        );
+        let mut flow = ok.flow.clone();
+        flow.density = -1.0;
+        check(FreePlungeCase { flow, ..ok }, "density");
+    }
 }
