@@ -324,7 +324,10 @@ impl FreePlunge {
         }
         let y = self.y + h * self.vy + 0.5 * h * h * self.ay;
         let q = [x, y, a];
-        let geom = self.shape.geometry(&q)?;
+        let geom = self
+            .shape
+            .geometry(&q)
+            .map_err(|e| solver_error(t, e.into()))?;
         let mut v = self.vy + h * self.ay;
         let mut last: Option<(FlowSolution, f64)> = None;
         for _ in 0..case.corrector_solves {
