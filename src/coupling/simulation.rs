@@ -296,6 +296,7 @@ impl Simulation {
             self.config
                 .integrator
                 .step(t, dt, &self.q, &self.qd, |stage: &Stage| {
+                    check_finite(stage.t, stage.q, stage.qd)?;
                     let tau = stage.t - t;
                     let solved;
                     let body = match flow {
@@ -322,6 +323,7 @@ impl Simulation {
                 })?;
         // Prescribed kinematics hold exactly at the end of the step.
         let a = N_BASE..N_BASE + N_ACTUATED;
+        check_finite(t + dt, &q, &qd)?;
         // The spine's rates are imposed by an impulse that leaves the momentum of
         // the free coordinates unchanged, so imposing them does not push the body.
         if let Prescribed::Kinematics((qa, qda, _)) = self.drive.eval(
@@ -346,12 +348,6 @@ impl Simulation {
                 None,
             )
             .map_err(|e| dynamics_error(t + dt, e))?;
-        }
-        if let Some(i) = (0..q.len()).find(|&i| !(q[i].is_finite() && qd[i].is_finite())) {
-            return Err(CouplingError::NonFinite {
-                t: t + dt,
-                what: format!("coordinate {i} of Q or Q̇"),
-            });
         }
         let rates = &self.qd.as_slice()[N_BASE..N_BASE + N_ACTUATED];
         let actuator_power: f64 = self
@@ -616,6 +612,17 @@ fn apply_implicit(
     );
 }
 
+/// A non-finite coordinate or rate stops the run at `t`.
+fn check_finite(t: f64, q: &DVector<f64>, qd: &DVector<f64>) -> Result<(), CouplingError> {
+    match (0..q.len()).find(|&i| !(q[i].is_finite() && qd[i].is_finite())) {
+        Some(i) => Err(CouplingError::NonFinite {
+            t,
+            what: format!("Q[{i}] = {}, Q̇[{i}] = {}", q[i], qd[i]),
+        }),
+        None => Ok(()),
+    }
+}
+
 fn geometry_error(t: f64, e: GeometryError) -> CouplingError {
     match e {
         GeometryError::SelfIntersection { detail } => CouplingError::SelfIntersection { t, detail },
@@ -640,5 +647,22 @@ fn dynamics_error(t: f64, e: DynamicsError) -> CouplingError {
     CouplingError::Solver {
         t,
         source: Box::new(e.into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_non_finite_state_stops_the_run_at_the_time_it_happened() {
+        // Nothing a user sets reaches a NaN before the geometry or the flow
+        // solver refuses the body, so corrupt the state directly.
+        let mut sim = Simulation::new(SimConfig { dt: 0.01, ..SimConfig::default() }).unwrap();
+        sim.step().unwrap();
+        sim.qd[5] = f64::NAN;
+        let e = sim.step().unwrap_err();
+        assert!(matches!(e, CouplingError::NonFinite { .. }), "{e}");
+        assert!(e.to_string().contains("t = 0.01") && e.to_string().contains("Q̇[5]"), "{e}");
     }
 }
