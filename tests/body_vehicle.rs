@@ -83,7 +83,8 @@ fn vehicle_files_round_trip_in_json_and_toml() {
 
 #[test]
 fn bad_vehicle_files_name_the_field() {
-    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
         (
             "unknown top-level field",
             Box::new(|v| v["colour"] = "red".into()),

@@ -40,6 +40,7 @@ pub struct HybridSolution {
 /// `tau_free` is the applied generalised force on every row (springs, dampers;
 /// its prescribed rows are applied torques on top of which the actuators act);
 /// `f_ext` the external generalised force; `extra_mass` an added mass matrix.
+#[allow(clippy::too_many_arguments)]
 pub fn hybrid_dynamics(
     model: &PlanarModel,
     ws: &mut Workspace,

@@ -167,9 +167,18 @@ impl PlanarModel {
 }
 
 /// Scratch space of the recursions; holds nothing between calls that matters.
+///
+/// Positions are stored relative to a reference point fixed in the world at the
+/// current instant (the first revolute joint: the nose of a floating vehicle, the
+/// pivot of a fixed chain). Spatial vectors are then taken about that point, which
+/// keeps the planar inertias free of the `m|c|²` cancellation a vehicle far from
+/// the world origin would otherwise suffer. The recursions are valid about any
+/// point fixed in the inertial frame.
 #[derive(Clone, Debug)]
 pub struct Workspace {
-    /// World position and orientation of each body frame.
+    /// World position of the reference point.
+    pub(crate) reference: Vector2<f64>,
+    /// Position (relative to `reference`) and orientation of each body frame.
     pub(crate) origin: Vec<Vector2<f64>>,
     pub(crate) angle: Vec<f64>,
     /// Joint axis (world Plücker coordinates).
@@ -189,6 +198,7 @@ impl Workspace {
     pub fn new(model: &PlanarModel) -> Self {
         let n = model.n_coords();
         Self {
+            reference: Vector2::zeros(),
             origin: vec![Vector2::zeros(); n],
             angle: vec![0.0; n],
             axis: vec![Motion::zeros(); n],
@@ -203,12 +213,12 @@ impl Workspace {
 
     /// World centre of mass of body `k` after the last kinematics pass.
     pub fn body_com(&self, model: &PlanarModel, k: usize) -> Vector2<f64> {
-        rotate(self.angle[k], &model.joints[k].body.com) + self.origin[k]
+        rotate(self.angle[k], &model.joints[k].body.com) + self.origin[k] + self.reference
     }
 
     /// World frame (origin, angle) of body `k` after the last kinematics pass.
     pub fn body_frame(&self, k: usize) -> (Vector2<f64>, f64) {
-        (self.origin[k], self.angle[k])
+        (self.origin[k] + self.reference, self.angle[k])
     }
 }
 
@@ -219,7 +229,20 @@ pub(crate) fn rotate(angle: f64, v: &Vector2<f64>) -> Vector2<f64> {
 
 /// Position pass: frames, joint axes and world inertias from `q`.
 pub(crate) fn positions(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) {
+    // The reference point: the first revolute joint's position.
     let mut origin = model.root_origin;
+    let angle = model.root_angle;
+    let mut reference = origin;
+    for (k, j) in model.joints.iter().enumerate() {
+        reference = origin + rotate(angle, &j.offset);
+        if j.kind == JointKind::Revolute {
+            break;
+        }
+        origin = reference + q[k] * rotate(angle, &prismatic_direction(j.kind));
+        reference = origin;
+    }
+    ws.reference = reference;
+    let mut origin = model.root_origin - ws.reference;
     let mut angle = model.root_angle;
     for (k, j) in model.joints.iter().enumerate() {
         let p = origin + rotate(angle, &j.offset);
@@ -230,12 +253,7 @@ pub(crate) fn positions(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) {
                 angle += q[k];
             }
             JointKind::PrismaticX | JointKind::PrismaticY => {
-                let local = if j.kind == JointKind::PrismaticX {
-                    Vector2::new(1.0, 0.0)
-                } else {
-                    Vector2::new(0.0, 1.0)
-                };
-                let e = rotate(angle, &local);
+                let e = rotate(angle, &prismatic_direction(j.kind));
                 ws.axis[k] = spatial::prismatic_axis(&e);
                 origin = p + q[k] * e;
             }
@@ -247,12 +265,20 @@ pub(crate) fn positions(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) {
     }
 }
 
+fn prismatic_direction(kind: JointKind) -> Vector2<f64> {
+    if kind == JointKind::PrismaticX {
+        Vector2::new(1.0, 0.0)
+    } else {
+        Vector2::new(0.0, 1.0)
+    }
+}
+
 /// Position and velocity pass: also body velocities and `v ×ₘ S q̇`.
 pub(crate) fn velocities(model: &PlanarModel, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
     positions(model, ws, q);
     let mut v = Motion::zeros();
-    for k in 0..model.n_coords() {
-        let s = ws.axis[k] * qd[k];
+    for (k, &qdk) in qd.iter().enumerate().take(model.n_coords()) {
+        let s = ws.axis[k] * qdk;
         v += s;
         ws.vel[k] = v;
         ws.cor[k] = spatial::cross_motion(&v, &s);

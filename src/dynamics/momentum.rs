@@ -23,7 +23,8 @@ pub fn momentum(
         .map(|k| ws.inertia[k] * ws.vel[k])
         .sum();
     let p = Vector2::new(h.y, h.z);
-    let l = h.x - (point.x * p.y - point.y * p.x);
+    let r = point - ws.reference;
+    let l = h.x - (r.x * p.y - r.y * p.x);
     Ok((p, l))
 }
 
@@ -93,7 +94,8 @@ pub fn generalised_force(
                 value: *v,
             });
         }
-        per_body[load.body] += point_force(&load.point, &load.force, load.moment);
+        let r = load.point - ws.reference;
+        per_body[load.body] += point_force(&r, &load.force, load.moment);
     }
     let mut tau = DVector::zeros(n);
     let mut acc = Force::zeros();

@@ -62,8 +62,8 @@ pub(crate) fn rnea_unchecked(
     let n = model.n_coords();
     velocities(model, ws, q, qd);
     let mut a = root_acceleration(model);
-    for k in 0..n {
-        a += ws.axis[k] * qdd[k] + ws.cor[k];
+    for (k, &qddk) in qdd.iter().enumerate().take(n) {
+        a += ws.axis[k] * qddk + ws.cor[k];
         ws.acc[k] = a;
         let iv = ws.inertia[k] * ws.vel[k];
         ws.force[k] = ws.inertia[k] * a + cross_force(&ws.vel[k], &iv);
