@@ -3,7 +3,7 @@
 //! external force a vehicle wiggling its spine by Eq. 1 keeps its linear
 //! momentum zero, its centre of mass fixed and its angular momentum conserved.
 
-use biofish::body::Vehicle;
+use biofish::body::{vehicle_stage, Vehicle};
 use biofish::control::SpineSchedule;
 use biofish::dynamics::{
     bias_forces, forward_dynamics, hybrid_dynamics, inverse_dynamics, mass_matrix, momentum,
@@ -134,8 +134,6 @@ fn wiggle(
     let mut q = DVector::zeros(n);
     let mut qd = DVector::zeros(n);
     let c0 = v.centre_of_mass(q.as_slice());
-    let k = v.stiffness_diagonal();
-    let d = v.damping_diagonal();
     let zero = DVector::zeros(n);
     let (mut dc, mut dp, mut dl) = (0.0f64, 0.0f64, 0.0f64);
     let steps = (t_end / dt).round() as usize;
@@ -144,26 +142,24 @@ fn wiggle(
         let (q1, qd1) = integrator
             .step(t, dt, &q, &qd, |s| {
                 let (_, _, qdd) = schedule.eval(s.t);
-                let mut prescribed: Vec<(usize, f64)> = v.actuated_coords().zip(qdd).collect();
                 if tail_held {
+                    let mut prescribed: Vec<(usize, f64)> = v.actuated_coords().zip(qdd).collect();
                     prescribed.extend(v.tail_coords().map(|i| (i, 0.0)));
+                    let passive = DVector::zeros(n);
+                    hybrid_dynamics(
+                        &model,
+                        &mut ws,
+                        s.q.as_slice(),
+                        s.qd.as_slice(),
+                        &prescribed,
+                        &passive,
+                        &zero,
+                        None,
+                    )
+                    .map(|sol| sol.qdd)
+                } else {
+                    vehicle_stage(v, &model, &mut ws, s, &qdd, &zero, None).map(|sol| sol.qdd)
                 }
-                let mut passive = v.passive_torques(s.q.as_slice(), s.qd.as_slice());
-                let mut extra = DMatrix::zeros(n, n);
-                if let Some(imp) = &s.implicit {
-                    imp.apply(&k, &d, &mut extra, &mut passive);
-                }
-                hybrid_dynamics(
-                    &model,
-                    &mut ws,
-                    s.q.as_slice(),
-                    s.qd.as_slice(),
-                    &prescribed,
-                    &passive,
-                    &zero,
-                    Some(&extra),
-                )
-                .map(|sol| sol.qdd)
             })
             .unwrap();
         q = q1;

@@ -5,10 +5,12 @@
 pub mod distribution;
 mod error;
 mod link;
+mod stage;
 mod tail;
 mod vehicle;
 
 pub use error::BodyError;
 pub use link::{BaseBody, Link};
+pub use stage::vehicle_stage;
 pub use tail::{flat_plate_added_mass, tail_modes_in_water, TailModes};
 pub use vehicle::{Vehicle, VehicleSpec, DEFAULT_TAIL_DAMPING, DEFAULT_TAIL_STIFFNESS};
