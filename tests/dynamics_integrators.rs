@@ -1,0 +1,167 @@
+//! Each time integrator converges at its nominal order, the free double
+//! pendulum's energy drifts as each scheme's theory predicts, and the linearly
+//! implicit midpoint rule stays stable on the stiff tail in water where RK4 diverges.
+
+use biofish::body::{flat_plate_added_mass, vehicle_stage, Vehicle};
+use biofish::control::SpineSchedule;
+use biofish::dynamics::{forward_dynamics, DoublePendulum, Integrator, Workspace};
+use nalgebra::{DMatrix, DVector, Vector2};
+
+/// Integrates the free (τ = 0) double pendulum from `q0` at rest; returns the
+/// final state and the largest energy error.
+fn free_pendulum(
+    integ: Integrator,
+    q0: [f64; 2],
+    dt: f64,
+    t_end: f64,
+) -> (DVector<f64>, DVector<f64>, f64) {
+    let p = DoublePendulum::default();
+    let model = p.model();
+    let mut ws = Workspace::new(&model);
+    let mut q = DVector::from_vec(q0.to_vec());
+    let mut qd = DVector::zeros(2);
+    let energy = |q: &DVector<f64>, qd: &DVector<f64>| {
+        p.energy(&Vector2::new(q[0], q[1]), &Vector2::new(qd[0], qd[1]))
+    };
+    let e0 = energy(&q, &qd);
+    let mut drift = 0.0f64;
+    let steps = (t_end / dt).round() as usize;
+    for k in 0..steps {
+        (q, qd) = integ
+            .step(k as f64 * dt, dt, &q, &qd, |s| {
+                forward_dynamics(
+                    &model,
+                    &mut ws,
+                    s.q.as_slice(),
+                    s.qd.as_slice(),
+                    &[0.0; 2],
+                    None,
+                )
+            })
+            .unwrap();
+        drift = drift.max((energy(&q, &qd) - e0).abs());
+    }
+    (q, qd, drift)
+}
+
+/// A large swing: both bars well beyond the linear range.
+const LARGE: [f64; 2] = [1.0, 0.5];
+/// A small swing (≈ 2 s period), where energy errors show their secular trend.
+const SMALL: [f64; 2] = [0.3, 0.2];
+
+#[test]
+fn each_integrator_converges_at_its_order_on_the_double_pendulum() {
+    // Reference: RK4 at Δt = 1e-4 (its error ≈ 1e-14, far below the errors measured).
+    let (q_ref, _, _) = free_pendulum(Integrator::Rk4, LARGE, 1e-4, 2.0);
+    for integ in Integrator::ALL {
+        let errors: Vec<f64> = [0.004, 0.002, 0.001]
+            .iter()
+            .map(|&dt| (free_pendulum(integ, LARGE, dt, 2.0).0 - &q_ref).amax())
+            .collect();
+        let observed = (errors[1] / errors[2]).log2();
+        eprintln!(
+            "{:>20}: errors {errors:?}, order {observed:.2}",
+            integ.name()
+        );
+        // In the asymptotic range the ratio of successive errors is 2^p within
+        // a few per cent; ±0.25 on the order allows the next term.
+        assert!(
+            (observed - integ.order() as f64).abs() < 0.25,
+            "{}: observed order {observed}",
+            integ.name()
+        );
+    }
+}
+
+#[test]
+fn energy_drift_of_the_free_double_pendulum() {
+    // 20 s (10 periods) of the small swing, E₀ = −18.36 J.
+    let drift = |integ, dt, t| free_pendulum(integ, SMALL, dt, t).2;
+    for integ in Integrator::ALL {
+        let (d2, d1) = (drift(integ, 2e-3, 20.0), drift(integ, 1e-3, 20.0));
+        let order = (d2 / d1).log2();
+        eprintln!(
+            "{:>20}: max |E − E0| = {d2:.3e} J (Δt 2 ms), {d1:.3e} J (Δt 1 ms), order {order:.2}",
+            integ.name()
+        );
+        // The energy error falls at least at the scheme's order (for the explicit
+        // Runge–Kutta schemes faster: Heun's energy error per step is O(Δt⁴)).
+        assert!(
+            order > integ.order() as f64 - 0.3,
+            "{}: {order}",
+            integ.name()
+        );
+    }
+    // Explicit Euler pumps energy in: the error doubles from 10 s to 20 s.
+    let (e10, e20) = (
+        drift(Integrator::ExplicitEuler, 1e-3, 10.0),
+        drift(Integrator::ExplicitEuler, 1e-3, 20.0),
+    );
+    assert!(e20 > 1.8 * e10 && e20 > 0.1, "{e10} {e20}");
+    // Semi-implicit Euler is symplectic only for a constant mass matrix; with
+    // M(q) it drifts too, but 30 times less than explicit Euler here.
+    assert!(drift(Integrator::SemiImplicitEuler, 1e-3, 20.0) < e20 / 30.0);
+    // Second order: micro-joules; fourth order: round-off level.
+    assert!(drift(Integrator::Heun, 1e-3, 20.0) < 1e-5);
+    assert!(drift(Integrator::LinearlyImplicitMidpoint, 1e-3, 20.0) < 1e-6);
+    assert!(drift(Integrator::Rk4, 1e-3, 20.0) < 1e-10);
+}
+
+/// The vehicle in water, its tail loaded by the thin-plate added mass, the tail
+/// root ramped to 30°: the tail's stiff modes (≈ 1 kHz) at Δt = 2.5 ms.
+fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>, String> {
+    let v = Vehicle::default();
+    let model = v.model();
+    let mut ws = Workspace::new(&model);
+    let n = v.n_coords();
+    let s = v.chain.joint_arc_lengths();
+    let tail = v.tail_coords();
+    let hinges = &s[tail.start - 3..tail.end - 3];
+    let ma_tail = flat_plate_added_mass(1.0, hinges, 1000.0, 0.1217);
+    let mut added = DMatrix::zeros(n, n);
+    added
+        .view_mut((tail.start, tail.start), (tail.len(), tail.len()))
+        .copy_from(&ma_tail);
+    let mut schedule = SpineSchedule::straight(&v.chain).unwrap();
+    schedule
+        .command_tail_root(0.0, 30f64.to_radians(), 0.5)
+        .unwrap();
+    let zero = DVector::zeros(n);
+    let (mut q, mut qd) = (DVector::zeros(n), DVector::zeros(n));
+    for k in 0..(t_end / dt).round() as usize {
+        (q, qd) = integ
+            .step(k as f64 * dt, dt, &q, &qd, |st| {
+                let (_, _, qdd) = schedule.eval(st.t);
+                vehicle_stage(&v, &model, &mut ws, st, &qdd, &zero, Some(&added)).map(|s| s.qdd)
+            })
+            .map_err(|e| e.to_string())?;
+        if !(q.amax() < 1e3) {
+            return Err(format!("diverged at t = {}", k as f64 * dt));
+        }
+    }
+    Ok(q)
+}
+
+#[test]
+fn implicit_midpoint_is_stable_on_the_stiff_tail_where_rk4_diverges() {
+    let rk4 = tail_in_water(Integrator::Rk4, 0.0025, 0.5);
+    assert!(rk4.is_err(), "RK4 should diverge at the seed's step");
+    let q = tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025, 1.0).unwrap();
+    // The tail follows its root: bounded joint angles of the order of the 30° command.
+    let v = Vehicle::default();
+    let tail_max = v.tail_coords().map(|i| q[i].abs()).fold(0.0, f64::max);
+    assert!(tail_max < 0.5, "{tail_max}");
+    // And second-order convergence on this stiff problem.
+    let reference =
+        tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025 / 16.0, 1.0).unwrap();
+    let e: Vec<f64> = [0.0025, 0.00125, 0.000625]
+        .iter()
+        .map(|&dt| {
+            (tail_in_water(Integrator::LinearlyImplicitMidpoint, dt, 1.0).unwrap() - &reference)
+                .amax()
+        })
+        .collect();
+    let order = (e[1] / e[2]).log2();
+    eprintln!("stiff tail, implicit midpoint: errors {e:?}, order {order:.2}");
+    assert!(order > 1.7, "observed order {order}");
+}
