@@ -135,7 +135,7 @@ fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>,
                 vehicle_stage(&v, &model, &mut ws, st, &qdd, &zero, Some(&added)).map(|s| s.qdd)
             })
             .map_err(|e| e.to_string())?;
-        if !(q.amax() < 1e3) {
+        if q.amax().is_nan() || q.amax() >= 1e3 {
             return Err(format!("diverged at t = {}", k as f64 * dt));
         }
     }

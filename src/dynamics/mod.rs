@@ -14,6 +14,7 @@ mod integrators;
 mod model;
 mod momentum;
 mod pendulum;
+pub mod pendulum_validation;
 mod rnea;
 pub mod spatial;
 
