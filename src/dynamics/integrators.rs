@@ -11,9 +11,10 @@
 //! - [`Integrator::LinearlyImplicitMidpoint`] (the default): the implicit midpoint
 //!   rule for the linear passive forces `−K q − D q̇` of the tail, the rest explicit
 //!   with a predictor–corrector; second order, two stages. The tail is stiff: its ten
-//!   links taper to a trailing-edge link a thousand times lighter (with its added
-//!   mass) than the root, so its highest mode in water lies near 1 kHz with the default
-//!   springs, and every explicit scheme above is unstable at the seed's Δt = 0.0025 s
+//!   links taper to a trailing-edge joint whose inertia (its added mass included) is
+//!   ten thousand times the root's smaller, so with the default springs its highest
+//!   mode in water lies near 600 Hz and its overdamped modes decay at rates of
+//!   10⁵–10⁶ s⁻¹; every explicit scheme above is unstable at the seed's Δt = 0.0025 s
 //!   (RK4 needs |λΔt| < 2.8). The implicit midpoint rule is A-stable and, for the
 //!   linear undamped part, conserves energy. Explicit schemes remain right for
 //!   systems without stiff springs (the pendulum, a vacuum test).

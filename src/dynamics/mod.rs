@@ -5,6 +5,15 @@
 //! ([`forward_dynamics`]), [`hybrid_dynamics`] (prescribed spine, free base and
 //! tail), [`momentum`], [`energy`], [`generalised_force`] and the time
 //! [`Integrator`]s.
+//!
+//! Sign conventions: the equations of motion are `M(q) q̈ + h(q, q̇) = τ + f_ext`,
+//! where `h` holds Coriolis, centrifugal and gravity terms, `τ` the joint (actuator,
+//! spring, damper) forces and `f_ext` any external generalised force, e.g. the
+//! flow's loads mapped through [`generalised_force`] or delivered directly in `Q`
+//! coordinates. For the vehicle, [`crate::body::Vehicle::model`] builds the model and
+//! [`crate::body::vehicle_stage`] evaluates one integrator stage of the hybrid
+//! problem (spine prescribed, base and tail free, tail springs implicit when the
+//! integrator asks for it).
 
 mod aba;
 mod crba;
