@@ -209,3 +209,15 @@ fn passive_tail_in_vacuum_conserves_momentum_at_second_order() {
         assert!(order > 1.7, "observed order {order}");
     }
 }
+
+#[test]
+fn soft_passive_tail_in_vacuum_keeps_the_centre_of_mass_with_rk4() {
+    // Soft undamped tail springs (0.5 N·m/rad): the dry tail modes stay below
+    // ≈ 160 Hz, so RK4 at Δt = 0.125 ms resolves them and its O(Δt⁴) error leaves
+    // the invariants at round-off level.
+    let v = Vehicle::from_totals(10.0, 0.5, 0.12, 1.0, 0.5, 0.0).unwrap();
+    let s = wiggle_schedule(&v);
+    let (dc, dp, dl) = wiggle(&v, &s, false, 1.25e-4, 1.2, Integrator::Rk4);
+    eprintln!("soft passive tail, RK4 dt 1.25e-4: |Δc| {dc:.3e} m, |p| {dp:.3e}, |L| {dl:.3e}");
+    assert!(dc < 1e-10 && dp < 1e-10 && dl < 1e-10);
+}

@@ -165,3 +165,44 @@ fn implicit_midpoint_is_stable_on_the_stiff_tail_where_rk4_diverges() {
     eprintln!("stiff tail, implicit midpoint: errors {e:?}, order {order:.2}");
     assert!(order > 1.7, "observed order {order}");
 }
+
+#[test]
+fn implicit_midpoint_conserves_a_stiff_oscillators_energy_and_damps_a_damped_one() {
+    // m q̈ = −k q − d q̇ with ωΔt = 10, far beyond any explicit scheme's limit.
+    // For a linear system the scheme is exactly the implicit midpoint rule:
+    // energy is conserved to round-off without damping, and decays monotonically with it.
+    let (m, k) = (1e-4f64, 1e4f64);
+    let dt = 10.0 / (k / m).sqrt();
+    for d in [0.0, 0.05] {
+        let stiffness = DVector::from_element(1, k);
+        let damping = DVector::from_element(1, d);
+        let (mut q, mut v) = (DVector::from_element(1, 0.01), DVector::zeros(1));
+        let energy =
+            |q: &DVector<f64>, v: &DVector<f64>| 0.5 * m * v[0] * v[0] + 0.5 * k * q[0] * q[0];
+        let e0 = energy(&q, &v);
+        let mut last = e0;
+        for step in 0..10_000 {
+            (q, v) = Integrator::LinearlyImplicitMidpoint
+                .step(step as f64 * dt, dt, &q, &v, |s| {
+                    let mut mass = DMatrix::from_element(1, 1, m);
+                    let mut force = DVector::from_element(1, -k * s.q[0] - d * s.qd[0]);
+                    if let Some(imp) = &s.implicit {
+                        imp.apply(&stiffness, &damping, &mut mass, &mut force);
+                    }
+                    Ok::<_, ()>(DVector::from_element(1, force[0] / mass[(0, 0)]))
+                })
+                .unwrap();
+            let e = energy(&q, &v);
+            if d == 0.0 {
+                // Round-off accumulates as a random walk: ≈ √N·1e-15 relative.
+                assert!((e - e0).abs() < 1e-10 * e0, "step {step}: {e} vs {e0}");
+            } else {
+                assert!(e <= last * (1.0 + 1e-14), "energy grew at step {step}");
+            }
+            last = e;
+        }
+        if d > 0.0 {
+            assert!(last < 1e-3 * e0, "{last}");
+        }
+    }
+}
