@@ -1,4 +1,4 @@
-//! Line charts as SVG (plotters' SVG backend; text is left to the viewer's fonts).
+//! SVG line charts (plotters, no system fonts needed).
 
 use std::path::Path;
 
@@ -6,95 +6,86 @@ use plotters::prelude::*;
 
 use super::IoError;
 
-/// A named curve of `(x, y)` points.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Series {
-    pub name: String,
-    pub points: Vec<(f64, f64)>,
+/// One named curve of (x, y) points.
+pub struct Series<'a> {
+    pub name: &'a str,
+    pub points: &'a [(f64, f64)],
 }
 
-impl Series {
-    pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Self {
-            name: name.into(),
-            points,
-        }
-    }
+/// What a chart shows.
+pub struct Chart<'a> {
+    pub title: &'a str,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    /// Equal scales on both axes (for trajectories).
+    pub equal_axes: bool,
 }
 
-/// Writes an 800 × 500 SVG line chart of `series` with a legend and axis labels.
-/// Non-finite points are skipped; an empty chart gets unit axes.
-pub fn line_chart(
-    path: &Path,
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    series: &[Series],
-) -> Result<(), IoError> {
-    let err = |e: &dyn std::fmt::Display| IoError::Plot {
+/// Draws `series` as lines into an SVG file at `path`. Non-finite points are skipped.
+pub fn line_chart(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), IoError> {
+    draw(path, chart, series).map_err(|e| IoError::Plot {
         path: path.to_path_buf(),
         message: e.to_string(),
+    })
+}
+
+fn draw(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), Box<dyn std::error::Error>> {
+    let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
+    let all = || series.iter().flat_map(|s| s.points.iter().filter(finite));
+    let (mut x0, mut x1, mut y0, mut y1) = all().fold(
+        (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ),
+        |(a, b, c, d), p| (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1)),
+    );
+    if !x0.is_finite() {
+        (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+    }
+    let pad = |lo: f64, hi: f64| {
+        let m = ((hi - lo) * 0.05).max(1e-9 * (1.0 + lo.abs().max(hi.abs())));
+        (lo - m, hi + m)
     };
-    let finite = || {
-        series
-            .iter()
-            .flat_map(|s| s.points.iter())
-            .filter(|(x, y)| x.is_finite() && y.is_finite())
-    };
-    let range = |f: fn(&(f64, f64)) -> f64| {
-        let (lo, hi) = finite()
-            .map(f)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(v), b.max(v))
-            });
-        if !lo.is_finite() {
-            (0.0, 1.0)
-        } else if hi - lo < 1e-300 {
-            (lo - 0.5, hi + 0.5)
-        } else {
-            let pad = 0.05 * (hi - lo);
-            (lo - pad, hi + pad)
-        }
-    };
-    let (x0, x1) = range(|p| p.0);
-    let (y0, y1) = range(|p| p.1);
-    let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
+    (x0, x1) = pad(x0, x1);
+    (y0, y1) = pad(y0, y1);
+    let (width, height) = (900u32, 600u32);
+    if chart.equal_axes {
+        // Widen the narrower range so one metre spans the same pixels on both axes.
+        let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        let scale = ((x1 - x0) / width as f64).max((y1 - y0) / height as f64);
+        let (hx, hy) = (0.5 * scale * width as f64, 0.5 * scale * height as f64);
+        (x0, x1, y0, y1) = (cx - hx, cx + hx, cy - hy, cy + hy);
+    }
+    let root = SVGBackend::new(path, (width, height)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut ctx = ChartBuilder::on(&root)
+        .caption(chart.title, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
         .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|e| err(&e))?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .draw()
-        .map_err(|e| err(&e))?;
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    ctx.configure_mesh()
+        .x_desc(chart.x_label)
+        .y_desc(chart.y_label)
+        .draw()?;
     for (i, s) in series.iter().enumerate() {
         let colour = Palette99::pick(i).to_rgba();
-        let points = s
-            .points
-            .iter()
-            .copied()
-            .filter(|(x, y)| x.is_finite() && y.is_finite());
-        chart
-            .draw_series(LineSeries::new(points, colour.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(s.name.clone())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-            });
+        ctx.draw_series(LineSeries::new(
+            s.points.iter().copied().filter(|p| finite(&p)),
+            colour.stroke_width(2),
+        ))?
+        .label(s.name)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))?;
+    if series.len() > 1 {
+        ctx.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    root.present()?;
     Ok(())
 }
 
@@ -103,21 +94,34 @@ mod tests {
     use super::*;
 
     #[test]
-    fn writes_an_svg_with_every_series_named() {
-        let dir = std::env::temp_dir().join(format!("biofish-plot-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("chart.svg");
-        let s = vec![
-            Series::new(
-                "sine",
-                (0..50)
-                    .map(|i| (i as f64 * 0.1, (i as f64 * 0.1).sin()))
-                    .collect(),
-            ),
-            Series::new("nan skipped", vec![(0.0, f64::NAN), (1.0, 0.5)]),
-        ];
-        line_chart(&path, "test", "t, s", "y", &s).unwrap();
+    fn writes_an_svg_with_the_labels() {
+        let path = std::env::temp_dir().join(format!("biofish-plot-{}.svg", std::process::id()));
+        let pts: Vec<_> = (0..50)
+            .map(|i| (i as f64 * 0.1, (i as f64 * 0.1).sin()))
+            .collect();
+        let chart = Chart {
+            title: "sine",
+            x_label: "t (s)",
+            y_label: "y (m)",
+            equal_axes: false,
+        };
+        line_chart(
+            &path,
+            &chart,
+            &[
+                Series {
+                    name: "sin",
+                    points: &pts,
+                },
+                Series {
+                    name: "nan",
+                    points: &[(f64::NAN, 1.0)],
+                },
+            ],
+        )
+        .unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
-        assert!(svg.starts_with("<svg") && svg.contains("sine") && svg.contains("t, s"));
+        assert!(svg.contains("<svg") && svg.contains("t (s)") && svg.contains("sine"));
+        std::fs::remove_file(path).unwrap();
     }
 }

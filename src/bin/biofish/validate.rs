@@ -1,13 +1,12 @@
 //! `biofish validate …`: multibody validation cases.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use biofish::dynamics::pendulum_validation::{replay_torques, torque_history};
 use biofish::dynamics::{prescribed_motion, DoublePendulum, Integrator};
-use biofish::io::plot::{line_chart, Series};
-use biofish::io::IoError;
+use biofish::io::plot::{line_chart, Chart, Series};
+use biofish::io::{CsvWriter, IoError};
 
 #[derive(clap::Subcommand)]
 pub enum Case {
@@ -51,7 +50,7 @@ fn pendulum(args: PendulumArgs) -> Result<ExitCode, Box<dyn std::error::Error>> 
         write_csv(&args.csv, "t,q1,q2", rows.iter().map(|r| r.as_slice()))?;
         let reference = |r: &[f64; 3]| prescribed_motion(r[0]).0;
         let pick = |f: &dyn Fn(&[f64; 3]) -> f64| rows.iter().map(|r| (r[0], f(r))).collect();
-        line_chart(
+        plot(
             &beside(&args.csv, "angles"),
             &format!(
                 "Torques → angles ({}, Δt = {} s)",
@@ -61,21 +60,21 @@ fn pendulum(args: PendulumArgs) -> Result<ExitCode, Box<dyn std::error::Error>> 
             "t, s",
             "joint angle, rad",
             &[
-                Series::new("q1 forward dynamics", pick(&|r| r[1])),
-                Series::new("q2 forward dynamics", pick(&|r| r[2])),
-                Series::new("q1 prescribed", pick(&|r| reference(r).x)),
-                Series::new("q2 prescribed", pick(&|r| reference(r).y)),
+                ("q1 forward dynamics", pick(&|r| r[1])),
+                ("q2 forward dynamics", pick(&|r| r[2])),
+                ("q1 prescribed", pick(&|r| reference(r).x)),
+                ("q2 prescribed", pick(&|r| reference(r).y)),
             ],
         )?;
         let e1: Vec<(f64, f64)> = pick(&|r| r[1] - reference(r).x);
         let e2: Vec<(f64, f64)> = pick(&|r| r[2] - reference(r).y);
         let worst = e1.iter().chain(&e2).fold(0.0f64, |a, p| a.max(p.1.abs()));
-        line_chart(
+        plot(
             &beside(&args.csv, "error"),
             "Round-trip error: forward dynamics − prescribed",
             "t, s",
             "angle error, rad",
-            &[Series::new("q1", e1), Series::new("q2", e2)],
+            &[("q1", e1), ("q2", e2)],
         )?;
         println!(
             "wrote {} ({} rows); max |q − q_prescribed| = {worst:.3e} rad ({}, dt = {} s)",
@@ -92,12 +91,12 @@ fn pendulum(args: PendulumArgs) -> Result<ExitCode, Box<dyn std::error::Error>> 
             rows.iter().map(|r| r.as_slice()),
         )?;
         let pick = |i: usize| rows.iter().map(|r| (r[0], r[i])).collect();
-        line_chart(
+        plot(
             &beside(&args.csv, "angles"),
             "Prescribed motion",
             "t, s",
             "joint angle, rad",
-            &[Series::new("q1", pick(1)), Series::new("q2", pick(2))],
+            &[("q1", pick(1)), ("q2", pick(2))],
         )?;
         let exact = |r: &[f64; 5]| {
             let (q, qd, qdd) = prescribed_motion(r[0]);
@@ -107,19 +106,19 @@ fn pendulum(args: PendulumArgs) -> Result<ExitCode, Box<dyn std::error::Error>> 
             let e = exact(r);
             a.max((r[3] - e.x).abs()).max((r[4] - e.y).abs())
         });
-        line_chart(
+        plot(
             &beside(&args.csv, "torques"),
             "Joint torques: RNEA and closed form",
             "t, s",
             "torque, N·m",
             &[
-                Series::new("tau1 RNEA", pick(3)),
-                Series::new("tau2 RNEA", pick(4)),
-                Series::new(
+                ("tau1 RNEA", pick(3)),
+                ("tau2 RNEA", pick(4)),
+                (
                     "tau1 closed form",
                     rows.iter().map(|r| (r[0], exact(r).x)).collect(),
                 ),
-                Series::new(
+                (
                     "tau2 closed form",
                     rows.iter().map(|r| (r[0], exact(r).y)).collect(),
                 ),
@@ -143,19 +142,39 @@ fn beside(csv: &Path, suffix: &str) -> PathBuf {
     csv.with_file_name(format!("{stem}_{suffix}.svg"))
 }
 
+/// A line chart of named curves.
+fn plot(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    curves: &[(&str, Vec<(f64, f64)>)],
+) -> Result<(), IoError> {
+    let series: Vec<Series> = curves
+        .iter()
+        .map(|(name, points)| Series {
+            name,
+            points: points.as_slice(),
+        })
+        .collect();
+    let chart = Chart {
+        title,
+        x_label,
+        y_label,
+        equal_axes: false,
+    };
+    line_chart(path, &chart, &series)
+}
+
 fn write_csv<'a>(
     path: &Path,
     header: &str,
     rows: impl Iterator<Item = &'a [f64]>,
 ) -> Result<(), IoError> {
-    let mut text = String::from(header);
-    text.push('\n');
+    let columns: Vec<&str> = header.split(',').collect();
+    let mut w = CsvWriter::create(path, &columns)?;
     for r in rows {
-        let cells: Vec<String> = r.iter().map(|v| format!("{v:.12e}")).collect();
-        let _ = writeln!(text, "{}", cells.join(","));
+        w.row(r)?;
     }
-    std::fs::write(path, text).map_err(|source| IoError::File {
-        path: path.to_path_buf(),
-        source,
-    })
+    Ok(())
 }
