@@ -16,10 +16,25 @@ fn impulsive_run_writes_the_documented_columns() {
     std::fs::create_dir_all(&dir).unwrap();
     let csv = dir.join("impulsive.csv");
     let out = biofish(&[
-        "airfoil", "--motion", "impulsive", "--alpha-deg", "4", "--panels", "40", "--dt", "0.05",
-        "--duration", "2", "--csv", csv.to_str().unwrap(),
+        "airfoil",
+        "--motion",
+        "impulsive",
+        "--alpha-deg",
+        "4",
+        "--panels",
+        "40",
+        "--dt",
+        "0.05",
+        "--duration",
+        "2",
+        "--csv",
+        csv.to_str().unwrap(),
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<_> = lines.next().unwrap().split(',').collect();
@@ -43,13 +58,37 @@ fn impulsive_run_writes_the_documented_columns() {
 
 #[test]
 fn bad_options_name_the_parameter() {
-    let out = biofish(&["airfoil", "--motion", "plunge", "--dt", "-0.1", "--csv", "/dev/null"]);
+    let out = biofish(&[
+        "airfoil",
+        "--motion",
+        "plunge",
+        "--dt",
+        "-0.1",
+        "--csv",
+        "/dev/null",
+    ]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("`dt`"));
-    let out = biofish(&["airfoil", "--motion", "steady", "--naca", "2412", "--csv", "/dev/null"]);
+    let out = biofish(&[
+        "airfoil",
+        "--motion",
+        "steady",
+        "--naca",
+        "2412",
+        "--csv",
+        "/dev/null",
+    ]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("`naca`"));
-    let out = biofish(&["airfoil", "--motion", "steady", "--panels", "6", "--csv", "/dev/null"]);
+    let out = biofish(&[
+        "airfoil",
+        "--motion",
+        "steady",
+        "--panels",
+        "6",
+        "--csv",
+        "/dev/null",
+    ]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("`panels`"));
 }

@@ -116,6 +116,11 @@ impl Flow {
         self.previous.as_ref()
     }
 
+    /// Takes the surface history out for reuse by the next commit.
+    pub(crate) fn take_history(&mut self) -> Option<SurfaceHistory> {
+        self.previous.take()
+    }
+
     /// Predictor positions x + Δt u of the wake after `dt` (first half of Heun's step).
     pub(crate) fn predict(&self, dt: f64, out: &mut Vec<Vector2<f64>>) {
         out.clear();

@@ -89,3 +89,38 @@ pub fn integrate_loads(
     }
     Ok(loads)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::RigidShape;
+
+    #[test]
+    fn link_loads_add_up_to_the_total_and_uniform_pressure_gives_no_force() {
+        let g = RigidShape::circle(0.5, 32)
+            .unwrap()
+            .geometry(&[0.1, 0.2, 0.0])
+            .unwrap();
+        // Two "links": the lower and the upper half.
+        let links: Vec<usize> = (0..32).map(|k| usize::from(k >= 16)).collect();
+        let g = BodyGeometry::from_nodes(g.nodes.clone(), g.node_jacobian.clone(), links).unwrap();
+        let p: Vec<f64> = g
+            .control_points
+            .iter()
+            .map(|c| 3.0 + c.y - 2.0 * c.x * c.y)
+            .collect();
+        let points = [Vector2::new(0.0, -0.3), Vector2::new(0.4, 0.5)];
+        let o = Vector2::new(-1.0, 2.0);
+        let l = integrate_loads(&g, &p, &[1.0, -2.0, 0.5], &points, o).unwrap();
+        let f: Vector2<f64> = l.link_forces.iter().sum();
+        assert!((f - l.force).norm() < 1e-12);
+        let m: f64 = (0..2)
+            .map(|i| l.link_moments[i] + cross(&(points[i] - o), &l.link_forces[i]))
+            .sum();
+        assert!((m - l.moment).abs() < 1e-12);
+        // A uniform pressure on a closed body: no force, no moment, and no power
+        // for a rigid motion (the enclosed volume does not change).
+        let l = integrate_loads(&g, &vec![7.0; 32], &[1.0, -2.0, 0.5], &[], o).unwrap();
+        assert!(l.force.norm() < 1e-12 && l.moment.abs() < 1e-12 && l.power.abs() < 1e-12);
+    }
+}

@@ -16,12 +16,16 @@
 //! ```
 //!
 //! with D, S the doublet and source influence of the panels (D_ii = −½), c_i the
-//! influence of the shed wake panel (trailing edge → shed vortex) of strength
-//! μ_w, and w_i the potential of the free wake. The free wake is a chain of
-//! doublet panels through the point vortices (newest first), each carrying the
-//! circulation of all the wake beyond it: exactly the field of the point
-//! vortices with their branch cuts along the wake, so the body potential does
-//! not jump when a vortex passes by.
+//! influence of the element shed over the step, and w_i the potential of the
+//! free wake. The shed element (Basu & Hancock's) is a straight uniform vortex
+//! sheet from the trailing edge back along the path the trailing edge swept
+//! over the step: a doublet panel falling linearly from μ_w at the trailing
+//! edge to the total wake circulation at its far end. When the step is
+//! committed its circulation becomes one point vortex at its midpoint. The free
+//! wake is a chain of constant doublet panels through the point vortices
+//! (newest first), each carrying the circulation of all the wake beyond it:
+//! exactly the field of the point vortices with their branch cuts along the
+//! wake, so the body potential does not jump when a vortex passes by.
 //!
 //! **Kutta condition** (Morino's linear one): μ_w = μ_upper − μ_lower at the two
 //! trailing-edge panels (panel N−1 and panel 0). It is a rank-one change of D,

@@ -138,18 +138,39 @@ impl FlowSolver {
                 what: "wake velocity",
             });
         }
-        let history = SurfaceHistory {
-            te: geom.nodes[0],
-            unit_potentials: sol.unit_potentials.clone(),
-            circulatory: sol.circulatory_potential.clone(),
-            gamma_bound: sol.gamma_bound,
-        };
+        let history = flow.take_history();
+        let history = refill_history(history, geom, sol);
         let shed = PointVortex {
             position: sol.shed_position,
             gamma: sol.shed_gamma,
         };
         flow.commit(&self.new_pos, &self.target_vel, shed, history);
         Ok(())
+    }
+}
+
+/// The committed surface history, reusing the previous allocation when the
+/// shape matches.
+fn refill_history(
+    old: Option<SurfaceHistory>,
+    geom: &BodyGeometry,
+    sol: &FlowSolution,
+) -> SurfaceHistory {
+    match old {
+        Some(mut h) if h.unit_potentials.shape() == sol.unit_potentials.shape() => {
+            h.te = geom.nodes[0];
+            h.unit_potentials.copy_from(&sol.unit_potentials);
+            h.circulatory.clear();
+            h.circulatory.extend_from_slice(&sol.circulatory_potential);
+            h.gamma_bound = sol.gamma_bound;
+            h
+        }
+        _ => SurfaceHistory {
+            te: geom.nodes[0],
+            unit_potentials: sol.unit_potentials.clone(),
+            circulatory: sol.circulatory_potential.clone(),
+            gamma_bound: sol.gamma_bound,
+        },
     }
 }
 
