@@ -1,8 +1,9 @@
 //! Harmonic plunge: lift amplitude and phase follow Theodorsen's function,
-//! C_L/h* = 2πik C(k) − πk², once the response is periodic.
+//! C_L/h* = 2πik C(k) − πk², and of harmonic pitch about the quarter chord,
+//! once the response is periodic.
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::plunge_lift;
+use biofish::hydro::theory::{pitch_lift, plunge_lift};
 use biofish::hydro::{AirfoilCase, AirfoilMotion, AirfoilSample};
 use nalgebra::Complex;
 use std::f64::consts::PI;
@@ -82,6 +83,43 @@ fn naca0012_plunge_lift_amplitude_and_phase() {
         let dphase = (got / theory).arg().to_degrees();
         println!("NACA 0012, k = {k}: amplitude ratio {ratio:.4}, phase error {dphase:.2}°");
         assert!((ratio - 1.0).abs() < tol, "k = {k}: {ratio}");
+        assert!(dphase.abs() < 5.0, "k = {k}: {dphase}°");
+    }
+}
+
+#[test]
+fn pitch_lift_about_the_quarter_chord_follows_theodorsen() {
+    // α = 1° sin ωt about x/c = 0.25 (a = −½), NACA 0004, 120 panels, 160 steps a
+    // cycle, 4 cycles, the last fitted. Measured amplitude ratios 1.036 (k = 0.5)
+    // and 1.029 (k = 1), phase errors −0.5° and −1.0°. Pitch converges more
+    // slowly in Δt than plunge: at k = 0.5 the ratio is 1.051 with 64 steps a
+    // cycle, 1.036 with 160, 1.030 with 314.
+    for k in [0.5, 1.0] {
+        let period = PI / k;
+        let amp = 1f64.to_radians();
+        let case = AirfoilCase {
+            motion: AirfoilMotion::Pitch,
+            section: NacaSection::new(0.04).unwrap(),
+            panels: 120,
+            dt: period / 160.0,
+            duration: 4.0 * period,
+            pitch_amplitude: amp,
+            pivot: 0.25,
+            reduced_frequency: k,
+            ..AirfoilCase::default()
+        };
+        let run = case.run(|_, _| {}).unwrap();
+        // α = P sin ωt = Re[−iP e^{iωt}]; reuse the plunge fit with h* → −P.
+        let got = lift_response(&case, &run, -amp);
+        let theory = pitch_lift(k, -0.5);
+        let ratio = got.norm() / theory.norm();
+        let dphase = (got / theory).arg().to_degrees();
+        println!(
+            "pitch k = {k}: |C_L|/α₀ = {:.4} (Theodorsen {:.4}), phase error {dphase:.2}°",
+            got.norm(),
+            theory.norm()
+        );
+        assert!((ratio - 1.0).abs() < 0.05, "k = {k}: {ratio}");
         assert!(dphase.abs() < 5.0, "k = {k}: {dphase}°");
     }
 }

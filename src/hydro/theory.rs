@@ -60,6 +60,14 @@ pub fn plunge_lift(k: f64) -> Complex<f64> {
     2.0 * PI * Complex::<f64>::i() * k * theodorsen(k) - Complex::new(PI * k * k, 0.0)
 }
 
+/// Lift of harmonic pitch α = α₀ e^{iωt} (nose-up) about the point a half
+/// chords behind mid-chord (a = 2 x_pivot/c − 1), per α₀:
+/// C_L / α₀ = π(ik + a k²) + 2π C(k) (1 + ik(½ − a)).
+pub fn pitch_lift(k: f64, a: f64) -> Complex<f64> {
+    let i = Complex::<f64>::i();
+    PI * (i * k + a * k * k) + 2.0 * PI * theodorsen(k) * (1.0 + i * k * (0.5 - a))
+}
+
 /// Garrick's mean thrust coefficient of pure plunge, C_T = π k² h*² (F² + G²).
 pub fn garrick_plunge_thrust(k: f64, h_star: f64) -> f64 {
     PI * k * k * h_star * h_star * theodorsen(k).norm_sqr()
