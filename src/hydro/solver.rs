@@ -60,7 +60,15 @@ impl FlowSolver {
     }
 
     /// Solves the flow about `geom` (the body a time `dt` after the state in
-    /// `flow`), moving with generalised velocities `qdot`. Does not mutate `flow`.
+    /// `flow`), moving with generalised velocities `qdot`. Does not mutate `flow`,
+    /// so it may be called several times per step; [`FlowSolver::advance`]
+    /// commits one solution.
+    ///
+    /// The wake enters at its Heun-predicted positions x + Δt u. On the first
+    /// step (no history in `flow`) the fluid is taken to have been at rest: the
+    /// circulatory potential rises from zero within the step and the unit
+    /// potentials have no history (their rate is zero); the Q̈ part of a start is
+    /// the caller's (Q̈ = Q̇/Δt for an impulsive start).
     pub fn solve(
         &mut self,
         flow: &Flow,
