@@ -9,20 +9,19 @@ use std::f64::consts::PI;
 
 const DATA: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../shared/reference-data/u2diif-plunge-naca0015"
+    "/tests/data/reference-data/u2diif-plunge-naca0015"
 );
 
 /// (t/T, value) columns of a digitised file.
-fn read(name: &str) -> Option<Vec<(f64, f64)>> {
-    let text = std::fs::read_to_string(format!("{DATA}/{name}")).ok()?;
-    Some(
-        text.lines()
-            .filter_map(|l| {
-                let mut it = l.split_whitespace().map(|v| v.parse::<f64>());
-                Some((it.next()?.ok()?, it.next()?.ok()?))
-            })
-            .collect(),
-    )
+fn read(name: &str) -> Vec<(f64, f64)> {
+    let path = format!("{DATA}/{name}");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    text.lines()
+        .filter_map(|l| {
+            let mut it = l.split_whitespace().map(|v| v.parse::<f64>());
+            Some((it.next()?.ok()?, it.next()?.ok()?))
+        })
+        .collect()
 }
 
 /// Least-squares fit v ≈ m + a cos 2πτ + b sin 2πτ; returns (m, a − ib).
@@ -40,12 +39,11 @@ fn harmonic(points: &[(f64, f64)]) -> (f64, Complex<f64>) {
 
 #[test]
 fn plunging_naca0015_matches_u2diif() {
-    let Some(cl_ref) = read("u2diif_CL.txt") else {
-        eprintln!("reference data not found under {DATA}; skipped");
+    let cl_ref = read("u2diif_CL.txt"); skipped");
         return;
     };
-    let cm_ref = read("u2diif_CM.txt").unwrap();
-    let cd_ref = read("u2diif_50CD.txt").unwrap();
+    let cm_ref = read("u2diif_CM.txt");
+    let cd_ref = read("u2diif_50CD.txt");
     let k = 2.15;
     let period = PI / k;
     let case = AirfoilCase {
