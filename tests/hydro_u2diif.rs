@@ -39,9 +39,7 @@ fn harmonic(points: &[(f64, f64)]) -> (f64, Complex<f64>) {
 
 #[test]
 fn plunging_naca0015_matches_u2diif() {
-    let cl_ref = read("u2diif_CL.txt"); skipped");
-        return;
-    };
+    let cl_ref = read("u2diif_CL.txt");
     let cm_ref = read("u2diif_CM.txt");
     let cd_ref = read("u2diif_50CD.txt");
     let k = 2.15;
