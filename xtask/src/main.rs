@@ -1,28 +1,78 @@
-//! Project tasks: `cargo xtask test` runs every test.
+//! Project tasks.
+//!
+//! - `cargo xtask fmu`: builds `biofish-fmu` in release and packages `target/fmu/BioFish.fmu`;
+//! - `cargo xtask test`: every test (the FMU, the Rust workspace in release, the Python importer tests);
+//! - `cargo xtask model-description`: regenerates `modelDescription/modelDescription.xml`;
+//! - `cargo xtask docs`: regenerates the variable tables of `docs/fmu.md` and `README.md`.
 
+mod package;
+
+use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
-    match task.as_str() {
+    let result = match task.as_str() {
+        "fmu" => package::fmu().map(|path| println!("wrote {}", path.display())),
         "test" => test(),
-        _ => {
-            eprintln!("usage: cargo xtask test");
+        "model-description" => package::write_model_description(),
+        "docs" => package::write_docs(),
+        _ => Err("usage: cargo xtask fmu | test | model-description | docs".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask {task}: {e}");
             ExitCode::FAILURE
         }
     }
 }
 
-/// All tests: the Rust workspace in the release profile.
-fn test() -> ExitCode {
-    let ok = Command::new(env!("CARGO"))
-        .args(["test", "--workspace", "--release"])
+/// The workspace root.
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// The cargo target directory.
+pub fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
+}
+
+/// Runs a command with inherited output; an error unless it succeeds.
+pub fn run(cmd: &mut Command) -> Result<(), String> {
+    eprintln!("xtask: running {cmd:?}");
+    let status = cmd
         .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    if ok {
-        ExitCode::SUCCESS
+        .map_err(|e| format!("cannot run {cmd:?}: {e}"))?;
+    if status.success() {
+        Ok(())
     } else {
-        ExitCode::FAILURE
+        Err(format!("{cmd:?} failed: {status}"))
     }
+}
+
+/// All tests: package the FMU, the Rust workspace in the release profile,
+/// then the Python importer tests. Fails on the first failure.
+fn test() -> Result<(), String> {
+    let fmu = package::fmu()?;
+    run(Command::new(env!("CARGO"))
+        .current_dir(root())
+        .args(["test", "--workspace", "--release"])
+        .env("BIOFISH_FMU", &fmu)
+        .env("BIOFISH_REQUIRE_FMU", "1"))?;
+    let venv = root().join(".venv/bin/python");
+    let python = if venv.exists() {
+        venv
+    } else {
+        PathBuf::from("python3")
+    };
+    run(Command::new(python)
+        .current_dir(root())
+        .args(["-m", "pytest", "tests/python", "-ra"])
+        .env("BIOFISH_FMU", &fmu))
 }

@@ -1,0 +1,158 @@
+//! The part of an instance that an FMU state captures: the call-sequence state,
+//! parameters, inputs, times and the whole [`Simulation`] (the wake included).
+
+use biofish::coupling::Simulation;
+use serde::{Deserialize, Serialize};
+
+use crate::parameters::Parameters;
+use crate::state::State;
+
+/// Everything that determines how an instance continues.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Model {
+    pub state: State,
+    pub params: Parameters,
+    /// Joint-angle inputs as last accepted, rad.
+    pub inputs: [f64; 6],
+    /// The setpoints last handed to the simulation (`None`: none yet).
+    pub commanded: Option<[f64; 6]>,
+    /// FMU time of simulation time 0, s (`fmi2SetupExperiment`'s startTime).
+    pub start_time: f64,
+    /// Current communication point, s.
+    pub time: f64,
+    /// The time reached by the last successful internal step, s.
+    pub last_successful_time: f64,
+    /// Set when a step diverged: the slave asks the master to stop.
+    pub terminate_requested: bool,
+    /// The simulation (`None` until it is first needed, and after a reset).
+    #[serde(skip)]
+    pub sim: Option<Simulation>,
+}
+
+impl Default for Model {
+    fn default() -> Self {
+        Self {
+            state: State::Instantiated,
+            params: Parameters::default(),
+            inputs: [0.0; 6],
+            commanded: None,
+            start_time: 0.0,
+            time: 0.0,
+            last_successful_time: 0.0,
+            terminate_requested: false,
+            sim: None,
+        }
+    }
+}
+
+/// Leading bytes of a serialized FMU state.
+pub const MAGIC: &[u8; 4] = b"BFMU";
+/// Version of the serialized FMU-state layout; bump it when [`Model`] changes.
+pub const FMU_STATE_VERSION: u32 = 1;
+
+impl Model {
+    /// Versioned, pointer-free bytes:
+    /// `MAGIC | version u32 | fields length u64 | fields (JSON) | 0 or 1 | Simulation::save_state`.
+    pub fn serialize(&self) -> Result<Vec<u8>, String> {
+        let fields = serde_json::to_vec(self).map_err(|e| format!("FMU state: {e}"))?;
+        let mut bytes = Vec::with_capacity(fields.len() + 64);
+        bytes.extend_from_slice(MAGIC);
+        bytes.extend_from_slice(&FMU_STATE_VERSION.to_le_bytes());
+        bytes.extend_from_slice(&(fields.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(&fields);
+        match &self.sim {
+            Some(sim) => {
+                bytes.push(1);
+                bytes.extend_from_slice(&sim.save_state());
+            }
+            None => bytes.push(0),
+        }
+        Ok(bytes)
+    }
+
+    /// Reads bytes written by [`serialize`](Self::serialize).
+    pub fn deserialize(bytes: &[u8]) -> Result<Model, String> {
+        let rest = bytes
+            .strip_prefix(MAGIC)
+            .ok_or("serialized FMU state: not a BioFish FMU state (bad magic bytes)")?;
+        let (version, rest) = rest
+            .split_first_chunk::<4>()
+            .ok_or("serialized FMU state: truncated header")?;
+        let version = u32::from_le_bytes(*version);
+        if version != FMU_STATE_VERSION {
+            return Err(format!(
+                "serialized FMU state: format version {version}, this FMU reads {FMU_STATE_VERSION}"
+            ));
+        }
+        let (len, rest) = rest
+            .split_first_chunk::<8>()
+            .ok_or("serialized FMU state: truncated header")?;
+        let len = usize::try_from(u64::from_le_bytes(*len))
+            .ok()
+            .filter(|&n| n < rest.len())
+            .ok_or("serialized FMU state: truncated fields")?;
+        let (fields, rest) = rest.split_at(len);
+        let mut model: Model =
+            serde_json::from_slice(fields).map_err(|e| format!("serialized FMU state: {e}"))?;
+        model.sim = match rest.split_first() {
+            Some((0, [])) => None,
+            Some((1, sim)) => Some(
+                Simulation::load_state(sim).map_err(|e| format!("serialized FMU state: {e}"))?,
+            ),
+            _ => return Err("serialized FMU state: bad simulation marker".into()),
+        };
+        Ok(model)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use biofish::coupling::{SimConfig, SpineCommand};
+
+    fn stepped() -> Model {
+        let mut sim = Simulation::new(SimConfig::default()).unwrap();
+        sim.command(SpineCommand::JointAngles { angles: [0.2; 6] })
+            .unwrap();
+        for _ in 0..7 {
+            sim.step().unwrap();
+        }
+        Model {
+            state: State::StepComplete,
+            inputs: [0.2; 6],
+            commanded: Some([0.2; 6]),
+            time: 0.0175,
+            last_successful_time: 0.0175,
+            sim: Some(sim),
+            ..Model::default()
+        }
+    }
+
+    #[test]
+    fn serialized_state_round_trips_and_continues_identically() {
+        let mut a = stepped();
+        let mut b = Model::deserialize(&a.serialize().unwrap()).unwrap();
+        assert_eq!(b.state, State::StepComplete);
+        assert_eq!(b.inputs, a.inputs);
+        let (sa, sb) = (a.sim.as_mut().unwrap(), b.sim.as_mut().unwrap());
+        sa.step().unwrap();
+        sb.step().unwrap();
+        assert_eq!(sa.outputs(), sb.outputs());
+    }
+
+    #[test]
+    fn corrupt_states_are_errors() {
+        let bytes = stepped().serialize().unwrap();
+        assert!(Model::deserialize(&bytes[..3])
+            .unwrap_err()
+            .contains("magic"));
+        assert!(Model::deserialize(&bytes[..10]).is_err());
+        assert!(Model::deserialize(&bytes[..bytes.len() - 5]).is_err());
+        let mut wrong = bytes.clone();
+        wrong[4] = 99;
+        assert!(Model::deserialize(&wrong)
+            .unwrap_err()
+            .contains("version 99"));
+        assert!(Model::deserialize(&[]).is_err());
+    }
+}

@@ -1,0 +1,140 @@
+//! The FMU's parameters: [`SimConfig`] plus what the FMU flattens out of it
+//! (the drag model's enumeration and its coefficients) and the mission script.
+
+use biofish::coupling::{CouplingScheme, DragModel, SimConfig};
+use serde::{Deserialize, Serialize};
+
+/// Enumeration value of `drag_model`.
+pub const DRAG_PAPER: i32 = 1;
+pub const DRAG_ITTC57: i32 = 2;
+/// Enumeration value of `coupling`.
+pub const COUPLING_ADDED_MASS_IMPLICIT: i32 = 1;
+pub const COUPLING_EXPLICIT: i32 = 2;
+
+/// Every parameter value of one instance.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Every `SimConfig` field but `drag` and `coupling`, which the fields below set.
+    pub config: SimConfig,
+    pub drag_model: i32,
+    /// ITTC-57 form factor (used when `drag_model` = ittc57).
+    pub drag_form_factor: f64,
+    /// Kinematic viscosity, m²/s (used when `drag_model` = ittc57).
+    pub drag_kinematic_viscosity: f64,
+    pub coupling: i32,
+    /// Lua mission script in the FMU's resources; "" for none.
+    pub mission_script: String,
+}
+
+impl Default for Parameters {
+    fn default() -> Self {
+        let config = SimConfig::default();
+        let (drag_model, drag_form_factor, drag_kinematic_viscosity) = match config.drag {
+            DragModel::Paper => (DRAG_PAPER, 1.1, 1.0e-6),
+            DragModel::Ittc57 {
+                form_factor,
+                kinematic_viscosity,
+            } => (DRAG_ITTC57, form_factor, kinematic_viscosity),
+        };
+        let coupling = match config.coupling {
+            CouplingScheme::AddedMassImplicit => COUPLING_ADDED_MASS_IMPLICIT,
+            CouplingScheme::Explicit => COUPLING_EXPLICIT,
+        };
+        Self {
+            config,
+            drag_model,
+            drag_form_factor,
+            drag_kinematic_viscosity,
+            coupling,
+            mission_script: String::new(),
+        }
+    }
+}
+
+impl Parameters {
+    /// The simulation's configuration; the error names the parameter and its limit.
+    pub fn to_config(&self) -> Result<SimConfig, String> {
+        let mut config = self.config.clone();
+        config.drag = match self.drag_model {
+            DRAG_PAPER => DragModel::Paper,
+            DRAG_ITTC57 => DragModel::Ittc57 {
+                form_factor: self.drag_form_factor,
+                kinematic_viscosity: self.drag_kinematic_viscosity,
+            },
+            other => {
+                return Err(format!(
+                    "invalid parameter `drag_model` = {other}: must be {DRAG_PAPER} (paper) or {DRAG_ITTC57} (ittc57)"
+                ))
+            }
+        };
+        config.coupling = match self.coupling {
+            COUPLING_ADDED_MASS_IMPLICIT => CouplingScheme::AddedMassImplicit,
+            COUPLING_EXPLICIT => CouplingScheme::Explicit,
+            other => {
+                return Err(format!(
+                    "invalid parameter `coupling` = {other}: must be {COUPLING_ADDED_MASS_IMPLICIT} (added_mass_implicit) or {COUPLING_EXPLICIT} (explicit)"
+                ))
+            }
+        };
+        // The drag coefficients are checked even while unused, so that a bad
+        // value is reported when it is set, not when the model is switched.
+        if !(self.drag_form_factor.is_finite() && self.drag_form_factor >= 1.0) {
+            return Err(format!(
+                "invalid parameter `drag_form_factor` = {}: must be finite and >= 1",
+                self.drag_form_factor
+            ));
+        }
+        if !(self.drag_kinematic_viscosity.is_finite() && self.drag_kinematic_viscosity > 0.0) {
+            return Err(format!(
+                "invalid parameter `drag_kinematic_viscosity` = {}: must be finite and > 0",
+                self.drag_kinematic_viscosity
+            ));
+        }
+        config.validate().map_err(|e| e.to_string())?;
+        Ok(config)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_give_the_library_defaults() {
+        assert_eq!(
+            Parameters::default().to_config().unwrap(),
+            SimConfig::default()
+        );
+    }
+
+    #[test]
+    fn bad_enumeration_values_name_the_parameter() {
+        let p = Parameters {
+            drag_model: 7,
+            ..Parameters::default()
+        };
+        assert!(p.to_config().unwrap_err().contains("`drag_model` = 7"));
+        let p = Parameters {
+            coupling: 0,
+            ..Parameters::default()
+        };
+        assert!(p.to_config().unwrap_err().contains("`coupling` = 0"));
+    }
+
+    #[test]
+    fn ittc57_carries_its_coefficients() {
+        let p = Parameters {
+            drag_model: DRAG_ITTC57,
+            drag_form_factor: 1.3,
+            ..Parameters::default()
+        };
+        let c = p.to_config().unwrap();
+        assert_eq!(
+            c.drag,
+            DragModel::Ittc57 {
+                form_factor: 1.3,
+                kinematic_viscosity: 1.0e-6
+            }
+        );
+    }
+}

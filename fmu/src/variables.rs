@@ -1,0 +1,410 @@
+//! The variable table: the single source of the FMU's variables.
+//!
+//! Value references are the positions in [`VARIABLES`]; modelDescription.xml,
+//! the docs' variable table and every `fmi2Get*`/`fmi2Set*` call are derived
+//! from it. Adding a variable is one line here (append, so that existing value
+//! references stay put).
+
+use std::f64::consts::FRAC_PI_3;
+
+use biofish::coupling::Outputs;
+
+use crate::parameters::Parameters;
+
+/// Largest joint-angle setpoint accepted, rad: the ±60° navigation limit of
+/// `Simulation::command`.
+pub const JOINT_ANGLE_LIMIT: f64 = FRAC_PI_3;
+
+/// An FMI enumeration type: items numbered from 1.
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+pub static DRAG_MODEL: EnumType = EnumType {
+    name: "DragModel",
+    description: "Skin-friction model added to the inviscid loads",
+    items: &[
+        ("paper", "No friction: the seed paper's inviscid model"),
+        ("ittc57", "ITTC-57 friction line times a form factor"),
+    ],
+};
+
+pub static COUPLING_SCHEME: EnumType = EnumType {
+    name: "CouplingScheme",
+    description: "Fluid-structure coupling scheme",
+    items: &[
+        (
+            "added_mass_implicit",
+            "Added mass solved with the structure (stable for any mass ratio)",
+        ),
+        ("explicit", "Explicit staggered scheme: loads lag one step"),
+    ],
+};
+
+/// The enumeration types the table uses.
+pub static ENUM_TYPES: [&EnumType; 2] = [&DRAG_MODEL, &COUPLING_SCHEME];
+
+type RealOut = fn(&Outputs) -> f64;
+type IntOut = fn(&Outputs) -> i32;
+type RealGet = fn(&Parameters) -> f64;
+type RealSet = fn(&mut Parameters, f64);
+type IntGet = fn(&Parameters) -> i32;
+type IntSet = fn(&mut Parameters, i32);
+type StrGet = fn(&Parameters) -> &str;
+type StrSet = fn(&mut Parameters, &str);
+
+/// How a variable is read and written; this fixes its type and causality.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// Real input: setpoint of joint angle `q_(i+1)`.
+    JointAngle(usize),
+    RealOutput(RealOut),
+    IntegerOutput(IntOut),
+    RealParameter(RealGet, RealSet),
+    IntegerParameter(IntGet, IntSet),
+    EnumParameter(&'static EnumType, IntGet, IntSet),
+    StringParameter(StrGet, StrSet),
+}
+
+/// The FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    Real,
+    Integer,
+    Enumeration,
+    String,
+}
+
+impl Type {
+    pub fn name(self) -> &'static str {
+        match self {
+            Type::Real => "Real",
+            Type::Integer => "Integer",
+            Type::Enumeration => "Enumeration",
+            Type::String => "String",
+        }
+    }
+}
+
+/// One scalar variable.
+pub struct Variable {
+    pub name: &'static str,
+    /// SI unit as declared in UnitDefinitions; "" for none.
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub access: Access,
+}
+
+impl Variable {
+    pub fn ty(&self) -> Type {
+        match self.access {
+            Access::JointAngle(_) | Access::RealOutput(_) | Access::RealParameter(..) => Type::Real,
+            Access::IntegerOutput(_) | Access::IntegerParameter(..) => Type::Integer,
+            Access::EnumParameter(..) => Type::Enumeration,
+            Access::StringParameter(..) => Type::String,
+        }
+    }
+
+    /// `fmi2Get/SetInteger` serve Integer and Enumeration variables.
+    pub fn is_integer_like(&self) -> bool {
+        matches!(self.ty(), Type::Integer | Type::Enumeration)
+    }
+
+    pub fn causality(&self) -> &'static str {
+        match self.access {
+            Access::JointAngle(_) => "input",
+            Access::RealOutput(_) | Access::IntegerOutput(_) => "output",
+            _ => "parameter",
+        }
+    }
+
+    pub fn is_output(&self) -> bool {
+        self.causality() == "output"
+    }
+
+    pub fn is_parameter(&self) -> bool {
+        self.causality() == "parameter"
+    }
+
+    pub fn variability(&self) -> &'static str {
+        match self.access {
+            Access::JointAngle(_) | Access::RealOutput(_) => "continuous",
+            Access::IntegerOutput(_) => "discrete",
+            _ => "fixed",
+        }
+    }
+
+    /// Declared range (inputs only).
+    pub fn range(&self) -> Option<(f64, f64)> {
+        match self.access {
+            Access::JointAngle(_) => Some((-JOINT_ANGLE_LIMIT, JOINT_ANGLE_LIMIT)),
+            _ => None,
+        }
+    }
+
+    /// The start value as written in modelDescription.xml (inputs and parameters).
+    pub fn start(&self, defaults: &Parameters) -> Option<String> {
+        match self.access {
+            Access::JointAngle(_) => Some(format_real(0.0)),
+            Access::RealParameter(get, _) => Some(format_real(get(defaults))),
+            Access::IntegerParameter(get, _) | Access::EnumParameter(_, get, _) => {
+                Some(get(defaults).to_string())
+            }
+            Access::StringParameter(get, _) => Some(get(defaults).to_owned()),
+            Access::RealOutput(_) | Access::IntegerOutput(_) => None,
+        }
+    }
+}
+
+/// A real in the shortest form that parses back to the same bits.
+pub fn format_real(x: f64) -> String {
+    let s = format!("{x:?}");
+    s.strip_suffix(".0").map(str::to_owned).unwrap_or(s)
+}
+
+const fn input(name: &'static str, index: usize, description: &'static str) -> Variable {
+    Variable {
+        name,
+        unit: "rad",
+        description,
+        access: Access::JointAngle(index),
+    }
+}
+const fn out(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    f: RealOut,
+) -> Variable {
+    Variable {
+        name,
+        unit,
+        description,
+        access: Access::RealOutput(f),
+    }
+}
+const fn int_out(name: &'static str, description: &'static str, f: IntOut) -> Variable {
+    Variable {
+        name,
+        unit: "",
+        description,
+        access: Access::IntegerOutput(f),
+    }
+}
+const fn par(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: RealGet,
+    set: RealSet,
+) -> Variable {
+    Variable {
+        name,
+        unit,
+        description,
+        access: Access::RealParameter(get, set),
+    }
+}
+const fn int_par(
+    name: &'static str,
+    description: &'static str,
+    get: IntGet,
+    set: IntSet,
+) -> Variable {
+    Variable {
+        name,
+        unit: "",
+        description,
+        access: Access::IntegerParameter(get, set),
+    }
+}
+const fn enum_par(
+    name: &'static str,
+    ty: &'static EnumType,
+    description: &'static str,
+    get: IntGet,
+    set: IntSet,
+) -> Variable {
+    Variable {
+        name,
+        unit: "",
+        description,
+        access: Access::EnumParameter(ty, get, set),
+    }
+}
+const fn str_par(
+    name: &'static str,
+    description: &'static str,
+    get: StrGet,
+    set: StrSet,
+) -> Variable {
+    Variable {
+        name,
+        unit: "",
+        description,
+        access: Access::StringParameter(get, set),
+    }
+}
+
+fn count(n: usize) -> i32 {
+    i32::try_from(n).unwrap_or(i32::MAX)
+}
+
+/// Every variable; its position is its value reference.
+#[rustfmt::skip]
+pub static VARIABLES: &[Variable] = &[
+    input("joint_angle[1]", 0, "Setpoint of relative joint angle q1 (servo-followed, SpineCommand::JointAngles)"),
+    input("joint_angle[2]", 1, "Setpoint of relative joint angle q2"),
+    input("joint_angle[3]", 2, "Setpoint of relative joint angle q3"),
+    input("joint_angle[4]", 3, "Setpoint of relative joint angle q4"),
+    input("joint_angle[5]", 4, "Setpoint of relative joint angle q5"),
+    input("joint_angle[6]", 5, "Setpoint of relative joint angle q6"),
+    out("x", "m", "Centre of mass, inertial x", |o| o.x),
+    out("y", "m", "Centre of mass, inertial y", |o| o.y),
+    out("theta", "rad", "Body pitch (heading) in the inertial frame", |o| o.theta),
+    out("u", "m/s", "Centre-of-mass velocity along the body axis (forward)", |o| o.u),
+    out("v", "m/s", "Centre-of-mass velocity across the body axis (to port)", |o| o.v),
+    out("omega", "rad/s", "Body yaw rate", |o| o.omega),
+    out("speed", "m/s", "Centre-of-mass speed", |o| o.speed),
+    out("joint_torque[1]", "N.m", "Actuated joint torque Q1", |o| o.joint_torques[0]),
+    out("joint_torque[2]", "N.m", "Actuated joint torque Q2", |o| o.joint_torques[1]),
+    out("joint_torque[3]", "N.m", "Actuated joint torque Q3", |o| o.joint_torques[2]),
+    out("joint_torque[4]", "N.m", "Actuated joint torque Q4", |o| o.joint_torques[3]),
+    out("joint_torque[5]", "N.m", "Actuated joint torque Q5", |o| o.joint_torques[4]),
+    out("joint_torque[6]", "N.m", "Actuated joint torque Q6", |o| o.joint_torques[5]),
+    out("tail_angle[1]", "rad", "Passive tail joint angle q7", |o| o.tail_angles[0]),
+    out("tail_angle[2]", "rad", "Passive tail joint angle q8", |o| o.tail_angles[1]),
+    out("tail_angle[3]", "rad", "Passive tail joint angle q9", |o| o.tail_angles[2]),
+    out("tail_angle[4]", "rad", "Passive tail joint angle q10", |o| o.tail_angles[3]),
+    out("tail_angle[5]", "rad", "Passive tail joint angle q11", |o| o.tail_angles[4]),
+    out("tail_angle[6]", "rad", "Passive tail joint angle q12", |o| o.tail_angles[5]),
+    out("tail_angle[7]", "rad", "Passive tail joint angle q13", |o| o.tail_angles[6]),
+    out("tail_angle[8]", "rad", "Passive tail joint angle q14", |o| o.tail_angles[7]),
+    out("tail_angle[9]", "rad", "Passive tail joint angle q15", |o| o.tail_angles[8]),
+    out("tail_angle[10]", "rad", "Passive tail joint angle q16", |o| o.tail_angles[9]),
+    out("force_x", "N", "Total fluid force, inertial x", |o| o.force_x),
+    out("force_y", "N", "Total fluid force, inertial y", |o| o.force_y),
+    out("moment", "N.m", "Fluid moment about the centre of mass", |o| o.moment),
+    out("power", "W", "Actuator power, sum of Q_i dq_i/dt", |o| o.power),
+    int_out("wake_vortices", "Number of free vortices in the wake", |o| count(o.n_wake)),
+    out("cross_track_error", "m", "Mission: distance from the current leg (0 without a mission)", |_| 0.0),
+    int_out("waypoint_index", "Mission: index of the current waypoint (0 without a mission)", |_| 0),
+    out("tail_root_angle", "rad", "Tail-root deflection theta_6 against the body frame", |o| o.tail_root),
+    out("energy", "J", "Actuator energy spent so far", |o| o.energy),
+    par("mass", "kg", "Vehicle mass", |p| p.config.mass, |p, v| p.config.mass = v),
+    par("inertia", "kg.m2", "Yaw inertia about the centre of mass", |p| p.config.inertia, |p, v| p.config.inertia = v),
+    par("com_fraction", "", "Centre of mass behind the leading edge, fraction of chord", |p| p.config.com_fraction, |p, v| p.config.com_fraction = v),
+    par("chord", "m", "Body length", |p| p.config.chord, |p, v| p.config.chord = v),
+    par("span", "m", "Span turning 2-D loads per unit span into forces", |p| p.config.span, |p, v| p.config.span = v),
+    par("fluid_density", "kg/m3", "Fluid density", |p| p.config.fluid_density, |p, v| p.config.fluid_density = v),
+    int_par("panels", "Number of surface panels (at least 16)", |p| count(p.config.panels), |p, v| p.config.panels = usize::try_from(v).unwrap_or(0)),
+    par("dt", "s", "Internal time step", |p| p.config.dt, |p, v| p.config.dt = v),
+    par("tail_stiffness", "N.m/rad", "Torsional stiffness of each tail joint", |p| p.config.tail_stiffness, |p, v| p.config.tail_stiffness = v),
+    par("tail_damping", "N.m.s/rad", "Torsional damping of each tail joint", |p| p.config.tail_damping, |p, v| p.config.tail_damping = v),
+    par("initial_speed", "m/s", "Initial forward speed", |p| p.config.initial_speed, |p, v| p.config.initial_speed = v),
+    par("initial_heading", "rad", "Initial heading (body pitch)", |p| p.config.initial_heading, |p, v| p.config.initial_heading = v),
+    par("initial_x", "m", "Initial leading-edge x", |p| p.config.initial_x, |p, v| p.config.initial_x = v),
+    par("initial_y", "m", "Initial leading-edge y", |p| p.config.initial_y, |p, v| p.config.initial_y = v),
+    enum_par("drag_model", &DRAG_MODEL, "Skin-friction model", |p| p.drag_model, |p, v| p.drag_model = v),
+    par("drag_form_factor", "", "ITTC-57 form factor (drag_model = ittc57)", |p| p.drag_form_factor, |p, v| p.drag_form_factor = v),
+    par("drag_kinematic_viscosity", "m2/s", "Kinematic viscosity (drag_model = ittc57)", |p| p.drag_kinematic_viscosity, |p, v| p.drag_kinematic_viscosity = v),
+    enum_par("coupling", &COUPLING_SCHEME, "Fluid-structure coupling scheme", |p| p.coupling, |p, v| p.coupling = v),
+    par("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", |p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v),
+    str_par("mission_script", "Lua mission script under resources/ (\"\" for none)", |p| &p.mission_script, |p, v| p.mission_script = v.to_owned()),
+];
+
+/// The variable of a value reference.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    VARIABLES.get(usize::try_from(vr).ok()?)
+}
+
+/// The value reference of a variable name.
+pub fn vr_of(name: &str) -> Option<u32> {
+    VARIABLES
+        .iter()
+        .position(|v| v.name == name)
+        .and_then(|i| u32::try_from(i).ok())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_are_unique() {
+        let mut seen = HashSet::new();
+        for v in VARIABLES {
+            assert!(seen.insert(v.name), "duplicate {}", v.name);
+        }
+    }
+
+    #[test]
+    fn the_issue_variables_are_declared() {
+        let mut names: Vec<String> = [
+            "x",
+            "y",
+            "theta",
+            "u",
+            "v",
+            "omega",
+            "speed",
+            "force_x",
+            "force_y",
+            "moment",
+            "power",
+            "wake_vortices",
+            "mass",
+            "inertia",
+            "com_fraction",
+            "chord",
+            "span",
+            "fluid_density",
+            "panels",
+            "dt",
+            "tail_stiffness",
+            "tail_damping",
+            "initial_speed",
+            "initial_heading",
+            "drag_model",
+            "coupling",
+            "servo_frequency",
+            "mission_script",
+            "cross_track_error",
+            "waypoint_index",
+        ]
+        .map(String::from)
+        .to_vec();
+        names.extend((1..=6).map(|i| format!("joint_angle[{i}]")));
+        names.extend((1..=6).map(|i| format!("joint_torque[{i}]")));
+        names.extend((1..=10).map(|i| format!("tail_angle[{i}]")));
+        for n in names {
+            assert!(vr_of(&n).is_some(), "{n} missing");
+        }
+    }
+
+    #[test]
+    fn every_joint_angle_input_has_its_own_index() {
+        let indices: Vec<usize> = VARIABLES
+            .iter()
+            .filter_map(|v| match v.access {
+                Access::JointAngle(i) => Some(i),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(indices, vec![0, 1, 2, 3, 4, 5]);
+    }
+
+    #[test]
+    fn reals_format_to_the_same_bits() {
+        for x in [0.0, 10.0, 0.0025, 1.14, 0.1217, 1e-6, -FRAC_PI_3] {
+            assert_eq!(
+                format_real(x).parse::<f64>().unwrap().to_bits(),
+                x.to_bits()
+            );
+        }
+        assert_eq!(format_real(10.0), "10");
+    }
+}
