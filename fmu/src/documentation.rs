@@ -39,7 +39,7 @@ fn rows() -> Vec<[String; 7]> {
         .map(|(vr, v)| {
             let range = v
                 .range()
-                .map(|(lo, hi)| format!(" Range [{lo:.4}, {hi:.4}]."))
+                .map(|(lo, hi)| format!(", range [{lo:.4}, {hi:.4}]"))
                 .unwrap_or_default();
             [
                 v.name.to_owned(),
