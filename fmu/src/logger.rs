@@ -1,8 +1,8 @@
 //! The instance's logger: log categories, `loggingOn` and `fmi2SetDebugLogging`.
 //!
 //! A message goes to the importer's `fmi2CallbackLogger` when
-//! - its status is `fmi2Error` or `fmi2Fatal` (the importer must learn why a call
-//!   failed, as the FMI SDK's FMUs do), or
+//! - its status is `fmi2Discard`, `fmi2Error` or `fmi2Fatal` (the importer must
+//!   learn why a call failed, as the FMI SDK's FMUs do for errors), or
 //! - logging is on (`loggingOn` of `fmi2Instantiate`, then `fmi2SetDebugLogging`)
 //!   and its category, or `logAll`, is enabled.
 //!
@@ -130,7 +130,7 @@ impl Logger {
         if self.sink.is_none() {
             return false;
         }
-        status >= Status::Error
+        status >= Status::Discard
             || (self.on
                 && (self.enabled[category as usize] || self.enabled[Category::All as usize]))
     }
@@ -183,15 +183,17 @@ mod tests {
     }
 
     #[test]
-    fn logging_off_drops_events_but_not_errors() {
+    fn logging_off_drops_events_and_warnings_but_not_failures() {
         let (mut log, seen) = recording(false);
         log.event("step");
         log.status(Status::Warning, "careful");
+        log.status(Status::Discard, "diverged");
         log.status(Status::Error, "broken");
         let seen = seen.borrow();
-        assert_eq!(seen.len(), 1);
-        assert_eq!(seen[0].0, Status::Error);
-        assert_eq!(seen[0].1, "logStatusError");
+        assert_eq!(seen.len(), 2);
+        assert_eq!(seen[0].1, "logStatusDiscard");
+        assert_eq!(seen[1].0, Status::Error);
+        assert_eq!(seen[1].1, "logStatusError");
     }
 
     #[test]
