@@ -408,8 +408,9 @@ impl Instance {
             }
         }
         let status = self.commit_params(f, params);
-        if status == Status::Ok {
+        if status == Status::Ok && inputs != self.model.inputs {
             self.model.inputs = inputs;
+            self.model.command_pending = true;
         }
         status
     }
@@ -501,11 +502,11 @@ impl Instance {
                 "fmi2DoStep: the simulation was not initialized",
             );
         };
-        if self.model.commanded != Some(inputs) {
+        if self.model.command_pending {
             if let Err(e) = sim.command(SpineCommand::JointAngles { angles: inputs }) {
                 return self.fail(Status::Error, format!("fmi2DoStep: {e}"));
             }
-            self.model.commanded = Some(inputs);
+            self.model.command_pending = false;
         }
         let target = t + h - start;
         while let Some(step) = next_substep(target - sim.time(), dt) {

@@ -14,8 +14,8 @@ pub struct Model {
     pub params: Parameters,
     /// Joint-angle inputs as last accepted, rad.
     pub inputs: [f64; 6],
-    /// The setpoints last handed to the simulation (`None`: none yet).
-    pub commanded: Option<[f64; 6]>,
+    /// The inputs changed since they were last handed to the simulation.
+    pub command_pending: bool,
     /// FMU time of simulation time 0, s (`fmi2SetupExperiment`'s startTime).
     pub start_time: f64,
     /// Current communication point, s.
@@ -35,7 +35,7 @@ impl Default for Model {
             state: State::Instantiated,
             params: Parameters::default(),
             inputs: [0.0; 6],
-            commanded: None,
+            command_pending: true,
             start_time: 0.0,
             time: 0.0,
             last_successful_time: 0.0,
@@ -120,7 +120,7 @@ mod tests {
         Model {
             state: State::StepComplete,
             inputs: [0.2; 6],
-            commanded: Some([0.2; 6]),
+            command_pending: false,
             time: 0.0175,
             last_successful_time: 0.0175,
             sim: Some(sim),

@@ -1,0 +1,78 @@
+"""The binary's C ABI is the standard's (a C program built against fmpy's copy of
+fmi2Functions.h links and runs), and instances and FMU states do not leak memory
+(valgrind: 1000 instantiate/free cycles and a run with state get/set/serialize)."""
+
+import os
+import pathlib
+import shutil
+import subprocess
+
+import fmpy
+import pytest
+
+HERE = pathlib.Path(__file__).parent
+HEADERS = pathlib.Path(fmpy.__file__).parent / "c-code"
+
+
+def require(tool):
+    path = shutil.which(tool)
+    if path is None:
+        if os.environ.get("CI"):
+            pytest.fail(f"{tool} is required in CI (.ci/run installs it)")
+        pytest.skip(f"{tool} not installed")
+    return path
+
+
+@pytest.fixture(scope="module")
+def program(unzipdir, vr, tmp_path_factory):
+    gcc = require("gcc")
+    assert (HEADERS / "fmi2Functions.h").is_file()
+    bindir = pathlib.Path(unzipdir, "binaries", "linux64")
+    exe = tmp_path_factory.mktemp("abi") / "abi_check"
+    defines = [f"-DVR_DT={vr['dt']}", f"-DVR_X={vr['x']}", f"-DVR_WAKE={vr['wake_vortices']}",
+               f"-DVR_JOINT1={vr['joint_angle[1]']}"]
+    for i in range(2, 7):
+        assert vr[f"joint_angle[{i}]"] == vr["joint_angle[1]"] + i - 1
+    subprocess.run([gcc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-g", *defines,
+                    f"-I{HEADERS}", str(HERE / "native" / "abi_check.c"), "-o", str(exe),
+                    f"-L{bindir}", "-l:BioFish.so", f"-Wl,-rpath,{bindir}", "-lm"],
+                   check=True)
+    return exe
+
+
+@pytest.fixture(scope="module")
+def args(md, unzipdir):
+    return [md.guid, pathlib.Path(unzipdir, "resources").as_uri()]
+
+
+def test_c_program_links_against_the_standard_header_and_runs(program, args):
+    out = subprocess.run([program, *args, "run", "1"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("default 2.0: t = 1,"), out.stdout
+
+
+def test_exports_only_the_fmi2_api(unzipdir):
+    nm = require("nm")
+    out = subprocess.run([nm, "-D", "--defined-only", f"{unzipdir}/binaries/linux64/BioFish.so"],
+                         capture_output=True, text=True, check=True).stdout
+    symbols = {line.split()[-1] for line in out.splitlines() if " T " in line}
+    fmi = {s for s in symbols if s.startswith("fmi2")}
+    assert len(fmi) == 34, sorted(fmi)
+    assert "fmi2DoStep" in fmi and "fmi2DeSerializeFMUstate" in fmi
+
+
+def valgrind(program, *argv):
+    vg = require("valgrind")
+    out = subprocess.run([vg, "--leak-check=full", "--errors-for-leak-kinds=definite",
+                          "--error-exitcode=99", "--quiet", program, *argv],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-4000:]
+    return out
+
+
+def test_thousand_instantiate_free_cycles_do_not_leak(program, args):
+    valgrind(program, *args, "cycles", "1000")
+
+
+def test_run_with_state_get_set_serialize_does_not_leak(program, args):
+    valgrind(program, *args, "run", "2")
