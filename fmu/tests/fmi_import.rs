@@ -1,0 +1,144 @@
+//! The packaged BioFish.fmu runs in an independent Rust importer (the `fmi` crate): a
+//! spine wave moves the vehicle at its initial speed order, and a serialized state
+//! continues bit-identically in a second instance.
+
+use std::path::PathBuf;
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::{FmiImport, FmiStatus};
+
+/// The packaged FMU, or `None` (with a note) outside the project's test command.
+/// `cargo xtask test` sets BIOFISH_REQUIRE_FMU, so there a missing FMU fails.
+fn packaged_fmu() -> Option<PathBuf> {
+    let path = std::env::var_os("BIOFISH_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu/BioFish.fmu")
+        });
+    if path.is_file() {
+        return Some(path);
+    }
+    let required =
+        std::env::var_os("BIOFISH_REQUIRE_FMU").is_some() || std::env::var_os("CI").is_some();
+    assert!(
+        !required,
+        "{} is missing: run `cargo xtask fmu`",
+        path.display()
+    );
+    eprintln!(
+        "note: {} not built (`cargo xtask fmu`); importer test not run",
+        path.display()
+    );
+    None
+}
+
+fn vr(import: &Fmi2Import, name: &str) -> u32 {
+    import
+        .model_description()
+        .model_variable_by_name(name)
+        .unwrap()
+        .value_reference
+}
+
+fn wave(t: f64) -> [f64; 6] {
+    std::array::from_fn(|i| 0.2 * (2.0 * std::f64::consts::PI * t - 0.6 * (i as f64 + 1.0)).sin())
+}
+
+struct Refs {
+    joints: Vec<u32>,
+    outputs: Vec<u32>,
+}
+
+fn refs(import: &Fmi2Import) -> Refs {
+    let outputs = [
+        "x",
+        "y",
+        "theta",
+        "u",
+        "v",
+        "omega",
+        "speed",
+        "power",
+        "tail_root_angle",
+    ]
+    .iter()
+    .map(|n| vr(import, n))
+    .collect();
+    Refs {
+        joints: (1..=6)
+            .map(|i| vr(import, &format!("joint_angle[{i}]")))
+            .collect(),
+        outputs,
+    }
+}
+
+fn start(import: &Fmi2Import, name: &str) -> InstanceCS {
+    let mut inst = import.instantiate_cs(name, false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.set_real(&[vr(import, "dt")], &[0.01]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst
+}
+
+fn step(inst: &mut InstanceCS, r: &Refs, t: f64, h: f64) -> Vec<f64> {
+    inst.set_real(&r.joints, &wave(t)).unwrap();
+    inst.do_step(t, h, true).unwrap();
+    let mut out = vec![0.0; r.outputs.len()];
+    inst.get_real(&r.outputs, &mut out).unwrap();
+    out
+}
+
+#[test]
+fn packaged_fmu_matches_this_source_and_swims_under_the_fmi_crate() {
+    let Some(path) = packaged_fmu() else { return };
+    let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
+    assert_eq!(
+        import.model_description().guid,
+        biofish_fmu::model_description::guid(),
+        "{} was built from another variable table: rebuild it with `cargo xtask fmu`",
+        path.display()
+    );
+    let r = refs(&import);
+    let mut inst = start(&import, "fmi-crate");
+    let (h, n) = (0.05, 40);
+    let mut first = Vec::new();
+    let mut last = Vec::new();
+    for k in 0..n {
+        last = step(&mut inst, &r, k as f64 * h, h);
+        if k == 0 {
+            first = last.clone();
+        }
+        assert!(last.iter().all(|x| x.is_finite()), "step {k}: {last:?}");
+    }
+    // 2 s after a start at 1.14 m/s the centre of mass has moved on the order of
+    // metres; 0.5 m leaves room for the fluid's deceleration.
+    let travelled = (last[0] - first[0]).hypot(last[1] - first[1]);
+    assert!(travelled > 0.5, "travelled {travelled} m");
+    assert_eq!(inst.last_successful_time().unwrap(), n as f64 * h);
+    inst.terminate().unwrap();
+}
+
+#[test]
+fn serialized_state_continues_identically_in_a_second_instance() {
+    let Some(path) = packaged_fmu() else { return };
+    let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
+    let r = refs(&import);
+    let mut a = start(&import, "a");
+    let h = 0.05;
+    for k in 0..10 {
+        step(&mut a, &r, k as f64 * h, h);
+    }
+    let state = a.get_fmu_state().unwrap();
+    let bytes = a.serialize_fmu_state(&state).unwrap();
+    let mut b = import.instantiate_cs("b", false, false).unwrap();
+    let copy = b.deserialize_fmu_state(&bytes).unwrap();
+    b.set_fmu_state(&copy).ok().unwrap();
+    for k in 10..20 {
+        let t = k as f64 * h;
+        let (xa, xb) = (step(&mut a, &r, t, h), step(&mut b, &r, t, h));
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&xa), bits(&xb), "step {k}");
+    }
+}
