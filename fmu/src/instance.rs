@@ -247,9 +247,13 @@ impl Instance {
         )
     }
 
-    /// Outputs are computed from the simulation, built on first read.
-    fn needs_sim(vars: &[&Variable]) -> bool {
-        vars.iter().any(|v| v.is_output())
+    /// The variables to read; outputs need the simulation, built on first read.
+    fn readable(&mut self, f: Function, vrs: &[u32]) -> Result<Vec<&'static Variable>, Status> {
+        let vars = self.lookup(f, vrs)?;
+        if vars.iter().any(|v| v.is_output()) {
+            self.ensure_sim(f.c_name())?;
+        }
+        Ok(vars)
     }
 
     fn lookup(&mut self, f: Function, vrs: &[u32]) -> Result<Vec<&'static Variable>, Status> {
@@ -258,15 +262,10 @@ impl Instance {
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
         let f = Function::GetReal;
-        let vars = match self.lookup(f, vrs) {
+        let vars = match self.readable(f, vrs) {
             Ok(v) => v,
             Err(s) => return s,
         };
-        if Self::needs_sim(&vars) {
-            if let Err(s) = self.ensure_sim(f.c_name()) {
-                return s;
-            }
-        }
         for (v, slot) in vars.iter().zip(values.iter_mut()) {
             *slot = match v.access {
                 Access::JointAngle(i) => self.model.inputs[i],
@@ -283,15 +282,10 @@ impl Instance {
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
         let f = Function::GetInteger;
-        let vars = match self.lookup(f, vrs) {
+        let vars = match self.readable(f, vrs) {
             Ok(v) => v,
             Err(s) => return s,
         };
-        if Self::needs_sim(&vars) {
-            if let Err(s) = self.ensure_sim(f.c_name()) {
-                return s;
-            }
-        }
         for (v, slot) in vars.iter().zip(values.iter_mut()) {
             *slot = match v.access {
                 Access::IntegerOutput(get) => match &self.model.sim {
@@ -307,15 +301,9 @@ impl Instance {
         Status::Ok
     }
 
+    /// `fmi2GetBoolean`: the table has no Boolean variable, so any reference is an error.
     pub fn get_boolean(&mut self, vrs: &[u32]) -> Status {
-        // The table has no Boolean variable: any reference is an error.
-        match vrs.first() {
-            None => Status::Ok,
-            Some(&vr) => match self.variable(Function::GetBoolean, vr) {
-                Ok(v) => self.wrong_type(Function::GetBoolean, v),
-                Err(s) => s,
-            },
-        }
+        self.no_booleans(Function::GetBoolean, vrs)
     }
 
     /// `fmi2GetString`: the strings stay valid until the next call.
@@ -442,11 +430,12 @@ impl Instance {
         self.commit_params(f, params)
     }
 
+    /// `fmi2SetBoolean`: as [`get_boolean`](Self::get_boolean).
     pub fn set_boolean(&mut self, vrs: &[u32]) -> Status {
-        self.get_boolean_like(Function::SetBoolean, vrs)
+        self.no_booleans(Function::SetBoolean, vrs)
     }
 
-    fn get_boolean_like(&mut self, f: Function, vrs: &[u32]) -> Status {
+    fn no_booleans(&mut self, f: Function, vrs: &[u32]) -> Status {
         match vrs.first() {
             None => Status::Ok,
             Some(&vr) => match self.variable(f, vr) {

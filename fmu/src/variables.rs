@@ -164,87 +164,17 @@ pub fn format_real(x: f64) -> String {
     s.strip_suffix(".0").map(str::to_owned).unwrap_or(s)
 }
 
-const fn input(name: &'static str, index: usize, description: &'static str) -> Variable {
-    Variable {
-        name,
-        unit: "rad",
-        description,
-        access: Access::JointAngle(index),
-    }
-}
-const fn out(
+const fn var(
     name: &'static str,
     unit: &'static str,
     description: &'static str,
-    f: RealOut,
+    access: Access,
 ) -> Variable {
     Variable {
         name,
         unit,
         description,
-        access: Access::RealOutput(f),
-    }
-}
-const fn int_out(name: &'static str, description: &'static str, f: IntOut) -> Variable {
-    Variable {
-        name,
-        unit: "",
-        description,
-        access: Access::IntegerOutput(f),
-    }
-}
-const fn par(
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-    get: RealGet,
-    set: RealSet,
-) -> Variable {
-    Variable {
-        name,
-        unit,
-        description,
-        access: Access::RealParameter(get, set),
-    }
-}
-const fn int_par(
-    name: &'static str,
-    description: &'static str,
-    get: IntGet,
-    set: IntSet,
-) -> Variable {
-    Variable {
-        name,
-        unit: "",
-        description,
-        access: Access::IntegerParameter(get, set),
-    }
-}
-const fn enum_par(
-    name: &'static str,
-    ty: &'static EnumType,
-    description: &'static str,
-    get: IntGet,
-    set: IntSet,
-) -> Variable {
-    Variable {
-        name,
-        unit: "",
-        description,
-        access: Access::EnumParameter(ty, get, set),
-    }
-}
-const fn str_par(
-    name: &'static str,
-    description: &'static str,
-    get: StrGet,
-    set: StrSet,
-) -> Variable {
-    Variable {
-        name,
-        unit: "",
-        description,
-        access: Access::StringParameter(get, set),
+        access,
     }
 }
 
@@ -252,67 +182,72 @@ fn count(n: usize) -> i32 {
     i32::try_from(n).unwrap_or(i32::MAX)
 }
 
+use Access::{
+    EnumParameter, IntegerOutput, IntegerParameter, JointAngle, RealOutput, RealParameter,
+    StringParameter,
+};
+
 /// Every variable; its position is its value reference.
 #[rustfmt::skip]
 pub static VARIABLES: &[Variable] = &[
-    input("joint_angle[1]", 0, "Setpoint of relative joint angle q1 (servo-followed, SpineCommand::JointAngles)"),
-    input("joint_angle[2]", 1, "Setpoint of relative joint angle q2"),
-    input("joint_angle[3]", 2, "Setpoint of relative joint angle q3"),
-    input("joint_angle[4]", 3, "Setpoint of relative joint angle q4"),
-    input("joint_angle[5]", 4, "Setpoint of relative joint angle q5"),
-    input("joint_angle[6]", 5, "Setpoint of relative joint angle q6"),
-    out("x", "m", "Centre of mass, inertial x", |o| o.x),
-    out("y", "m", "Centre of mass, inertial y", |o| o.y),
-    out("theta", "rad", "Body pitch (heading) in the inertial frame", |o| o.theta),
-    out("u", "m/s", "Centre-of-mass velocity along the body axis (forward)", |o| o.u),
-    out("v", "m/s", "Centre-of-mass velocity across the body axis (to port)", |o| o.v),
-    out("omega", "rad/s", "Body yaw rate", |o| o.omega),
-    out("speed", "m/s", "Centre-of-mass speed", |o| o.speed),
-    out("joint_torque[1]", "N.m", "Actuated joint torque Q1", |o| o.joint_torques[0]),
-    out("joint_torque[2]", "N.m", "Actuated joint torque Q2", |o| o.joint_torques[1]),
-    out("joint_torque[3]", "N.m", "Actuated joint torque Q3", |o| o.joint_torques[2]),
-    out("joint_torque[4]", "N.m", "Actuated joint torque Q4", |o| o.joint_torques[3]),
-    out("joint_torque[5]", "N.m", "Actuated joint torque Q5", |o| o.joint_torques[4]),
-    out("joint_torque[6]", "N.m", "Actuated joint torque Q6", |o| o.joint_torques[5]),
-    out("tail_angle[1]", "rad", "Passive tail joint angle q7", |o| o.tail_angles[0]),
-    out("tail_angle[2]", "rad", "Passive tail joint angle q8", |o| o.tail_angles[1]),
-    out("tail_angle[3]", "rad", "Passive tail joint angle q9", |o| o.tail_angles[2]),
-    out("tail_angle[4]", "rad", "Passive tail joint angle q10", |o| o.tail_angles[3]),
-    out("tail_angle[5]", "rad", "Passive tail joint angle q11", |o| o.tail_angles[4]),
-    out("tail_angle[6]", "rad", "Passive tail joint angle q12", |o| o.tail_angles[5]),
-    out("tail_angle[7]", "rad", "Passive tail joint angle q13", |o| o.tail_angles[6]),
-    out("tail_angle[8]", "rad", "Passive tail joint angle q14", |o| o.tail_angles[7]),
-    out("tail_angle[9]", "rad", "Passive tail joint angle q15", |o| o.tail_angles[8]),
-    out("tail_angle[10]", "rad", "Passive tail joint angle q16", |o| o.tail_angles[9]),
-    out("force_x", "N", "Total fluid force, inertial x", |o| o.force_x),
-    out("force_y", "N", "Total fluid force, inertial y", |o| o.force_y),
-    out("moment", "N.m", "Fluid moment about the centre of mass", |o| o.moment),
-    out("power", "W", "Actuator power, sum of Q_i dq_i/dt", |o| o.power),
-    int_out("wake_vortices", "Number of free vortices in the wake", |o| count(o.n_wake)),
-    out("cross_track_error", "m", "Mission: distance from the current leg (0 without a mission)", |_| 0.0),
-    int_out("waypoint_index", "Mission: index of the current waypoint (0 without a mission)", |_| 0),
-    out("tail_root_angle", "rad", "Tail-root deflection theta_6 against the body frame", |o| o.tail_root),
-    out("energy", "J", "Actuator energy spent so far", |o| o.energy),
-    par("mass", "kg", "Vehicle mass", |p| p.config.mass, |p, v| p.config.mass = v),
-    par("inertia", "kg.m2", "Yaw inertia about the centre of mass", |p| p.config.inertia, |p, v| p.config.inertia = v),
-    par("com_fraction", "", "Centre of mass behind the leading edge, fraction of chord", |p| p.config.com_fraction, |p, v| p.config.com_fraction = v),
-    par("chord", "m", "Body length", |p| p.config.chord, |p, v| p.config.chord = v),
-    par("span", "m", "Span turning 2-D loads per unit span into forces", |p| p.config.span, |p, v| p.config.span = v),
-    par("fluid_density", "kg/m3", "Fluid density", |p| p.config.fluid_density, |p, v| p.config.fluid_density = v),
-    int_par("panels", "Number of surface panels (at least 16)", |p| count(p.config.panels), |p, v| p.config.panels = usize::try_from(v).unwrap_or(0)),
-    par("dt", "s", "Internal time step", |p| p.config.dt, |p, v| p.config.dt = v),
-    par("tail_stiffness", "N.m/rad", "Torsional stiffness of each tail joint", |p| p.config.tail_stiffness, |p, v| p.config.tail_stiffness = v),
-    par("tail_damping", "N.m.s/rad", "Torsional damping of each tail joint", |p| p.config.tail_damping, |p, v| p.config.tail_damping = v),
-    par("initial_speed", "m/s", "Initial forward speed", |p| p.config.initial_speed, |p, v| p.config.initial_speed = v),
-    par("initial_heading", "rad", "Initial heading (body pitch)", |p| p.config.initial_heading, |p, v| p.config.initial_heading = v),
-    par("initial_x", "m", "Initial leading-edge x", |p| p.config.initial_x, |p, v| p.config.initial_x = v),
-    par("initial_y", "m", "Initial leading-edge y", |p| p.config.initial_y, |p, v| p.config.initial_y = v),
-    enum_par("drag_model", &DRAG_MODEL, "Skin-friction model", |p| p.drag_model, |p, v| p.drag_model = v),
-    par("drag_form_factor", "", "ITTC-57 form factor (drag_model = ittc57)", |p| p.drag_form_factor, |p, v| p.drag_form_factor = v),
-    par("drag_kinematic_viscosity", "m2/s", "Kinematic viscosity (drag_model = ittc57)", |p| p.drag_kinematic_viscosity, |p, v| p.drag_kinematic_viscosity = v),
-    enum_par("coupling", &COUPLING_SCHEME, "Fluid-structure coupling scheme", |p| p.coupling, |p, v| p.coupling = v),
-    par("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", |p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v),
-    str_par("mission_script", "Lua mission script under resources/ (\"\" for none)", |p| &p.mission_script, |p, v| p.mission_script = v.to_owned()),
+    var("joint_angle[1]", "rad", "Setpoint of relative joint angle q1 (servo-followed, SpineCommand::JointAngles)", JointAngle(0)),
+    var("joint_angle[2]", "rad", "Setpoint of relative joint angle q2", JointAngle(1)),
+    var("joint_angle[3]", "rad", "Setpoint of relative joint angle q3", JointAngle(2)),
+    var("joint_angle[4]", "rad", "Setpoint of relative joint angle q4", JointAngle(3)),
+    var("joint_angle[5]", "rad", "Setpoint of relative joint angle q5", JointAngle(4)),
+    var("joint_angle[6]", "rad", "Setpoint of relative joint angle q6", JointAngle(5)),
+    var("x", "m", "Centre of mass, inertial x", RealOutput(|o| o.x)),
+    var("y", "m", "Centre of mass, inertial y", RealOutput(|o| o.y)),
+    var("theta", "rad", "Body pitch (heading) in the inertial frame", RealOutput(|o| o.theta)),
+    var("u", "m/s", "Centre-of-mass velocity along the body axis (forward)", RealOutput(|o| o.u)),
+    var("v", "m/s", "Centre-of-mass velocity across the body axis (to port)", RealOutput(|o| o.v)),
+    var("omega", "rad/s", "Body yaw rate", RealOutput(|o| o.omega)),
+    var("speed", "m/s", "Centre-of-mass speed", RealOutput(|o| o.speed)),
+    var("joint_torque[1]", "N.m", "Actuated joint torque Q1", RealOutput(|o| o.joint_torques[0])),
+    var("joint_torque[2]", "N.m", "Actuated joint torque Q2", RealOutput(|o| o.joint_torques[1])),
+    var("joint_torque[3]", "N.m", "Actuated joint torque Q3", RealOutput(|o| o.joint_torques[2])),
+    var("joint_torque[4]", "N.m", "Actuated joint torque Q4", RealOutput(|o| o.joint_torques[3])),
+    var("joint_torque[5]", "N.m", "Actuated joint torque Q5", RealOutput(|o| o.joint_torques[4])),
+    var("joint_torque[6]", "N.m", "Actuated joint torque Q6", RealOutput(|o| o.joint_torques[5])),
+    var("tail_angle[1]", "rad", "Passive tail joint angle q7", RealOutput(|o| o.tail_angles[0])),
+    var("tail_angle[2]", "rad", "Passive tail joint angle q8", RealOutput(|o| o.tail_angles[1])),
+    var("tail_angle[3]", "rad", "Passive tail joint angle q9", RealOutput(|o| o.tail_angles[2])),
+    var("tail_angle[4]", "rad", "Passive tail joint angle q10", RealOutput(|o| o.tail_angles[3])),
+    var("tail_angle[5]", "rad", "Passive tail joint angle q11", RealOutput(|o| o.tail_angles[4])),
+    var("tail_angle[6]", "rad", "Passive tail joint angle q12", RealOutput(|o| o.tail_angles[5])),
+    var("tail_angle[7]", "rad", "Passive tail joint angle q13", RealOutput(|o| o.tail_angles[6])),
+    var("tail_angle[8]", "rad", "Passive tail joint angle q14", RealOutput(|o| o.tail_angles[7])),
+    var("tail_angle[9]", "rad", "Passive tail joint angle q15", RealOutput(|o| o.tail_angles[8])),
+    var("tail_angle[10]", "rad", "Passive tail joint angle q16", RealOutput(|o| o.tail_angles[9])),
+    var("force_x", "N", "Total fluid force, inertial x", RealOutput(|o| o.force_x)),
+    var("force_y", "N", "Total fluid force, inertial y", RealOutput(|o| o.force_y)),
+    var("moment", "N.m", "Fluid moment about the centre of mass", RealOutput(|o| o.moment)),
+    var("power", "W", "Actuator power, sum of Q_i dq_i/dt", RealOutput(|o| o.power)),
+    var("wake_vortices", "", "Number of free vortices in the wake", IntegerOutput(|o| count(o.n_wake))),
+    var("cross_track_error", "m", "Mission: distance from the current leg (0 without a mission)", RealOutput(|_| 0.0)),
+    var("waypoint_index", "", "Mission: index of the current waypoint (0 without a mission)", IntegerOutput(|_| 0)),
+    var("tail_root_angle", "rad", "Tail-root deflection theta_6 against the body frame", RealOutput(|o| o.tail_root)),
+    var("energy", "J", "Actuator energy spent so far", RealOutput(|o| o.energy)),
+    var("mass", "kg", "Vehicle mass", RealParameter(|p| p.config.mass, |p, v| p.config.mass = v)),
+    var("inertia", "kg.m2", "Yaw inertia about the centre of mass", RealParameter(|p| p.config.inertia, |p, v| p.config.inertia = v)),
+    var("com_fraction", "", "Centre of mass behind the leading edge, fraction of chord", RealParameter(|p| p.config.com_fraction, |p, v| p.config.com_fraction = v)),
+    var("chord", "m", "Body length", RealParameter(|p| p.config.chord, |p, v| p.config.chord = v)),
+    var("span", "m", "Span turning 2-D loads per unit span into forces", RealParameter(|p| p.config.span, |p, v| p.config.span = v)),
+    var("fluid_density", "kg/m3", "Fluid density", RealParameter(|p| p.config.fluid_density, |p, v| p.config.fluid_density = v)),
+    var("panels", "", "Number of surface panels (at least 16)", IntegerParameter(|p| count(p.config.panels), |p, v| p.config.panels = usize::try_from(v).unwrap_or(0))),
+    var("dt", "s", "Internal time step", RealParameter(|p| p.config.dt, |p, v| p.config.dt = v)),
+    var("tail_stiffness", "N.m/rad", "Torsional stiffness of each tail joint", RealParameter(|p| p.config.tail_stiffness, |p, v| p.config.tail_stiffness = v)),
+    var("tail_damping", "N.m.s/rad", "Torsional damping of each tail joint", RealParameter(|p| p.config.tail_damping, |p, v| p.config.tail_damping = v)),
+    var("initial_speed", "m/s", "Initial forward speed", RealParameter(|p| p.config.initial_speed, |p, v| p.config.initial_speed = v)),
+    var("initial_heading", "rad", "Initial heading (body pitch)", RealParameter(|p| p.config.initial_heading, |p, v| p.config.initial_heading = v)),
+    var("initial_x", "m", "Initial leading-edge x", RealParameter(|p| p.config.initial_x, |p, v| p.config.initial_x = v)),
+    var("initial_y", "m", "Initial leading-edge y", RealParameter(|p| p.config.initial_y, |p, v| p.config.initial_y = v)),
+    var("drag_model", "", "Skin-friction model", EnumParameter(&DRAG_MODEL, |p| p.drag_model, |p, v| p.drag_model = v)),
+    var("drag_form_factor", "", "ITTC-57 form factor (drag_model = ittc57)", RealParameter(|p| p.drag_form_factor, |p, v| p.drag_form_factor = v)),
+    var("drag_kinematic_viscosity", "m2/s", "Kinematic viscosity (drag_model = ittc57)", RealParameter(|p| p.drag_kinematic_viscosity, |p, v| p.drag_kinematic_viscosity = v)),
+    var("coupling", "", "Fluid-structure coupling scheme", EnumParameter(&COUPLING_SCHEME, |p| p.coupling, |p, v| p.coupling = v)),
+    var("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", RealParameter(|p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v)),
+    var("mission_script", "", "Lua mission script under resources/ (\"\" for none)", StringParameter(|p| &p.mission_script, |p, v| p.mission_script = v.to_owned())),
 ];
 
 /// The variable of a value reference.

@@ -184,3 +184,60 @@ pub fn logger(functions: &Fmi2CallbackFunctions, name: Option<&str>, logging_on:
 fn to_c(s: &str) -> CString {
     CString::new(s.replace('\0', "")).unwrap_or_default()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::instance::InstantiateArgs;
+    use crate::model_description::guid;
+    use crate::state::State;
+
+    fn component() -> Fmi2Component {
+        let guid = guid();
+        let args = InstantiateArgs {
+            name: Some("test"),
+            fmu_type: 1,
+            guid: Some(&guid),
+            resource_location: None,
+        };
+        match Instance::instantiate(args, Logger::silent()) {
+            Some(inst) => into_component(inst),
+            None => panic!("instantiation failed"),
+        }
+    }
+
+    #[test]
+    fn a_panic_inside_a_call_becomes_fmi2error_and_the_error_state() {
+        let c = component();
+        // SAFETY: `c` is live until freed below.
+        let status = unsafe {
+            with_instance(c, Function::SetupExperiment, |_| {
+                panic!("deliberate test panic")
+            })
+        };
+        assert_eq!(status, Status::Error as Fmi2Status);
+        // SAFETY: as above.
+        let state = unsafe { instance(c) }.map(|i| i.state());
+        assert_eq!(state, Some(State::Error));
+        // The instance can still be reset and freed.
+        // SAFETY: as above.
+        let status = unsafe { with_instance(c, Function::Reset, Instance::reset) };
+        assert_eq!(status, Status::Ok as Fmi2Status);
+        // SAFETY: `c` came from into_component and is not used afterwards.
+        unsafe { free_component(c) };
+    }
+
+    #[test]
+    fn null_instance_and_illegal_calls_are_errors() {
+        // SAFETY: null is allowed.
+        let status =
+            unsafe { with_instance(std::ptr::null_mut(), Function::DoStep, |_| Status::Ok) };
+        assert_eq!(status, Status::Error as Fmi2Status);
+        let c = component();
+        // SAFETY: `c` is live until freed below.
+        let status = unsafe { with_instance(c, Function::DoStep, |_| Status::Ok) };
+        assert_eq!(status, Status::Error as Fmi2Status);
+        // SAFETY: `c` came from into_component and is not used afterwards.
+        unsafe { free_component(c) };
+    }
+}

@@ -15,12 +15,12 @@ use crate::Status;
 
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-    c"default".as_ptr()
+    guard(c"default".as_ptr(), || c"default".as_ptr())
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
-    c"2.0".as_ptr()
+    guard(c"2.0".as_ptr(), || c"2.0".as_ptr())
 }
 
 #[no_mangle]
@@ -39,7 +39,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         for &p in ptrs {
             match string(p) {
                 Some(Ok(s)) => names.push(s),
-                _ => return null_argument(inst, f, "categories[i]"),
+                Some(Err(_)) => {
+                    return inst.fail(
+                        Status::Error,
+                        "fmi2SetDebugLogging: a category name is not UTF-8",
+                    )
+                }
+                None => return null_argument(inst, f, "categories[i]"),
             }
         }
         inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
@@ -162,33 +168,55 @@ unsafe fn arrays_mut<'a, T>(
     Ok((vrs, values))
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2Real,
-) -> Fmi2Status {
-    let f = Function::GetReal;
-    with_instance(c, f, |inst| match arrays_mut(inst, f, vr, nvr, value) {
-        Ok((vrs, values)) => inst.get_real(vrs, values),
-        Err(s) => s,
-    })
+/// An exported `fmi2Get*`/`fmi2Set*` whose values map one to one onto an
+/// [`Instance`] method taking `(&[u32], &[T])` (with [`arrays`]) or
+/// `(&[u32], &mut [T])` (with [`arrays_mut`]).
+macro_rules! value_access {
+    ($name:ident, $value:ty, $f:expr, $arrays:ident, $method:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: $value,
+        ) -> Fmi2Status {
+            let f = $f;
+            with_instance(c, f, |inst| match $arrays(inst, f, vr, nvr, value) {
+                Ok((vrs, values)) => inst.$method(vrs, values),
+                Err(s) => s,
+            })
+        }
+    };
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2Integer,
-) -> Fmi2Status {
-    let f = Function::GetInteger;
-    with_instance(c, f, |inst| match arrays_mut(inst, f, vr, nvr, value) {
-        Ok((vrs, values)) => inst.get_integer(vrs, values),
-        Err(s) => s,
-    })
-}
+value_access!(
+    fmi2GetReal,
+    *mut Fmi2Real,
+    Function::GetReal,
+    arrays_mut,
+    get_real
+);
+value_access!(
+    fmi2GetInteger,
+    *mut Fmi2Integer,
+    Function::GetInteger,
+    arrays_mut,
+    get_integer
+);
+value_access!(
+    fmi2SetReal,
+    *const Fmi2Real,
+    Function::SetReal,
+    arrays,
+    set_real
+);
+value_access!(
+    fmi2SetInteger,
+    *const Fmi2Integer,
+    Function::SetInteger,
+    arrays,
+    set_integer
+);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(
@@ -222,34 +250,6 @@ pub unsafe extern "C" fn fmi2GetString(
             }
             Err(s) => s,
         },
-        Err(s) => s,
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2Real,
-) -> Fmi2Status {
-    let f = Function::SetReal;
-    with_instance(c, f, |inst| match arrays(inst, f, vr, nvr, value) {
-        Ok((vrs, values)) => inst.set_real(vrs, values),
-        Err(s) => s,
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2Integer,
-) -> Fmi2Status {
-    let f = Function::SetInteger;
-    with_instance(c, f, |inst| match arrays(inst, f, vr, nvr, value) {
-        Ok((vrs, values)) => inst.set_integer(vrs, values),
         Err(s) => s,
     })
 }
