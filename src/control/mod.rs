@@ -1,1 +1,11 @@
 //! Maneuvers (Eq. 1 ramps, C-start), guidance laws and networks.
+
+mod circle;
+mod ramp;
+mod schedule;
+mod spine;
+
+pub use circle::fit_circle;
+pub use ramp::{fifth_order_ramp, QuinticSegment};
+pub use schedule::{AngleProfile, SpineSchedule, FAST_START_LIMIT_DEG, NAVIGATION_LIMIT_DEG};
+pub use spine::{SpineShape, SpineState};

@@ -1,4 +1,10 @@
 //! Results files (CSV, JSON), plots and configuration files.
 
+mod csv;
 mod error;
+pub mod plot;
+mod trajectory;
+
+pub use csv::CsvWriter;
 pub use error::IoError;
+pub use trajectory::{outputs_header, outputs_row, TrajectoryWriter};
