@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{fdeb6d71-0d91-7fc1-ead7-e88a884590d8}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{49db2811-0e2f-0be5-15b3-99332a7ed934}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -59,6 +59,15 @@
       <Enumeration>
         <Item name="added_mass_implicit" value="1" description="Added mass solved with the structure (stable for any mass ratio)"/>
         <Item name="explicit" value="2" description="Explicit staggered scheme: loads lag one step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Integrator" description="Time integrator of the structure">
+      <Enumeration>
+        <Item name="explicit_euler" value="1" description="Explicit Euler"/>
+        <Item name="semi_implicit_euler" value="2" description="Semi-implicit (symplectic) Euler"/>
+        <Item name="heun" value="3" description="Heun&apos;s second-order method"/>
+        <Item name="rk4" value="4" description="Classical fourth-order Runge-Kutta"/>
+        <Item name="linearly_implicit_midpoint" value="5" description="Linearly implicit midpoint rule: stiff tail springs implicit"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -211,10 +220,10 @@
       <Real unit="s" start="0.0025"/>
     </ScalarVariable>
     <ScalarVariable name="tail_stiffness" valueReference="46" description="Torsional stiffness of each tail joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="2"/>
+      <Real unit="N.m/rad" start="80"/>
     </ScalarVariable>
     <ScalarVariable name="tail_damping" valueReference="47" description="Torsional damping of each tail joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.05"/>
+      <Real unit="N.m.s/rad" start="2.6"/>
     </ScalarVariable>
     <ScalarVariable name="initial_speed" valueReference="48" description="Initial forward speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="1.14"/>
@@ -245,6 +254,9 @@
     </ScalarVariable>
     <ScalarVariable name="mission_script" valueReference="57" description="Lua mission script under resources/ (&quot;&quot; for none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Integrator" start="5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

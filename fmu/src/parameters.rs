@@ -2,6 +2,7 @@
 //! (the drag model's enumeration and its coefficients) and the mission script.
 
 use biofish::coupling::{CouplingScheme, DragModel, SimConfig};
+use biofish::dynamics::Integrator;
 use serde::{Deserialize, Serialize};
 
 /// Enumeration value of `drag_model`.
@@ -10,6 +11,14 @@ pub const DRAG_ITTC57: i32 = 2;
 /// Enumeration value of `coupling`.
 pub const COUPLING_ADDED_MASS_IMPLICIT: i32 = 1;
 pub const COUPLING_EXPLICIT: i32 = 2;
+/// Enumeration values of `integrator`, in the order of [`INTEGRATORS`] (from 1).
+pub const INTEGRATORS: [Integrator; 5] = [
+    Integrator::ExplicitEuler,
+    Integrator::SemiImplicitEuler,
+    Integrator::Heun,
+    Integrator::Rk4,
+    Integrator::LinearlyImplicitMidpoint,
+];
 
 /// Every parameter value of one instance.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -22,6 +31,8 @@ pub struct Parameters {
     /// Kinematic viscosity, m²/s (used when `drag_model` = ittc57).
     pub drag_kinematic_viscosity: f64,
     pub coupling: i32,
+    /// Structural time integrator: position in [`INTEGRATORS`] plus one.
+    pub integrator: i32,
     /// Lua mission script in the FMU's resources; "" for none.
     pub mission_script: String,
 }
@@ -40,12 +51,17 @@ impl Default for Parameters {
             CouplingScheme::AddedMassImplicit => COUPLING_ADDED_MASS_IMPLICIT,
             CouplingScheme::Explicit => COUPLING_EXPLICIT,
         };
+        let integrator = INTEGRATORS
+            .iter()
+            .position(|&i| i == config.integrator)
+            .map_or(0, |i| i as i32 + 1);
         Self {
             config,
             drag_model,
             drag_form_factor,
             drag_kinematic_viscosity,
             coupling,
+            integrator,
             mission_script: String::new(),
         }
     }
@@ -76,6 +92,16 @@ impl Parameters {
                 ))
             }
         };
+        config.integrator = usize::try_from(self.integrator - 1)
+            .ok()
+            .and_then(|i| INTEGRATORS.get(i).copied())
+            .ok_or_else(|| {
+                format!(
+                    "invalid parameter `integrator` = {}: must be 1 to {}",
+                    self.integrator,
+                    INTEGRATORS.len()
+                )
+            })?;
         // The drag coefficients are checked even while unused, so that a bad
         // value is reported when it is set, not when the model is switched.
         if !(self.drag_form_factor.is_finite() && self.drag_form_factor >= 1.0) {

@@ -43,8 +43,24 @@ pub static COUPLING_SCHEME: EnumType = EnumType {
     ],
 };
 
+/// Items in the order of `parameters::INTEGRATORS`.
+pub static INTEGRATOR: EnumType = EnumType {
+    name: "Integrator",
+    description: "Time integrator of the structure",
+    items: &[
+        ("explicit_euler", "Explicit Euler"),
+        ("semi_implicit_euler", "Semi-implicit (symplectic) Euler"),
+        ("heun", "Heun's second-order method"),
+        ("rk4", "Classical fourth-order Runge-Kutta"),
+        (
+            "linearly_implicit_midpoint",
+            "Linearly implicit midpoint rule: stiff tail springs implicit",
+        ),
+    ],
+};
+
 /// The enumeration types the table uses.
-pub static ENUM_TYPES: [&EnumType; 2] = [&DRAG_MODEL, &COUPLING_SCHEME];
+pub static ENUM_TYPES: [&EnumType; 3] = [&DRAG_MODEL, &COUPLING_SCHEME, &INTEGRATOR];
 
 type RealOut = fn(&Outputs) -> f64;
 type IntOut = fn(&Outputs) -> i32;
@@ -248,6 +264,7 @@ pub static VARIABLES: &[Variable] = &[
     var("coupling", "", "Fluid-structure coupling scheme", EnumParameter(&COUPLING_SCHEME, |p| p.coupling, |p, v| p.coupling = v)),
     var("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", RealParameter(|p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v)),
     var("mission_script", "", "Lua mission script under resources/ (\"\" for none)", StringParameter(|p| &p.mission_script, |p, v| p.mission_script = v.to_owned())),
+    var("integrator", "", "Time integrator of the structure", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
 ];
 
 /// The variable of a value reference.
@@ -330,6 +347,20 @@ mod tests {
             })
             .collect();
         assert_eq!(indices, vec![0, 1, 2, 3, 4, 5]);
+    }
+
+    #[test]
+    fn integrator_items_follow_the_parameter_order() {
+        assert_eq!(INTEGRATOR.items.len(), crate::parameters::INTEGRATORS.len());
+        let p = Parameters {
+            integrator: 4,
+            ..Parameters::default()
+        };
+        assert_eq!(
+            p.to_config().unwrap().integrator,
+            biofish::dynamics::Integrator::Rk4
+        );
+        assert_eq!(Parameters::default().integrator, 5);
     }
 
     #[test]

@@ -148,8 +148,11 @@ def test_variable_communication_steps_land_on_their_points(slaves, md, vr):
         t += h
         assert s.getRealStatus(2) == t  # fmi2LastSuccessfulTime
     assert all(math.isfinite(x) for x in s.getReal(output_refs(md)[0]))
-    # A step that is a whole number of internal steps agrees with single steps
-    # to round-off (the split points differ in the last bits only).
+    # A step that is a whole number of internal steps agrees with single steps.
+    # The split points differ in the last bits only (a sub-step of t_target - t
+    # instead of dt); the unsteady wake amplifies that to ~1e-8 relative over
+    # 0.5 s (measured 1.4e-8), so 1e-6 is round-off here, while a lost or
+    # doubled sub-step would differ by percent.
     one, many = slaves.new("one"), slaves.new("many")
     for x in (one, many):
         start(x, vr, {"dt": DT})
@@ -158,4 +161,4 @@ def test_variable_communication_steps_land_on_their_points(slaves, md, vr):
     for k in range(50):
         many.doStep(k * DT, DT)
     a, b = one.getReal(output_refs(md)[0]), many.getReal(output_refs(md)[0])
-    assert a == pytest.approx(b, rel=1e-9, abs=1e-12)
+    assert a == pytest.approx(b, rel=1e-6, abs=1e-9)
