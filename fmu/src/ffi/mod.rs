@@ -5,8 +5,9 @@
 //!   `catch_unwind`), the pointer helpers that turn null or invalid arguments
 //!   into `fmi2Error`, and the bridge from the importer's logger callback to
 //!   the safe [`Logger`](crate::logger::Logger);
-//! - [`exports`]: the exported `fmi2*` functions, each a few lines that convert
-//!   arguments and call a safe [`Instance`](crate::instance::Instance) method.
+//! - [`exports`] (life cycle and values), [`fmu_state`] and [`cosim`] (the step
+//!   and its status): the exported `fmi2*` functions, each a few lines that
+//!   convert arguments and call a safe [`Instance`](crate::instance::Instance) method.
 //!
 //! Safety contract (the FMI standard's): the importer passes pointers that are
 //! null or valid for the sizes it gives, an `fmi2Component` that it got from
@@ -14,5 +15,7 @@
 //! at a time.
 
 mod boundary;
+pub mod cosim;
 pub mod exports;
+pub mod fmu_state;
 pub mod types;

@@ -1,0 +1,261 @@
+//! One FMU instance: the safe Rust behind every `fmi2*` call.
+//!
+//! The FFI layer turns C arguments into Rust values and calls one method here;
+//! each method checks the call sequence ([`Function::allowed`]), does the work,
+//! logs what the importer should know and returns the [`Status`]. The life
+//! cycle and FMU states are here, values in `values`, the step in `step`.
+
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use biofish::coupling::Simulation;
+
+use crate::logger::Logger;
+use crate::model::Model;
+use crate::state::{Function, State};
+use crate::{model_description, uri, Status};
+
+/// An FMU state handed out by `fmi2GetFMUstate`: a full copy of the [`Model`].
+pub struct Snapshot(pub Model);
+
+/// A Co-Simulation slave.
+pub struct Instance {
+    name: String,
+    logger: Logger,
+    resources: Option<PathBuf>,
+    model: Model,
+    /// Storage behind the pointers returned by the last `fmi2GetString`.
+    strings: Vec<CString>,
+}
+
+/// What `fmi2Instantiate` was given, in Rust types.
+pub struct InstantiateArgs<'a> {
+    pub name: Option<&'a str>,
+    /// `fmi2Type`: 0 Model Exchange, 1 Co-Simulation.
+    pub fmu_type: i32,
+    pub guid: Option<&'a str>,
+    pub resource_location: Option<&'a str>,
+}
+
+impl Instance {
+    /// `fmi2Instantiate`. On error the reason has been logged.
+    pub fn instantiate(args: InstantiateArgs, mut logger: Logger) -> Option<Instance> {
+        let name = match args.name {
+            Some(n) if !n.trim().is_empty() => n.to_owned(),
+            _ => {
+                logger.status(
+                    Status::Error,
+                    "fmi2Instantiate: instanceName must be a non-empty string",
+                );
+                return None;
+            }
+        };
+        if args.fmu_type != 1 {
+            logger.status(
+                Status::Error,
+                &format!("fmi2Instantiate: fmuType {} is not supported: BioFish is a Co-Simulation FMU (fmi2CoSimulation = 1)", args.fmu_type),
+            );
+            return None;
+        }
+        let guid = model_description::guid();
+        if args.guid != Some(guid.as_str()) {
+            logger.status(
+                Status::Error,
+                &format!(
+                    "fmi2Instantiate: wrong GUID {:?}: this binary is {guid}; the modelDescription.xml does not belong to it",
+                    args.guid.unwrap_or("(null)")
+                ),
+            );
+            return None;
+        }
+        let resources = match args.resource_location {
+            None | Some("") => None,
+            Some(location) => match uri::resource_dir(location) {
+                Ok(dir) => {
+                    if !dir.is_dir() {
+                        logger.status(
+                            Status::Warning,
+                            &format!(
+                                "fmi2Instantiate: resource directory {} does not exist",
+                                dir.display()
+                            ),
+                        );
+                    }
+                    Some(dir)
+                }
+                Err(e) => {
+                    logger.status(Status::Error, &format!("fmi2Instantiate: {e}"));
+                    return None;
+                }
+            },
+        };
+        logger.event(&format!("fmi2Instantiate: instance \"{name}\" created"));
+        Some(Instance {
+            name,
+            logger,
+            resources,
+            model: Model::default(),
+            strings: Vec::new(),
+        })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn state(&self) -> State {
+        self.model.state
+    }
+
+    /// The resources directory, when the importer gave one.
+    pub fn resources(&self) -> Option<&std::path::Path> {
+        self.resources.as_deref()
+    }
+
+    /// Refuses a call outside its allowed states with "Illegal call sequence".
+    pub fn check(&mut self, f: Function) -> Result<(), Status> {
+        let state = self.model.state;
+        if f.allowed().contains(state) {
+            Ok(())
+        } else {
+            Err(self.fail(
+                Status::Error,
+                format!(
+                    "{}: Illegal call sequence: not allowed in state {}",
+                    f.c_name(),
+                    state.name()
+                ),
+            ))
+        }
+    }
+
+    /// Logs `message` with `status` and returns `status`.
+    pub fn fail(&mut self, status: Status, message: impl AsRef<str>) -> Status {
+        self.logger.status(status, message.as_ref());
+        status
+    }
+
+    /// After a panic was caught at the boundary: the instance is in error.
+    pub fn on_panic(&mut self, f: &str) -> Status {
+        self.model.state = State::Error;
+        self.fail(Status::Error, format!("{f}: internal error (panic caught); the instance is in the error state, call fmi2Reset or fmi2FreeInstance"))
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        match self.logger.set_debug_logging(on, categories) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.fail(Status::Error, format!("fmi2SetDebugLogging: {e}")),
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        if !start.is_finite() {
+            return self.fail(
+                Status::Error,
+                format!("fmi2SetupExperiment: startTime = {start} must be finite"),
+            );
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return self.fail(
+                    Status::Error,
+                    format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"),
+                );
+            }
+        }
+        self.model.start_time = start;
+        self.model.time = start;
+        self.model.last_successful_time = start;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.model.state = State::InitializationMode;
+        self.logger.event("fmi2EnterInitializationMode");
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if !self.model.params.mission_script.is_empty() {
+            let script = self.model.params.mission_script.clone();
+            return self.fail(
+                Status::Error,
+                format!("fmi2ExitInitializationMode: mission_script = \"{script}\": mission scripts are not supported by this build of BioFish.fmu yet; leave mission_script empty"),
+            );
+        }
+        if let Err(s) = self.ensure_sim("fmi2ExitInitializationMode") {
+            return s;
+        }
+        self.model.state = State::StepComplete;
+        self.logger.event(&format!(
+            "fmi2ExitInitializationMode: t = {}",
+            self.model.time
+        ));
+        Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        self.model.state = State::Terminated;
+        self.logger
+            .event(&format!("fmi2Terminate at t = {}", self.model.time));
+        Status::Ok
+    }
+
+    /// `fmi2Reset`: back to the state right after instantiation, every value at its start.
+    pub fn reset(&mut self) -> Status {
+        self.model = Model::default();
+        self.logger.event("fmi2Reset");
+        Status::Ok
+    }
+
+    /// Builds the simulation from the parameters if it does not exist yet.
+    fn ensure_sim(&mut self, f: &str) -> Result<&Simulation, Status> {
+        if self.model.sim.is_none() {
+            let sim = self
+                .model
+                .params
+                .to_config()
+                .and_then(|c| Simulation::new(c).map_err(|e| e.to_string()));
+            match sim {
+                Ok(sim) => self.model.sim = Some(sim),
+                Err(e) => return Err(self.fail(Status::Error, format!("{f}: {e}"))),
+            }
+        }
+        self.model.sim.as_ref().ok_or(Status::Error)
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.model.last_successful_time
+    }
+
+    pub fn terminate_requested(&self) -> bool {
+        self.model.terminate_requested
+    }
+
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot(self.model.clone())
+    }
+
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
+        self.model = snapshot.0.clone();
+        self.logger
+            .event(&format!("fmi2SetFMUstate: t = {}", self.model.time));
+        Status::Ok
+    }
+
+    pub fn serialize(&mut self, snapshot: &Snapshot) -> Result<Vec<u8>, Status> {
+        snapshot
+            .0
+            .serialize()
+            .map_err(|e| self.fail(Status::Error, format!("fmi2SerializeFMUstate: {e}")))
+    }
+
+    pub fn deserialize(&mut self, bytes: &[u8]) -> Result<Snapshot, Status> {
+        Model::deserialize(bytes)
+            .map(Snapshot)
+            .map_err(|e| self.fail(Status::Error, format!("fmi2DeSerializeFMUstate: {e}")))
+    }
+}
+
+mod step;
+mod values;

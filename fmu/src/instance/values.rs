@@ -1,0 +1,249 @@
+//! `fmi2Get*` and `fmi2Set*`: values by value reference, through the variable table.
+
+use std::ffi::CString;
+
+use super::Instance;
+use crate::parameters::Parameters;
+use crate::state::{Function, State};
+use crate::variables::{self, Access, Variable, JOINT_ANGLE_LIMIT};
+use crate::Status;
+
+impl Instance {
+    fn variable(&mut self, f: Function, vr: u32) -> Result<&'static Variable, Status> {
+        variables::by_vr(vr).ok_or_else(|| {
+            self.fail(
+                Status::Error,
+                format!("{}: unknown value reference {vr}", f.c_name()),
+            )
+        })
+    }
+
+    fn wrong_type(&mut self, f: Function, v: &Variable) -> Status {
+        self.fail(
+            Status::Error,
+            format!(
+                "{}: variable `{}` is of type {}",
+                f.c_name(),
+                v.name,
+                v.ty().name()
+            ),
+        )
+    }
+
+    /// The variables to read; outputs need the simulation, built on first read.
+    fn readable(&mut self, f: Function, vrs: &[u32]) -> Result<Vec<&'static Variable>, Status> {
+        let vars = self.lookup(f, vrs)?;
+        if vars.iter().any(|v| v.is_output()) {
+            self.ensure_sim(f.c_name())?;
+        }
+        Ok(vars)
+    }
+
+    fn lookup(&mut self, f: Function, vrs: &[u32]) -> Result<Vec<&'static Variable>, Status> {
+        vrs.iter().map(|&vr| self.variable(f, vr)).collect()
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
+        let f = Function::GetReal;
+        let vars = match self.readable(f, vrs) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        for (v, slot) in vars.iter().zip(values.iter_mut()) {
+            *slot = match v.access {
+                Access::JointAngle(i) => self.model.inputs[i],
+                Access::RealOutput(get) => match &self.model.sim {
+                    Some(sim) => get(sim.outputs()),
+                    None => return Status::Error,
+                },
+                Access::RealParameter(get, _) => get(&self.model.params),
+                _ => return self.wrong_type(f, v),
+            };
+        }
+        Status::Ok
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
+        let f = Function::GetInteger;
+        let vars = match self.readable(f, vrs) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        for (v, slot) in vars.iter().zip(values.iter_mut()) {
+            *slot = match v.access {
+                Access::IntegerOutput(get) => match &self.model.sim {
+                    Some(sim) => get(sim.outputs()),
+                    None => return Status::Error,
+                },
+                Access::IntegerParameter(get, _) | Access::EnumParameter(_, get, _) => {
+                    get(&self.model.params)
+                }
+                _ => return self.wrong_type(f, v),
+            };
+        }
+        Status::Ok
+    }
+
+    /// `fmi2GetBoolean`: the table has no Boolean variable, so any reference is an error.
+    pub fn get_boolean(&mut self, vrs: &[u32]) -> Status {
+        self.no_booleans(Function::GetBoolean, vrs)
+    }
+
+    /// `fmi2GetString`: the strings stay valid until the next call.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
+        let f = Function::GetString;
+        let vars = self.lookup(f, vrs)?;
+        let mut strings = Vec::with_capacity(vars.len());
+        for v in vars {
+            match v.access {
+                Access::StringParameter(get, _) => {
+                    let s = get(&self.model.params).replace('\0', "");
+                    strings.push(CString::new(s).unwrap_or_default());
+                }
+                _ => return Err(self.wrong_type(f, v)),
+            }
+        }
+        self.strings = strings;
+        Ok(&self.strings)
+    }
+
+    /// Parameters are fixed once initialization ends.
+    fn check_settable(&mut self, f: Function, v: &Variable) -> Result<(), Status> {
+        let state = self.model.state;
+        if v.is_parameter() && !matches!(state, State::Instantiated | State::InitializationMode) {
+            return Err(self.fail(
+                Status::Error,
+                format!(
+                    "{}: parameter `{}` is fixed: it can be set only before fmi2ExitInitializationMode (state is {})",
+                    f.c_name(),
+                    v.name,
+                    state.name()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Applies new parameter values all at once, or none of them.
+    fn commit_params(&mut self, f: Function, params: Parameters) -> Status {
+        if params == self.model.params {
+            return Status::Ok;
+        }
+        if let Err(e) = params.to_config() {
+            return self.fail(
+                Status::Error,
+                format!("{}: {e}; the previous value is kept", f.c_name()),
+            );
+        }
+        self.model.params = params;
+        self.model.sim = None;
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        let f = Function::SetReal;
+        let vars = match self.lookup(f, vrs) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        let mut inputs = self.model.inputs;
+        let mut params = self.model.params.clone();
+        for (v, &x) in vars.iter().zip(values) {
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+            match v.access {
+                Access::JointAngle(i) => {
+                    if !(x.is_finite() && x.abs() <= JOINT_ANGLE_LIMIT) {
+                        let kept = self.model.inputs[i];
+                        return self.fail(
+                            Status::Error,
+                            format!(
+                                "fmi2SetReal: `{}` = {x} rejected: must be finite and within [-{JOINT_ANGLE_LIMIT}, {JOINT_ANGLE_LIMIT}] rad (±60°); the previous input {kept} is kept",
+                                v.name
+                            ),
+                        );
+                    }
+                    inputs[i] = x;
+                }
+                Access::RealParameter(_, set) => {
+                    if !x.is_finite() {
+                        return self.fail(
+                            Status::Error,
+                            format!("fmi2SetReal: parameter `{}` = {x} must be finite; the previous value is kept", v.name),
+                        );
+                    }
+                    set(&mut params, x);
+                }
+                _ => return self.wrong_type(f, v),
+            }
+        }
+        let status = self.commit_params(f, params);
+        if status == Status::Ok && inputs != self.model.inputs {
+            self.model.inputs = inputs;
+            self.model.command_pending = true;
+        }
+        status
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        let f = Function::SetInteger;
+        let vars = match self.lookup(f, vrs) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        let mut params = self.model.params.clone();
+        for (v, &x) in vars.iter().zip(values) {
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+            match v.access {
+                Access::IntegerParameter(_, set) | Access::EnumParameter(_, _, set) => {
+                    set(&mut params, x)
+                }
+                Access::IntegerOutput(_) => {
+                    return self.fail(
+                        Status::Error,
+                        format!("fmi2SetInteger: `{}` is an output", v.name),
+                    )
+                }
+                _ => return self.wrong_type(f, v),
+            }
+        }
+        self.commit_params(f, params)
+    }
+
+    /// `fmi2SetBoolean`: as [`get_boolean`](Self::get_boolean).
+    pub fn set_boolean(&mut self, vrs: &[u32]) -> Status {
+        self.no_booleans(Function::SetBoolean, vrs)
+    }
+
+    fn no_booleans(&mut self, f: Function, vrs: &[u32]) -> Status {
+        match vrs.first() {
+            None => Status::Ok,
+            Some(&vr) => match self.variable(f, vr) {
+                Ok(v) => self.wrong_type(f, v),
+                Err(s) => s,
+            },
+        }
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
+        let f = Function::SetString;
+        let vars = match self.lookup(f, vrs) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        let mut params = self.model.params.clone();
+        for (v, x) in vars.iter().zip(values) {
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+            match v.access {
+                Access::StringParameter(_, set) => set(&mut params, x),
+                _ => return self.wrong_type(f, v),
+            }
+        }
+        self.commit_params(f, params)
+    }
+}
