@@ -18,6 +18,8 @@ pub struct Model {
     pub command_pending: bool,
     /// FMU time of simulation time 0, s (`fmi2SetupExperiment`'s startTime).
     pub start_time: f64,
+    /// `fmi2SetupExperiment`'s stopTime, when defined: no step goes beyond it.
+    pub stop_time: Option<f64>,
     /// Current communication point, s.
     pub time: f64,
     /// The time reached by the last successful internal step, s.
@@ -37,6 +39,7 @@ impl Default for Model {
             inputs: [0.0; 6],
             command_pending: true,
             start_time: 0.0,
+            stop_time: None,
             time: 0.0,
             last_successful_time: 0.0,
             terminate_requested: false,

@@ -56,6 +56,16 @@ def test_non_positive_or_non_finite_step_size_is_an_error(slaves, vr, h):
     assert s.getRealStatus(LAST_SUCCESSFUL_TIME) == 0.05
 
 
+def test_step_beyond_stop_time_is_an_error(slaves, vr):
+    s = slaves.new()
+    s.setupExperiment(startTime=0.0, stopTime=0.1)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 0.1)
+    assert raw(s, "fmi2DoStep", s.component, 0.1, 0.05, 1) == ERROR
+    assert "stopTime" in s.log.text()
+
+
 def test_wrong_communication_point_is_an_error(slaves, vr):
     s = slaves.new()
     start(s, vr)

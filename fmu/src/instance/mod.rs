@@ -164,6 +164,7 @@ impl Instance {
             }
         }
         self.model.start_time = start;
+        self.model.stop_time = stop;
         self.model.time = start;
         self.model.last_successful_time = start;
         Status::Ok

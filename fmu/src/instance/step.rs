@@ -28,6 +28,17 @@ impl Instance {
                 ),
             );
         }
+        if let Some(stop) = self.model.stop_time {
+            if t + h > stop + tolerance {
+                return self.fail(
+                    Status::Error,
+                    format!(
+                        "fmi2DoStep: t + h = {} is beyond stopTime = {stop} of fmi2SetupExperiment",
+                        t + h
+                    ),
+                );
+            }
+        }
         let start = self.model.start_time;
         let inputs = self.model.inputs;
         let Some(sim) = self.model.sim.as_mut() else {
