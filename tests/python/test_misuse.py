@@ -213,21 +213,29 @@ def test_mission_script_is_rejected_until_supported(slaves, vr):
 
 
 def test_divergence_is_discarded_with_the_last_successful_time(slaves, vr):
-    # An explicit servo with ω·dt = 10^4 blows up within the first second.
+    # A stiff servo (ω·dt = 1.5) overshoots a 0.3 rad setpoint and folds the
+    # body through itself a few internal steps in.
     s = slaves.new()
-    start(s, vr, {"dt": 0.01, "servo_frequency": 1.0e6})
-    s.setReal([vr["joint_angle[1]"]], [0.5])
+    start(s, vr, {"dt": 0.01, "servo_frequency": 150.0})
+    before = s.getFMUstate()
+    s.setReal([vr["joint_angle[1]"]], [0.3])
     assert raw(s, "fmi2DoStep", s.component, 0.0, 1.0, 1) == DISCARD
     assert "diverged" in s.log.text()
     assert s.log.messages[-1][1] == "logStatusDiscard"
     t_ok = s.getRealStatus(LAST_SUCCESSFUL_TIME)
-    assert 0.0 <= t_ok < 1.0
+    assert 0.0 < t_ok < 1.0
+    assert abs(t_ok / 0.01 - round(t_ok / 0.01)) < 1e-6  # a whole number of internal steps
     assert s.getBooleanStatus(TERMINATED) is True
     assert raw(s, "fmi2DoStep", s.component, 0.0, 1.0, 1) == ERROR  # stepFailed
+    # Roll back to before the step and go on with a gentler input.
+    s.setFMUstate(before)
+    s.freeFMUstate(before)
+    s.setReal([vr["joint_angle[1]"]], [0.0])
+    s.doStep(0.0, 0.1)
     s.terminate()
     s.reset()
     start(s, vr, {"dt": 0.01})
-    s.doStep(0.0, 1.0)
+    s.doStep(0.0, 0.5)
 
 
 def test_logging_honours_logging_on_categories_and_escapes_percent(slaves, vr):
