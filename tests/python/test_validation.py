@@ -67,3 +67,15 @@ def test_binary_depends_only_on_system_libraries(unzipdir):
                "libdl.so", "librt.so", "ld-linux")
     for line in out.strip().splitlines():
         assert any(a in line for a in allowed), line
+
+
+def test_shipped_lua_scripts_are_in_the_resources(fmu_path):
+    from conftest import ROOT
+    lua = ROOT / "lua"
+    with zipfile.ZipFile(fmu_path) as z:
+        names = set(z.namelist())
+    expected = {f"resources/lua/{p.relative_to(lua).as_posix()}" for p in lua.rglob("*") if p.is_file()} \
+        if lua.is_dir() else set()
+    assert expected <= names, sorted(expected - names)
+    if not lua.is_dir():
+        assert not any(n.startswith("resources/lua/") for n in names)
