@@ -8,6 +8,10 @@
 //!
 //! The importer's logger treats the message as a printf format, so every `%` is
 //! escaped as `%%` ([`escape_percent`]).
+//!
+//! ## Reference
+//! FMI 2.0 standard, section 2.1.5 (`fmi2CallbackLogger`, `fmi2SetDebugLogging`)
+//! and section 2.2.4 (`LogCategories`).
 
 use crate::Status;
 

@@ -6,6 +6,12 @@
 //! A call outside its mask is refused with `fmi2Error` and the log message
 //! "Illegal call sequence"; the instance keeps its state, so the importer can
 //! go on with a legal call.
+//!
+//! ## Reference
+//! Modelica Association, *Functional Mock-up Interface for Model Exchange and
+//! Co-Simulation 2.0*, section 4.2.4 (state machine of the calling sequence
+//! from master to slave); the masks follow the layout of the Reference FMUs'
+//! `fmi2Functions.c`.
 
 use serde::{Deserialize, Serialize};
 

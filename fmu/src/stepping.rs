@@ -7,6 +7,11 @@
 //! than that, and the next step catches up, so the lag never accumulates); a
 //! remainder up to (1 + [`ABSORB`])·Δt is taken as one step, so that round-off
 //! in `t + n·Δt` never produces a sliver step.
+//!
+//! ## Reference
+//! FMI 2.0 standard, section 4.2.2 (`fmi2DoStep`: the slave advances from
+//! `currentCommunicationPoint` by `communicationStepSize` > 0, and with
+//! canHandleVariableCommunicationStepSize any such size is allowed).
 
 /// Relative size, against Δt, of a remainder that is absorbed rather than stepped.
 pub const ABSORB: f64 = 1e-6;

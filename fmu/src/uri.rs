@@ -4,6 +4,10 @@
 //! Accepted forms: `file:///abs/path`, `file:/abs/path` and
 //! `file://localhost/abs/path`; `%XX` escapes are decoded (fmpy, for example,
 //! writes a space as `%20`). Other schemes and other hosts are errors.
+//!
+//! ## Reference
+//! FMI 2.0 standard, section 2.1.5 (`fmuResourceLocation` is a URI, RFC 3986);
+//! RFC 8089 (the `file` URI scheme, its `file:/path` and `file://localhost/path` forms).
 
 use std::path::PathBuf;
 
