@@ -1,5 +1,10 @@
 //! The part of an instance that an FMU state captures: the call-sequence state,
 //! parameters, inputs, times and the whole [`Simulation`] (the wake included).
+//!
+//! ## Reference
+//! FMI 2.0 standard, section 2.1.8 (`fmi2GetFMUstate`, `fmi2SerializeFMUstate`:
+//! a state restores the instance completely, and its serialization is a byte
+//! vector that a fresh instance of the same FMU can read).
 
 use biofish::coupling::Simulation;
 use serde::{Deserialize, Serialize};
