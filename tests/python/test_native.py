@@ -1,6 +1,8 @@
 """The binary's C ABI is the standard's (a C program built against fmpy's copy of
 fmi2Functions.h links and runs), and instances and FMU states do not leak memory
-(valgrind: 1000 instantiate/free cycles and a run with state get/set/serialize)."""
+(valgrind: 1000 instantiate/free cycles and a run with state get/set/serialize, no
+definitely or indirectly lost block; the "possibly lost" blocks are the thread pool's
+thread-local storage, which lives as long as the process)."""
 
 import os
 import pathlib
@@ -63,7 +65,7 @@ def test_exports_only_the_fmi2_api(unzipdir):
 
 def valgrind(program, *argv):
     vg = require("valgrind")
-    out = subprocess.run([vg, "--leak-check=full", "--errors-for-leak-kinds=definite",
+    out = subprocess.run([vg, "--leak-check=full", "--errors-for-leak-kinds=definite,indirect",
                           "--error-exitcode=99", "--quiet", program, *argv],
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-4000:]
