@@ -162,3 +162,27 @@ def test_variable_communication_steps_land_on_their_points(slaves, md, vr):
         many.doStep(k * DT, DT)
     a, b = one.getReal(output_refs(md)[0]), many.getReal(output_refs(md)[0])
     assert a == pytest.approx(b, rel=1e-6, abs=1e-9)
+
+
+def test_instances_stepping_in_parallel_threads_match_a_single_instance(slaves, md, vr):
+    # ctypes releases the GIL during each FMI call, so the two slaves really run
+    # at the same time; shared mutable state in the binary would show here.
+    import threading
+
+    alone = slaves.new("alone")
+    start(alone, vr, {"dt": DT})
+    reference = run(alone, md, vr, 0.0, 1.0)
+    pair = [slaves.new("t1"), slaves.new("t2")]
+    results = {}
+
+    def worker(s):
+        start(s, vr, {"dt": DT})
+        results[s.instanceName] = run(s, md, vr, 0.0, 1.0)
+
+    threads = [threading.Thread(target=worker, args=(s,)) for s in pair]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results["t1"] == reference
+    assert results["t2"] == reference
