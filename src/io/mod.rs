@@ -2,7 +2,9 @@
 
 mod csv;
 mod error;
+mod json;
 pub mod plot;
 
 pub use csv::CsvWriter;
 pub use error::IoError;
+pub use json::write_json;

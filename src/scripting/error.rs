@@ -1,6 +1,6 @@
 use thiserror::Error;
 
-/// Errors of this subsystem.
+/// Errors of the Lua layer. Script errors read `file:line: message`.
 #[derive(Debug, Error)]
 pub enum ScriptError {
     #[error("invalid parameter `{name}` = {value}: {limit}")]
@@ -9,4 +9,25 @@ pub enum ScriptError {
         value: String,
         limit: String,
     },
+    /// A syntax error or an error while running the mission file or a module it requires.
+    #[error("{0}")]
+    Load(String),
+    /// The mission table is malformed: `file: field `name`: message`.
+    #[error("{file}: mission field `{field}`: {message}")]
+    Mission {
+        file: String,
+        field: String,
+        message: String,
+    },
+    /// A file the mission names could not be read.
+    #[error("{path}: {message}")]
+    File { path: String, message: String },
+    #[error("Lua: {0}")]
+    Lua(String),
+}
+
+impl From<mlua::Error> for ScriptError {
+    fn from(e: mlua::Error) -> Self {
+        ScriptError::Lua(super::sandbox::describe(&e))
+    }
 }

@@ -1,4 +1,38 @@
-//! See the crate documentation and DESIGN.md.
+//! The embedded Lua layer: mission files, guidance laws and controllers.
+//! This is the only module that uses mlua.
+//!
+//! - [`Pilot`] loads a mission ([`Mission`]) and runs its guidance object in a
+//!   sandboxed Lua 5.4 state (see [`sandbox`](self) docs in `docs/lua.md`):
+//!   no `io`, `os`, `load`, `loadfile`, `dofile`; `require` only from the
+//!   pilot's [`ModuleRoot`]s; a memory limit and an instruction budget per
+//!   call ([`Limits`]); a failing script is disabled and reported as
+//!   `file:line: message` while the vehicle continues on a safe command.
+//! - [`run_mission`] is the command line's loop: simulation, pilot, CSV,
+//!   summary, plots.
+//!
+//! The Lua API (`biofish.log`, `biofish.path`, `biofish.ann`, `require`) is
+//! registered in [`api`](self) one area per file; `docs/lua.md` and
+//! `lua/types/biofish.lua` document it for script authors.
 
+mod api;
+mod command;
 mod error;
+mod limits;
+mod mission;
+mod modules;
+mod pilot;
+mod run;
+mod sandbox;
+pub mod shipped;
+
+pub use api::LogEntry;
+pub use command::{
+    fallback_command, CSTART_LIMIT, DEFAULT_CSTART_DURATION, FALLBACK_RAMP_TIME, TAIL_ROOT_LIMIT,
+};
 pub use error::ScriptError;
+pub use limits::{Limits, HOOK_INTERVAL};
+pub use mission::{Mission, MAX_DURATION};
+pub use modules::ModuleRoot;
+pub use pilot::{MissionSource, Pilot};
+pub use run::{run_mission, MissionSummary, RunObserver, RunOptions, RunReport, CSV_COLUMNS};
+pub use sandbox::RANDOM_SEED;

@@ -1,14 +1,125 @@
-//! Not available in this build yet.
+//! `biofish run [MISSION.lua] [--out DIR]`: a Lua mission, with a progress bar.
+//! Without a file, the embedded default mission (also `biofish` alone).
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-#[derive(clap::Args)]
-pub struct Args {}
+use biofish::scripting::{
+    run_mission, LogEntry, Mission, MissionSource, ModuleRoot, Pilot, RunObserver, RunOptions,
+};
+use indicatif::{ProgressBar, ProgressStyle};
 
-pub fn run(_args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
-    Err("this subcommand is not available in this build yet".into())
+#[derive(clap::Args)]
+pub struct Args {
+    /// The mission file (a Lua chunk returning a mission table). Default: the
+    /// embedded `lua/missions/default.lua`.
+    pub mission: Option<PathBuf>,
+    /// Folder for trajectory.csv, summary.json and the plots.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Folder `require` and network files are read from. Default: the
+    /// nearest folder named `lua` holding the mission, else the mission's
+    /// folder; the shipped modules are searched after it.
+    #[arg(long)]
+    pub lua: Option<PathBuf>,
+    /// Skip the SVG plots.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let (source, roots) = match &args.mission {
+        Some(file) => {
+            let root = args.lua.clone().unwrap_or_else(|| module_root(file));
+            (
+                MissionSource::File(file.clone()),
+                vec![ModuleRoot::Dir(root), ModuleRoot::Shipped],
+            )
+        }
+        None => (MissionSource::default_mission(), vec![ModuleRoot::Shipped]),
+    };
+    let (mission, mut pilot) = Pilot::load_with(source, roots, Default::default())?;
+    let options = RunOptions {
+        out_dir: args.out.clone(),
+        plots: !args.no_plots,
+    };
+    let mut bar = Bar(None);
+    let report = run_mission(&mission, &mut pilot, &options, &mut bar)?;
+    if let Some(b) = bar.0.take() {
+        b.finish_and_clear();
+    }
+    let s = &report.summary;
+    println!(
+        "{}: {:.2} s simulated, max |cross-track| {:.3} m, rms {:.3} m, final waypoint {}, \
+         energy {:.3} J",
+        s.mission,
+        s.duration,
+        s.max_cross_track_error,
+        s.rms_cross_track_error,
+        if s.reached_final_waypoint {
+            "reached"
+        } else {
+            "not reached"
+        },
+        s.energy
+    );
+    println!("results in {}", args.out.display());
+    match pilot.fault() {
+        Some(fault) => {
+            eprintln!("biofish: the mission script was disabled: {fault}");
+            Ok(ExitCode::FAILURE)
+        }
+        None => Ok(ExitCode::SUCCESS),
+    }
 }
 
 pub fn run_default() -> Result<ExitCode, Box<dyn std::error::Error>> {
-    run(Args {})
+    run(Args {
+        mission: None,
+        out: PathBuf::from("out"),
+        lua: None,
+        no_plots: false,
+    })
+}
+
+/// The nearest ancestor folder of `mission` named `lua`, else its own folder.
+fn module_root(mission: &Path) -> PathBuf {
+    let dir = mission
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    dir.ancestors()
+        .find(|a| a.file_name().is_some_and(|n| n == "lua"))
+        .unwrap_or(dir)
+        .to_path_buf()
+}
+
+struct Bar(Option<ProgressBar>);
+
+impl RunObserver for Bar {
+    fn started(&mut self, mission: &Mission, steps: u64) {
+        let bar = ProgressBar::new(steps);
+        let style = ProgressStyle::with_template(
+            "{msg} [{bar:40}] {pos}/{len} steps, {elapsed_precise} (eta {eta})",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+        bar.set_style(style);
+        bar.set_message(mission.name.clone());
+        self.0 = Some(bar);
+    }
+
+    fn progress(&mut self, step: u64, _t: f64) {
+        if let Some(b) = &self.0 {
+            b.set_position(step);
+        }
+    }
+
+    fn log(&mut self, entry: &LogEntry) {
+        let line = format!("[t = {:8.3} s] {}", entry.t, entry.message);
+        match &self.0 {
+            Some(b) => b.println(line),
+            None => eprintln!("{line}"),
+        }
+    }
 }

@@ -1,0 +1,10 @@
+-- The seed's Eq. 40 navigation law, sampled every dT4 = 0.5 s. The shipped
+-- network is a small untrained test network: replace it with trained weights.
+return {
+  name = "ann_navigation",
+  duration = 20.0,
+  sample_time = 0.5,
+  initial_speed = 1.14,
+  waypoints = { { 0, 0 }, { 6, 0 }, { 6, 4 } },
+  guidance = require("guidance.ann_navigation").new({ network = "data/navigation_test.json" }),
+}

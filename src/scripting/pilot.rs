@@ -1,0 +1,436 @@
+//! The [`Pilot`]: one mission's Lua state, its guidance object and its path.
+//!
+//! Every pilot owns its own Lua state (no globals shared between pilots, any
+//! number per process). The host calls [`Pilot::update`] after every step;
+//! the pilot advances the path and, when a sample is due (every
+//! `sample_time` of simulation time, from t = 0), calls the guidance
+//! object's `update(self, state)` under the instruction budget.
+//!
+//! A failing script is disabled, as ArduPilot does: a runtime error, a
+//! budget overrun, a memory-limit hit or an invalid command keeps its
+//! `file:line: message` as [`Pilot::fault`], the pilot returns the
+//! straight, zero-deflection [`fallback_command`] once, and then nothing; the
+//! vehicle keeps running.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use mlua::{AnyUserData, Function, Lua, Table, Value};
+
+use super::api::{self, LogBuffer, LogEntry, LuaPath};
+use super::command::{self, fallback_command};
+use super::limits::{self, Budget, Limits};
+use super::mission::{self, Mission};
+use super::modules::{self, ModuleRoot, Roots};
+use super::sandbox::{self, describe, has_position, lua_position, MEMORY_MESSAGE};
+use super::shipped;
+use super::ScriptError;
+use crate::coupling::{Outputs, SpineCommand};
+
+/// Where a mission's text comes from.
+#[derive(Clone, Debug)]
+pub enum MissionSource {
+    /// A file on disk.
+    File(PathBuf),
+    /// Text with the name used in messages (e.g. `lua/missions/default.lua`).
+    Text { name: String, text: String },
+}
+
+impl MissionSource {
+    /// The embedded default mission (`lua/missions/default.lua`).
+    pub fn default_mission() -> Self {
+        MissionSource::Text {
+            name: format!("lua/{}", shipped::DEFAULT_MISSION),
+            text: shipped::file(shipped::DEFAULT_MISSION)
+                .expect("the default mission is shipped")
+                .to_string(),
+        }
+    }
+}
+
+/// Extra memory granted to the error handler so that it can build its message
+/// after the script hit the limit, bytes.
+const HANDLER_HEADROOM: usize = 1 << 20;
+
+/// Slack on "a sample is due" for time accumulated step by step, s.
+const SAMPLE_TOLERANCE: f64 = 1e-9;
+
+struct Guidance {
+    object: Table,
+    update: Function,
+    /// `file:line` where `update` is defined, for errors Lua gives no line for.
+    defined_at: String,
+}
+
+/// One mission's script state.
+pub struct Pilot {
+    lua: Lua,
+    budget: Arc<Budget>,
+    limits: Limits,
+    xpcall: Function,
+    handler: Function,
+    guidance: Option<Guidance>,
+    path: AnyUserData,
+    sample_time: f64,
+    next_sample: u64,
+    fault: Option<String>,
+    fallback_pending: bool,
+    cross_track: f64,
+    along_track: f64,
+    waypoint_index: usize,
+    finished: bool,
+}
+
+impl Pilot {
+    /// Loads a mission file; `require` and data files are read from
+    /// `search_root` only. Syntax and load errors read `file:line: message`.
+    pub fn load(mission: &Path, search_root: &Path) -> Result<(Mission, Pilot), ScriptError> {
+        Self::load_with(
+            MissionSource::File(mission.to_path_buf()),
+            vec![ModuleRoot::Dir(search_root.to_path_buf())],
+            Limits::default(),
+        )
+    }
+
+    /// The embedded default mission with the shipped modules.
+    pub fn load_default() -> Result<(Mission, Pilot), ScriptError> {
+        Self::load_with(
+            MissionSource::default_mission(),
+            vec![ModuleRoot::Shipped],
+            Limits::default(),
+        )
+    }
+
+    /// Loads a mission with explicit module roots (searched in order) and budgets.
+    pub fn load_with(
+        source: MissionSource,
+        roots: Vec<ModuleRoot>,
+        limits: Limits,
+    ) -> Result<(Mission, Pilot), ScriptError> {
+        check_limits(&limits)?;
+        let (name, text) = match source {
+            MissionSource::File(path) => {
+                let text = std::fs::read_to_string(&path).map_err(|e| ScriptError::File {
+                    path: modules::display(&path),
+                    message: e.to_string(),
+                })?;
+                (modules::display(&path), text)
+            }
+            MissionSource::Text { name, text } => (name, text),
+        };
+        let lua = sandbox::new_state(limits.memory)?;
+        let budget = limits::install(&lua);
+        lua.set_app_data(Roots(roots));
+        modules::register(&lua)?;
+        api::register_all(&lua)?;
+        let xpcall: Function = lua.globals().raw_get("xpcall")?;
+        let handler = error_handler(&lua, limits.memory)?;
+
+        let chunk = lua
+            .load(text)
+            .set_name(format!("@{name}"))
+            .into_function()
+            .map_err(|e| ScriptError::Load(describe(&e)))?;
+        budget.start(limits.instructions_load);
+        let defined_at = format!("{name}:1");
+        let returned = protected_call(
+            &lua,
+            &budget,
+            &limits,
+            &xpcall,
+            &handler,
+            &chunk,
+            Value::Nil,
+            Value::Nil,
+            &defined_at,
+        )
+        .map_err(ScriptError::Load)?;
+        let (mission, object) = mission::parse(&lua, &name, returned)?;
+        let update = match object.get::<Value>("update")? {
+            Value::Function(f) => f,
+            other => {
+                return Err(ScriptError::Mission {
+                    file: name,
+                    field: "guidance".into(),
+                    message: format!(
+                        "has no update method (its `update` is a {})",
+                        other.type_name()
+                    ),
+                })
+            }
+        };
+        let info = update.info();
+        let defined_at = format!(
+            "{}:{}",
+            info.short_src.unwrap_or_else(|| name.clone()),
+            info.line_defined.unwrap_or(0)
+        );
+        let path = mission::path_userdata(&lua, &mission)?;
+        let pilot = Pilot {
+            lua,
+            budget,
+            limits,
+            xpcall,
+            handler,
+            guidance: Some(Guidance {
+                object,
+                update,
+                defined_at,
+            }),
+            path,
+            sample_time: mission.sample_time,
+            next_sample: 0,
+            fault: None,
+            fallback_pending: false,
+            cross_track: 0.0,
+            along_track: 0.0,
+            waypoint_index: mission.path.waypoint_index(),
+            finished: false,
+        };
+        Ok((mission, pilot))
+    }
+
+    /// Advances the path to the vehicle's position and runs guidance if a
+    /// sample is due. Returns a command to apply from now on, or `None` to
+    /// keep the current one. Call it after every step (and once at t = 0).
+    pub fn update(&mut self, outputs: &Outputs) -> Option<SpineCommand> {
+        self.track(outputs);
+        if self.fallback_pending {
+            self.fallback_pending = false;
+            return Some(fallback_command());
+        }
+        let guidance = self.guidance.as_ref()?;
+        let t = outputs.t;
+        let due = self.next_sample as f64 * self.sample_time;
+        if t + SAMPLE_TOLERANCE * t.abs().max(1.0) < due {
+            return None;
+        }
+        self.next_sample =
+            ((t + SAMPLE_TOLERANCE * t.abs().max(1.0)) / self.sample_time).floor() as u64 + 1;
+        if let Some(mut log) = self.lua.app_data_mut::<LogBuffer>() {
+            log.t = t;
+        }
+        let result = state_table(&self.lua, outputs, self, &self.path)
+            .map_err(|e| format!("{}: {}", guidance.defined_at, describe(&e)))
+            .and_then(|state| {
+                self.budget.start(self.limits.instructions_per_call);
+                protected_call(
+                    &self.lua,
+                    &self.budget,
+                    &self.limits,
+                    &self.xpcall,
+                    &self.handler,
+                    &guidance.update,
+                    Value::Table(guidance.object.clone()),
+                    Value::Table(state),
+                    &guidance.defined_at,
+                )
+            })
+            .and_then(|value| {
+                command::from_lua(&self.lua, value, self.sample_time).map_err(|m| {
+                    format!("{}: guidance update at t = {t} s: {m}", guidance.defined_at)
+                })
+            });
+        match result {
+            Ok(cmd) => cmd,
+            Err(message) => {
+                self.disable(message);
+                self.fallback_pending = false;
+                Some(fallback_command())
+            }
+        }
+    }
+
+    /// Disables the script with `message` (for a command the host rejected);
+    /// the next [`update`](Self::update) returns the fallback command.
+    pub fn disable(&mut self, message: impl Into<String>) {
+        if self.fault.is_some() {
+            return;
+        }
+        let message = message.into();
+        if let Some(mut log) = self.lua.app_data_mut::<LogBuffer>() {
+            log.push(format!("script disabled: {message}"));
+        }
+        self.fault = Some(message);
+        self.guidance = None;
+        self.fallback_pending = true;
+        // Free what the script held; the state stays for reading the path.
+        let _ = self.lua.gc_collect();
+    }
+
+    /// The `file:line: message` that disabled the script, if it was.
+    pub fn fault(&self) -> Option<&str> {
+        self.fault.as_deref()
+    }
+
+    /// Signed cross-track error of the vehicle's centre of mass against the
+    /// active segment, m (positive left of the path).
+    pub fn cross_track_error(&self) -> f64 {
+        self.cross_track
+    }
+
+    /// Along-track distance on the active segment, m.
+    pub fn along_track_distance(&self) -> f64 {
+        self.along_track
+    }
+
+    /// Index (0-based) of the waypoint being steered to.
+    pub fn waypoint_index(&self) -> usize {
+        self.waypoint_index
+    }
+
+    /// True once the last waypoint has been reached.
+    pub fn reached_final_waypoint(&self) -> bool {
+        self.finished
+    }
+
+    /// Messages logged by the script since the last call (and the fault note).
+    pub fn take_log(&mut self) -> Vec<LogEntry> {
+        self.lua
+            .app_data_mut::<LogBuffer>()
+            .map(|mut b| b.take())
+            .unwrap_or_default()
+    }
+
+    /// Bytes of Lua heap in use.
+    pub fn memory_used(&self) -> usize {
+        self.lua.used_memory()
+    }
+
+    pub fn limits(&self) -> Limits {
+        self.limits
+    }
+
+    fn track(&mut self, outputs: &Outputs) {
+        let Ok(mut path) = self.path.borrow_mut::<LuaPath>() else {
+            return;
+        };
+        let p = [outputs.x, outputs.y];
+        path.tracker.update(p);
+        let proj = path.tracker.project(p);
+        self.cross_track = proj.cross_track;
+        self.along_track = proj.along_track;
+        self.waypoint_index = path.tracker.waypoint_index();
+        self.finished = path.tracker.finished();
+    }
+}
+
+fn check_limits(limits: &Limits) -> Result<(), ScriptError> {
+    let min_instructions = 10 * limits::HOOK_INTERVAL as i64;
+    for (name, value) in [
+        ("instructions_per_call", limits.instructions_per_call),
+        ("instructions_load", limits.instructions_load),
+    ] {
+        if value < min_instructions {
+            return Err(ScriptError::InvalidParameter {
+                name,
+                value: value.to_string(),
+                limit: format!("must be >= {min_instructions}"),
+            });
+        }
+    }
+    if limits.memory < 1 << 20 {
+        return Err(ScriptError::InvalidParameter {
+            name: "memory",
+            value: limits.memory.to_string(),
+            limit: "must be >= 1 MiB".into(),
+        });
+    }
+    Ok(())
+}
+
+/// The message handler given to `xpcall`: runs where the error was raised and
+/// prefixes the `file:line` of the innermost Lua code when the message has none.
+fn error_handler(lua: &Lua, memory: usize) -> mlua::Result<Function> {
+    lua.create_function(move |lua, message: Value| {
+        let _ = lua.set_memory_limit(memory + HANDLER_HEADROOM);
+        let text = match &message {
+            Value::String(s) => s.to_string_lossy(),
+            Value::Error(e) => describe(e),
+            other => format!("(error object is a {} value)", other.type_name()),
+        };
+        Ok(match lua_position(lua) {
+            Some(at) if !has_position(&text) => format!("{at}: {text}"),
+            _ => text,
+        })
+    })
+}
+
+/// Calls `f(a, b)` through `xpcall` and turns a failure into `file:line: message`.
+#[allow(clippy::too_many_arguments)]
+fn protected_call(
+    lua: &Lua,
+    budget: &Budget,
+    limits: &Limits,
+    xpcall: &Function,
+    handler: &Function,
+    f: &Function,
+    a: Value,
+    b: Value,
+    defined_at: &str,
+) -> Result<Value, String> {
+    let result = xpcall.call::<(bool, Value)>((f.clone(), handler.clone(), a, b));
+    let _ = lua.set_memory_limit(limits.memory);
+    let memory_hit = |position: Option<String>| {
+        format!(
+            "{}: memory limit of {} MiB exceeded",
+            position.unwrap_or_else(|| defined_at.to_string()),
+            limits.memory >> 20
+        )
+    };
+    match result {
+        Ok((true, value)) => Ok(value),
+        Ok((false, Value::String(s))) => {
+            let text = s.to_string_lossy();
+            if text == MEMORY_MESSAGE || text == "error in error handling" {
+                Err(memory_hit(budget.last_position()))
+            } else {
+                Err(text)
+            }
+        }
+        Ok((false, other)) => Err(format!(
+            "{defined_at}: (error object is a {} value)",
+            other.type_name()
+        )),
+        Err(mlua::Error::MemoryError(_)) => Err(memory_hit(budget.last_position())),
+        Err(e) => Err(format!("{defined_at}: {}", describe(&e))),
+    }
+}
+
+/// The `state` table a guidance object's `update` receives.
+fn state_table(lua: &Lua, o: &Outputs, pilot: &Pilot, path: &AnyUserData) -> mlua::Result<Table> {
+    let s = lua.create_table()?;
+    let (sn, c) = o.theta.sin_cos();
+    let (vx, vy) = (c * o.u - sn * o.v, sn * o.u + c * o.v);
+    for (k, v) in [
+        ("t", o.t),
+        ("x", o.x),
+        ("y", o.y),
+        ("theta", o.theta),
+        ("u", o.u),
+        ("v", o.v),
+        ("omega", o.omega),
+        ("speed", o.speed),
+        ("tail_root", o.tail_root),
+        ("vx", vx),
+        ("vy", vy),
+        ("course", vy.atan2(vx)),
+        ("power", o.power),
+        ("energy", o.energy),
+        ("sample_time", pilot.sample_time),
+        ("cross_track", pilot.cross_track),
+        ("along_track", pilot.along_track),
+    ] {
+        s.raw_set(k, v)?;
+    }
+    s.raw_set("joint_angles", lua.create_sequence_from(o.joint_angles)?)?;
+    s.raw_set("joint_torques", lua.create_sequence_from(o.joint_torques)?)?;
+    s.raw_set("waypoint_index", pilot.waypoint_index + 1)?;
+    s.raw_set("finished", pilot.finished)?;
+    {
+        let p = path.borrow::<LuaPath>()?;
+        s.raw_set("segment", api::segment_table(lua, &p.tracker)?)?;
+    }
+    s.raw_set("path", path.clone())?;
+    Ok(s)
+}
