@@ -315,6 +315,17 @@ impl Pilot {
     }
 }
 
+impl std::fmt::Debug for Pilot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Pilot")
+            .field("sample_time", &self.sample_time)
+            .field("limits", &self.limits)
+            .field("fault", &self.fault)
+            .field("waypoint_index", &self.waypoint_index)
+            .finish_non_exhaustive()
+    }
+}
+
 fn check_limits(limits: &Limits) -> Result<(), ScriptError> {
     let min_instructions = 10 * limits::HOOK_INTERVAL as i64;
     for (name, value) in [
