@@ -17,6 +17,7 @@
 //! ```json
 //! {
 //!   "format": "biofish-mlp-1",
+//!   "description": "navigation law, Eq. 40",
 //!   "inputs": ["theta_root", "k_root", "dy_bar"],
 //!   "outputs": ["theta_root_next"],
 //!   "input_min": [-1.05, -2.0, -1.0],  "input_max": [1.05, 2.0, 1.0],
@@ -31,7 +32,7 @@
 //!
 //! `weights` is row-major, one row per neuron of the layer and one column per
 //! neuron of the layer before (MATLAB's `IW{1,1}`, `LW{2,1}`, `LW{3,2}`).
-//! `inputs` and `outputs` (names) are optional and only documentation.
+//! `description`, `inputs` and `outputs` (names) are optional and only documentation.
 //! `activation` is `tanh` (alias `tansig`) or `linear` (alias `purelin`); any
 //! number of layers is accepted. Unknown fields are an error.
 //!
@@ -74,6 +75,9 @@ pub struct Layer {
 #[serde(deny_unknown_fields)]
 pub struct Mlp {
     pub format: String,
+    /// Free text: where the weights come from.
+    #[serde(default)]
+    pub description: String,
     #[serde(default)]
     pub inputs: Vec<String>,
     #[serde(default)]
