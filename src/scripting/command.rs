@@ -58,9 +58,12 @@ pub(crate) fn from_lua(
         return Ok(None);
     }
     if !value.is_table() {
+        let kind = match value {
+            Value::Integer(_) | Value::Number(_) => "number",
+            _ => value.type_name(),
+        };
         return Err(format!(
-            "returned a {}, expected a command table or nil",
-            value.type_name()
+            "returned a {kind}, expected a command table or nil"
         ));
     }
     let table: CommandTable = lua

@@ -445,3 +445,20 @@ fn state_table(lua: &Lua, o: &Outputs, pilot: &Pilot, path: &AnyUserData) -> mlu
     s.raw_set("path", path.clone())?;
     Ok(s)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pilot_can_move_to_another_thread() {
+        fn assert_send<T: Send>() {}
+        assert_send::<Pilot>();
+        let (_, mut pilot) = Pilot::load_default().unwrap();
+        let handle = std::thread::spawn(move || {
+            pilot.update(&Outputs::default());
+            pilot.fault().map(str::to_string)
+        });
+        assert_eq!(handle.join().unwrap(), None);
+    }
+}
