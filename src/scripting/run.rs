@@ -226,14 +226,22 @@ impl History {
 fn write_plots(dir: &Path, mission: &Mission, h: &History) -> crate::Result<Vec<PathBuf>> {
     let path: Vec<(f64, f64)> = mission.waypoints().iter().map(|w| (w[0], w[1])).collect();
     let title = |what: &str| format!("{}: {what}", mission.name);
-    let mut written = Vec::new();
-    let charts: [(&str, String, &str, &str, bool, Vec<Series>); 4] = [
+    let titles = [
+        title("trajectory"),
+        title("tail-root deflection"),
+        title("joint-6 torque"),
+        title("speed"),
+    ];
+    let one = |name, points| vec![Series { name, points }];
+    let plots = [
         (
             "trajectory.svg",
-            title("trajectory"),
-            "x (m)",
-            "y (m)",
-            true,
+            Chart {
+                title: &titles[0],
+                x_label: "x (m)",
+                y_label: "y (m)",
+                equal_axes: true,
+            },
             vec![
                 Series {
                     name: "waypoints",
@@ -247,48 +255,34 @@ fn write_plots(dir: &Path, mission: &Mission, h: &History) -> crate::Result<Vec<
         ),
         (
             "tail_root.svg",
-            title("tail-root deflection"),
-            "t (s)",
-            "tail root (deg)",
-            false,
-            vec![Series {
-                name: "tail root",
-                points: &h.tail_root,
-            }],
+            time_chart(&titles[1], "tail root (deg)"),
+            one("tail root", &h.tail_root),
         ),
         (
             "torque6.svg",
-            title("joint-6 torque"),
-            "t (s)",
-            "Q6 (N m)",
-            false,
-            vec![Series {
-                name: "Q6",
-                points: &h.torque6,
-            }],
+            time_chart(&titles[2], "Q6 (N m)"),
+            one("Q6", &h.torque6),
         ),
         (
             "speed.svg",
-            title("speed"),
-            "t (s)",
-            "speed (m/s)",
-            false,
-            vec![Series {
-                name: "speed",
-                points: &h.speed,
-            }],
+            time_chart(&titles[3], "speed (m/s)"),
+            one("speed", &h.speed),
         ),
     ];
-    for (file, title, x_label, y_label, equal_axes, series) in charts {
+    let mut written = Vec::new();
+    for (file, chart, series) in &plots {
         let out = dir.join(file);
-        let chart = Chart {
-            title: &title,
-            x_label,
-            y_label,
-            equal_axes,
-        };
-        line_chart(&out, &chart, &series)?;
+        line_chart(&out, chart, series)?;
         written.push(out);
     }
     Ok(written)
+}
+
+fn time_chart<'a>(title: &'a str, y_label: &'a str) -> Chart<'a> {
+    Chart {
+        title,
+        x_label: "t (s)",
+        y_label,
+        equal_axes: false,
+    }
 }

@@ -1,0 +1,138 @@
+---@meta
+-- LuaLS type stubs for biofish mission scripts. Point your editor's
+-- Lua language server at this folder ("workspace.library": ["lua/types"]) to
+-- get completion for the mission table, the guidance state and the biofish API.
+-- Angles are in rad, lengths in m, times in s, all in the inertial frame
+-- unless stated. The full format is in docs/lua.md.
+
+---@alias biofish.Point number[] # { x, y }, m
+
+---@class biofish.Segment
+---@field index integer   # 1-based: the segment from waypoints[index] to waypoints[index + 1]
+---@field from biofish.Point
+---@field to biofish.Point
+---@field course number   # path angle alpha_k, rad
+---@field length number   # m
+
+---@class biofish.Path
+local Path = {}
+---Along-track and cross-track distance (positive left of the path) of (x, y) on the active segment.
+---@param x number
+---@param y number
+---@return number along_track
+---@return number cross_track
+function Path:project(x, y) end
+---The point `distance` m ahead of the projection of (x, y) along the path (carried round corners).
+---@param x number
+---@param y number
+---@param distance number
+---@return number x
+---@return number y
+function Path:lookahead(x, y, distance) end
+---@return biofish.Segment
+function Path:segment() end
+---1-based index of the waypoint steered to.
+---@return integer
+function Path:waypoint_index() end
+---@return boolean
+function Path:finished() end
+---@return biofish.Point[]
+function Path:waypoints() end
+---Advances past every waypoint (x, y) has reached; true if the target changed.
+---Not allowed on the mission path (`state.path`), which the vehicle advances.
+---@param x number
+---@param y number
+---@return boolean
+function Path:update(x, y) end
+
+---@class biofish.Network
+local Network = {}
+---Evaluates the network (mapminmax, layers, reverse mapminmax) in Rust.
+---@param inputs number[]
+---@return number[]
+function Network:eval(inputs) end
+---@return integer
+function Network:n_inputs() end
+---@return integer
+function Network:n_outputs() end
+
+---@class biofish.Switching
+---@field kind "circle_of_acceptance"|"along_track"
+---@field radius? number  # m, circle of acceptance
+---@field margin? number  # m, along track
+
+---What guidance sees at every sample.
+---@class biofish.State
+---@field t number              # simulation time, s
+---@field x number              # centre of mass, m
+---@field y number
+---@field theta number          # body pitch, rad
+---@field u number              # velocity in body axes, m/s
+---@field v number
+---@field omega number          # yaw rate, rad/s (counter-clockwise positive)
+---@field speed number          # m/s
+---@field vx number             # inertial velocity, m/s
+---@field vy number
+---@field course number         # atan2(vy, vx), rad
+---@field tail_root number      # tail-root deflection theta_6, rad
+---@field joint_angles number[] # q1..q6, rad
+---@field joint_torques number[] # Q1..Q6, N m
+---@field power number          # W
+---@field energy number         # J
+---@field sample_time number    # s
+---@field cross_track number    # m, positive left of the active segment
+---@field along_track number    # m
+---@field waypoint_index integer # 1-based index of the target waypoint
+---@field finished boolean      # the last waypoint has been reached
+---@field segment biofish.Segment
+---@field path biofish.Path     # the mission path (read only)
+
+---@class biofish.CStart
+---@field theta_max number      # rad, |theta_max| <= 80 deg
+---@field duration? number      # Delta T_a, s (default 2.0)
+
+---What guidance returns: exactly one of tail_root, joint_angles, cstart; or nil to keep the last command.
+---@class biofish.Command
+---@field tail_root? number     # rad, |.| <= 60 deg
+---@field ramp_time? number     # s, with tail_root (default: sample_time)
+---@field joint_angles? number[] # q1..q6, rad, |sum| <= 80 deg
+---@field cstart? biofish.CStart
+
+---@class biofish.Guidance
+---@field update fun(self: biofish.Guidance, state: biofish.State): biofish.Command|nil
+
+---The table a mission file returns. Any other key is a vehicle parameter
+---(SimConfig): mass, inertia, com_fraction, chord, span, fluid_density, panels,
+---dt, tail_stiffness, tail_damping, initial_x, initial_y, drag, coupling,
+---servo_frequency; an unknown key is an error.
+---@class biofish.Mission
+---@field name? string
+---@field duration number            # s of simulated time
+---@field sample_time? number        # s between guidance calls (default 0.5)
+---@field waypoints biofish.Point[]  # at least 2
+---@field switching? biofish.Switching # default: circle of acceptance, 1 m
+---@field guidance biofish.Guidance
+---@field initial_speed? number      # m/s
+---@field initial_heading? number    # rad
+
+---@class biofish
+biofish = {}
+
+---Logs a message (arguments joined by tabs) with the simulation time. `print` does the same.
+---@param ... any
+function biofish.log(...) end
+
+biofish.path = {}
+---@param waypoints biofish.Point[]
+---@param switching? biofish.Switching
+---@return biofish.Path
+function biofish.path.new(waypoints, switching) end
+
+biofish.ann = {}
+---Loads a weights file (format biofish-mlp-1) relative to the script folder.
+---@param path string
+---@return biofish.Network
+function biofish.ann.load(path) end
+---@param text string
+---@return biofish.Network
+function biofish.ann.from_json(text) end
