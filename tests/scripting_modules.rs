@@ -41,7 +41,7 @@ fn the_shipped_copy_matches_the_lua_folder_file_for_file() {
     }
     let mut on_disk = Vec::new();
     walk(&lua_dir(), &lua_dir(), &mut on_disk);
-    on_disk.retain(|p| !p.starts_with("types/"));
+    on_disk.retain(|p| !p.starts_with("types/") && !p.starts_with('.'));
     on_disk.sort();
     let mut built_in: Vec<String> = shipped::FILES.iter().map(|(p, _)| p.to_string()).collect();
     built_in.sort();

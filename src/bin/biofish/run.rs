@@ -118,8 +118,8 @@ impl RunObserver for Bar {
     fn log(&mut self, entry: &LogEntry) {
         let line = format!("[t = {:8.3} s] {}", entry.t, entry.message);
         match &self.0 {
-            Some(b) => b.println(line),
-            None => eprintln!("{line}"),
+            Some(b) if !b.is_hidden() => b.println(line),
+            _ => eprintln!("{line}"),
         }
     }
 }
