@@ -345,3 +345,84 @@ fn math_random_is_seeded_the_same_in_every_pilot() {
     let (_, mut b) = load_mission("mod-random-b", mission);
     assert_eq!(a.take_log()[0].message, b.take_log()[0].message);
 }
+
+/// A unicycle stand-in for the vehicle: constant speed V, the tail root
+/// following its command with a first-order lag τ, and a path curvature
+/// κ = −δ / R₁ (positive δ turns clockwise, the sign convention of
+/// `guidance.steering`; R₁ = 1 m per rad puts the ±60° turn at about one body
+/// length, as the seed's Case 3 turn on the spot). Integrated by explicit Euler
+/// at the solver's 2.5 ms. Returns (max |e| after the first 2 s, last waypoint reached).
+fn unicycle_run(mission: &str, duration: f64) -> (f64, bool) {
+    let (_, mut pilot) = load_mission("mod-unicycle", mission);
+    let (v, tau, r1, dt) = (1.14, 0.3, 1.0, 0.0025);
+    let (mut x, mut y, mut psi, mut delta, mut target) = (0.0f64, 0.0f64, 0.0f64, 0.0, 0.0);
+    let mut max_e = 0.0f64;
+    let steps = (duration / dt) as usize;
+    for k in 0..=steps {
+        let t = k as f64 * dt;
+        let omega = -v * delta / r1;
+        let mut s = state(t, x, y, psi, v);
+        s.omega = omega;
+        s.tail_root = delta;
+        if let Some(cmd) = pilot.update(&s) {
+            target = tail_root(Some(cmd)).0;
+        }
+        assert!(pilot.fault().is_none(), "{:?}", pilot.fault());
+        if t > 2.0 {
+            max_e = max_e.max(pilot.cross_track_error().abs());
+        }
+        delta += dt * (target - delta) / tau;
+        psi += dt * omega;
+        x += dt * v * psi.cos();
+        y += dt * v * psi.sin();
+    }
+    (max_e, pilot.reached_final_waypoint())
+}
+
+const SQUARE: &str = "waypoints = { {0, 0}, {6, 0}, {6, 6}, {0, 6}, {0, 0} }";
+
+/// 6 m legs. LOS switches 1 m (about one turning radius) before each corner:
+/// right after a switch the error is that 1 m to the next leg, and the turn
+/// must not overshoot beyond it. Pure pursuit switches inside 0.5 m of the
+/// corner and cuts it. Measured max |e|: 1.00 m (LOS), 0.86 m (pure pursuit);
+/// bound 1.2 m. With the turn sign flipped the vehicle spirals away
+/// (|e| ≈ 20 m), so the bound is a real check.
+#[test]
+fn los_follows_a_square_on_a_unicycle_stand_in() {
+    let (max_e, done) = unicycle_run(
+        &format!(
+            "return {{ duration = 30, {SQUARE},\n\
+             switching = require('path.switching').along_track{{ margin = 1.0 }},\n\
+             guidance = require('guidance.los').new{{ lookahead = 2.0 }} }}"
+        ),
+        26.0,
+    );
+    assert!(done, "did not reach the last waypoint");
+    assert!(max_e < 1.2, "max |e| = {max_e} m");
+}
+
+#[test]
+fn pure_pursuit_follows_a_square_on_a_unicycle_stand_in() {
+    let (max_e, done) = unicycle_run(
+        &format!(
+            "return {{ duration = 30, {SQUARE},\n\
+             switching = require('path.switching').circle{{ radius = 0.5 }},\n\
+             guidance = require('guidance.pure_pursuit').new{{ lookahead = 2.0 }} }}"
+        ),
+        26.0,
+    );
+    assert!(done, "did not reach the last waypoint");
+    assert!(max_e < 1.2, "max |e| = {max_e} m");
+}
+
+#[test]
+fn a_flipped_turn_sign_diverges_on_the_unicycle_stand_in() {
+    let (max_e, _) = unicycle_run(
+        &format!(
+            "return {{ duration = 30, {SQUARE},\n\
+             guidance = require('guidance.los').new{{ lookahead = 2.0, turn_sign = 1 }} }}"
+        ),
+        26.0,
+    );
+    assert!(max_e > 5.0, "max |e| = {max_e} m");
+}
