@@ -2,7 +2,7 @@
 //! This is the only module that uses mlua.
 //!
 //! - [`Pilot`] loads a mission ([`Mission`]) and runs its guidance object in a
-//!   sandboxed Lua 5.4 state (see [`sandbox`](self) docs in `docs/lua.md`):
+//!   sandboxed Lua 5.4 state (`docs/lua.md`, "Sandbox, budgets and faults"):
 //!   no `io`, `os`, `load`, `loadfile`, `dofile`; `require` only from the
 //!   pilot's [`ModuleRoot`]s; a memory limit and an instruction budget per
 //!   call ([`Limits`]); a failing script is disabled and reported as
@@ -11,7 +11,7 @@
 //!   summary, plots.
 //!
 //! The Lua API (`biofish.log`, `biofish.path`, `biofish.ann`, `require`) is
-//! registered in [`api`](self) one area per file; `docs/lua.md` and
+//! registered one area per file under `api/`, all listed in `api::register_all`; `docs/lua.md` and
 //! `lua/types/biofish.lua` document it for script authors.
 
 mod api;
