@@ -303,3 +303,22 @@ fn pilots_share_no_globals() {
         b.fault()
     );
 }
+
+#[test]
+fn guidance_runs_on_simulation_time_samples_even_when_time_goes_back() {
+    let (_, mut pilot) = load_mission(
+        "sandbox-schedule",
+        &format!(
+            "return {{ duration = 5, sample_time = 0.5, {WAYPOINTS}, guidance = {{ update = \
+             function(self, s) return {{ tail_root = s.t / 10 }} end }} }}"
+        ),
+    );
+    let calls: Vec<bool> = [0.0, 0.25, 0.4999999999, 0.5, 0.75, 1.3, 1.4, 1.5, 0.2, 0.3]
+        .iter()
+        .map(|&t| pilot.update(&state(t, 0.0, 0.0, 0.0, 1.0)).is_some())
+        .collect();
+    assert_eq!(
+        calls,
+        [true, false, true, false, false, true, false, true, true, false]
+    );
+}

@@ -201,12 +201,17 @@ impl Pilot {
         }
         let guidance = self.guidance.as_ref()?;
         let t = outputs.t;
-        let due = self.next_sample as f64 * self.sample_time;
-        if t + SAMPLE_TOLERANCE * t.abs().max(1.0) < due {
+        let slack = t + SAMPLE_TOLERANCE * t.abs().max(1.0);
+        // Samples fall at k·sample_time; a host that restored an earlier state
+        // (time went back) gets its schedule from there.
+        let current = (slack / self.sample_time).floor().max(0.0) as u64;
+        if current + 1 < self.next_sample {
+            self.next_sample = current;
+        }
+        if slack < self.next_sample as f64 * self.sample_time {
             return None;
         }
-        self.next_sample =
-            ((t + SAMPLE_TOLERANCE * t.abs().max(1.0)) / self.sample_time).floor() as u64 + 1;
+        self.next_sample = current + 1;
         if let Some(mut log) = self.lua.app_data_mut::<LogBuffer>() {
             log.t = t;
         }
