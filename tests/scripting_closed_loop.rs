@@ -1,9 +1,10 @@
 //! Closed-loop guidance through the coupled simulation: LOS holds a square path
 //! within a stated cross-track error, corrects an offset, and bursts raise speed.
 //!
-//! These tests drive the real `Simulation` facade. They need the coupled
-//! fluid–structure solver: with the interim kinematic model (a straight glide)
-//! the vehicle cannot turn or accelerate and they fail by design.
+//! These tests drive the coupled fluid–structure `Simulation` through the Lua
+//! pilot. To keep them to seconds they run at Δt = 0.01 s, four times the
+//! seed's 2.5 ms: the square mission's track at Δt = 2.5 ms agrees with it to
+//! about 2 mm after 13 s.
 
 mod scripting_support;
 
@@ -36,62 +37,68 @@ fn column(name: &str) -> usize {
         .unwrap()
 }
 
-/// A 6 m square (six body lengths a side) at the seed's 1.14 m/s, LOS with a
-/// 2 m lookahead sampled every ΔT4 = 0.5 s, waypoints switched 1 m before each
-/// corner. Stated bound: |e| ≤ 1.5 m (1.5 body lengths) throughout, rms ≤ 0.6 m.
-/// At a corner the error jumps to the distance from the next leg (≤ the 1 m
-/// switching margin) plus the overshoot of a turn whose radius the seed's
-/// Figs. 14–15 put at 1–2 body lengths; on the legs it decays to ~0.
+/// A 4 m square (four body lengths a side) from the seed's 1.14 m/s, LOS with a
+/// 1.5 m lookahead sampled every ΔT4 = 0.5 s, waypoints switched along track
+/// 1 m before each corner. The last leg stops at (0, 2), short of the start,
+/// where the vehicle would swim into its own starting wake.
+///
+/// Stated bound: |e| ≤ 1.2 m throughout, rms ≤ 0.5 m, and the last waypoint
+/// reached. Right after each switch the error is the 1 m to the next leg; the
+/// turns (tail root up to ~55°, turning radius about one body length) must not
+/// overshoot beyond it. Measured: max 0.994 m, rms 0.369 m, reached at ~11 s.
 #[test]
 fn los_holds_a_square_path_within_the_stated_cross_track_error() {
     let (report, _) = run(
         "closed-square",
-        "return { duration = 24.0, sample_time = 0.5, initial_speed = 1.14,\n\
-         waypoints = { {0, 0}, {6, 0}, {6, 6}, {0, 6}, {0, 0} },\n\
+        "return { duration = 12.0, sample_time = 0.5, initial_speed = 1.14, dt = 0.01,\n\
+         waypoints = { {0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 2} },\n\
          switching = require('path.switching').along_track{ margin = 1.0 },\n\
-         guidance = require('guidance.los').new{ lookahead = 2.0 } }",
+         guidance = require('guidance.los').new{ lookahead = 1.5 } }",
     );
     let s = &report.summary;
+    assert!(s.simulation_error.is_none(), "{:?}", s.simulation_error);
     assert!(
-        s.max_cross_track_error <= 1.5,
+        s.max_cross_track_error <= 1.2,
         "max |e| = {} m",
         s.max_cross_track_error
     );
     assert!(
-        s.rms_cross_track_error <= 0.6,
+        s.rms_cross_track_error <= 0.5,
         "rms e = {} m",
         s.rms_cross_track_error
     );
     assert!(
-        s.final_waypoint_index >= 3,
-        "only reached waypoint {}",
+        s.reached_final_waypoint,
+        "stopped at waypoint {}",
         s.final_waypoint_index
     );
 }
 
 /// Starting 1 m to the left of a straight path, LOS must bring the vehicle back:
-/// the cross-track error over the last 5 s stays within 0.2 m.
+/// the cross-track error over the last 5 s stays within 0.05 m (measured: 5 mm;
+/// the approach is slightly underdamped, a 6 cm undershoot at t ≈ 5 s).
 #[test]
 fn los_removes_an_initial_offset() {
     let (_, rows) = run(
         "closed-offset",
-        "return { duration = 15.0, sample_time = 0.5, initial_y = 1.0,\n\
+        "return { duration = 15.0, sample_time = 0.5, initial_y = 1.0, dt = 0.01,\n\
          waypoints = { {0, 0}, {40, 0} },\n\
          guidance = require('guidance.los').new{ lookahead = 2.0 } }",
     );
     let (t, e) = (column("t"), column("cross_track_error"));
     let late: Vec<f64> = rows.iter().filter(|r| r[t] >= 10.0).map(|r| r[e]).collect();
     let worst = late.iter().fold(0.0f64, |m, e| m.max(e.abs()));
-    assert!(worst <= 0.2, "|e| over the last 5 s up to {worst} m");
+    assert!(worst <= 0.05, "|e| over the last 5 s up to {worst} m");
 }
 
 /// A C-start burst (θmax = 40°, ΔTa = 2 s) from 0.8 m/s: the seed's Fig. 13
-/// reports a speed gain for every θmax tested; demand a gain of at least 5 %.
+/// reports a speed gain for every θmax tested; demand a gain of at least 20 %
+/// one second after the burst (measured: 0.8 → 1.26 m/s).
 #[test]
 fn a_burst_raises_the_speed() {
     let (_, rows) = run(
         "closed-burst",
-        "return { duration = 4.0, sample_time = 0.5, initial_speed = 0.8,\n\
+        "return { duration = 4.0, sample_time = 0.5, initial_speed = 0.8, dt = 0.01,\n\
          waypoints = { {0, 0}, {40, 0} },\n\
          guidance = require('guidance.speed_schedule').new{\n\
            inner = require('guidance.los').new{}, target_speed = 1.2, band = 0.1,\n\
@@ -99,5 +106,5 @@ fn a_burst_raises_the_speed() {
     );
     let (t, speed) = (column("t"), column("speed"));
     let after: f64 = rows.iter().find(|r| r[t] >= 3.0).unwrap()[speed];
-    assert!(after >= 0.84, "speed 1 s after the burst: {after} m/s");
+    assert!(after >= 0.96, "speed 1 s after the burst: {after} m/s");
 }

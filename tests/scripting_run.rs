@@ -13,7 +13,7 @@ use scripting_support::*;
 /// and every guidance call must repeat exactly.
 const MISSION: &str =
     "local los = require('guidance.los').new{ lookahead = 1.0 + math.random() }\n\
-    return { name = 'repeat', duration = 3.0, sample_time = 0.25, initial_heading = 0.3,\n\
+    return { name = 'repeat', duration = 1.5, sample_time = 0.25, initial_heading = 0.3,\n\
     waypoints = { {0, 0}, {2, 0}, {2, 2} }, guidance = los }";
 
 fn run(dir: &Path, out: &str, plots: bool) -> biofish::scripting::RunReport {
@@ -71,8 +71,8 @@ fn the_run_writes_the_columns_the_summary_and_the_plots() {
     ] {
         assert!(header.contains(&needed), "{needed}");
     }
-    // 3 s at 2.5 ms: 1200 steps, rows at t = 0 … 3 s.
-    assert_eq!(lines.count(), 1201);
+    // 1.5 s at 2.5 ms: 600 steps, rows at t = 0 … 1.5 s.
+    assert_eq!(lines.count(), 601);
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&report.summary_json).unwrap()).unwrap();
     for key in [
@@ -84,7 +84,8 @@ fn the_run_writes_the_columns_the_summary_and_the_plots() {
     ] {
         assert!(summary.get(key).is_some(), "{key}");
     }
-    assert!((summary["duration"].as_f64().unwrap() - 3.0).abs() < 1e-9);
+    assert!((summary["duration"].as_f64().unwrap() - 1.5).abs() < 1e-9);
+    assert!(summary["simulation_error"].is_null() && summary["script_fault"].is_null());
     let (max, rms) = (
         summary["max_cross_track_error"].as_f64().unwrap(),
         summary["rms_cross_track_error"].as_f64().unwrap(),
@@ -122,21 +123,27 @@ fn a_faulted_script_does_not_stop_the_run() {
         .collect();
     assert_eq!(rows.len(), 801, "the run went on to the end");
     let ok = CSV_COLUMNS.iter().position(|c| *c == "script_ok").unwrap();
-    let q6 = CSV_COLUMNS.iter().position(|c| *c == "q6").unwrap();
+    let tail = CSV_COLUMNS.iter().position(|c| *c == "tail_root").unwrap();
     let at = |t: f64| rows.iter().find(|r| (r[0] - t).abs() < 1e-9).unwrap();
     assert_eq!(at(0.5)[ok], 1.0);
     assert_eq!(at(1.5)[ok], 0.0);
-    // Before the fault the joints bent towards 0.3/6 each; after it the
-    // fallback straightens the spine again (servo at 40 rad/s: gone in 1 s).
-    assert!(at(0.99)[q6] > 0.04);
-    assert!(rows.last().unwrap()[q6].abs() < 1e-3);
+    // Before the fault the tail root has ramped to the commanded 0.3 rad; the
+    // fallback ramps it back to zero over 0.5 s (the fifth-order ramp ends on
+    // its target), so it is straight by the end.
+    assert!((at(0.99)[tail] - 0.3).abs() < 1e-6, "{}", at(0.99)[tail]);
+    assert!(rows.last().unwrap()[tail].abs() < 1e-6);
 }
 
 #[test]
 fn the_cli_runs_the_default_mission_and_exits_non_zero_after_a_fault() {
     let exe = env!("CARGO_BIN_EXE_biofish");
     let dir = temp_dir("run-cli");
-    let status = Command::new(exe).current_dir(&dir).output().unwrap();
+    // The embedded default mission, cut short (the full one simulates 20 s).
+    let status = Command::new(exe)
+        .current_dir(&dir)
+        .args(["run", "--duration", "0.25"])
+        .output()
+        .unwrap();
     assert!(
         status.status.success(),
         "{}",
@@ -156,7 +163,7 @@ fn the_cli_runs_the_default_mission_and_exits_non_zero_after_a_fault() {
         &dir,
         &[(
             "bad.lua",
-            "return { duration = 1.0, waypoints = { {0, 0}, {5, 0} },\n\
+            "return { duration = 0.25, waypoints = { {0, 0}, {5, 0} },\n\
              guidance = require('guidance.los').new{ lookahead = 1 },\n\
              } -- fine so far\n",
         )],
@@ -176,7 +183,7 @@ fn the_cli_runs_the_default_mission_and_exits_non_zero_after_a_fault() {
         &[(
             "bad.lua",
             "local G = {}\nfunction G:update(s)\n  error('no fix')\nend\n\
-             return { duration = 1.0, waypoints = { {0, 0}, {5, 0} }, guidance = G }\n",
+             return { duration = 0.25, waypoints = { {0, 0}, {5, 0} }, guidance = G }\n",
         )],
     );
     let failed = Command::new(exe)

@@ -8,6 +8,10 @@
 ---
 --- clamped to the navigation limit (±60°).
 ---
+--- The yaw-rate term is off by default: bending the spine swings the body
+--- pitch at once (the reaction of the fluid and the tail), so omega is large
+--- while the tail moves and damping on it fights the turn it asked for.
+---
 --- Sign convention: joint angles are positive counter-clockwise, nose to tail.
 --- A positive tail-root deflection bends the body into a C that opens to the
 --- right of a vehicle swimming nose first, which turns it clockwise; so a
@@ -40,14 +44,14 @@ end
 local Steering = {}
 Steering.__index = Steering
 
---- opts: kp (rad tail per rad course error, default 0.8), kd (s, default 0.3),
+--- opts: kp (rad tail per rad course error, default 1.0), kd (s, default 0),
 --- limit (rad, default and at most the navigation limit), turn_sign (default -1),
 --- ramp_time (s, default: the sample time).
 function M.new(opts)
   opts = opts or {}
   local self = setmetatable({
-    kp = opts.kp or 0.8,
-    kd = opts.kd or 0.3,
+    kp = opts.kp or 1.0,
+    kd = opts.kd or 0.0,
     limit = opts.limit or M.TAIL_ROOT_LIMIT,
     turn_sign = opts.turn_sign or M.TURN_SIGN,
     ramp_time = opts.ramp_time,

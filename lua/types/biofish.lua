@@ -91,12 +91,17 @@ function Network:n_outputs() end
 ---@field theta_max number      # rad, |theta_max| <= 80 deg
 ---@field duration? number      # Delta T_a, s (default 2.0)
 
----What guidance returns: exactly one of tail_root, joint_angles, cstart; or nil to keep the last command.
+---@class biofish.Undulate
+---@field amplitude number      # tail-root amplitude, rad, |.| <= 60 deg
+---@field frequency number      # Hz, > 0
+
+---What guidance returns: exactly one of tail_root, joint_angles, cstart, undulate; or nil to keep the last command.
 ---@class biofish.Command
 ---@field tail_root? number     # rad, |.| <= 60 deg
----@field ramp_time? number     # s, with tail_root (default: sample_time)
+---@field ramp_time? number     # s, > 0, with tail_root (default: sample_time)
 ---@field joint_angles? number[] # q1..q6, rad, |sum| <= 80 deg
 ---@field cstart? biofish.CStart
+---@field undulate? biofish.Undulate
 
 ---@class biofish.Guidance
 ---@field update fun(self: biofish.Guidance, state: biofish.State): biofish.Command|nil

@@ -6,6 +6,7 @@
 //! { tail_root = 0.3, ramp_time = 0.5 }
 //! { joint_angles = { q1, q2, q3, q4, q5, q6 } } -- rad
 //! { cstart = { theta_max = 1.2, duration = 2.0 } }
+//! { undulate = { amplitude = 0.3, frequency = 1.0 } }  -- rad, Hz: θ_TEroot = a·sin(2π f t′)
 //! nil                                          -- keep the current command
 //! ```
 
@@ -38,6 +39,14 @@ struct CommandTable {
     ramp_time: Option<f64>,
     joint_angles: Option<Vec<f64>>,
     cstart: Option<CStartTable>,
+    undulate: Option<UndulateTable>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct UndulateTable {
+    amplitude: f64,
+    frequency: f64,
 }
 
 #[derive(Deserialize)]
@@ -73,9 +82,12 @@ pub(crate) fn from_lua(
         table.tail_root.is_some(),
         table.joint_angles.is_some(),
         table.cstart.is_some(),
+        table.undulate.is_some(),
     ];
     if given.iter().filter(|g| **g).count() != 1 {
-        return Err("a command sets exactly one of tail_root, joint_angles, cstart".into());
+        return Err(
+            "a command sets exactly one of tail_root, joint_angles, cstart, undulate".into(),
+        );
     }
     if table.ramp_time.is_some() && table.tail_root.is_none() {
         return Err("ramp_time goes with tail_root only".into());
@@ -89,8 +101,8 @@ pub(crate) fn from_lua(
             ));
         }
         let ramp_time = table.ramp_time.unwrap_or(default_ramp);
-        if !(ramp_time.is_finite() && ramp_time >= 0.0) {
-            return Err(format!("ramp_time = {ramp_time} s must be finite and >= 0"));
+        if !(ramp_time.is_finite() && ramp_time > 0.0) {
+            return Err(format!("ramp_time = {ramp_time} s must be finite and > 0"));
         }
         return Ok(Some(SpineCommand::TailRoot { angle, ramp_time }));
     }
@@ -109,6 +121,25 @@ pub(crate) fn from_lua(
             ));
         }
         return Ok(Some(SpineCommand::JointAngles { angles }));
+    }
+    if let Some(u) = table.undulate {
+        if !(u.amplitude.is_finite() && u.amplitude.abs() <= TAIL_ROOT_LIMIT) {
+            return Err(format!(
+                "undulate.amplitude = {} rad ({:.1}°) exceeds the navigation limit ±60°",
+                u.amplitude,
+                deg(u.amplitude)
+            ));
+        }
+        if !(u.frequency.is_finite() && u.frequency > 0.0) {
+            return Err(format!(
+                "undulate.frequency = {} Hz must be finite and > 0",
+                u.frequency
+            ));
+        }
+        return Ok(Some(SpineCommand::Undulate {
+            amplitude: u.amplitude,
+            frequency: u.frequency,
+        }));
     }
     let cstart = table.cstart.expect("one field is set");
     if !(cstart.theta_max.is_finite() && cstart.theta_max.abs() <= CSTART_LIMIT) {
@@ -162,6 +193,13 @@ mod tests {
                 duration: 2.0
             })
         );
+        assert_eq!(
+            convert("return { undulate = { amplitude = 0.3, frequency = 1.5 } }").unwrap(),
+            Some(SpineCommand::Undulate {
+                amplitude: 0.3,
+                frequency: 1.5
+            })
+        );
         assert_eq!(convert("return nil").unwrap(), None);
     }
 
@@ -177,6 +215,10 @@ mod tests {
         assert!(e.contains("80°"), "{e}");
         let e = convert("return { tail_root = 0.1, cstart = { theta_max = 1 } }").unwrap_err();
         assert!(e.contains("exactly one"), "{e}");
+        let e = convert("return { tail_root = 0.1, ramp_time = 0 }").unwrap_err();
+        assert!(e.contains("ramp_time"), "{e}");
+        let e = convert("return { undulate = { amplitude = 0.3, frequency = 0 } }").unwrap_err();
+        assert!(e.contains("frequency"), "{e}");
         let e = convert("return 3").unwrap_err();
         assert!(e.contains("number"), "{e}");
     }

@@ -92,6 +92,9 @@ pub struct MissionSummary {
     pub final_speed: f64,
     /// The script's `file:line: message` if it was disabled.
     pub script_fault: Option<String>,
+    /// Why the simulation stopped before `duration`, if it did (e.g. a wake
+    /// vortex entering the body); the files hold everything up to then.
+    pub simulation_error: Option<String>,
 }
 
 /// What a run wrote.
@@ -114,7 +117,9 @@ struct History {
 /// Runs `mission` with its `pilot` and writes `trajectory.csv`, `summary.json`
 /// and (if asked) `trajectory.svg`, `tail_root.svg`, `torque6.svg`, `speed.svg`
 /// into `options.out_dir`. A script fault does not stop the run; it is in
-/// the summary and in [`Pilot::fault`].
+/// the summary and in [`Pilot::fault`]. A simulation error mid-run ends it
+/// early: the files are still written and the summary's `simulation_error`
+/// says why. Errors setting up the run or writing files are returned.
 pub fn run_mission(
     mission: &Mission,
     pilot: &mut Pilot,
@@ -129,6 +134,7 @@ pub fn run_mission(
     observer.started(mission, steps);
     let mut history = History::default();
     let (mut max_e, mut sum_e2, mut rows) = (0.0f64, 0.0f64, 0u64);
+    let mut simulation_error = None;
     for step in 0..=steps {
         if let Some(cmd) = pilot.update(sim.outputs()) {
             if let Err(e) = sim.command(cmd) {
@@ -151,7 +157,10 @@ pub fn run_mission(
         if step == steps {
             break;
         }
-        sim.step()?;
+        if let Err(e) = sim.step() {
+            simulation_error = Some(e.to_string());
+            break;
+        }
         observer.progress(step + 1, sim.time());
     }
     let out = sim.outputs();
@@ -170,6 +179,7 @@ pub fn run_mission(
         final_y: out.y,
         final_speed: out.speed,
         script_fault: pilot.fault().map(str::to_string),
+        simulation_error,
     };
     let summary_json = options.out_dir.join("summary.json");
     write_json(&summary_json, &summary)?;

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use biofish::scripting::{
     run_mission, LogEntry, Mission, MissionSource, ModuleRoot, Pilot, RunObserver, RunOptions,
+    MAX_DURATION,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -25,6 +26,9 @@ pub struct Args {
     /// Skip the SVG plots.
     #[arg(long)]
     pub no_plots: bool,
+    /// Simulate this many seconds instead of the mission's `duration`.
+    #[arg(long)]
+    pub duration: Option<f64>,
 }
 
 pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
@@ -38,7 +42,16 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         }
         None => (MissionSource::default_mission(), vec![ModuleRoot::Shipped]),
     };
-    let (mission, mut pilot) = Pilot::load_with(source, roots, Default::default())?;
+    let (mut mission, mut pilot) = Pilot::load_with(source, roots, Default::default())?;
+    if let Some(duration) = args.duration {
+        if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
+            return Err(format!(
+                "--duration {duration}: must be finite, > 0 and <= {MAX_DURATION} s"
+            )
+            .into());
+        }
+        mission.duration = duration;
+    }
     let options = RunOptions {
         out_dir: args.out.clone(),
         plots: !args.no_plots,
@@ -64,13 +77,19 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         s.energy
     );
     println!("results in {}", args.out.display());
-    match pilot.fault() {
-        Some(fault) => {
-            eprintln!("biofish: the mission script was disabled: {fault}");
-            Ok(ExitCode::FAILURE)
-        }
-        None => Ok(ExitCode::SUCCESS),
+    let mut code = ExitCode::SUCCESS;
+    if let Some(error) = &s.simulation_error {
+        eprintln!(
+            "biofish: the simulation stopped at t = {:.3} s: {error}",
+            s.duration
+        );
+        code = ExitCode::FAILURE;
     }
+    if let Some(fault) = pilot.fault() {
+        eprintln!("biofish: the mission script was disabled: {fault}");
+        code = ExitCode::FAILURE;
+    }
+    Ok(code)
 }
 
 pub fn run_default() -> Result<ExitCode, Box<dyn std::error::Error>> {
@@ -79,6 +98,7 @@ pub fn run_default() -> Result<ExitCode, Box<dyn std::error::Error>> {
         out: PathBuf::from("out"),
         lua: None,
         no_plots: false,
+        duration: None,
     })
 }
 
