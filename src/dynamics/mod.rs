@@ -5,15 +5,26 @@
 //! ([`forward_dynamics`]), [`hybrid_dynamics`] (prescribed spine, free base and
 //! tail), [`momentum`], [`energy`], [`generalised_force`] and the time
 //! [`Integrator`]s.
+//!
+//! Sign conventions: the equations of motion are `M(q) q̈ + h(q, q̇) = τ + f_ext`,
+//! where `h` holds Coriolis, centrifugal and gravity terms, `τ` the joint (actuator,
+//! spring, damper) forces and `f_ext` any external generalised force, e.g. the
+//! flow's loads mapped through [`generalised_force`] or delivered directly in `Q`
+//! coordinates. For the vehicle, [`crate::body::Vehicle::model`] builds the model and
+//! [`crate::body::vehicle_stage`] evaluates one integrator stage of the hybrid
+//! problem (spine prescribed, base and tail free, tail springs implicit when the
+//! integrator asks for it).
 
 mod aba;
 mod crba;
 mod error;
 mod hybrid;
+mod impulse;
 mod integrators;
 mod model;
 mod momentum;
 mod pendulum;
+pub mod pendulum_validation;
 mod rnea;
 pub mod spatial;
 
@@ -21,6 +32,7 @@ pub use aba::forward_dynamics;
 pub use crba::mass_matrix;
 pub use error::DynamicsError;
 pub use hybrid::{hybrid_dynamics, HybridSolution};
+pub use impulse::impose_rates;
 pub use integrators::{Implicit, Integrator, Stage};
 pub use model::{Joint, JointKind, PlanarModel, RigidBody, Workspace};
 pub use momentum::{energy, generalised_force, momentum, PointLoad};

@@ -60,7 +60,15 @@ impl FlowSolver {
     }
 
     /// Solves the flow about `geom` (the body a time `dt` after the state in
-    /// `flow`), moving with generalised velocities `qdot`. Does not mutate `flow`.
+    /// `flow`), moving with generalised velocities `qdot`. Does not mutate `flow`,
+    /// so it may be called several times per step; [`FlowSolver::advance`]
+    /// commits one solution.
+    ///
+    /// The wake enters at its Heun-predicted positions x + Δt u. On the first
+    /// step (no history in `flow`) the fluid is taken to have been at rest: the
+    /// circulatory potential rises from zero within the step and the unit
+    /// potentials have no history (their rate is zero); the Q̈ part of a start is
+    /// the caller's (Q̈ = Q̇/Δt for an impulsive start).
     pub fn solve(
         &mut self,
         flow: &Flow,
@@ -117,7 +125,7 @@ impl FlowSolver {
         params.validate()?;
         check_inputs(params, geom, qdot)?;
         let v = node_velocity(geom, 0, qdot);
-        if !(v.norm() > 0.0) {
+        if v.norm().is_nan() || v.norm() == 0.0 {
             return Err(HydroError::invalid(
                 "qdot",
                 "a trailing edge at rest",
@@ -208,7 +216,7 @@ impl FlowSolver {
         let e_y = self.rhs[n - 1] - self.rhs[0];
         let e_z = self.kutta[n - 1] - self.kutta[0];
         let denom = 1.0 + e_z;
-        if !(denom.abs() > 1e-12) {
+        if denom.is_nan() || denom.abs() <= 1e-12 {
             return Err(HydroError::Singular(
                 "the Kutta condition is degenerate for this trailing edge".into(),
             ));

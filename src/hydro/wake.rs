@@ -108,8 +108,8 @@ impl FlowSolver {
             .zip(self.targets.par_iter())
             .for_each(|(u, x)| {
                 let mut v = vortex_sum(x, sx, sy, sg, delta2);
-                for k in 0..n {
-                    v += sigma[k] * source_velocity(&geom.nodes[k], &geom.nodes[k + 1], x);
+                for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
+                    v += *s * source_velocity(&w[0], &w[1], x);
                 }
                 *u = v;
             });
@@ -138,12 +138,8 @@ impl FlowSolver {
                 what: "wake velocity",
             });
         }
-        let history = SurfaceHistory {
-            te: geom.nodes[0],
-            unit_potentials: sol.unit_potentials.clone(),
-            circulatory: sol.circulatory_potential.clone(),
-            gamma_bound: sol.gamma_bound,
-        };
+        let history = flow.take_history();
+        let history = refill_history(history, geom, sol);
         let shed = PointVortex {
             position: sol.shed_position,
             gamma: sol.shed_gamma,
@@ -153,18 +149,60 @@ impl FlowSolver {
     }
 }
 
-/// Σ_k Γ_k ẑ × (x − x_k) / (2π(|x − x_k|² + δ²)).
+/// The committed surface history, reusing the previous allocation when the
+/// shape matches.
+fn refill_history(
+    old: Option<SurfaceHistory>,
+    geom: &BodyGeometry,
+    sol: &FlowSolution,
+) -> SurfaceHistory {
+    match old {
+        Some(mut h) if h.unit_potentials.shape() == sol.unit_potentials.shape() => {
+            h.te = geom.nodes[0];
+            h.unit_potentials.copy_from(&sol.unit_potentials);
+            h.circulatory.clear();
+            h.circulatory.extend_from_slice(&sol.circulatory_potential);
+            h.gamma_bound = sol.gamma_bound;
+            h
+        }
+        _ => SurfaceHistory {
+            te: geom.nodes[0],
+            unit_potentials: sol.unit_potentials.clone(),
+            circulatory: sol.circulatory_potential.clone(),
+            gamma_bound: sol.gamma_bound,
+        },
+    }
+}
+
+/// Σ_k Γ_k ẑ × (x − x_k) / (2π(|x − x_k|² + δ²)), with four independent
+/// accumulators so the loop vectorises.
 #[inline]
 fn vortex_sum(x: &Vector2<f64>, sx: &[f64], sy: &[f64], sg: &[f64], delta2: f64) -> Vector2<f64> {
-    let (mut u, mut v) = (0.0, 0.0);
-    for ((px, py), g) in sx.iter().zip(sy).zip(sg) {
-        let dx = x.x - px;
-        let dy = x.y - py;
-        let f = g / (dx * dx + dy * dy + delta2);
-        u -= dy * f;
-        v += dx * f;
+    const L: usize = 4;
+    let (mut u, mut v) = ([0.0; L], [0.0; L]);
+    let n = sx.len() / L * L;
+    for ((px, py), g) in sx[..n]
+        .chunks_exact(L)
+        .zip(sy[..n].chunks_exact(L))
+        .zip(sg[..n].chunks_exact(L))
+    {
+        for l in 0..L {
+            let dx = x.x - px[l];
+            let dy = x.y - py[l];
+            let f = g[l] / (dx * dx + dy * dy + delta2);
+            u[l] -= dy * f;
+            v[l] += dx * f;
+        }
     }
-    Vector2::new(u * INV_2PI, v * INV_2PI)
+    let (mut us, mut vs) = (u.iter().sum::<f64>(), v.iter().sum::<f64>());
+    for k in n..sx.len() {
+        let dx = x.x - sx[k];
+        let dy = x.y - sy[k];
+        let f = sg[k] / (dx * dx + dy * dy + delta2);
+        us -= dy * f;
+        vs += dx * f;
+    }
+    Vector2::new(us * INV_2PI, vs * INV_2PI)
 }
 
 /// Index of the first point inside the body polygon (even–odd rule), if any.
