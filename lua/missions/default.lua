@@ -1,6 +1,7 @@
 -- The default mission (`biofish` with no arguments): line-of-sight guidance
 -- round three sides of a rectangle, 20 s of simulated time at the seed's
--- starting speed of 1.14 m/s (about 23 m, 8000 steps of 2.5 ms).
+-- starting speed of 1.14 m/s (about 23 m, 8000 steps of 2.5 ms; several
+-- minutes of CPU with the coupled solver).
 return {
   name = "default",
   duration = 20.0,
