@@ -19,24 +19,57 @@ fn a_turn_writes_the_columns_and_the_plots() {
     let dir = scratch("turn");
     let csv = dir.join("turn.csv");
     let out = biofish()
-        .args(["maneuver", "turn", "--duration", "0.3", "--dt", "0.01", "--csv"])
+        .args([
+            "maneuver",
+            "turn",
+            "--duration",
+            "0.3",
+            "--dt",
+            "0.01",
+            "--csv",
+        ])
         .arg(&csv)
         .arg("--plot")
         .arg(dir.join("plots"))
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    let mut required = vec!["t", "x", "y", "theta", "u", "v", "omega", "speed", "tail_root"];
-    let joints: Vec<String> = (1..=6).flat_map(|i| [format!("q{i}"), format!("torque{i}")]).collect();
+    let mut required = vec![
+        "t",
+        "x",
+        "y",
+        "theta",
+        "u",
+        "v",
+        "omega",
+        "speed",
+        "tail_root",
+    ];
+    let joints: Vec<String> = (1..=6)
+        .flat_map(|i| [format!("q{i}"), format!("torque{i}")])
+        .collect();
     required.extend(joints.iter().map(String::as_str));
     required.extend(["power", "gamma_total", "n_wake"]);
     for c in required {
         assert!(header.contains(&c), "column {c} missing from {header:?}");
     }
-    assert_eq!(text.lines().count(), 1 + 31, "header and one row per step from t = 0");
-    for plot in ["trajectory.svg", "tail_root.svg", "torque6.svg", "speed.svg"] {
+    assert_eq!(
+        text.lines().count(),
+        1 + 31,
+        "header and one row per step from t = 0"
+    );
+    for plot in [
+        "trajectory.svg",
+        "tail_root.svg",
+        "torque6.svg",
+        "speed.svg",
+    ] {
         let svg = std::fs::read_to_string(dir.join("plots").join(plot)).unwrap();
         assert!(svg.contains("<svg"), "{plot}");
     }
@@ -51,7 +84,15 @@ fn a_run_that_folds_its_tail_stops_with_the_time_and_keeps_its_results() {
     std::fs::write(&config, r#"{"tail_stiffness": 0.0, "tail_damping": 0.0}"#).unwrap();
     let csv = dir.join("cstart.csv");
     let out = biofish()
-        .args(["maneuver", "cstart", "--dt", "0.005", "--duration", "3", "--config"])
+        .args([
+            "maneuver",
+            "cstart",
+            "--dt",
+            "0.005",
+            "--duration",
+            "3",
+            "--config",
+        ])
         .arg(&config)
         .arg("--csv")
         .arg(&csv)
@@ -67,8 +108,20 @@ fn a_run_that_folds_its_tail_stops_with_the_time_and_keeps_its_results() {
         .map(|l| l.split(',').next().unwrap().parse().unwrap())
         .collect();
     assert!(rows.len() > 20, "the rows before the fault are kept");
-    let t_fail: f64 = stderr.split("at t = ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
-    assert!((rows.last().unwrap() - t_fail).abs() < 0.0051, "{} vs {t_fail}", rows.last().unwrap());
+    let t_fail: f64 = stderr
+        .split("at t = ")
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        (rows.last().unwrap() - t_fail).abs() < 0.0051,
+        "{} vs {t_fail}",
+        rows.last().unwrap()
+    );
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -76,12 +129,22 @@ fn a_run_that_folds_its_tail_stops_with_the_time_and_keeps_its_results() {
 fn bad_input_is_refused_with_the_parameter_named() {
     let dir = scratch("bad");
     let csv = dir.join("x.csv");
-    let out = biofish().args(["maneuver", "cruise", "--dt=-1", "--csv"]).arg(&csv).output().unwrap();
+    let out = biofish()
+        .args(["maneuver", "cruise", "--dt=-1", "--csv"])
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("`dt`"));
     let config = dir.join("bad.toml");
     std::fs::write(&config, "mass = 3.0\ncolour = \"red\"\n").unwrap();
-    let out = biofish().args(["maneuver", "cruise", "--config"]).arg(&config).arg("--csv").arg(&csv).output().unwrap();
+    let out = biofish()
+        .args(["maneuver", "cruise", "--config"])
+        .arg(&config)
+        .arg("--csv")
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("colour"));
     std::fs::remove_dir_all(dir).unwrap();

@@ -426,3 +426,37 @@ fn a_flipped_turn_sign_diverges_on_the_unicycle_stand_in() {
     );
     assert!(max_e > 5.0, "max |e| = {max_e} m");
 }
+
+#[test]
+fn the_type_stubs_list_every_state_field() {
+    let (_, mut pilot) = load_mission(
+        "mod-stub-fields",
+        "return { duration = 5, waypoints = { {0, 0}, {4, 0} },\n\
+         guidance = { update = function(self, s)\n\
+           local keys = {}\n\
+           for k in pairs(s) do keys[#keys + 1] = k end\n\
+           table.sort(keys)\n\
+           biofish.log(table.concat(keys, ' '))\n\
+         end } }",
+    );
+    pilot.update(&state(0.0, 0.0, 0.0, 0.0, 1.0));
+    let keys = pilot.take_log().pop().unwrap().message;
+    let stubs = std::fs::read_to_string(lua_dir().join("types/biofish.lua")).unwrap();
+    let state_class = stubs
+        .split("---@class biofish.State")
+        .nth(1)
+        .unwrap()
+        .split("---@class")
+        .next()
+        .unwrap();
+    let documented: Vec<&str> = state_class
+        .lines()
+        .filter_map(|l| l.strip_prefix("---@field "))
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    let mut seen: Vec<&str> = keys.split(' ').collect();
+    seen.sort();
+    let mut documented = documented;
+    documented.sort();
+    assert_eq!(seen, documented, "lua/types/biofish.lua is out of date");
+}

@@ -658,11 +658,18 @@ mod tests {
     fn a_non_finite_state_stops_the_run_at_the_time_it_happened() {
         // Nothing a user sets reaches a NaN before the geometry or the flow
         // solver refuses the body, so corrupt the state directly.
-        let mut sim = Simulation::new(SimConfig { dt: 0.01, ..SimConfig::default() }).unwrap();
+        let mut sim = Simulation::new(SimConfig {
+            dt: 0.01,
+            ..SimConfig::default()
+        })
+        .unwrap();
         sim.step().unwrap();
         sim.qd[5] = f64::NAN;
         let e = sim.step().unwrap_err();
         assert!(matches!(e, CouplingError::NonFinite { .. }), "{e}");
-        assert!(e.to_string().contains("t = 0.01") && e.to_string().contains("Q̇[5]"), "{e}");
+        assert!(
+            e.to_string().contains("t = 0.01") && e.to_string().contains("Q̇[5]"),
+            "{e}"
+        );
     }
 }
