@@ -352,8 +352,8 @@ fn math_random_is_seeded_the_same_in_every_pilot() {
 /// `guidance.steering`; R₁ = 1 m per rad puts the ±60° turn at about one body
 /// length, as the seed's Case 3 turn on the spot). Integrated by explicit Euler
 /// at the solver's 2.5 ms. Returns (max |e| after the first 2 s, last waypoint reached).
-fn unicycle_run(mission: &str, duration: f64) -> (f64, bool) {
-    let (_, mut pilot) = load_mission("mod-unicycle", mission);
+fn unicycle_run(tag: &str, mission: &str, duration: f64) -> (f64, bool) {
+    let (_, mut pilot) = load_mission(tag, mission);
     let (v, tau, r1, dt) = (1.14, 0.3, 1.0, 0.0025);
     let (mut x, mut y, mut psi, mut delta, mut target) = (0.0f64, 0.0f64, 0.0f64, 0.0, 0.0);
     let mut max_e = 0.0f64;
@@ -390,6 +390,7 @@ const SQUARE: &str = "waypoints = { {0, 0}, {6, 0}, {6, 6}, {0, 6}, {0, 0} }";
 #[test]
 fn los_follows_a_square_on_a_unicycle_stand_in() {
     let (max_e, done) = unicycle_run(
+        "mod-unicycle-los",
         &format!(
             "return {{ duration = 30, {SQUARE},\n\
              switching = require('path.switching').along_track{{ margin = 1.0 }},\n\
@@ -404,6 +405,7 @@ fn los_follows_a_square_on_a_unicycle_stand_in() {
 #[test]
 fn pure_pursuit_follows_a_square_on_a_unicycle_stand_in() {
     let (max_e, done) = unicycle_run(
+        "mod-unicycle-pp",
         &format!(
             "return {{ duration = 30, {SQUARE},\n\
              switching = require('path.switching').circle{{ radius = 0.5 }},\n\
@@ -418,6 +420,7 @@ fn pure_pursuit_follows_a_square_on_a_unicycle_stand_in() {
 #[test]
 fn a_flipped_turn_sign_diverges_on_the_unicycle_stand_in() {
     let (max_e, _) = unicycle_run(
+        "mod-unicycle-flipped",
         &format!(
             "return {{ duration = 30, {SQUARE},\n\
              guidance = require('guidance.los').new{{ lookahead = 2.0, turn_sign = 1 }} }}"
