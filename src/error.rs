@@ -16,6 +16,8 @@ pub enum Error {
     Dynamics(#[from] crate::dynamics::DynamicsError),
     #[error("simulation: {0}")]
     Coupling(#[from] crate::coupling::CouplingError),
+    #[error("control: {0}")]
+    Control(#[from] crate::control::ControlError),
     #[error("script: {0}")]
     Script(#[from] crate::scripting::ScriptError),
     #[error("{0}")]

@@ -13,6 +13,7 @@ pub mod documentation;
 mod ffi;
 pub mod instance;
 pub mod logger;
+pub mod mission;
 pub mod model;
 pub mod model_description;
 pub mod parameters;

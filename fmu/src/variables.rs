@@ -7,8 +7,7 @@
 
 use std::f64::consts::FRAC_PI_3;
 
-use biofish::coupling::Outputs;
-
+use crate::mission::Readout;
 use crate::parameters::Parameters;
 
 /// Largest joint-angle setpoint accepted, rad: the ±60° navigation limit of
@@ -62,8 +61,8 @@ pub static INTEGRATOR: EnumType = EnumType {
 /// The enumeration types the table uses.
 pub static ENUM_TYPES: [&EnumType; 3] = [&DRAG_MODEL, &COUPLING_SCHEME, &INTEGRATOR];
 
-type RealOut = fn(&Outputs) -> f64;
-type IntOut = fn(&Outputs) -> i32;
+type RealOut = fn(&Readout) -> f64;
+type IntOut = fn(&Readout) -> i32;
 type RealGet = fn(&Parameters) -> f64;
 type RealSet = fn(&mut Parameters, f64);
 type IntGet = fn(&Parameters) -> i32;
@@ -240,8 +239,8 @@ pub static VARIABLES: &[Variable] = &[
     var("moment", "N.m", "Fluid moment about the centre of mass", RealOutput(|o| o.moment)),
     var("power", "W", "Actuator power, sum of Q_i dq_i/dt", RealOutput(|o| o.power)),
     var("wake_vortices", "", "Number of free vortices in the wake", IntegerOutput(|o| count(o.n_wake))),
-    var("cross_track_error", "m", "Mission: distance from the current leg (0 without a mission)", RealOutput(|_| 0.0)),
-    var("waypoint_index", "", "Mission: index of the current waypoint (0 without a mission)", IntegerOutput(|_| 0)),
+    var("cross_track_error", "m", "Mission: distance from the current leg (0 without a mission)", RealOutput(|o| o.cross_track_error)),
+    var("waypoint_index", "", "Mission: index of the current waypoint (0 without a mission)", IntegerOutput(|o| o.waypoint_index)),
     var("tail_root_angle", "rad", "Tail-root deflection theta_6 against the body frame", RealOutput(|o| o.tail_root)),
     var("energy", "J", "Actuator energy spent so far", RealOutput(|o| o.energy)),
     var("mass", "kg", "Vehicle mass", RealParameter(|p| p.config.mass, |p, v| p.config.mass = v)),

@@ -1,11 +1,14 @@
 -- The default mission (`biofish` with no arguments): line-of-sight guidance
 -- round three sides of a rectangle, 20 s of simulated time at the seed's
--- starting speed of 1.14 m/s (about 23 m, 8000 steps of 2.5 ms; several
--- minutes of CPU with the coupled solver).
+-- starting speed of 1.14 m/s (about 23 m). It runs at Δt = 0.01 s (2000 steps,
+-- well under a minute): at this speed the path agrees with the seed's 2.5 ms
+-- to millimetres, and the direct wake sum costs O(steps²). Set dt = 0.0025 to
+-- run at the seed's step (about ten minutes).
 return {
   name = "default",
   duration = 20.0,
   sample_time = 0.5,
+  dt = 0.01,
   initial_speed = 1.14,
   initial_heading = 0.0,
   waypoints = { { 0, 0 }, { 8, 0 }, { 8, 6 }, { 0, 6 } },

@@ -14,7 +14,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
         if state.is_null() {
             return null_argument(inst, f, "FMUstate");
         }
-        let snap = inst.snapshot();
+        let snap = match inst.snapshot() {
+            Ok(snap) => snap,
+            Err(status) => return status,
+        };
         // SAFETY: `state` is non-null and valid for reads and writes.
         let existing = unsafe { *state };
         match snapshot(existing) {

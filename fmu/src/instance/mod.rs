@@ -9,11 +9,12 @@ use std::ffi::CString;
 use std::path::PathBuf;
 
 use biofish::coupling::Simulation;
+use biofish::scripting::Pilot;
 
 use crate::logger::Logger;
 use crate::model::Model;
 use crate::state::{Function, State};
-use crate::{model_description, uri, Status};
+use crate::{mission, model_description, uri, Status};
 
 /// An FMU state handed out by `fmi2GetFMUstate`: a full copy of the [`Model`].
 pub struct Snapshot(pub Model);
@@ -24,6 +25,9 @@ pub struct Instance {
     logger: Logger,
     resources: Option<PathBuf>,
     model: Model,
+    /// The Lua mission driving the spine, when `mission_script` is set. Its Lua
+    /// state cannot be saved, so FMU states are refused while it runs.
+    pilot: Option<Pilot>,
     /// Storage behind the pointers returned by the last `fmi2GetString`.
     strings: Vec<CString>,
 }
@@ -95,6 +99,7 @@ impl Instance {
             logger,
             resources,
             model: Model::default(),
+            pilot: None,
             strings: Vec::new(),
         })
     }
@@ -177,22 +182,34 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if !self.model.params.mission_script.is_empty() {
-            let script = self.model.params.mission_script.clone();
-            return self.fail(
-                Status::Error,
-                format!("fmi2ExitInitializationMode: mission_script = \"{script}\": mission scripts are not supported by this build of BioFish.fmu yet; leave mission_script empty"),
-            );
-        }
         if let Err(s) = self.ensure_sim("fmi2ExitInitializationMode") {
             return s;
+        }
+        if !self.model.params.mission_script.is_empty() {
+            let script = self.model.params.mission_script.clone();
+            match mission::load(&script, self.resources.as_deref()) {
+                Ok(pilot) => {
+                    self.logger.event(&format!(
+                        "fmi2ExitInitializationMode: mission_script = \"{script}\" drives the spine; the joint_angle inputs are ignored"
+                    ));
+                    self.pilot = Some(pilot);
+                }
+                Err(e) => {
+                    return self.fail(Status::Error, format!("fmi2ExitInitializationMode: {e}"))
+                }
+            }
         }
         self.model.state = State::StepComplete;
         self.logger.event(&format!(
             "fmi2ExitInitializationMode: t = {}",
             self.model.time
         ));
-        Status::Ok
+        // The mission's first guidance sample is at t = 0.
+        if self.fly() {
+            Status::Warning
+        } else {
+            Status::Ok
+        }
     }
 
     pub fn terminate(&mut self) -> Status {
@@ -205,6 +222,7 @@ impl Instance {
     /// `fmi2Reset`: back to the state right after instantiation, every value at its start.
     pub fn reset(&mut self) -> Status {
         self.model = Model::default();
+        self.pilot = None;
         self.logger.event("fmi2Reset");
         Status::Ok
     }
@@ -233,11 +251,25 @@ impl Instance {
         self.model.terminate_requested
     }
 
-    pub fn snapshot(&self) -> Snapshot {
-        Snapshot(self.model.clone())
+    /// `fmi2GetFMUstate`: refused while a mission script runs (its Lua state
+    /// cannot be saved).
+    pub fn snapshot(&mut self) -> Result<Snapshot, Status> {
+        if self.pilot.is_some() {
+            return Err(self.fail(
+                Status::Error,
+                "fmi2GetFMUstate: FMU states are not available while mission_script drives the vehicle (the Lua state cannot be saved)",
+            ));
+        }
+        Ok(Snapshot(self.model.clone()))
     }
 
     pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
+        if self.pilot.is_some() {
+            return self.fail(
+                Status::Error,
+                "fmi2SetFMUstate: FMU states are not available while mission_script drives the vehicle (the Lua state cannot be saved)",
+            );
+        }
         self.model = snapshot.0.clone();
         self.logger
             .event(&format!("fmi2SetFMUstate: t = {}", self.model.time));

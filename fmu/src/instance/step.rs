@@ -3,6 +3,7 @@
 use biofish::coupling::{CouplingError, Simulation, SpineCommand};
 
 use super::Instance;
+use crate::mission::Readout;
 use crate::state::State;
 use crate::stepping::{next_substep, ABSORB};
 use crate::variables::{self, Access};
@@ -41,20 +42,25 @@ impl Instance {
         }
         let start = self.model.start_time;
         let inputs = self.model.inputs;
-        let Some(sim) = self.model.sim.as_mut() else {
+        if self.model.sim.is_none() {
             return self.fail(
                 Status::Error,
                 "fmi2DoStep: the simulation was not initialized",
             );
-        };
-        if self.model.command_pending {
-            if let Err(e) = sim.command(SpineCommand::JointAngles { angles: inputs }) {
-                return self.fail(Status::Error, format!("fmi2DoStep: {e}"));
-            }
-            self.model.command_pending = false;
         }
+        let mut faulted = false;
         let target = t + h - start;
-        while let Some(step) = next_substep(target - sim.time(), dt) {
+        loop {
+            let sim = self.model.sim.as_mut().expect("checked above");
+            if self.pilot.is_none() && self.model.command_pending {
+                if let Err(e) = sim.command(SpineCommand::JointAngles { angles: inputs }) {
+                    return self.fail(Status::Error, format!("fmi2DoStep: {e}"));
+                }
+                self.model.command_pending = false;
+            }
+            let Some(step) = next_substep(target - sim.time(), dt) else {
+                break;
+            };
             let reached = sim.time();
             let failure = match sim.step_by(step) {
                 Ok(()) => non_finite_output(sim),
@@ -77,10 +83,50 @@ impl Instance {
                 self.model.state = State::Error;
                 return self.fail(Status::Error, format!("fmi2DoStep: {e}"));
             }
+            faulted |= self.fly();
         }
         self.model.time = t + h;
         self.model.last_successful_time = t + h;
-        Status::Ok
+        if faulted {
+            Status::Warning
+        } else {
+            Status::Ok
+        }
+    }
+
+    /// Runs the mission's guidance on the current outputs (it samples at its own
+    /// rate) and applies its command. Returns true when the script failed in this
+    /// call: it is then disabled and the vehicle goes straight.
+    pub(super) fn fly(&mut self) -> bool {
+        let (Some(pilot), Some(sim)) = (self.pilot.as_mut(), self.model.sim.as_mut()) else {
+            return false;
+        };
+        let was_running = pilot.fault().is_none();
+        if let Some(cmd) = pilot.update(sim.outputs()) {
+            if let Err(e) = sim.command(cmd) {
+                pilot.disable(format!("its command was refused: {e}"));
+                if let Some(fallback) = pilot.update(sim.outputs()) {
+                    // The fallback is within every limit.
+                    let _ = sim.command(fallback);
+                }
+            }
+        }
+        let log = pilot.take_log();
+        let fault = pilot.fault().filter(|_| was_running).map(str::to_owned);
+        for entry in log {
+            self.logger
+                .event(&format!("mission (t = {} s): {}", entry.t, entry.message));
+        }
+        match fault {
+            Some(message) => {
+                self.logger.status(
+                    Status::Warning,
+                    &format!("mission script disabled: {message}; the vehicle continues on the straight, zero-deflection command"),
+                );
+                true
+            }
+            None => false,
+        }
     }
 }
 
@@ -98,7 +144,7 @@ fn is_divergence(e: &CouplingError) -> bool {
 
 /// The FMU's own guard: every Real output must be finite after a sub-step.
 fn non_finite_output(sim: &Simulation) -> Option<CouplingError> {
-    let out = sim.outputs();
+    let out = &Readout::new(sim.outputs(), None);
     variables::VARIABLES.iter().find_map(|v| match v.access {
         Access::RealOutput(get) if !get(out).is_finite() => Some(CouplingError::NonFinite {
             t: sim.time(),

@@ -3,6 +3,7 @@
 use std::ffi::CString;
 
 use super::Instance;
+use crate::mission::Readout;
 use crate::parameters::Parameters;
 use crate::state::{Function, State};
 use crate::variables::{self, Access, Variable, JOINT_ANGLE_LIMIT};
@@ -53,7 +54,7 @@ impl Instance {
             *slot = match v.access {
                 Access::JointAngle(i) => self.model.inputs[i],
                 Access::RealOutput(get) => match &self.model.sim {
-                    Some(sim) => get(sim.outputs()),
+                    Some(sim) => get(&Readout::new(sim.outputs(), self.pilot.as_ref())),
                     None => return Status::Error,
                 },
                 Access::RealParameter(get, _) => get(&self.model.params),
@@ -72,7 +73,7 @@ impl Instance {
         for (v, slot) in vars.iter().zip(values.iter_mut()) {
             *slot = match v.access {
                 Access::IntegerOutput(get) => match &self.model.sim {
-                    Some(sim) => get(sim.outputs()),
+                    Some(sim) => get(&Readout::new(sim.outputs(), self.pilot.as_ref())),
                     None => return Status::Error,
                 },
                 Access::IntegerParameter(get, _) | Access::EnumParameter(_, get, _) => {

@@ -1,0 +1,96 @@
+//! A Lua mission driving the spine inside the FMU (`mission_script`).
+//!
+//! When `mission_script` is set, the script's guidance commands the spine and the
+//! `joint_angle` inputs are ignored. The path is `resources/`-relative unless
+//! absolute; `require` finds modules in `resources/lua/`, beside the mission, and
+//! among the modules built into the binary. The FMU's parameters define the
+//! vehicle: the mission contributes waypoints, sample time and guidance; its
+//! `duration` and vehicle overrides are not used (the importer's experiment and
+//! the FMU's parameters rule). A script that fails is disabled (logged,
+//! fmi2Warning from the step in which it failed) and the vehicle continues on
+//! the straight, zero-deflection command.
+
+use std::ops::Deref;
+use std::path::{Path, PathBuf};
+
+use biofish::coupling::Outputs;
+use biofish::scripting::{Limits, MissionSource, ModuleRoot, Pilot};
+
+/// What the output variables read: the simulation's outputs and the mission's
+/// path progress (zeros without a mission).
+pub struct Readout<'a> {
+    pub outputs: &'a Outputs,
+    pub cross_track_error: f64,
+    /// 0-based index of the waypoint being steered to.
+    pub waypoint_index: i32,
+}
+
+impl Deref for Readout<'_> {
+    type Target = Outputs;
+    fn deref(&self) -> &Outputs {
+        self.outputs
+    }
+}
+
+impl<'a> Readout<'a> {
+    pub fn new(outputs: &'a Outputs, pilot: Option<&Pilot>) -> Self {
+        Self {
+            outputs,
+            cross_track_error: pilot.map_or(0.0, Pilot::cross_track_error),
+            waypoint_index: pilot
+                .map_or(0, |p| i32::try_from(p.waypoint_index()).unwrap_or(i32::MAX)),
+        }
+    }
+}
+
+/// Where the mission file is: an absolute path, or relative to `resources/`.
+pub fn resolve(script: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
+    let path = Path::new(script);
+    if path.is_absolute() {
+        return Ok(path.to_path_buf());
+    }
+    match resources {
+        Some(dir) => Ok(dir.join(path)),
+        None => Err(format!(
+            "mission_script = \"{script}\" is relative, but the importer gave no resource location"
+        )),
+    }
+}
+
+/// Loads the mission's pilot.
+pub fn load(script: &str, resources: Option<&Path>) -> Result<Pilot, String> {
+    let file = resolve(script, resources)?;
+    let mut roots = Vec::new();
+    if let Some(dir) = resources {
+        roots.push(ModuleRoot::Dir(dir.join("lua")));
+    }
+    if let Some(parent) = file.parent() {
+        roots.push(ModuleRoot::Dir(parent.to_path_buf()));
+    }
+    roots.push(ModuleRoot::Shipped);
+    Pilot::load_with(MissionSource::File(file), roots, Limits::default())
+        .map(|(_, pilot)| pilot)
+        .map_err(|e| format!("mission_script = \"{script}\": {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relative_scripts_need_a_resource_directory() {
+        assert!(resolve("lua/missions/default.lua", None).is_err());
+        let p = resolve("lua/missions/default.lua", Some(Path::new("/r"))).unwrap();
+        assert_eq!(p, Path::new("/r/lua/missions/default.lua"));
+        assert_eq!(
+            resolve("/abs/m.lua", None).unwrap(),
+            Path::new("/abs/m.lua")
+        );
+    }
+
+    #[test]
+    fn a_missing_script_names_itself() {
+        let e = load("/nonexistent/m.lua", None).err().unwrap();
+        assert!(e.contains("/nonexistent/m.lua"), "{e}");
+    }
+}
