@@ -42,16 +42,15 @@ impl Instance {
         }
         let start = self.model.start_time;
         let inputs = self.model.inputs;
-        if self.model.sim.is_none() {
-            return self.fail(
-                Status::Error,
-                "fmi2DoStep: the simulation was not initialized",
-            );
-        }
         let mut faulted = false;
         let target = t + h - start;
         loop {
-            let sim = self.model.sim.as_mut().expect("checked above");
+            let Some(sim) = self.model.sim.as_mut() else {
+                return self.fail(
+                    Status::Error,
+                    "fmi2DoStep: the simulation was not initialized",
+                );
+            };
             if self.pilot.is_none() && self.model.command_pending {
                 if let Err(e) = sim.command(SpineCommand::JointAngles { angles: inputs }) {
                     return self.fail(Status::Error, format!("fmi2DoStep: {e}"));
