@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{49db2811-0e2f-0be5-15b3-99332a7ed934}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{f6c64fcb-9f11-953d-10e2-7ee71725998e}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -217,7 +217,7 @@
       <Integer start="40"/>
     </ScalarVariable>
     <ScalarVariable name="dt" valueReference="45" description="Internal time step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0025"/>
+      <Real unit="s" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="tail_stiffness" valueReference="46" description="Torsional stiffness of each tail joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="80"/>
@@ -241,7 +241,7 @@
       <Enumeration declaredType="DragModel" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="drag_form_factor" valueReference="53" description="ITTC-57 form factor (drag_model = ittc57)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.1"/>
+      <Real start="1.25"/>
     </ScalarVariable>
     <ScalarVariable name="drag_kinematic_viscosity" valueReference="54" description="Kinematic viscosity (drag_model = ittc57)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/s" start="1e-6"/>

@@ -136,7 +136,7 @@ def test_reset_then_rerun_is_identical(slaves, md, vr):
     s.reset()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    assert s.getReal([vr["dt"], vr["mass"]]) == [0.0025, 10.0]
+    assert s.getReal([vr["dt"], vr["mass"]]) == [0.01, 10.0]
 
 
 def test_variable_communication_steps_land_on_their_points(slaves, md, vr):
