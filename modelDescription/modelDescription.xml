@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{f6c64fcb-9f11-953d-10e2-7ee71725998e}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{77a70093-b2e6-b56f-9221-a5d8e7802bbe}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -255,7 +255,7 @@
     <ScalarVariable name="mission_script" valueReference="57" description="Lua mission script under resources/ (&quot;&quot; for none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure; only the default (linearly implicit midpoint) is stable with the stiff default tail" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Integrator" start="5"/>
     </ScalarVariable>
   </ModelVariables>

@@ -6,7 +6,9 @@
 //! among the modules built into the binary. The FMU's parameters define the
 //! vehicle: the mission contributes waypoints, sample time and guidance; its
 //! `duration` and vehicle overrides are not used (the importer's experiment and
-//! the FMU's parameters rule). A script that fails is disabled (logged,
+//! the FMU's parameters rule). The script sees simulation time, which is 0 at the
+//! experiment's start time; its `sample_time` may not be shorter than `dt`. A
+//! script that fails is disabled (logged,
 //! fmi2Warning from the step in which it failed) and the vehicle continues on
 //! the straight, zero-deflection command.
 
@@ -57,8 +59,8 @@ pub fn resolve(script: &str, resources: Option<&Path>) -> Result<PathBuf, String
     }
 }
 
-/// Loads the mission's pilot.
-pub fn load(script: &str, resources: Option<&Path>) -> Result<Pilot, String> {
+/// Loads the mission's pilot for an FMU stepping internally by `dt`.
+pub fn load(script: &str, resources: Option<&Path>, dt: f64) -> Result<Pilot, String> {
     let file = resolve(script, resources)?;
     let mut roots = Vec::new();
     if let Some(dir) = resources {
@@ -68,9 +70,16 @@ pub fn load(script: &str, resources: Option<&Path>) -> Result<Pilot, String> {
         roots.push(ModuleRoot::Dir(parent.to_path_buf()));
     }
     roots.push(ModuleRoot::Shipped);
-    Pilot::load_with(MissionSource::File(file), roots, Limits::default())
-        .map(|(_, pilot)| pilot)
-        .map_err(|e| format!("mission_script = \"{script}\": {e}"))
+    let (mission, pilot) = Pilot::load_with(MissionSource::File(file), roots, Limits::default())
+        .map_err(|e| format!("mission_script = \"{script}\": {e}"))?;
+    // Guidance can act only between internal steps.
+    if mission.sample_time < dt {
+        return Err(format!(
+            "mission_script = \"{script}\": sample_time = {} s is shorter than the internal step dt = {dt} s",
+            mission.sample_time
+        ));
+    }
+    Ok(pilot)
 }
 
 #[cfg(test)]
@@ -90,7 +99,7 @@ mod tests {
 
     #[test]
     fn a_missing_script_names_itself() {
-        let e = load("/nonexistent/m.lua", None).err().unwrap();
+        let e = load("/nonexistent/m.lua", None, 0.01).err().unwrap();
         assert!(e.contains("/nonexistent/m.lua"), "{e}");
     }
 }

@@ -263,7 +263,7 @@ pub static VARIABLES: &[Variable] = &[
     var("coupling", "", "Fluid-structure coupling scheme", EnumParameter(&COUPLING_SCHEME, |p| p.coupling, |p, v| p.coupling = v)),
     var("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", RealParameter(|p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v)),
     var("mission_script", "", "Lua mission script under resources/ (\"\" for none)", StringParameter(|p| &p.mission_script, |p, v| p.mission_script = v.to_owned())),
-    var("integrator", "", "Time integrator of the structure", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
+    var("integrator", "", "Time integrator of the structure; only the default (linearly implicit midpoint) is stable with the stiff default tail", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
 ];
 
 /// The variable of a value reference.

@@ -5,6 +5,12 @@ use serde::{Deserialize, Serialize};
 use super::CouplingError;
 use crate::dynamics::Integrator;
 
+/// Smallest and largest internal time step, s.
+pub const MIN_DT: f64 = 1e-5;
+pub const MAX_DT: f64 = 0.05;
+/// Largest initial speed, m/s.
+pub const MAX_SPEED: f64 = 50.0;
+
 /// How fluid loads and structure are coupled in time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -70,7 +76,10 @@ pub struct SimConfig {
     /// joint-angle setpoints, rad/s (critically damped).
     pub servo_frequency: f64,
     /// Time integrator of the structure. The default, the linearly implicit
-    /// midpoint rule, treats the stiff tail springs implicitly.
+    /// midpoint rule, treats the stiff tail springs implicitly; the explicit
+    /// schemes (explicit and semi-implicit Euler, Heun, RK4) are unstable with the
+    /// default tail (modes up to ~600 Hz) at any practical dt and are kept for
+    /// soft tails and comparison.
     pub integrator: Integrator,
 }
 
@@ -134,6 +143,22 @@ impl SimConfig {
             if !value.is_finite() {
                 return Err(invalid(name, value, "must be finite"));
             }
+        }
+        // Bounds that keep a run meaningful: at least 20 steps per convective time
+        // of the default vehicle, at most 1e5 steps per simulated second.
+        if !(MIN_DT..=MAX_DT).contains(&self.dt) {
+            return Err(invalid(
+                "dt",
+                self.dt,
+                &format!("must lie in [{MIN_DT}, {MAX_DT}] s"),
+            ));
+        }
+        if self.initial_speed > MAX_SPEED {
+            return Err(invalid(
+                "initial_speed",
+                self.initial_speed,
+                &format!("must be at most {MAX_SPEED} m/s"),
+            ));
         }
         if !(self.com_fraction > 0.0 && self.com_fraction < 1.0) {
             return Err(invalid(

@@ -236,6 +236,19 @@ impl Simulation {
     /// Applies a spine command from now on. Angles beyond the limits (±60° for
     /// navigation commands, ±80° for a C-start) are an error and change nothing.
     pub fn command(&mut self, cmd: SpineCommand) -> Result<(), CouplingError> {
+        if let SpineCommand::Undulate { frequency, .. } = cmd {
+            // At least ten steps per tail beat.
+            let limit = 0.1 / self.config.dt;
+            if frequency > limit {
+                return Err(CouplingError::InvalidCommand {
+                    t: self.t,
+                    message: format!(
+                        "undulation frequency {frequency} Hz exceeds {limit} Hz, ten steps per beat at dt = {} s",
+                        self.config.dt
+                    ),
+                });
+            }
+        }
         let a = N_BASE..N_BASE + N_ACTUATED;
         let mut drive = self.drive.clone();
         drive.command(

@@ -187,7 +187,11 @@ impl Instance {
         }
         if !self.model.params.mission_script.is_empty() {
             let script = self.model.params.mission_script.clone();
-            match mission::load(&script, self.resources.as_deref()) {
+            match mission::load(
+                &script,
+                self.resources.as_deref(),
+                self.model.params.config.dt,
+            ) {
                 Ok(pilot) => {
                     self.logger.event(&format!(
                         "fmi2ExitInitializationMode: mission_script = \"{script}\" drives the spine; the joint_angle inputs are ignored"

@@ -93,6 +93,7 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         Motion::Pitch => AirfoilMotion::Pitch,
     };
     let section = NacaSection::from_designation(&args.naca)?;
+    check_options(&args, motion)?;
     let mut case = AirfoilCase {
         motion,
         section,
@@ -160,4 +161,62 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     }
     out.flush()?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// Checks the options the defaults are derived from, so an error names the
+/// option the user gave rather than a derived quantity.
+fn check_options(args: &Args, motion: AirfoilMotion) -> Result<(), String> {
+    let positive = [
+        ("--chord", args.chord),
+        ("--speed", args.speed),
+        ("--core-radius", args.core_radius),
+    ];
+    for (name, v) in positive {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!("{name} = {v}: must be finite and > 0"));
+        }
+    }
+    if matches!(motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch)
+        && !(args.reduced_frequency.is_finite() && args.reduced_frequency > 0.0)
+    {
+        return Err(format!(
+            "--reduced-frequency = {}: must be finite and > 0 for plunge and pitch",
+            args.reduced_frequency
+        ));
+    }
+    for (name, v) in [
+        ("--alpha-deg", args.alpha_deg),
+        ("--pitch-amplitude-deg", args.pitch_amplitude_deg),
+    ] {
+        if !(v.is_finite() && v.abs() <= 90.0) {
+            return Err(format!("{name} = {v}: must lie in [-90, 90] degrees"));
+        }
+    }
+    if !(args.pivot.is_finite() && (-1.0..=2.0).contains(&args.pivot)) {
+        return Err(format!(
+            "--pivot = {}: must lie in [-1, 2] chords from the leading edge",
+            args.pivot
+        ));
+    }
+    if !(args.amplitude.is_finite() && args.amplitude.abs() <= 10.0 * args.chord) {
+        return Err(format!(
+            "--amplitude = {}: must be finite and at most 10 chords",
+            args.amplitude
+        ));
+    }
+    if args.panels > biofish::geometry::MAX_PANELS {
+        return Err(format!(
+            "--panels = {}: at most {}",
+            args.panels,
+            biofish::geometry::MAX_PANELS
+        ));
+    }
+    for (name, v) in [("--dt", args.dt), ("--duration", args.duration)] {
+        if let Some(v) = v {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("{name} = {v}: must be finite and > 0"));
+            }
+        }
+    }
+    Ok(())
 }

@@ -51,12 +51,12 @@ pub struct Args {
     /// Simulated time, s [default: turn 12, cstart 4, swim 4, cruise 5].
     #[arg(long)]
     duration: Option<f64>,
-    /// Internal time step, s.
-    #[arg(long, default_value_t = 0.0025)]
-    dt: f64,
-    /// Surface panels.
-    #[arg(long, default_value_t = 40)]
-    panels: usize,
+    /// Internal time step, s [default: 0.0025].
+    #[arg(long)]
+    dt: Option<f64>,
+    /// Surface panels [default: 40].
+    #[arg(long)]
+    panels: Option<usize>,
     /// Initial speed, m/s [default: cstart and swim 0.11, turn and cruise 1.14].
     #[arg(long)]
     initial_speed: Option<f64>,
@@ -78,14 +78,15 @@ pub struct Args {
     /// Swim: tail-beat frequency, Hz.
     #[arg(long, default_value_t = 1.0)]
     frequency: f64,
-    /// Coupling scheme.
-    #[arg(long, value_enum, default_value_t = Scheme::Implicit)]
-    scheme: Scheme,
-    /// Skin-friction model.
-    #[arg(long, value_enum, default_value_t = Drag::Paper)]
-    drag: Drag,
-    /// A JSON or TOML file of simulation parameters (SimConfig fields); the options
-    /// above override it.
+    /// Coupling scheme [default: implicit].
+    #[arg(long, value_enum)]
+    scheme: Option<Scheme>,
+    /// Skin-friction model [default: paper].
+    #[arg(long, value_enum)]
+    drag: Option<Drag>,
+    /// A JSON (.json) or TOML (.toml) file of simulation parameters (the fields of
+    /// SimConfig). Precedence: the maneuver's defaults, then the file, then the
+    /// options given on the command line.
     #[arg(long)]
     config: Option<PathBuf>,
 }
@@ -94,25 +95,40 @@ pub struct Args {
 const CSTART_BEGIN: f64 = 0.25;
 
 pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let defaults = SimConfig {
+        initial_speed: match args.kind {
+            Kind::Cstart | Kind::Swim => 0.11,
+            Kind::Turn | Kind::Cruise => 1.14,
+        },
+        ..SimConfig::default()
+    };
     let mut config = match &args.config {
-        Some(path) => load_config(path)?,
-        None => SimConfig::default(),
+        Some(path) => load_config(path, &defaults)?,
+        None => defaults,
     };
-    config.dt = args.dt;
-    config.panels = args.panels;
-    config.initial_speed = args.initial_speed.unwrap_or(match args.kind {
-        Kind::Cstart | Kind::Swim => 0.11,
-        Kind::Turn | Kind::Cruise => 1.14,
-    });
-    config.coupling = match args.scheme {
-        Scheme::Implicit => CouplingScheme::AddedMassImplicit,
-        Scheme::Explicit => CouplingScheme::Explicit,
-    };
-    if let Drag::Ittc = args.drag {
-        config.drag = DragModel::Ittc57 {
-            form_factor: 1.25,
-            kinematic_viscosity: 1.0e-6,
-        };
+    if let Some(dt) = args.dt {
+        config.dt = dt;
+    }
+    if let Some(panels) = args.panels {
+        config.panels = panels;
+    }
+    if let Some(speed) = args.initial_speed {
+        config.initial_speed = speed;
+    }
+    match args.scheme {
+        Some(Scheme::Implicit) => config.coupling = CouplingScheme::AddedMassImplicit,
+        Some(Scheme::Explicit) => config.coupling = CouplingScheme::Explicit,
+        None => {}
+    }
+    match args.drag {
+        Some(Drag::Ittc) => {
+            config.drag = DragModel::Ittc57 {
+                form_factor: 1.25,
+                kinematic_viscosity: 1.0e-6,
+            }
+        }
+        Some(Drag::Paper) => config.drag = DragModel::Paper,
+        None => {}
     }
     let duration = args.duration.unwrap_or(match args.kind {
         Kind::Turn => 12.0,
@@ -122,10 +138,18 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration {duration} must be finite and > 0").into());
     }
+    if duration < config.dt {
+        return Err(format!(
+            "--duration {duration} is shorter than one time step (dt = {})",
+            config.dt
+        )
+        .into());
+    }
 
     let mut sim = Simulation::new(config)?;
     let mut schedule = commands(&args);
-    let mut writer = TrajectoryWriter::create(&args.csv)?;
+    let mut writer = TrajectoryWriter::create(&args.csv)
+        .map_err(|e| format!("--csv {}: {e}", args.csv.display()))?;
     let mut history = vec![sim.outputs().clone()];
     writer.write(sim.outputs())?;
     let steps = (duration / sim.dt()).round() as u64;
@@ -148,7 +172,7 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     }
     progress.finish_and_clear();
     if let Some(dir) = &args.plot {
-        plots(dir, &history)?;
+        plots(dir, &history).map_err(|e| format!("--plot {}: {e}", dir.display()))?;
     }
     report(args.kind, &history);
     match failure {
@@ -191,13 +215,26 @@ fn commands(args: &Args) -> Vec<(f64, SpineCommand)> {
     }
 }
 
-fn load_config(path: &Path) -> Result<SimConfig, Box<dyn std::error::Error>> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let config: SimConfig = match path.extension().and_then(|e| e.to_str()) {
-        Some("toml") => toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?,
-        _ => serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?,
+/// Reads a JSON or TOML parameter file over `defaults`: fields the file names
+/// replace the defaults, the others keep them; unknown fields are an error.
+fn load_config(path: &Path, defaults: &SimConfig) -> Result<SimConfig, Box<dyn std::error::Error>> {
+    let shown = path.display();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("--config {shown}: {e}"))?;
+    let file: serde_json::Value = match path.extension().and_then(|e| e.to_str()) {
+        Some("toml") => toml::from_str(&text).map_err(|e| format!("--config {shown}: {e}"))?,
+        Some("json") => {
+            serde_json::from_str(&text).map_err(|e| format!("--config {shown}: {e}"))?
+        }
+        _ => return Err(format!("--config {shown}: expected a .json or .toml file").into()),
     };
-    Ok(config)
+    let serde_json::Value::Object(fields) = file else {
+        return Err(format!("--config {shown}: expected a table of SimConfig fields").into());
+    };
+    let mut merged = serde_json::to_value(defaults)?;
+    if let serde_json::Value::Object(base) = &mut merged {
+        base.extend(fields);
+    }
+    serde_json::from_value(merged).map_err(|e| format!("--config {shown}: {e}").into())
 }
 
 fn progress_bar(steps: u64) -> ProgressBar {

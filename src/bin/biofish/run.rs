@@ -34,7 +34,13 @@ pub struct Args {
 pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     let (source, roots) = match &args.mission {
         Some(file) => {
-            let root = args.lua.clone().unwrap_or_else(|| module_root(file));
+            let root = match &args.lua {
+                Some(dir) if !dir.is_dir() => {
+                    return Err(format!("--lua {}: not a folder", dir.display()).into())
+                }
+                Some(dir) => dir.clone(),
+                None => module_root(file),
+            };
             (
                 MissionSource::File(file.clone()),
                 vec![ModuleRoot::Dir(root), ModuleRoot::Shipped],
@@ -104,6 +110,8 @@ pub fn run_default() -> Result<ExitCode, Box<dyn std::error::Error>> {
 
 /// The nearest ancestor folder of `mission` named `lua`, else its own folder.
 fn module_root(mission: &Path) -> PathBuf {
+    // Resolve `m.lua` or `./m.lua` first, so the search sees the real ancestors.
+    let mission = std::fs::canonicalize(mission).unwrap_or_else(|_| mission.to_path_buf());
     let dir = mission
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
