@@ -68,7 +68,7 @@ fn bad_options_name_the_parameter() {
         "/dev/null",
     ]);
     assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("`dt`"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--dt"));
     let out = biofish(&[
         "airfoil",
         "--motion",
