@@ -149,3 +149,51 @@ fn bad_input_is_refused_with_the_parameter_named() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("colour"));
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn config_file_values_are_not_overwritten_by_options_left_unset() {
+    // Regression: unset options used to replace the file's dt and initial speed.
+    let dir = scratch("precedence");
+    let config = dir.join("c.json");
+    std::fs::write(&config, r#"{"dt": 0.01, "initial_speed": 0.3}"#).unwrap();
+    let csv = dir.join("t.csv");
+    let run = |extra: &[&str]| {
+        let out = biofish()
+            .args(["maneuver", "turn", "--duration", "0.05", "--config"])
+            .arg(&config)
+            .args(extra)
+            .arg("--csv")
+            .arg(&csv)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let row: Vec<f64> = text
+            .lines()
+            .nth(2)
+            .unwrap()
+            .split(',')
+            .map(|v| v.parse().unwrap())
+            .collect();
+        (
+            row[0],
+            text.lines()
+                .nth(1)
+                .unwrap()
+                .split(',')
+                .nth(4)
+                .unwrap()
+                .parse::<f64>()
+                .unwrap(),
+        )
+    };
+    let (t1, u0) = run(&[]);
+    assert_eq!((t1, u0), (0.01, 0.3), "the file's dt and initial speed");
+    let (t1, _) = run(&["--dt", "0.005"]);
+    assert_eq!(t1, 0.005, "an option given on the command line wins");
+    std::fs::remove_dir_all(dir).unwrap();
+}
