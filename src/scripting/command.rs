@@ -72,7 +72,8 @@ pub(crate) fn from_lua(
             _ => value.type_name(),
         };
         return Err(format!(
-            "returned a {kind}, expected a command table or nil"
+            "returned {}, expected a command table or nil",
+            super::with_article(kind)
         ));
     }
     let table: CommandTable = lua

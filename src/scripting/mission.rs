@@ -80,7 +80,10 @@ pub(crate) fn parse(lua: &Lua, file: &str, value: Value) -> Result<(Mission, Tab
         let Value::String(key) = key else {
             return Err(err(
                 "(keys)",
-                format!("a {} key; mission keys are names", key.type_name()),
+                format!(
+                    "{} key; mission keys are names",
+                    super::with_article(key.type_name())
+                ),
             ));
         };
         let key = key.to_str()?.to_string();
@@ -108,7 +111,10 @@ pub(crate) fn parse(lua: &Lua, file: &str, value: Value) -> Result<(Mission, Tab
             (Value::Nil, None) => Err(err(key, "is required".into())),
             (other, _) => Err(err(
                 key,
-                format!("a {}, expected a number", other.type_name()),
+                format!(
+                    "{}, expected a number",
+                    super::with_article(other.type_name())
+                ),
             )),
         }
     };
@@ -137,7 +143,10 @@ pub(crate) fn parse(lua: &Lua, file: &str, value: Value) -> Result<(Mission, Tab
         other => {
             return Err(err(
                 "name",
-                format!("a {}, expected a string", other.type_name()),
+                format!(
+                    "{}, expected a string",
+                    super::with_article(other.type_name())
+                ),
             ))
         }
     };
@@ -153,7 +162,10 @@ pub(crate) fn parse(lua: &Lua, file: &str, value: Value) -> Result<(Mission, Tab
         other => {
             return Err(err(
                 "guidance",
-                format!("a {}, expected a guidance object", other.type_name()),
+                format!(
+                    "{}, expected a guidance object",
+                    super::with_article(other.type_name())
+                ),
             ))
         }
     };

@@ -36,3 +36,13 @@ pub use modules::ModuleRoot;
 pub use pilot::{MissionSource, Pilot};
 pub use run::{run_mission, MissionSummary, RunObserver, RunOptions, RunReport, CSV_COLUMNS};
 pub use sandbox::RANDOM_SEED;
+
+/// "a number", "an integer": a Lua type name with its indefinite article.
+pub(crate) fn with_article(word: &str) -> String {
+    let article = if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    };
+    format!("{article} {word}")
+}
