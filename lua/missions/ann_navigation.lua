@@ -2,6 +2,7 @@
 -- network is a small untrained test network: replace it with trained weights.
 return {
   name = "ann_navigation",
+  dt = 0.01, -- s; see default.lua for why
   duration = 20.0,
   sample_time = 0.5,
   initial_speed = 1.14,

@@ -1,6 +1,7 @@
 -- Line-of-sight guidance round a 6 m square, switching waypoints along track.
 return {
   name = "square_los",
+  dt = 0.01, -- s; see default.lua for why
   duration = 40.0,
   sample_time = 0.5,
   initial_speed = 1.14,
