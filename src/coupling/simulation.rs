@@ -133,6 +133,19 @@ struct Current {
     sol: Option<FlowSolution>,
 }
 
+impl Work {
+    /// The buffers and, taken out of them, the flow about the current state.
+    /// Call after [`Simulation::ensure_current`].
+    fn take_current(&mut self) -> (&mut Buffers, Current) {
+        let buffers = self.0.as_mut().expect("ensure_current built the buffers");
+        let current = buffers
+            .current
+            .take()
+            .expect("ensure_current solved the flow");
+        (buffers, current)
+    }
+}
+
 impl Clone for Work {
     fn clone(&self) -> Self {
         Work(None)
@@ -282,15 +295,7 @@ impl Simulation {
         }
         let t = self.t;
         self.ensure_current()?;
-        let buffers = self
-            .work
-            .0
-            .as_mut()
-            .expect("ensure_current built the buffers");
-        let current = buffers
-            .current
-            .take()
-            .expect("ensure_current solved the flow");
+        let (buffers, current) = self.work.take_current();
         if let (Some(flow), Some(sol)) = (self.flow.as_mut(), current.sol.as_ref()) {
             buffers
                 .solver
@@ -453,15 +458,7 @@ impl Simulation {
     /// Recomputes the outputs of the current state.
     fn refresh(&mut self) -> Result<(), CouplingError> {
         self.ensure_current()?;
-        let buffers = self
-            .work
-            .0
-            .as_mut()
-            .expect("ensure_current built the buffers");
-        let current = buffers
-            .current
-            .take()
-            .expect("ensure_current solved the flow");
+        let (buffers, current) = self.work.take_current();
         let ctx = Context {
             config: &self.config,
             vehicle: &self.vehicle,
