@@ -4,6 +4,7 @@
 
 use super::boundary::*;
 use super::types::*;
+use crate::instance::Snapshot;
 use crate::state::Function;
 use crate::Status;
 
@@ -18,14 +19,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
             Ok(snap) => snap,
             Err(status) => return status,
         };
-        // SAFETY: `state` is non-null and valid for reads and writes.
-        let existing = unsafe { *state };
-        match snapshot(existing) {
-            Some(old) => *old = snap,
-            None => {
-                write(state, into_state(snap));
-            }
-        }
+        // SAFETY: `state` is non-null, and the importer passes a slot valid for
+        // reads and writes.
+        unsafe { store(state, snap) };
         Status::Ok
     })
 }
@@ -126,14 +122,25 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             Ok(s) => s,
             Err(s) => return s,
         };
-        // SAFETY: `state` is non-null and valid for reads and writes.
-        let existing = unsafe { *state };
-        match snapshot(existing) {
+        // SAFETY: `state` is non-null, and the importer passes a slot valid for
+        // reads and writes.
+        unsafe { store(state, snap) };
+        Status::Ok
+    })
+}
+
+/// Puts `snap` into the importer's `FMUstate` slot: over the state it already
+/// holds, or as a new one when the slot is empty.
+///
+/// # Safety
+/// `state` must be non-null and valid for reads and writes.
+unsafe fn store(state: *mut Fmi2FmuState, snap: Snapshot) {
+    unsafe {
+        match snapshot(*state) {
             Some(old) => *old = snap,
             None => {
                 write(state, into_state(snap));
             }
         }
-        Status::Ok
-    })
+    }
 }
