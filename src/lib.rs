@@ -13,7 +13,9 @@
 //! - [`coupling`]: the fluid–structure time loop and the [`coupling::Simulation`] facade;
 //! - [`control`]: maneuvers, guidance laws and networks;
 //! - [`scripting`]: the embedded Lua;
-//! - [`io`]: results files, plots and configuration.
+//! - [`io`]: results files, plots and configuration;
+//! - [`validation`]: the validation cases (rigid foils, thin-aerofoil theory,
+//!   the double pendulum) shared by tests, CLI and benchmarks.
 
 pub mod body;
 pub mod control;
@@ -24,5 +26,6 @@ pub mod geometry;
 pub mod hydro;
 pub mod io;
 pub mod scripting;
+pub mod validation;
 
 pub use error::{Error, Result};

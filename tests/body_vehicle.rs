@@ -1,9 +1,47 @@
 //! The default vehicle's mass distribution reproduces the seed's totals exactly
 //! (10 kg, 0.5 kg·m² about the centre of mass at 12 % chord), and bad vehicle
-//! descriptions are rejected with the offending field named.
+//! descriptions are rejected with the offending field named; the centre of
+//! mass moves with the velocity `com_velocity` gives.
 
 use biofish::body::{Vehicle, VehicleSpec};
+use biofish::dynamics::{momentum, Workspace};
 use biofish::geometry::LinkChain;
+use nalgebra::Vector2;
+
+#[test]
+fn com_velocity_is_the_momentum_over_the_mass_and_the_rate_of_the_centre_of_mass() {
+    let v = Vehicle::from_totals(12.0, 0.7, 0.15, 1.3, 80.0, 2.6).unwrap();
+    let n = v.n_coords();
+    let q: Vec<f64> = (0..n).map(|i| 0.3 * (1.7 * i as f64).sin() + 0.1).collect();
+    let qd: Vec<f64> = (0..n).map(|i| 0.8 * (0.9 * i as f64).cos() - 0.2).collect();
+    let direct = v.com_velocity(&q, &qd);
+    // The multibody model's linear momentum: the same sum by spatial algebra,
+    // so the two agree to round-off.
+    let model = v.model();
+    let (p, _) = momentum(
+        &model,
+        &mut Workspace::new(&model),
+        &q,
+        &qd,
+        &Vector2::zeros(),
+    )
+    .unwrap();
+    let from_momentum = p / v.total_mass();
+    assert!(
+        (direct - from_momentum).norm() < 1e-13,
+        "{direct} vs {from_momentum}"
+    );
+    // The central difference of the centre of mass along Q̇ has an O(h²)
+    // error, ~1e-10 at h = 1e-5 for these O(1) rates.
+    let h = 1e-5;
+    let at = |s: f64| {
+        let qs: Vec<f64> = q.iter().zip(&qd).map(|(a, b)| a + s * b).collect();
+        v.centre_of_mass(&qs)
+    };
+    let fd = (at(h) - at(-h)) / (2.0 * h);
+    assert!((direct - fd).norm() < 1e-8, "{direct} vs {fd}");
+    assert!(direct.norm() > 0.1, "a test that cannot fail: {direct}");
+}
 
 #[test]
 fn default_vehicle_has_the_seed_totals() {

@@ -3,8 +3,9 @@
 //! and the implicit added-mass coupling stays bounded for a light foil where
 //! the seed's lagged explicit scheme diverges.
 
-use biofish::coupling::{CouplingScheme, FreePlunge, FreePlungeCase, FreePlungeSample};
+use biofish::coupling::CouplingScheme;
 use biofish::geometry::NacaSection;
+use biofish::validation::{FreePlunge, FreePlungeCase, FreePlungeSample, RigidFoil};
 use nalgebra::{Complex, Matrix4, Vector4};
 use std::f64::consts::PI;
 
@@ -17,14 +18,12 @@ use std::f64::consts::PI;
 /// leaves linear theory no drift; the fit removes what remains (the Wagner
 /// transient of the impulsive start shifts the mean position).
 fn case(thickness: f64, mass_ratio: f64, steps: f64, cycles: f64) -> FreePlungeCase {
-    let mut c = FreePlungeCase {
-        section: NacaSection::new(thickness).unwrap(),
-        ..FreePlungeCase::default()
-    };
+    let mut c = FreePlungeCase::default();
+    c.foil.section = NacaSection::new(thickness).unwrap();
     let period = 2.0 * PI / c.omega();
-    c.mass = mass_ratio * c.flow.density * PI * 0.25;
-    c.dt = period / steps;
-    c.duration = cycles * period;
+    c.mass = mass_ratio * c.foil.flow.density * PI * 0.25;
+    c.foil.dt = period / steps;
+    c.foil.duration = cycles * period;
     c.initial_velocity = c.linear_initial_velocity();
     c
 }
@@ -52,8 +51,8 @@ fn harmonic_fit(run: &[FreePlungeSample], omega: f64, t0: f64) -> Complex<f64> {
 fn response(c: &FreePlungeCase, run: &[FreePlungeSample]) -> (f64, f64) {
     let w = c.omega();
     let period = 2.0 * PI / w;
-    let two = harmonic_fit(run, w, c.duration - 2.0 * period);
-    let one = harmonic_fit(run, w, c.duration - period);
+    let two = harmonic_fit(run, w, c.foil.duration - 2.0 * period);
+    let one = harmonic_fit(run, w, c.foil.duration - period);
     assert!(
         (one / two - 1.0).norm() < 5e-3,
         "not yet periodic: last cycle {one}, last two {two}"
@@ -87,7 +86,10 @@ fn thinner_section_is_closer_to_thin_aerofoil_theory() {
     // (120 panels) measures 1.026 against NACA 0012's 1.050, phase +0.8°.
     let thin = case(0.04, 4.0, 64.0, 4.0);
     let thin = FreePlungeCase {
-        panels: 120,
+        foil: RigidFoil {
+            panels: 120,
+            ..thin.foil
+        },
         ..thin
     };
     let (ratio_thin, dphase_thin) = response(&thin, &thin.run().unwrap());

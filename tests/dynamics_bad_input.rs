@@ -1,11 +1,12 @@
 //! Bad input to the multibody solvers (negative masses, wrong lengths, NaN
 //! states, bad prescribed rows) is an error naming the parameter, never a panic.
 
-use biofish::dynamics::pendulum_validation::torque_history;
 use biofish::dynamics::{
-    forward_dynamics, hybrid_dynamics, inverse_dynamics, mass_matrix, DoublePendulum, PlanarModel,
-    RigidBody, Workspace,
+    forward_dynamics, hybrid_dynamics, inverse_dynamics, mass_matrix, PlanarModel, RigidBody,
+    Workspace,
 };
+use biofish::validation::torque_history;
+use biofish::validation::DoublePendulum;
 use nalgebra::{DMatrix, DVector, Vector2};
 
 fn body(mass: f64, inertia: f64) -> RigidBody {

@@ -2,9 +2,9 @@
 //! compound pendulum and RBDL's planar-chain accelerations to round-off.
 
 use biofish::dynamics::{
-    bias_forces, forward_dynamics, inverse_dynamics, mass_matrix, DoublePendulum, PlanarModel,
-    RigidBody, Workspace,
+    bias_forces, forward_dynamics, inverse_dynamics, mass_matrix, PlanarModel, RigidBody, Workspace,
 };
+use biofish::validation::DoublePendulum;
 use nalgebra::{DVector, Vector2};
 
 /// Round-off of a few O(10) terms; the formulas are exact, so 1e-9 has margin.

@@ -3,7 +3,8 @@
 //! the model's energy matches the closed-form pendulum energy.
 
 use biofish::body::Vehicle;
-use biofish::dynamics::{energy, generalised_force, DoublePendulum, PointLoad, Workspace};
+use biofish::dynamics::{energy, generalised_force, PointLoad, Workspace};
+use biofish::validation::DoublePendulum;
 use nalgebra::Vector2;
 
 #[test]

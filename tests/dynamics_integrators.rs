@@ -4,7 +4,8 @@
 
 use biofish::body::{flat_plate_added_mass, vehicle_stage, Vehicle};
 use biofish::control::SpineSchedule;
-use biofish::dynamics::{forward_dynamics, DoublePendulum, Integrator, Workspace};
+use biofish::dynamics::{forward_dynamics, Integrator, Workspace};
+use biofish::validation::DoublePendulum;
 use nalgebra::{DMatrix, DVector, Vector2};
 
 /// Integrates the free (τ = 0) double pendulum from `q0` at rest; returns the

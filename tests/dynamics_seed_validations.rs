@@ -3,8 +3,9 @@
 //! and forward dynamics driven by those torques reproduces the motion with an
 //! error falling at the integrator's order (its Fig. 8).
 
-use biofish::dynamics::pendulum_validation::{replay_torques, torque_history};
-use biofish::dynamics::{prescribed_motion, DoublePendulum, Integrator};
+use biofish::dynamics::Integrator;
+use biofish::validation::{prescribed_motion, DoublePendulum};
+use biofish::validation::{replay_torques, torque_history};
 
 #[test]
 fn torques_from_prescribed_motion_match_the_analytic_pendulum() {

@@ -2,7 +2,8 @@
 //! its limit, never a panic.
 
 use biofish::geometry::{BodyGeometry, NacaSection, RigidShape};
-use biofish::hydro::{AirfoilCase, Flow, FlowParams, FlowSolver, MIN_PANELS};
+use biofish::hydro::{Flow, FlowParams, FlowSolver, MIN_PANELS};
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use nalgebra::Vector2;
 
 fn foil() -> BodyGeometry {
@@ -122,29 +123,41 @@ fn bad_airfoil_cases_name_the_parameter() {
     for (case, name) in [
         (
             AirfoilCase {
-                dt: 0.0,
+                foil: RigidFoil {
+                    dt: 0.0,
+                    ..RigidFoil::default()
+                },
                 ..AirfoilCase::default()
             },
             "`dt`",
         ),
         (
             AirfoilCase {
-                speed: f64::NAN,
+                foil: RigidFoil {
+                    speed: f64::NAN,
+                    ..RigidFoil::default()
+                },
                 ..AirfoilCase::default()
             },
             "`speed`",
         ),
         (
             AirfoilCase {
-                panels: 5,
+                foil: RigidFoil {
+                    panels: 5,
+                    ..RigidFoil::default()
+                },
                 ..AirfoilCase::default()
             },
             "`panels`",
         ),
         (
             AirfoilCase {
-                motion: biofish::hydro::AirfoilMotion::Plunge,
-                reduced_frequency: 0.0,
+                motion: AirfoilMotion::Plunge,
+                foil: RigidFoil {
+                    reduced_frequency: 0.0,
+                    ..RigidFoil::default()
+                },
                 ..AirfoilCase::default()
             },
             "`reduced_frequency`",

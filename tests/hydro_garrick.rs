@@ -2,8 +2,8 @@
 //! C_T = π k² h*² (F² + G²), h* = 0.2, k = 0.5 and 1.
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::{garrick_plunge_thrust, theodorsen};
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::theory::{garrick_plunge_thrust, theodorsen};
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use std::f64::consts::PI;
 
 /// Mean thrust and propulsive efficiency over cycles 3 and 4 of a plunge from
@@ -12,12 +12,15 @@ fn mean_thrust(thickness: f64, panels: usize, k: f64, h_star: f64) -> (f64, f64)
     let period = PI / k;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
-        section: NacaSection::new(thickness).unwrap(),
-        panels,
-        dt: period / 64.0,
-        duration: 4.0 * period,
         plunge_amplitude: 0.5 * h_star,
-        reduced_frequency: k,
+        foil: RigidFoil {
+            section: NacaSection::new(thickness).unwrap(),
+            panels,
+            dt: period / 64.0,
+            duration: 4.0 * period,
+            reduced_frequency: k,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();

@@ -3,8 +3,8 @@
 //! once the response is periodic.
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::{pitch_lift, plunge_lift};
-use biofish::hydro::{AirfoilCase, AirfoilMotion, AirfoilSample};
+use biofish::validation::theory::{pitch_lift, plunge_lift};
+use biofish::validation::{AirfoilCase, AirfoilMotion, AirfoilSample, RigidFoil};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -21,12 +21,15 @@ pub fn plunge(
     let period = PI / k;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
-        section: NacaSection::new(thickness).unwrap(),
-        panels,
-        dt: period / steps_per_cycle,
-        duration: cycles * period,
         plunge_amplitude: 0.5 * h_star,
-        reduced_frequency: k,
+        foil: RigidFoil {
+            section: NacaSection::new(thickness).unwrap(),
+            panels,
+            dt: period / steps_per_cycle,
+            duration: cycles * period,
+            reduced_frequency: k,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();
@@ -36,7 +39,7 @@ pub fn plunge(
 /// The complex lift per complex h* = i h*, fitted over the last cycle.
 fn lift_response(case: &AirfoilCase, run: &[AirfoilSample], h_star: f64) -> Complex<f64> {
     let w = case.omega();
-    let t0 = case.duration - 2.0 * PI / w;
+    let t0 = case.foil.duration - 2.0 * PI / w;
     let last: Vec<_> = run.iter().filter(|r| r.t > t0 + 1e-9).collect();
     let n = last.len() as f64;
     let a = 2.0 / n * last.iter().map(|r| r.cl * (w * r.t).cos()).sum::<f64>();
@@ -99,13 +102,16 @@ fn pitch_lift_about_the_quarter_chord_follows_theodorsen() {
         let amp = 1f64.to_radians();
         let case = AirfoilCase {
             motion: AirfoilMotion::Pitch,
-            section: NacaSection::new(0.04).unwrap(),
-            panels: 120,
-            dt: period / 160.0,
-            duration: 4.0 * period,
-            pitch_amplitude: amp,
-            pivot: 0.25,
-            reduced_frequency: k,
+            foil: RigidFoil {
+                section: NacaSection::new(0.04).unwrap(),
+                panels: 120,
+                dt: period / 160.0,
+                duration: 4.0 * period,
+                pitch_amplitude: amp,
+                pivot: 0.25,
+                reduced_frequency: k,
+                ..RigidFoil::default()
+            },
             ..AirfoilCase::default()
         };
         let run = case.run(|_, _| {}).unwrap();

@@ -2,8 +2,8 @@
 //! moment and drag of a NACA 0015 plunging at k = 2.15, y = −0.018 c sin ωt.
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::plunge_lift;
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::theory::plunge_lift;
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use nalgebra::{Complex, Matrix3, Vector3};
 use std::f64::consts::PI;
 
@@ -46,17 +46,20 @@ fn plunging_naca0015_matches_u2diif() {
     let period = PI / k;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
-        section: NacaSection::new(0.15).unwrap(),
-        panels: 120,
-        dt: period / 64.0,
-        duration: 3.0 * period,
         plunge_amplitude: -0.018,
-        reduced_frequency: k,
+        foil: RigidFoil {
+            section: NacaSection::new(0.15).unwrap(),
+            panels: 120,
+            dt: period / 64.0,
+            duration: 3.0 * period,
+            reduced_frequency: k,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();
     let third: Vec<_> = run.iter().filter(|r| r.t > 2.0 * period + 1e-9).collect();
-    let ours = |f: &dyn Fn(&biofish::hydro::AirfoilSample) -> f64| {
+    let ours = |f: &dyn Fn(&biofish::validation::AirfoilSample) -> f64| {
         harmonic(
             &third
                 .iter()

@@ -2,18 +2,21 @@
 //! 12 % section lags it by the documented thickness effect.
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::wagner_jones;
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::theory::wagner_jones;
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 
 /// Cl(s)/Cl(∞) at s = 2Ut/c for s = 1, 2, 4, 10, with Cl(∞) from the steady solve.
 fn wagner_ratios(thickness: f64, panels: usize) -> Vec<f64> {
     let base = AirfoilCase {
-        section: NacaSection::new(thickness).unwrap(),
         alpha: 2f64.to_radians(),
-        panels,
-        // Δt = 0.02 c/U: Δs = 0.04; halving it changes the ratios by < 0.2 %.
-        dt: 0.02,
-        duration: 5.0,
+        foil: RigidFoil {
+            section: NacaSection::new(thickness).unwrap(),
+            panels,
+            // Δt = 0.02 c/U: Δs = 0.04; halving it changes the ratios by < 0.2 %.
+            dt: 0.02,
+            duration: 5.0,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let steady = AirfoilCase {

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::distribution::scaled_distribution;
 use super::link::{positive, BaseBody, Link};
 use super::BodyError;
-use crate::dynamics::{self, Joint, JointKind, PlanarModel, RigidBody, Workspace};
+use crate::dynamics::{Joint, JointKind, PlanarModel, RigidBody};
 use crate::geometry::{LinkChain, N_ACTUATED, N_BASE};
 
 /// Default torsional stiffness of every tail joint, N·m/rad.
@@ -282,12 +282,26 @@ impl Vehicle {
         first / self.total_mass()
     }
 
-    /// Velocity of the centre of mass: the linear momentum over the mass.
+    /// Velocity of the centre of mass, Σ m_i v_i / M, from the chain's
+    /// kinematics: the base body's centre moves with the nose plus θ̇ × its
+    /// offset, and each link's centre with its joint plus θ̇_i × its offset
+    /// (θ̇_i = Q̇[2] + q̇1 + … + q̇i).
     pub fn com_velocity(&self, q: &[f64], qd: &[f64]) -> Vector2<f64> {
-        let model = self.model();
-        let mut ws = Workspace::new(&model);
-        let (p, _) = dynamics::momentum(&model, &mut ws, q, qd, &Vector2::zeros())
-            .expect("Q and Q̇ must have the vehicle's length and be finite");
+        let angles = self.chain.link_angles(q);
+        let rates = self.chain.link_angles(qd);
+        // d/dt of r(θ) = R(θ) r₀ is θ̇ ẑ × r.
+        let swing = |r: Vector2<f64>, w: f64| w * Vector2::new(-r.y, r.x);
+        let nose = Vector2::new(qd[0], qd[1]);
+        let (s, c) = q[2].sin_cos();
+        let b = self.base.com;
+        let base = Vector2::new(c * b.x - s * b.y, s * b.x + c * b.y);
+        let mut p = self.base.mass * (nose + swing(base, qd[2]));
+        let mut joint = nose;
+        for (l, (a, w)) in self.links.iter().zip(angles.iter().zip(&rates)) {
+            let e = Vector2::new(a.cos(), a.sin());
+            p += l.mass * (joint + swing(l.com * e, *w));
+            joint += swing(l.length * e, *w);
+        }
         p / self.total_mass()
     }
 

@@ -23,8 +23,6 @@ mod impulse;
 mod integrators;
 mod model;
 mod momentum;
-mod pendulum;
-pub mod pendulum_validation;
 mod rnea;
 pub mod spatial;
 
@@ -36,5 +34,4 @@ pub use impulse::impose_rates;
 pub use integrators::{Implicit, Integrator, Stage};
 pub use model::{Joint, JointKind, PlanarModel, RigidBody, Workspace};
 pub use momentum::{energy, generalised_force, momentum, PointLoad};
-pub use pendulum::{prescribed_motion, DoublePendulum};
 pub use rnea::{bias_forces, inverse_dynamics};

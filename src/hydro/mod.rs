@@ -76,7 +76,6 @@
 //! - Basu, B. C. & Hancock, G. J., J. Fluid Mech. 87 (1978) 159–178.
 //! - Galls, S. F. & Rediniotis, O. K., AIAA J. 45(5) (2007), "Flow Solver".
 
-mod airfoil;
 mod error;
 mod flow;
 mod influence;
@@ -85,10 +84,8 @@ mod lu;
 mod params;
 mod solution;
 mod solver;
-pub mod theory;
 mod wake;
 
-pub use airfoil::{AirfoilCase, AirfoilMotion, AirfoilSample};
 pub use error::HydroError;
 pub use flow::{Flow, PointVortex};
 pub use loads::{integrate_loads, Loads};

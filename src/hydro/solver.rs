@@ -4,12 +4,12 @@
 //! [`crate::hydro`] for the formulation.
 
 use nalgebra::{DMatrix, DVector, Vector2};
-use rayon::prelude::*;
 
 use super::influence::{
     cross, doublet_potential, linear_doublet_potential, source_potential, INV_2PI,
 };
 use super::lu::Lu;
+use super::wake::WakeBuffers;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
 use crate::geometry::BodyGeometry;
 
@@ -30,16 +30,8 @@ pub struct FlowSolver {
     kutta: Vec<f64>,
     rhs: Vec<f64>,
     arc: Vec<f64>,
-    /// Predicted wake positions and the chain's cumulative doublet strengths.
-    pub(crate) wake_pos: Vec<Vector2<f64>>,
-    wake_mu: Vec<f64>,
-    /// Wake-sum buffers (used by `advance`).
-    pub(crate) targets: Vec<Vector2<f64>>,
-    pub(crate) target_vel: Vec<Vector2<f64>>,
-    pub(crate) src_x: Vec<f64>,
-    pub(crate) src_y: Vec<f64>,
-    pub(crate) src_g: Vec<f64>,
-    pub(crate) new_pos: Vec<Vector2<f64>>,
+    /// The wake's buffers (predicted positions, the wake sums).
+    pub(crate) wake: WakeBuffers,
 }
 
 /// How the wake enters a solve.
@@ -103,7 +95,7 @@ impl FlowSolver {
             None => te - dt * node_velocity(geom, 0, qdot),
         };
         let shed = shed_point(geom, te, te_prev, flow.params().shed_fraction);
-        flow.predict(dt, &mut self.wake_pos);
+        self.wake.predict(flow, dt);
         self.run(
             flow.params(),
             geom,
@@ -132,7 +124,7 @@ impl FlowSolver {
                 "a steady solution needs a moving trailing edge",
             ));
         }
-        self.wake_pos.clear();
+        self.wake.clear_prediction();
         self.run(params, geom, qdot, WakeMode::Steady { dir: -v / v.norm() })
     }
 
@@ -204,7 +196,8 @@ impl FlowSolver {
                     self.kutta.push(pa);
                     *r -= mu_far * pb;
                 }
-                self.free_wake_potential(flow, *shed, geom);
+                self.wake
+                    .subtract_potential(flow, *shed, &geom.control_points, &mut self.rhs);
                 (te + 0.5 * (shed - te), *dt, flow.n_wake())
             }
         };
@@ -358,35 +351,6 @@ impl FlowSolver {
             self.arc.push(s);
         }
         Ok(())
-    }
-
-    /// Adds −(potential of the free wake) to `rhs`. The wake is a chain of
-    /// doublet panels trailing edge → shed point → newest vortex → … → oldest,
-    /// each carrying the circulation of everything beyond it; it is the same
-    /// field as the point vortices with their branch cuts along the chain.
-    fn free_wake_potential(&mut self, flow: &Flow, shed: Vector2<f64>, geom: &BodyGeometry) {
-        let m = flow.n_wake();
-        if m == 0 {
-            return;
-        }
-        self.wake_mu.clear();
-        let mut acc = 0.0;
-        for v in flow.vortices() {
-            acc += v.gamma;
-            self.wake_mu.push(acc);
-        }
-        let pos = &self.wake_pos;
-        let mu = &self.wake_mu;
-        self.rhs
-            .par_iter_mut()
-            .zip(geom.control_points.par_iter())
-            .for_each(|(r, cp)| {
-                let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
-                for j in (1..m).rev() {
-                    w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
-                }
-                *r -= w;
-            });
     }
 }
 

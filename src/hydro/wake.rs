@@ -15,6 +15,11 @@
 //! O(Δt²) in position, which keeps the scheme second order with one wake sum a
 //! step. The wake sum is direct, O(N_w²), parallel over target vortices.
 //!
+//! The wake's data live here too ([`WakeBuffers`], held by [`FlowSolver`]), and
+//! its two sums over the vortices are one function each, the place for a faster
+//! far field: [`induced_velocity`] (of a vortex set at targets) and
+//! [`wake_potential`] (of the free wake at the body's control points).
+//!
 //! ## Reference
 //! Krasny, R., "Desingularization of periodic vortex sheet roll-up",
 //! J. Comput. Phys. 65 (1986); Katz & Plotkin, *Low-Speed Aerodynamics*, §13.8.
@@ -23,9 +28,127 @@ use nalgebra::Vector2;
 use rayon::prelude::*;
 
 use super::flow::SurfaceHistory;
-use super::influence::{source_velocity, INV_2PI};
+use super::influence::{doublet_potential, source_velocity, INV_2PI};
 use super::{Flow, FlowSolution, FlowSolver, HydroError, PointVortex};
 use crate::geometry::BodyGeometry;
+
+/// Point vortices as parallel arrays of positions and circulations.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct VortexSet {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub gamma: Vec<f64>,
+}
+
+impl VortexSet {
+    fn clear(&mut self) {
+        self.x.clear();
+        self.y.clear();
+        self.gamma.clear();
+    }
+
+    fn push(&mut self, p: &Vector2<f64>, gamma: f64) {
+        self.x.push(p.x);
+        self.y.push(p.y);
+        self.gamma.push(gamma);
+    }
+}
+
+/// Scratch buffers of the wake, reused from step to step.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct WakeBuffers {
+    /// Predicted wake positions x + Δt u.
+    predicted: Vec<Vector2<f64>>,
+    /// The doublet chain's strengths: the circulation of each vortex and all
+    /// older ones.
+    chain_mu: Vec<f64>,
+    /// Where the wake sum is evaluated: the predicted wake and the newborn vortex.
+    targets: Vec<Vector2<f64>>,
+    /// Fluid velocity at the targets.
+    target_vel: Vec<Vector2<f64>>,
+    /// The vortices that induce it: wake, newborn vortex, body node vortices.
+    sources: VortexSet,
+    /// Corrected wake positions.
+    new_pos: Vec<Vector2<f64>>,
+}
+
+impl WakeBuffers {
+    /// Predicts the wake of `flow` a time `dt` ahead (the positions a solve sees).
+    pub(crate) fn predict(&mut self, flow: &Flow, dt: f64) {
+        flow.predict(dt, &mut self.predicted);
+    }
+
+    /// Forgets the prediction (a steady solve has no free wake).
+    pub(crate) fn clear_prediction(&mut self) {
+        self.predicted.clear();
+    }
+
+    /// Subtracts the potential of the free wake of `flow`, at its predicted
+    /// positions behind the shed element ending at `shed`, from `rhs` at
+    /// `points`. Call after [`WakeBuffers::predict`].
+    pub(crate) fn subtract_potential(
+        &mut self,
+        flow: &Flow,
+        shed: Vector2<f64>,
+        points: &[Vector2<f64>],
+        rhs: &mut [f64],
+    ) {
+        if flow.n_wake() == 0 {
+            return;
+        }
+        self.chain_mu.clear();
+        let mut acc = 0.0;
+        for v in flow.vortices() {
+            acc += v.gamma;
+            self.chain_mu.push(acc);
+        }
+        wake_potential(shed, &self.predicted, &self.chain_mu, points, rhs);
+    }
+}
+
+/// Subtracts from `rhs[i]` the potential at `points[i]` of the free wake: a
+/// chain of constant doublet panels `shed` → `pos[m−1]` → … → `pos[0]` (newest
+/// vortex last), panel j carrying `mu[j]`, the circulation of the vortices it
+/// leads to and all older ones. It is the same field as the point vortices with
+/// their branch cuts along the chain. Direct, O(m) per point, parallel over points.
+pub(crate) fn wake_potential(
+    shed: Vector2<f64>,
+    pos: &[Vector2<f64>],
+    mu: &[f64],
+    points: &[Vector2<f64>],
+    rhs: &mut [f64],
+) {
+    let m = pos.len();
+    if m == 0 {
+        return;
+    }
+    rhs.par_iter_mut()
+        .zip(points.par_iter())
+        .for_each(|(r, cp)| {
+            let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
+            for j in (1..m).rev() {
+                w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
+            }
+            *r -= w;
+        });
+}
+
+/// The velocity `vortices` induce at each of `targets`, Krasny blobs with
+/// δ² = `delta2`, written into `out` (resized to the targets). Direct,
+/// O(N) per target, parallel over targets, each sum sequential (deterministic).
+pub(crate) fn induced_velocity(
+    vortices: &VortexSet,
+    delta2: f64,
+    targets: &[Vector2<f64>],
+    out: &mut Vec<Vector2<f64>>,
+) {
+    out.clear();
+    out.resize(targets.len(), Vector2::zeros());
+    let (sx, sy, sg) = (&vortices.x, &vortices.y, &vortices.gamma);
+    out.par_iter_mut()
+        .zip(targets.par_iter())
+        .for_each(|(u, x)| *u = vortex_sum(x, sx, sy, sg, delta2));
+}
 
 impl FlowSolver {
     /// Commits a solution: sheds the new vortex and convects the wake over `dt`.
@@ -69,68 +192,61 @@ impl FlowSolver {
             ));
         }
         let delta2 = flow.params().core_radius.powi(2);
-        flow.predict(dt, &mut self.wake_pos);
-        let m = self.wake_pos.len();
+        let w = &mut self.wake;
+        w.predict(flow, dt);
+        let m = w.predicted.len();
 
         // Targets: the predicted wake and the newborn vortex.
-        self.targets.clear();
-        self.targets.extend_from_slice(&self.wake_pos);
-        self.targets.push(sol.shed_position);
+        w.targets.clear();
+        w.targets.extend_from_slice(&w.predicted);
+        w.targets.push(sol.shed_position);
 
         // Vortex sources: the wake, the newborn vortex and the body's doublet
         // panels as node vortices (+μ at a panel's end, −μ at its start; at the
         // trailing edge the wake doublet cancels the body's, by the Kutta condition).
-        let (sx, sy, sg) = (&mut self.src_x, &mut self.src_y, &mut self.src_g);
-        sx.clear();
-        sy.clear();
-        sg.clear();
+        w.sources.clear();
         let mu = &sol.potential;
         let n = mu.len();
-        let wake = self
-            .wake_pos
+        let wake = w
+            .predicted
             .iter()
             .zip(flow.vortices().iter().map(|v| v.gamma));
         let newborn = std::iter::once((&sol.shed_position, sol.shed_gamma));
         let te = std::iter::once((&geom.nodes[0], mu[n - 1] - mu[0] - sol.wake_doublet));
         let nodes = (1..n).map(|k| (&geom.nodes[k], mu[k - 1] - mu[k]));
         for (p, g) in wake.chain(newborn).chain(te).chain(nodes) {
-            sx.push(p.x);
-            sy.push(p.y);
-            sg.push(g);
+            w.sources.push(p, g);
         }
 
-        let (sx, sy, sg) = (&self.src_x, &self.src_y, &self.src_g);
+        // The vortices' velocity, then the body's source panels' on top.
+        induced_velocity(&w.sources, delta2, &w.targets, &mut w.target_vel);
+        debug_assert_eq!(w.target_vel.len(), m + 1);
         let sigma = &sol.source_strength;
-        self.target_vel.clear();
-        self.target_vel.resize(m + 1, Vector2::zeros());
-        self.target_vel
+        w.target_vel
             .par_iter_mut()
-            .zip(self.targets.par_iter())
+            .zip(w.targets.par_iter())
             .for_each(|(u, x)| {
-                let mut v = vortex_sum(x, sx, sy, sg, delta2);
-                for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
-                    v += *s * source_velocity(&w[0], &w[1], x);
+                for (s, p) in sigma.iter().zip(geom.nodes.windows(2)) {
+                    *u += *s * source_velocity(&p[0], &p[1], x);
                 }
-                *u = v;
             });
 
         // Corrector, then a check that nothing entered the body.
-        self.new_pos.clear();
+        w.new_pos.clear();
         for (k, v) in flow.vortices().iter().enumerate() {
             let u0 = flow.vortex_velocities()[k];
-            self.new_pos
-                .push(v.position + 0.5 * dt * (u0 + self.target_vel[k]));
+            w.new_pos
+                .push(v.position + 0.5 * dt * (u0 + w.target_vel[k]));
         }
-        if let Some(i) = first_inside(geom, &self.new_pos) {
-            let p = self.new_pos[i];
+        if let Some(i) = first_inside(geom, &w.new_pos) {
+            let p = w.new_pos[i];
             return Err(HydroError::VortexInsideBody {
                 index: i,
                 x: p.x,
                 y: p.y,
             });
         }
-        if self
-            .target_vel
+        if w.target_vel
             .iter()
             .any(|u| !(u.x.is_finite() && u.y.is_finite()))
         {
@@ -144,7 +260,7 @@ impl FlowSolver {
             position: sol.shed_position,
             gamma: sol.shed_gamma,
         };
-        flow.commit(&self.new_pos, &self.target_vel, shed, history);
+        flow.commit(&w.new_pos, &w.target_vel, shed, history);
         Ok(())
     }
 }

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::{AirfoilCase, AirfoilMotion, FlowParams};
+use biofish::hydro::FlowParams;
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use clap::ValueEnum;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -96,32 +97,34 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     check_options(&args, motion)?;
     let mut case = AirfoilCase {
         motion,
-        section,
-        chord: args.chord,
-        speed: args.speed,
-        panels: args.panels,
-        dt: 0.0,
-        duration: 0.0,
+        foil: RigidFoil {
+            section,
+            chord: args.chord,
+            speed: args.speed,
+            panels: args.panels,
+            dt: 0.0,
+            duration: 0.0,
+            pitch_amplitude: args.pitch_amplitude_deg.to_radians(),
+            reduced_frequency: args.reduced_frequency,
+            pivot: args.pivot,
+            flow: FlowParams {
+                density: args.density,
+                core_radius: args.core_radius * args.chord,
+                ..FlowParams::default()
+            },
+        },
         alpha: args.alpha_deg.to_radians(),
         plunge_amplitude: args.amplitude,
-        pitch_amplitude: args.pitch_amplitude_deg.to_radians(),
-        pivot: args.pivot,
-        reduced_frequency: args.reduced_frequency,
-        flow: FlowParams {
-            density: args.density,
-            core_radius: args.core_radius * args.chord,
-            ..FlowParams::default()
-        },
     };
     let convective = args.chord / args.speed;
     let oscillating = matches!(motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch);
     let period = 2.0 * std::f64::consts::PI / case.omega();
-    case.dt = args.dt.unwrap_or(if oscillating {
+    case.foil.dt = args.dt.unwrap_or(if oscillating {
         (0.02 * convective).min(period / 64.0)
     } else {
         0.02 * convective
     });
-    case.duration = args.duration.unwrap_or(if oscillating {
+    case.foil.duration = args.duration.unwrap_or(if oscillating {
         4.0 * period
     } else {
         10.0 * convective

@@ -3,10 +3,10 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use biofish::dynamics::pendulum_validation::{replay_torques, torque_history};
-use biofish::dynamics::{prescribed_motion, DoublePendulum, Integrator};
+use biofish::dynamics::Integrator;
 use biofish::io::plot::{line_chart, Chart, Series};
 use biofish::io::{CsvWriter, IoError};
+use biofish::validation::{prescribed_motion, replay_torques, torque_history, DoublePendulum};
 
 #[derive(clap::Subcommand)]
 pub enum Case {

@@ -14,7 +14,7 @@
 use nalgebra::DVector;
 
 use super::pendulum::{prescribed_motion, DoublePendulum};
-use super::{forward_dynamics, inverse_dynamics, DynamicsError, Integrator, Workspace};
+use crate::dynamics::{forward_dynamics, inverse_dynamics, DynamicsError, Integrator, Workspace};
 
 /// One row `t, q1, q2, τ1, τ2`.
 pub type TorqueRow = [f64; 5];

@@ -19,7 +19,7 @@
 
 use nalgebra::{Matrix2, Vector2};
 
-use super::model::{PlanarModel, RigidBody};
+use crate::dynamics::{PlanarModel, RigidBody};
 
 /// Parameters of the double compound pendulum.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -5,9 +5,9 @@
 //! # Model
 //!
 //! Rigid coordinates `Q = [x_pivot, y_pivot, α_geo]` of
-//! [`RigidShape`] with the pivot at the quarter chord, in the frame of the
-//! hydro module's airfoil driver ([`crate::hydro::AirfoilCase`]): the foil
-//! flies towards −x through still fluid, starting impulsively from rest at
+//! [`crate::geometry::RigidShape`] with the pivot at the quarter chord, in the
+//! frame of [`RigidFoil`] (as the airfoil driver, [`super::AirfoilCase`]): the
+//! foil flies towards −x through still fluid, starting impulsively from rest at
 //! t = 0, and
 //!
 //! ```text
@@ -58,10 +58,10 @@ use nalgebra::{Complex, Vector2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use super::{CouplingError, CouplingScheme};
-use crate::geometry::{NacaSection, RigidShape};
-use crate::hydro::theory::theodorsen;
-use crate::hydro::{Flow, FlowParams, FlowSolution, FlowSolver};
+use super::rigid_foil::{FoilRun, Invalid, RigidFoil};
+use super::theory::theodorsen;
+use crate::coupling::{CouplingError, CouplingScheme};
+use crate::hydro::FlowSolution;
 
 /// Complex free-plunge amplitude per pitch amplitude, Y = y / (b α₀), of a
 /// thin aerofoil pitched harmonically at amplitude α₀ about the point `a`
@@ -100,23 +100,9 @@ pub fn theodorsen_free_plunge(k: f64, a: f64, mass_ratio: f64) -> Complex<f64> {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FreePlungeCase {
-    pub section: NacaSection,
-    /// Chord c, m.
-    pub chord: f64,
-    /// Flight speed U, m/s.
-    pub speed: f64,
-    /// Number of panels (even).
-    pub panels: usize,
-    /// Time step, s.
-    pub dt: f64,
-    /// Simulated time, s.
-    pub duration: f64,
-    /// Pitch amplitude α₀, rad (nose-up).
-    pub pitch_amplitude: f64,
-    /// Reduced frequency k = ωc / 2U of the pitch.
-    pub reduced_frequency: f64,
-    /// Pivot as a fraction of chord from the leading edge (the seed: 0.25).
-    pub pivot: f64,
+    /// The foil, the flow and the time step; the pitch is α₀ sin ωt with α₀
+    /// its pitch amplitude and k its reduced frequency (the seed's pivot: 0.25).
+    pub foil: RigidFoil,
     /// Mass of the foil per unit span, kg/m.
     pub mass: f64,
     /// Plunge velocity at t = 0 (positive up), m/s.
@@ -124,27 +110,23 @@ pub struct FreePlungeCase {
     pub scheme: CouplingScheme,
     /// Flow solves per step (1: predictor only; 2: one trapezoidal correction).
     pub corrector_solves: usize,
-    pub flow: FlowParams,
 }
 
 impl Default for FreePlungeCase {
     fn default() -> Self {
         Self {
-            section: NacaSection::naca0012(),
-            chord: 1.0,
-            speed: 1.0,
-            panels: 80,
-            dt: 0.05,
-            duration: 20.0,
-            pitch_amplitude: 2f64.to_radians(),
-            reduced_frequency: 0.3,
-            pivot: 0.25,
+            foil: RigidFoil {
+                dt: 0.05,
+                duration: 20.0,
+                pitch_amplitude: 2f64.to_radians(),
+                reduced_frequency: 0.3,
+                ..RigidFoil::default()
+            },
             // Mass ratio m/(ρπb²) = 4 for the unit chord in water.
             mass: 4.0 * 1000.0 * PI * 0.25,
             initial_velocity: 0.0,
             scheme: CouplingScheme::AddedMassImplicit,
             corrector_solves: 2,
-            flow: FlowParams::default(),
         }
     }
 }
@@ -170,27 +152,28 @@ pub struct FreePlungeSample {
 impl FreePlungeCase {
     /// Angular frequency ω = 2kU/c.
     pub fn omega(&self) -> f64 {
-        2.0 * self.reduced_frequency * self.speed / self.chord
+        self.foil.omega()
     }
 
     /// Mass ratio μ = m / (ρπb²), b = c/2.
     pub fn mass_ratio(&self) -> f64 {
-        self.mass / (self.flow.density * PI * 0.25 * self.chord * self.chord)
+        let c = self.foil.chord;
+        self.mass / (self.foil.flow.density * PI * 0.25 * c * c)
     }
 
     /// Theodorsen's pivot position a = 2·pivot − 1 (half-chords aft of mid-chord).
     pub fn theodorsen_a(&self) -> f64 {
-        2.0 * self.pivot - 1.0
+        2.0 * self.foil.pivot - 1.0
     }
 
     /// The linear-theory plunge, y(t) = Im[Y b α₀ e^{iωt}], as a complex
     /// amplitude in metres ([`theodorsen_free_plunge`]).
     pub fn linear_amplitude(&self) -> Complex<f64> {
         theodorsen_free_plunge(
-            self.reduced_frequency,
+            self.foil.reduced_frequency,
             self.theodorsen_a(),
             self.mass_ratio(),
-        ) * (0.5 * self.chord * self.pitch_amplitude)
+        ) * (0.5 * self.foil.chord * self.foil.pitch_amplitude)
     }
 
     /// The linear-theory plunge velocity at t = 0, ẏ(0) = ω Re[Y] b α₀: the
@@ -201,83 +184,62 @@ impl FreePlungeCase {
 
     /// Checks every field; the error names the field and its limit.
     pub fn validate(&self) -> Result<(), crate::Error> {
-        self.flow.validate()?;
-        for (name, v) in [
-            ("chord", self.chord),
-            ("speed", self.speed),
-            ("dt", self.dt),
-            ("duration", self.duration),
-            ("reduced_frequency", self.reduced_frequency),
-            ("mass", self.mass),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(invalid(name, v, "must be finite and > 0").into());
+        let foil = &self.foil;
+        foil.flow.validate()?;
+        let invalid = foil
+            .check(
+                &[
+                    ("reduced_frequency", foil.reduced_frequency),
+                    ("mass", self.mass),
+                ],
+                &[("initial_velocity", self.initial_velocity)],
+            )
+            .or_else(|| {
+                (foil.pitch_amplitude.abs() > 0.5).then(|| {
+                    Invalid::new(
+                        "pitch_amplitude",
+                        foil.pitch_amplitude,
+                        "at most 0.5 rad (an attached-flow model)",
+                    )
+                })
+            })
+            .or_else(|| {
+                (!(1..=10).contains(&self.corrector_solves)).then(|| {
+                    Invalid::new(
+                        "corrector_solves",
+                        self.corrector_solves,
+                        "must lie in 1..=10",
+                    )
+                })
+            })
+            .or_else(|| foil.check_steps());
+        match invalid {
+            Some(Invalid { name, value, limit }) => {
+                Err(CouplingError::InvalidParameter { name, value, limit }.into())
             }
+            None => Ok(()),
         }
-        for (name, v) in [
-            ("pitch_amplitude", self.pitch_amplitude),
-            ("pivot", self.pivot),
-            ("initial_velocity", self.initial_velocity),
-        ] {
-            if !v.is_finite() {
-                return Err(invalid(name, v, "must be finite").into());
-            }
-        }
-        if self.pitch_amplitude.abs() > 0.5 {
-            return Err(invalid(
-                "pitch_amplitude",
-                self.pitch_amplitude,
-                "at most 0.5 rad (an attached-flow model)",
-            )
-            .into());
-        }
-        if !(1..=10).contains(&self.corrector_solves) {
-            return Err(invalid(
-                "corrector_solves",
-                self.corrector_solves,
-                "must lie in 1..=10",
-            )
-            .into());
-        }
-        if self.duration / self.dt > 1e6 {
-            return Err(invalid(
-                "duration",
-                self.duration,
-                format!("at most 1e6 steps of dt = {}", self.dt),
-            )
-            .into());
-        }
-        Ok(())
     }
 
     /// Prescribed x and α_geo (coordinates 0 and 2) with their rates and
     /// accelerations at time t > 0.
     fn prescribed(&self, t: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
-        let w = self.omega();
-        let (s, c) = (w * t).sin_cos();
-        let p = self.pitch_amplitude;
-        (
-            [-self.speed * t, -p * s],
-            [-self.speed, -p * w * c],
-            [0.0, p * w * w * s],
-        )
+        let (a, va, aa) = self.foil.pitch(t);
+        let u = self.foil.speed;
+        ([-u * t, -a], [-u, -va], [0.0, -aa])
     }
 
     /// Runs the case to its duration.
     pub fn run(&self) -> Result<Vec<FreePlungeSample>, crate::Error> {
         let mut sim = FreePlunge::new(self.clone())?;
-        let steps = (self.duration / self.dt).round().max(1.0) as usize;
-        (0..steps).map(|_| sim.step()).collect()
+        (0..self.foil.steps()).map(|_| sim.step()).collect()
     }
 }
 
 /// The free-plunge time loop ([`FreePlungeCase`]), step by step.
 pub struct FreePlunge {
     case: FreePlungeCase,
-    shape: RigidShape,
-    solver: FlowSolver,
-    flow: Flow,
-    step: u64,
+    run: FoilRun,
     y: f64,
     vy: f64,
     ay: f64,
@@ -286,15 +248,11 @@ pub struct FreePlunge {
 impl FreePlunge {
     pub fn new(case: FreePlungeCase) -> Result<Self, crate::Error> {
         case.validate()?;
-        let shape = RigidShape::naca(case.section, case.chord, case.panels, case.pivot)?;
-        let flow = Flow::new(case.flow.clone())?;
+        let run = FoilRun::new(&case.foil)?;
         let vy = case.initial_velocity;
         Ok(Self {
             case,
-            shape,
-            solver: FlowSolver::new(),
-            flow,
-            step: 0,
+            run,
             y: 0.0,
             vy,
             ay: 0.0,
@@ -306,17 +264,17 @@ impl FreePlunge {
     }
 
     /// The wake and surface history.
-    pub fn flow(&self) -> &Flow {
-        &self.flow
+    pub fn flow(&self) -> &crate::hydro::Flow {
+        self.run.flow()
     }
 
     /// Advances one time step (see the module documentation).
     pub fn step(&mut self) -> Result<FreePlungeSample, crate::Error> {
         let case = &self.case;
-        let h = case.dt;
-        let t = (self.step + 1) as f64 * h;
+        let h = case.foil.dt;
+        let t = self.run.next_time();
         let ([x, a], [vx, va], [mut ax, mut aa]) = case.prescribed(t);
-        if self.step == 0 {
+        if self.run.starting() {
             // The impulsive start: from rest to the prescribed motion within the
             // first step, as in the airfoil driver.
             ax = vx / h;
@@ -325,15 +283,15 @@ impl FreePlunge {
         let y = self.y + h * self.vy + 0.5 * h * h * self.ay;
         let q = [x, y, a];
         let geom = self
-            .shape
+            .run
             .geometry(&q)
             .map_err(|e| solver_error(t, e.into()))?;
         let mut v = self.vy + h * self.ay;
         let mut last: Option<(FlowSolution, f64)> = None;
         for _ in 0..case.corrector_solves {
             let sol = self
-                .solver
-                .solve(&self.flow, &geom, &[vx, v, va], h)
+                .run
+                .solve(&geom, &[vx, v, va])
                 .map_err(|e| solver_error(t, e.into()))?;
             let m = &sol.added_mass;
             let known = sol.load_rest[1] - m[(1, 0)] * ax - m[(1, 2)] * aa;
@@ -352,15 +310,14 @@ impl FreePlunge {
             }
             .into());
         }
-        self.solver
-            .advance(&mut self.flow, &geom, &sol, h)
+        self.run
+            .commit(&geom, &sol)
             .map_err(|e| solver_error(t, e.into()))?;
         let m = &sol.added_mass;
         let qdd = [ax, acc, aa];
         let force_y = sol.load_rest[1] - (0..3).map(|k| m[(1, k)] * qdd[k]).sum::<f64>();
-        let q_inf = 0.5 * case.flow.density * case.speed * case.speed * case.chord;
+        let q_inf = case.foil.dynamic_load();
         (self.y, self.vy, self.ay) = (y, v, acc);
-        self.step += 1;
         Ok(FreePlungeSample {
             t,
             y,
@@ -375,16 +332,8 @@ impl FreePlunge {
 
     /// Position of the pivot now.
     pub fn pivot_position(&self) -> Vector2<f64> {
-        let t = self.step as f64 * self.case.dt;
-        Vector2::new(-self.case.speed * t, self.y)
-    }
-}
-
-fn invalid(name: &'static str, value: impl ToString, limit: impl Into<String>) -> CouplingError {
-    CouplingError::InvalidParameter {
-        name,
-        value: value.to_string(),
-        limit: limit.into(),
+        let t = self.run.steps() as f64 * self.case.foil.dt;
+        Vector2::new(-self.case.foil.speed * t, self.y)
     }
 }
 
@@ -453,7 +402,10 @@ mod tests {
         );
         check(
             FreePlungeCase {
-                dt: f64::NAN,
+                foil: RigidFoil {
+                    dt: f64::NAN,
+                    ..ok.foil.clone()
+                },
                 ..ok.clone()
             },
             "dt",
@@ -467,7 +419,10 @@ mod tests {
         );
         check(
             FreePlungeCase {
-                pitch_amplitude: 1.0,
+                foil: RigidFoil {
+                    pitch_amplitude: 1.0,
+                    ..ok.foil.clone()
+                },
                 ..ok.clone()
             },
             "pitch_amplitude",
@@ -481,13 +436,16 @@ mod tests {
         );
         check(
             FreePlungeCase {
-                panels: 41,
+                foil: RigidFoil {
+                    panels: 41,
+                    ..ok.foil.clone()
+                },
                 ..ok.clone()
             },
             "panels",
         );
-        let mut flow = ok.flow.clone();
-        flow.density = -1.0;
-        check(FreePlungeCase { flow, ..ok }, "density");
+        let mut foil = ok.foil.clone();
+        foil.flow.density = -1.0;
+        check(FreePlungeCase { foil, ..ok }, "density");
     }
 }

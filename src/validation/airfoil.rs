@@ -3,10 +3,7 @@
 //! and Garrick's harmonic plunge, harmonic pitch) and the `biofish airfoil`
 //! command share this driver.
 //!
-//! The foil flies at speed U towards −x through still fluid, its leading edge
-//! on the left, so in its own frame the stream runs along +x. It starts
-//! impulsively from rest to U at t = 0. Rigid coordinates are
-//! `Q = [x_pivot, y_pivot, α_geo]` (see [`RigidShape`]), with
+//! The foil and its frame are those of [`RigidFoil`]; the motion is
 //!
 //! ```text
 //! x_pivot = −U t,   y_pivot = H sin ωt (plunge, positive up),
@@ -20,8 +17,9 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::{integrate_loads, Flow, FlowParams, FlowSolver, HydroError};
-use crate::geometry::{BodyGeometry, NacaSection, RigidShape};
+use super::rigid_foil::{FoilRun, Invalid, RigidFoil};
+use crate::geometry::BodyGeometry;
+use crate::hydro::{integrate_loads, HydroError};
 
 /// The prescribed motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -41,28 +39,13 @@ pub enum AirfoilMotion {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AirfoilCase {
     pub motion: AirfoilMotion,
-    pub section: NacaSection,
-    /// Chord c, m.
-    pub chord: f64,
-    /// Flight speed U, m/s.
-    pub speed: f64,
-    /// Number of panels (even).
-    pub panels: usize,
-    /// Time step, s.
-    pub dt: f64,
-    /// Simulated time, s.
-    pub duration: f64,
+    /// The foil, the flow and the time step; its pitch amplitude is the
+    /// motion's P (used by [`AirfoilMotion::Pitch`]).
+    pub foil: RigidFoil,
     /// Mean nose-up incidence α₀, rad.
     pub alpha: f64,
     /// Plunge amplitude H of the pivot, m (positive up).
     pub plunge_amplitude: f64,
-    /// Pitch amplitude P, rad (nose-up).
-    pub pitch_amplitude: f64,
-    /// Pivot as a fraction of chord from the leading edge.
-    pub pivot: f64,
-    /// Reduced frequency k = ωc / 2U.
-    pub reduced_frequency: f64,
-    pub flow: FlowParams,
 }
 
 /// One output row.
@@ -83,21 +66,13 @@ pub struct AirfoilSample {
 }
 
 impl Default for AirfoilCase {
+    /// An impulsive start at zero incidence of the default [`RigidFoil`].
     fn default() -> Self {
         Self {
             motion: AirfoilMotion::Impulsive,
-            section: NacaSection::naca0012(),
-            chord: 1.0,
-            speed: 1.0,
-            panels: 80,
-            dt: 0.02,
-            duration: 10.0,
+            foil: RigidFoil::default(),
             alpha: 0.0,
             plunge_amplitude: 0.0,
-            pitch_amplitude: 0.0,
-            pivot: 0.25,
-            reduced_frequency: 0.5,
-            flow: FlowParams::default(),
         }
     }
 }
@@ -105,74 +80,60 @@ impl Default for AirfoilCase {
 impl AirfoilCase {
     /// Angular frequency ω = 2kU/c.
     pub fn omega(&self) -> f64 {
-        2.0 * self.reduced_frequency * self.speed / self.chord
+        self.foil.omega()
     }
 
     /// Checks every field; the error names the field and its limit.
     pub fn validate(&self) -> Result<(), HydroError> {
-        self.flow.validate()?;
-        for (name, v) in [
-            ("chord", self.chord),
-            ("speed", self.speed),
-            ("dt", self.dt),
-            ("duration", self.duration),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(HydroError::invalid(name, v, "must be finite and > 0"));
-            }
+        let foil = &self.foil;
+        foil.flow.validate()?;
+        let oscillating = matches!(self.motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch);
+        let invalid = foil
+            .check(
+                &[],
+                &[
+                    ("alpha", self.alpha),
+                    ("plunge_amplitude", self.plunge_amplitude),
+                ],
+            )
+            .or_else(|| {
+                (oscillating
+                    && !(foil.reduced_frequency.is_finite() && foil.reduced_frequency > 0.0))
+                    .then(|| {
+                        Invalid::new(
+                            "reduced_frequency",
+                            foil.reduced_frequency,
+                            "must be finite and > 0 for plunge and pitch",
+                        )
+                    })
+            })
+            .or_else(|| foil.check_steps());
+        match invalid {
+            Some(Invalid { name, value, limit }) => Err(HydroError::invalid(name, value, limit)),
+            None => Ok(()),
         }
-        for (name, v) in [
-            ("alpha", self.alpha),
-            ("plunge_amplitude", self.plunge_amplitude),
-            ("pitch_amplitude", self.pitch_amplitude),
-            ("pivot", self.pivot),
-        ] {
-            if !v.is_finite() {
-                return Err(HydroError::invalid(name, v, "must be finite"));
-            }
-        }
-        if matches!(self.motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch)
-            && !(self.reduced_frequency.is_finite() && self.reduced_frequency > 0.0)
-        {
-            return Err(HydroError::invalid(
-                "reduced_frequency",
-                self.reduced_frequency,
-                "must be finite and > 0 for plunge and pitch",
-            ));
-        }
-        if self.duration / self.dt > 1e6 {
-            return Err(HydroError::invalid(
-                "duration",
-                self.duration,
-                format!("at most 1e6 steps of dt = {}", self.dt),
-            ));
-        }
-        Ok(())
     }
 
     /// Rigid coordinates, velocities and accelerations at time t ≥ 0 (after the
     /// impulsive start).
     pub fn kinematics(&self, t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
         let w = self.omega();
-        let (s, c) = (w * t).sin_cos();
         let (mut y, mut vy, mut ay) = (0.0, 0.0, 0.0);
         let (mut a, mut va, mut aa) = (self.alpha, 0.0, 0.0);
         match self.motion {
             AirfoilMotion::Plunge => {
+                let (s, c) = (w * t).sin_cos();
                 let h = self.plunge_amplitude;
                 (y, vy, ay) = (h * s, h * w * c, -h * w * w * s);
             }
             AirfoilMotion::Pitch => {
-                let p = self.pitch_amplitude;
-                (a, va, aa) = (self.alpha + p * s, p * w * c, -p * w * w * s);
+                let (p, vp, ap) = self.foil.pitch(t);
+                (a, va, aa) = (self.alpha + p, vp, ap);
             }
             AirfoilMotion::Steady | AirfoilMotion::Impulsive => {}
         }
-        (
-            [-self.speed * t, y, -a],
-            [-self.speed, vy, -va],
-            [0.0, ay, -aa],
-        )
+        let u = self.foil.speed;
+        ([-u * t, y, -a], [-u, vy, -va], [0.0, ay, -aa])
     }
 
     /// Runs the case; `progress(step, steps)` is called after each step.
@@ -181,23 +142,24 @@ impl AirfoilCase {
         mut progress: impl FnMut(usize, usize),
     ) -> Result<Vec<AirfoilSample>, crate::Error> {
         self.validate()?;
-        let shape = RigidShape::naca(self.section, self.chord, self.panels, self.pivot)?;
-        let mut solver = FlowSolver::new();
-        let q_inf = 0.5 * self.flow.density * self.speed * self.speed * self.chord;
+        let foil = &self.foil;
+        let mut run = FoilRun::new(foil)?;
+        let q_inf = foil.dynamic_load();
         let sample = |t: f64,
                       q: &[f64; 3],
                       qd: &[f64; 3],
                       p: &[f64],
                       geom: &BodyGeometry,
-                      flow: (f64, f64, usize)| {
-            let quarter = shape.place(q, Vector2::new(0.25 * self.chord, 0.0));
+                      flow: (f64, f64, usize),
+                      run: &FoilRun| {
+            let quarter = run.shape().place(q, Vector2::new(0.25 * foil.chord, 0.0));
             let loads = integrate_loads(geom, p, qd, &[], quarter)?;
             Ok::<_, crate::Error>(AirfoilSample {
                 t,
                 cl: loads.force.y / q_inf,
                 ct: -loads.force.x / q_inf,
-                cm: -loads.moment / (q_inf * self.chord),
-                cpow: loads.power / (q_inf * self.speed),
+                cm: -loads.moment / (q_inf * foil.chord),
+                cpow: loads.power / (q_inf * foil.speed),
                 gamma_bound: flow.0,
                 gamma_wake: flow.1,
                 n_wake: flow.2,
@@ -207,8 +169,8 @@ impl AirfoilCase {
         };
         if self.motion == AirfoilMotion::Steady {
             let (q, qd, _) = self.kinematics(0.0);
-            let geom = shape.geometry(&q)?;
-            let sol = solver.solve_steady(&self.flow, &geom, &qd)?;
+            let geom = run.geometry(&q)?;
+            let sol = run.solve_steady(&geom, &qd)?;
             let g = sol.gamma_bound;
             progress(1, 1);
             return Ok(vec![sample(
@@ -218,31 +180,26 @@ impl AirfoilCase {
                 &sol.pressure_rest,
                 &geom,
                 (g, -g, 0),
+                &run,
             )?]);
         }
-        let steps = (self.duration / self.dt).round().max(1.0) as usize;
-        let mut flow = Flow::new(self.flow.clone())?;
+        let steps = foil.steps();
         let mut out = Vec::with_capacity(steps);
         for step in 1..=steps {
-            let t = step as f64 * self.dt;
+            let t = run.next_time();
             let (q, qd, mut qdd) = self.kinematics(t);
-            if step == 1 {
+            if run.starting() {
                 // The impulsive start: from rest to the motion within the first step.
-                qdd = qd.map(|v| v / self.dt);
+                qdd = qd.map(|v| v / foil.dt);
             }
-            let geom = shape.geometry(&q)?;
-            let sol = solver.solve(&flow, &geom, &qd, self.dt)?;
+            let geom = run.geometry(&q)?;
+            let sol = run.solve(&geom, &qd)?;
             let p = sol.pressure(&qdd);
             let g = sol.gamma_bound;
-            solver.advance(&mut flow, &geom, &sol, self.dt)?;
-            out.push(sample(
-                t,
-                &q,
-                &qd,
-                &p,
-                &geom,
-                (g, flow.wake_circulation(), flow.n_wake()),
-            )?);
+            run.commit(&geom, &sol)?;
+            let flow = run.flow();
+            let wake = (g, flow.wake_circulation(), flow.n_wake());
+            out.push(sample(t, &q, &qd, &p, &geom, wake, &run)?);
             progress(step, steps);
         }
         Ok(out)

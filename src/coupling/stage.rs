@@ -1,0 +1,102 @@
+//! One integrator stage of the coupled problem: the fluid's generalised loads
+//! and added mass put on the vehicle's hybrid dynamics
+//! ([`crate::body::vehicle_stage`]).
+
+use nalgebra::{DVector, Vector2};
+
+use super::drag::friction_load;
+use super::drive::{Prescribed, SpineDrive};
+use super::stepper::{dynamics_error, Buffers, Current};
+use super::{CouplingError, CouplingScheme, SimConfig};
+use crate::body::{vehicle_stage, Vehicle};
+use crate::dynamics::{momentum, HybridSolution, Stage};
+use crate::geometry::{N_ACTUATED, N_BASE};
+
+/// The fixed parts of the problem a stage needs.
+pub(super) struct Context<'a> {
+    pub config: &'a SimConfig,
+    pub vehicle: &'a Vehicle,
+    pub drive: &'a SpineDrive,
+    pub qdd_last: &'a DVector<f64>,
+}
+
+/// The hybrid dynamics and the friction force (per unit span) of one stage.
+pub(super) type StageResult = (HybridSolution, Option<(DVector<f64>, Vector2<f64>)>);
+
+/// The hybrid dynamics at one stage: the prescribed spine, the tail springs and
+/// dampers, the fluid (added mass implicit or lagged) and friction. Returns the
+/// solution and the friction force (per unit span) if a drag model is on.
+pub(super) fn accelerations(
+    ctx: &Context,
+    buffers: &mut Buffers,
+    stage: &Stage,
+    body: &Current,
+) -> Result<StageResult, CouplingError> {
+    let n = stage.q.len();
+    let config = ctx.config;
+    let a = N_BASE..N_BASE + N_ACTUATED;
+    let spine_qdd = match ctx.drive.eval(
+        stage.t,
+        &stage.q.as_slice()[a.clone()],
+        &stage.qd.as_slice()[a],
+        config.servo_frequency,
+    ) {
+        Prescribed::Accelerations(qdd) | Prescribed::Kinematics((_, _, qdd)) => qdd,
+    };
+    let mut added_mass = None;
+    let mut f_ext = DVector::zeros(n);
+    let mut friction = None;
+    if let Some(sol) = &body.sol {
+        let span = config.span;
+        f_ext += span * &sol.load_rest;
+        match config.coupling {
+            CouplingScheme::AddedMassImplicit => added_mass = Some(span * &sol.added_mass),
+            CouplingScheme::Explicit => f_ext -= span * (&sol.added_mass * ctx.qdd_last),
+        }
+        let speed = com_velocity(ctx.vehicle, buffers, stage.q, stage.qd, stage.t)?.norm();
+        friction = friction_load(
+            &config.drag,
+            config.fluid_density,
+            config.chord,
+            speed,
+            &body.geom,
+            &sol.fluid_velocity,
+            &sol.surface_velocity,
+        );
+        if let Some((load, _)) = &friction {
+            f_ext += span * load;
+        }
+    }
+    let hybrid = vehicle_stage(
+        ctx.vehicle,
+        &buffers.model,
+        &mut buffers.ws,
+        stage,
+        &spine_qdd,
+        &f_ext,
+        added_mass.as_ref(),
+    )
+    .map_err(|e| dynamics_error(stage.t, e))?;
+    Ok((hybrid, friction))
+}
+
+/// Velocity of the centre of mass, the linear momentum over the mass, on the
+/// loop's own model and workspace (the same value as
+/// [`Vehicle::com_velocity`] to round-off).
+pub(super) fn com_velocity(
+    vehicle: &Vehicle,
+    buffers: &mut Buffers,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+    t: f64,
+) -> Result<Vector2<f64>, CouplingError> {
+    let (p, _) = momentum(
+        &buffers.model,
+        &mut buffers.ws,
+        q.as_slice(),
+        qd.as_slice(),
+        &Vector2::zeros(),
+    )
+    .map_err(|e| dynamics_error(t, e))?;
+    Ok(p / vehicle.total_mass())
+}

@@ -1,0 +1,241 @@
+//! The coupled step (see [`super::Simulation`] for the scheme) and the buffers
+//! it reuses from step to step.
+
+use nalgebra::DVector;
+
+use super::drive::Prescribed;
+use super::stage::{accelerations, Context};
+use super::state::State;
+use super::{CouplingError, SimConfig};
+use crate::body::Vehicle;
+use crate::dynamics::{impose_rates, DynamicsError, PlanarModel, Stage, Workspace};
+use crate::geometry::{BodyGeometry, GeometryError, SkinBuilder, SkinParams, N_ACTUATED, N_BASE};
+use crate::hydro::{FlowSolution, FlowSolver, HydroError};
+
+/// Scratch space of the time loop.
+#[derive(Default)]
+pub(super) struct Work(Option<Buffers>);
+
+pub(super) struct Buffers {
+    pub model: PlanarModel,
+    pub ws: Workspace,
+    pub skin: SkinBuilder,
+    pub solver: FlowSolver,
+    /// The body and its flow at the current time (not yet committed).
+    pub current: Option<Current>,
+}
+
+/// The body at one instant and the flow about it (`None` in vacuum).
+pub(super) struct Current {
+    pub geom: BodyGeometry,
+    pub sol: Option<FlowSolution>,
+}
+
+impl Work {
+    /// Builds the buffers and solves the flow about the current state if needed.
+    pub fn ensure_current(
+        &mut self,
+        config: &SimConfig,
+        vehicle: &Vehicle,
+        state: &State,
+    ) -> Result<(), CouplingError> {
+        if self.0.is_none() {
+            let model = vehicle.model();
+            let skin = SkinBuilder::new(
+                &vehicle.chain,
+                &SkinParams {
+                    panels: config.panels,
+                    ..SkinParams::default()
+                },
+            )
+            .map_err(|e| CouplingError::Setup(Box::new(e.into())))?;
+            self.0 = Some(Buffers {
+                ws: Workspace::new(&model),
+                model,
+                skin,
+                solver: FlowSolver::new(),
+                current: None,
+            });
+        }
+        let buffers = self.0.as_mut().expect("built above");
+        if buffers.current.is_none() {
+            let geom = buffers
+                .skin
+                .build(state.q.as_slice())
+                .map_err(|e| geometry_error(state.t, e))?;
+            let sol = match &state.flow {
+                Some(flow) => Some(
+                    buffers
+                        .solver
+                        .solve(flow, &geom, state.qd.as_slice(), state.flow_dt)
+                        .map_err(|e| hydro_error(state.t, e))?,
+                ),
+                None => None,
+            };
+            buffers.current = Some(Current { geom, sol });
+        }
+        Ok(())
+    }
+
+    /// The buffers and, taken out of them, the flow about the current state.
+    /// Call after [`Work::ensure_current`].
+    pub fn take_current(&mut self) -> (&mut Buffers, Current) {
+        let buffers = self.0.as_mut().expect("ensure_current built the buffers");
+        let current = buffers
+            .current
+            .take()
+            .expect("ensure_current solved the flow");
+        (buffers, current)
+    }
+}
+
+impl Clone for Work {
+    fn clone(&self) -> Self {
+        Work(None)
+    }
+}
+
+impl std::fmt::Debug for Work {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Work")
+    }
+}
+
+/// Advances `state` by `dt` (finite, > 0): commits the current flow, integrates
+/// the structure, imposes the prescribed spine at the end of the step and adds
+/// the actuator energy at the torques `joint_torques` of the last outputs. The
+/// flow about the new state is left for the caller to solve (the buffers hold
+/// none after this).
+pub(super) fn advance(
+    config: &SimConfig,
+    vehicle: &Vehicle,
+    state: &mut State,
+    work: &mut Work,
+    joint_torques: &[f64; N_ACTUATED],
+    dt: f64,
+) -> Result<(), CouplingError> {
+    let t = state.t;
+    work.ensure_current(config, vehicle, state)?;
+    let (buffers, current) = work.take_current();
+    if let (Some(flow), Some(sol)) = (state.flow.as_mut(), current.sol.as_ref()) {
+        buffers
+            .solver
+            .advance(flow, &current.geom, sol, state.flow_dt)
+            .map_err(|e| hydro_error(t, e))?;
+    }
+    let ctx = Context {
+        config,
+        vehicle,
+        drive: &state.drive,
+        qdd_last: &state.qdd_last,
+    };
+    let flow = state.flow.as_ref();
+    let mut qdd_last = state.qdd_last.clone();
+    let (mut q, mut qd) = config
+        .integrator
+        .step(t, dt, &state.q, &state.qd, |stage: &Stage| {
+            check_finite(stage.t, stage.q, stage.qd)?;
+            let tau = stage.t - t;
+            let solved;
+            let body = match flow {
+                Some(flow) if tau > 1e-12 * dt => {
+                    let geom = buffers
+                        .skin
+                        .build(stage.q.as_slice())
+                        .map_err(|e| geometry_error(stage.t, e))?;
+                    let sol = buffers
+                        .solver
+                        .solve(flow, &geom, stage.qd.as_slice(), tau)
+                        .map_err(|e| hydro_error(stage.t, e))?;
+                    solved = Current {
+                        geom,
+                        sol: Some(sol),
+                    };
+                    &solved
+                }
+                _ => &current,
+            };
+            let (hybrid, _) = accelerations(&ctx, buffers, stage, body)?;
+            qdd_last.copy_from(&hybrid.qdd);
+            Ok(hybrid.qdd)
+        })?;
+    // Prescribed kinematics hold exactly at the end of the step.
+    let a = N_BASE..N_BASE + N_ACTUATED;
+    check_finite(t + dt, &q, &qd)?;
+    // The spine's rates are imposed by an impulse that leaves the momentum of
+    // the free coordinates unchanged, so imposing them does not push the body.
+    if let Prescribed::Kinematics((qa, qda, _)) = state.drive.eval(
+        t + dt,
+        &q.as_slice()[a.clone()],
+        &qd.as_slice()[a.clone()],
+        config.servo_frequency,
+    ) {
+        // Likewise the angles, with the base shifted so the centre of mass stays.
+        let before = vehicle.centre_of_mass(q.as_slice());
+        q.as_mut_slice()[a.clone()].copy_from_slice(&qa);
+        let shift = before - vehicle.centre_of_mass(q.as_slice());
+        q[0] += shift.x;
+        q[1] += shift.y;
+        let rates: Vec<(usize, f64)> = a.zip(qda).collect();
+        impose_rates(
+            &buffers.model,
+            &mut buffers.ws,
+            q.as_slice(),
+            &mut qd,
+            &rates,
+            None,
+        )
+        .map_err(|e| dynamics_error(t + dt, e))?;
+    }
+    let rates = &state.qd.as_slice()[N_BASE..N_BASE + N_ACTUATED];
+    let actuator_power: f64 = joint_torques
+        .iter()
+        .zip(rates)
+        .map(|(f, w)| (f * w).abs())
+        .sum();
+    state.energy += dt * actuator_power;
+    state.q = q;
+    state.qd = qd;
+    state.qdd_last = qdd_last;
+    state.t = t + dt;
+    state.flow_dt = dt;
+    Ok(())
+}
+
+/// A non-finite coordinate or rate stops the run at `t`.
+fn check_finite(t: f64, q: &DVector<f64>, qd: &DVector<f64>) -> Result<(), CouplingError> {
+    match (0..q.len()).find(|&i| !(q[i].is_finite() && qd[i].is_finite())) {
+        Some(i) => Err(CouplingError::NonFinite {
+            t,
+            what: format!("Q[{i}] = {}, Q̇[{i}] = {}", q[i], qd[i]),
+        }),
+        None => Ok(()),
+    }
+}
+
+fn geometry_error(t: f64, e: GeometryError) -> CouplingError {
+    match e {
+        GeometryError::SelfIntersection { detail } => CouplingError::SelfIntersection { t, detail },
+        e => CouplingError::Solver {
+            t,
+            source: Box::new(e.into()),
+        },
+    }
+}
+
+pub(super) fn hydro_error(t: f64, e: HydroError) -> CouplingError {
+    match e {
+        HydroError::VortexInsideBody { index, .. } => CouplingError::VortexInsideBody { t, index },
+        e => CouplingError::Solver {
+            t,
+            source: Box::new(e.into()),
+        },
+    }
+}
+
+pub(super) fn dynamics_error(t: f64, e: DynamicsError) -> CouplingError {
+    CouplingError::Solver {
+        t,
+        source: Box::new(e.into()),
+    }
+}
