@@ -1,44 +1,21 @@
 //! One step of the panel solver (solve + advance) at N = 40 panels with a wake
-//! of 1 000, 4 000 and 8 000 vortices (direct O(N_w²) wake sum, rayon).
+//! of 1 000, 4 000 and 8 000 vortices (direct O(N_w²) wake sum, rayon), and the
+//! body's share alone: one solve without a wake, with the influence matrices
+//! built and factorised each time (a deforming body) or kept (a rigid body).
 
-use biofish::geometry::{NacaSection, RigidShape};
-use biofish::hydro::{Flow, FlowParams, FlowSolver, PointVortex};
+use biofish::hydro::{Flow, FlowParams, FlowSolver};
+use biofish::validation::cost::{bench_foil, bench_motion, street_wake};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use nalgebra::Vector2;
-
-/// A reverse Kármán street of `n_wake` vortices trailing a foil whose TE is at
-/// x = 1: spacing U·Δt, alternating rows ±0.05 c every 200 vortices, as a plunging
-/// foil leaves behind; total circulation zero.
-fn flow_with_wake(n_wake: usize, dt: f64) -> Flow {
-    let vortices = (0..n_wake)
-        .map(|i| {
-            let row = if (i / 200) % 2 == 0 { 1.0 } else { -1.0 };
-            PointVortex {
-                position: Vector2::new(1.0 + (n_wake - i) as f64 * dt, 0.05 * row),
-                gamma: 0.002 * row,
-            }
-        })
-        .collect();
-    Flow::with_wake(FlowParams::default(), vortices).unwrap()
-}
-
-fn motion(t: f64) -> ([f64; 3], [f64; 3]) {
-    let w = 2.0;
-    (
-        [-t, 0.1 * (w * t).sin(), 0.0],
-        [-1.0, 0.1 * w * (w * t).cos(), 0.0],
-    )
-}
 
 fn bench(c: &mut Criterion) {
-    let shape = RigidShape::naca(NacaSection::naca0012(), 1.0, 40, 0.25).unwrap();
+    let shape = bench_foil(40);
     let dt = 0.0025;
     let mut group = c.benchmark_group("hydro_step_n40");
     group.sample_size(10);
     for n_wake in [1000, 4000, 8000] {
-        let flow = flow_with_wake(n_wake, dt);
+        let flow = street_wake(n_wake, dt);
         let mut solver = FlowSolver::new();
-        let (q, qd) = motion(0.0);
+        let (q, qd) = bench_motion(0.0);
         let geom = shape.geometry(&q).unwrap();
         group.bench_with_input(BenchmarkId::from_parameter(n_wake), &n_wake, |b, _| {
             b.iter_batched(
@@ -52,6 +29,20 @@ fn bench(c: &mut Criterion) {
             )
         });
     }
+    group.finish();
+
+    let mut group = c.benchmark_group("body_solve_n40");
+    let flow = Flow::new(FlowParams::default()).unwrap();
+    let (q, qd) = bench_motion(0.3);
+    let geom = shape.geometry(&q).unwrap();
+    let mut assembled = FlowSolver::new();
+    group.bench_function("assembled", |b| {
+        b.iter(|| assembled.solve(&flow, &geom, &qd, dt).unwrap())
+    });
+    let mut kept = FlowSolver::for_rigid_body(&shape.geometry(&[0.0; 3]).unwrap()).unwrap();
+    group.bench_function("kept", |b| {
+        b.iter(|| kept.solve(&flow, &geom, &qd, dt).unwrap())
+    });
     group.finish();
 }
 

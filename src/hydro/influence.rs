@@ -66,8 +66,18 @@ pub(crate) fn linear_doublet_potential(
 }
 
 /// Potential at `x` of a unit source panel `a → b`.
-#[inline]
+#[cfg(test)]
 pub(crate) fn source_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
+    panel_potentials(a, b, x).1
+}
+
+/// Potentials at `x` of a unit doublet panel and a unit source panel `a → b`,
+/// `(doublet, source)`: the two share the subtended angle, the one arctangent
+/// of an influence entry. Bit-identical to [`doublet_potential`] and
+/// [`source_potential`] one by one.
+#[inline]
+pub(crate) fn panel_potentials(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> (f64, f64) {
+    let beta = subtended_angle(a, b, x);
     let d = b - a;
     let l = d.norm();
     let t = d / l;
@@ -77,12 +87,9 @@ pub(crate) fn source_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f
     let r1s = r.norm_squared();
     let r2s = (x - b).norm_squared();
     let log_term = |u: f64, rs: f64| if rs > 0.0 { 0.5 * u * rs.ln() } else { 0.0 };
-    let beta = if eta == 0.0 {
-        0.0
-    } else {
-        subtended_angle(a, b, x)
-    };
-    INV_2PI * (log_term(l - xi, r2s) - log_term(-xi, r1s) - l + eta * beta)
+    let beta_s = if eta == 0.0 { 0.0 } else { beta };
+    let source = INV_2PI * (log_term(l - xi, r2s) - log_term(-xi, r1s) - l + eta * beta_s);
+    (INV_2PI * beta, source)
 }
 
 /// Velocity at `x` induced by a unit source panel `a → b`.

@@ -5,9 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector2};
 
-use super::influence::{
-    cross, doublet_potential, linear_doublet_potential, source_potential, INV_2PI,
-};
+use super::influence::{cross, linear_doublet_potential, panel_potentials, INV_2PI};
 use super::lu::Lu;
 use super::wake::WakeBuffers;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
@@ -30,6 +28,9 @@ pub struct FlowSolver {
     kutta: Vec<f64>,
     rhs: Vec<f64>,
     arc: Vec<f64>,
+    /// For a rigid body ([`FlowSolver::for_rigid_body`]): its nodes in its own
+    /// frame, the influence matrices above being kept from them.
+    rigid: Option<Vec<Vector2<f64>>>,
     /// The wake's buffers (predicted positions, the wake sums).
     pub(crate) wake: WakeBuffers,
 }
@@ -49,6 +50,30 @@ enum WakeMode<'a> {
 impl FlowSolver {
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// A solver for a rigid body, `body` being it in its own frame (any fixed
+    /// placement). The doublet and source influence matrices depend only on
+    /// the relative geometry of the panels, which a rigid motion keeps, so
+    /// they are built and the doublet matrix factorised once, here; every
+    /// solve then costs O(N²) for the body instead of N² logarithms and
+    /// arctangents and an O(N³) factorisation. Each solve checks that its
+    /// body is a rigid motion of `body` (to 1e-10 of its size) and fails with
+    /// [`HydroError::InvalidParameter`] otherwise. The results differ from
+    /// [`FlowSolver::new`]'s at round-off: the matrices are those of `body`,
+    /// not of the moved copy.
+    pub fn for_rigid_body(body: &BodyGeometry) -> Result<Self, HydroError> {
+        if body.n_panels() < MIN_PANELS {
+            return Err(HydroError::invalid(
+                "panels",
+                body.n_panels(),
+                format!("must be at least {MIN_PANELS}"),
+            ));
+        }
+        let mut solver = Self::default();
+        solver.assemble(body)?;
+        solver.rigid = Some(body.nodes.clone());
+        Ok(solver)
     }
 
     /// Solves the flow about `geom` (the body a time `dt` after the state in
@@ -319,6 +344,9 @@ impl FlowSolver {
     /// Builds the doublet (factorised) and source influence matrices and the
     /// arc length of every control point.
     fn assemble(&mut self, geom: &BodyGeometry) -> Result<(), HydroError> {
+        if let Some(local) = &self.rigid {
+            return check_rigid_motion(local, &geom.nodes);
+        }
         let n = geom.n_panels();
         self.lu.reset(n);
         self.src.clear();
@@ -329,13 +357,10 @@ impl FlowSolver {
                 let (a, b) = (&nodes[k], &nodes[k + 1]);
                 // The control point sits just inside the body: the doublet's own
                 // panel contributes −1/2 there.
-                let d = if i == k {
-                    -0.5
-                } else {
-                    doublet_potential(a, b, cp)
-                };
+                let (d, s) = panel_potentials(a, b, cp);
+                let d = if i == k { -0.5 } else { d };
                 self.lu.set(i, k, d);
-                self.src[i * n + k] = source_potential(a, b, cp);
+                self.src[i * n + k] = s;
             }
         }
         self.lu.factor().map_err(|k| {
@@ -351,6 +376,41 @@ impl FlowSolver {
             self.arc.push(s);
         }
         Ok(())
+    }
+}
+
+/// Checks that `nodes` are a rigid motion of `local` (same count; every node
+/// within 1e-10 of the body's size of `local` turned and moved so that its
+/// trailing edge and its leading-edge node land on those of `nodes`).
+fn check_rigid_motion(local: &[Vector2<f64>], nodes: &[Vector2<f64>]) -> Result<(), HydroError> {
+    let moved = || {
+        HydroError::invalid(
+            "geom",
+            "a body that is not a rigid motion of the solver's rigid body",
+            "a solver built by FlowSolver::for_rigid_body solves only that body, moved rigidly",
+        )
+    };
+    if local.len() != nodes.len() {
+        return Err(moved());
+    }
+    let mid = local.len() / 2;
+    let (u, v) = (local[mid] - local[0], nodes[mid] - nodes[0]);
+    let size = u.norm();
+    let scale = size * v.norm();
+    if !(scale > 0.0) {
+        return Err(moved());
+    }
+    let (c, s) = (u.dot(&v) / scale, cross(&u, &v) / scale);
+    let tol = 1e-10 * size;
+    let congruent = local.iter().zip(nodes).all(|(b, p)| {
+        let r = b - local[0];
+        let turned = Vector2::new(c * r.x - s * r.y, s * r.x + c * r.y);
+        (p - nodes[0] - turned).norm() <= tol
+    });
+    if congruent {
+        Ok(())
+    } else {
+        Err(moved())
     }
 }
 

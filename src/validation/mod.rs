@@ -12,9 +12,11 @@
 //!   the linear free plunge ([`theodorsen_free_plunge`]);
 //! - the double compound pendulum in closed form ([`DoublePendulum`]) and the
 //!   seed's two multibody validations on it (its Figs. 6 and 8:
-//!   [`torque_history`], [`replay_torques`]).
+//!   [`torque_history`], [`replay_torques`]);
+//! - the cases the cost of a step is measured on ([`cost`]).
 
 mod airfoil;
+pub mod cost;
 mod free_plunge;
 mod pendulum;
 mod pendulum_cases;

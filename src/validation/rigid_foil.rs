@@ -166,9 +166,12 @@ pub struct FoilRun {
 impl FoilRun {
     /// The foil at rest in fluid at rest. `foil` must be checked.
     pub fn new(foil: &RigidFoil) -> Result<Self, crate::Error> {
+        let shape = RigidShape::naca(foil.section, foil.chord, foil.panels, foil.pivot)?;
+        // The foil is rigid: its influence matrices are kept from its own frame.
+        let solver = FlowSolver::for_rigid_body(&shape.geometry(&[0.0; 3])?)?;
         Ok(Self {
-            shape: RigidShape::naca(foil.section, foil.chord, foil.panels, foil.pivot)?,
-            solver: FlowSolver::new(),
+            shape,
+            solver,
             flow: Flow::new(foil.flow.clone())?,
             dt: foil.dt,
             steps: 0,

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod airfoil;
+mod bench;
 mod maneuver;
 mod run;
 mod validate;
@@ -24,6 +25,8 @@ struct Cli {
 enum Command {
     /// A rigid NACA section in canonical motions (steady, impulsive, plunge, pitch).
     Airfoil(airfoil::Args),
+    /// The cost tables of docs/performance.md (single thread by default).
+    Bench(bench::Args),
     /// Multibody validation cases.
     #[command(subcommand)]
     Validate(validate::Case),
@@ -37,6 +40,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Airfoil(args)) => airfoil::run(args),
+        Some(Command::Bench(args)) => bench::run(args),
         Some(Command::Validate(case)) => validate::run(case),
         Some(Command::Maneuver(args)) => maneuver::run(args),
         Some(Command::Run(args)) => run::run(args),

@@ -1,0 +1,203 @@
+//! `biofish bench [--quick] [--threads N]`: the cost tables of
+//! docs/performance.md — the default mission at the seed's Δt, the cost of one
+//! panel step against the wake size, and the rigid plunging foil the NumPy
+//! Basu–Hancock code is compared on. Wall times are the minimum of repeats
+//! where a case is short; `--quick` is a smoke test (tiny sizes, no meaning).
+
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+use biofish::hydro::FlowSolver;
+use biofish::scripting::{run_mission, MissionSource, ModuleRoot, Pilot, RunOptions};
+use biofish::validation::cost::{bench_foil, bench_motion, plunging_foil, street_wake};
+
+/// The NumPy Basu–Hancock code (mjfairch/ubem2d_python) on the rigid-foil
+/// case, 1 600 steps, as measured in one run beside biofish (issue 10).
+const NUMPY_RIGID_FOIL_S: f64 = 94.0;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Tiny sizes, for a smoke test: the figures mean nothing.
+    #[arg(long)]
+    pub quick: bool,
+    /// Worker threads of the wake sums.
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
+    /// Internal time step of the default mission, s (the seed's 2.5 ms).
+    #[arg(long, default_value_t = 0.0025, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// Simulated time of the default mission, s [default: 20, --quick 0.1].
+    #[arg(long, allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Skip the default mission (the longest table).
+    #[arg(long)]
+    pub no_mission: bool,
+}
+
+pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    if args.threads == 0 {
+        return Err("--threads 0: must be at least 1".into());
+    }
+    if !(args.dt.is_finite() && args.dt > 0.0) {
+        return Err(format!("--dt {}: must be finite and > 0", args.dt).into());
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()?;
+    pool.install(|| -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+        println!("biofish bench: {} thread(s)\n", args.threads);
+        if !args.no_mission {
+            mission_table(&args)?;
+        }
+        wake_table(args.quick);
+        rigid_foil_table(args.quick)
+    })
+    .map_err(|e| e.to_string())?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The default mission at `args.dt`, wall time against simulated time.
+fn mission_table(args: &Args) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+    let duration = args.duration.unwrap_or(if args.quick { 0.1 } else { 20.0 });
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(format!("--duration {duration}: must be finite and > 0").into());
+    }
+    let (mut mission, mut pilot) = Pilot::load_with(
+        MissionSource::default_mission(),
+        vec![ModuleRoot::Shipped],
+        Default::default(),
+    )?;
+    mission.duration = duration;
+    mission.config.dt = args.dt;
+    let out_dir = std::env::temp_dir().join(format!("biofish-bench-{}", std::process::id()));
+    let options = RunOptions {
+        out_dir: out_dir.clone(),
+        plots: false,
+    };
+    let start = Instant::now();
+    let cpu_start = thread_cpu();
+    let report = run_mission(&mission, &mut pilot, &options, &mut ());
+    let cpu = cpu_since(cpu_start);
+    let wall = start.elapsed().as_secs_f64();
+    // The run's files are of no interest here.
+    let _ = std::fs::remove_dir_all(&out_dir);
+    let report = report?;
+    let s = &report.summary;
+    println!("## Default mission ({} panels)\n", mission.config.panels);
+    println!(
+        "| dt (s) | simulated (s) | steps | wall (s) | faster than real time | CPU (s) | on CPU time |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    let steps = (s.duration / args.dt).round();
+    let (cpu, cpu_ratio) = match cpu {
+        Some(c) => (format!("{c:.2}"), format!("{:.2}×", s.duration / c)),
+        None => ("—".into(), "—".into()),
+    };
+    println!(
+        "| {} | {:.2} | {steps} | {wall:.2} | {:.2}× | {cpu} | {cpu_ratio} |",
+        args.dt,
+        s.duration,
+        s.duration / wall
+    );
+    if let Some(e) = &s.simulation_error {
+        println!("\nthe simulation stopped early: {e}");
+    }
+    println!();
+    Ok(())
+}
+
+/// One solve + advance of the 40-panel foil against the wake size (direct
+/// wake sum), the minimum over repeats.
+fn wake_table(quick: bool) {
+    let sizes: &[usize] = if quick {
+        &[100, 1000]
+    } else {
+        &[100, 300, 1000, 3000, 10000, 20000]
+    };
+    let dt = 0.0025;
+    let shape = bench_foil(40);
+    let (q, qd) = bench_motion(0.0);
+    let geom = shape.geometry(&q).expect("the bench foil");
+    let mut solver = FlowSolver::new();
+    println!("## One step against the wake size (40 panels)\n");
+    println!("| N_w | ms per step (wall) | ms per step (CPU) |");
+    println!("|---|---|---|");
+    for &n in sizes {
+        let flow = street_wake(n, dt);
+        let repeats = if quick { 1 } else { (20_000 / n).clamp(3, 50) };
+        let (mut wall, mut cpu) = (Duration::MAX, f64::INFINITY);
+        for _ in 0..repeats {
+            let mut f = flow.clone();
+            let start = Instant::now();
+            let cpu_start = thread_cpu();
+            let sol = solver.solve(&f, &geom, &qd, dt).expect("the bench solve");
+            solver
+                .advance(&mut f, &geom, &sol, dt)
+                .expect("the bench advance");
+            wall = wall.min(start.elapsed());
+            cpu = cpu.min(cpu_since(cpu_start).unwrap_or(f64::NAN));
+        }
+        let cpu = if cpu.is_finite() {
+            format!("{:.3}", cpu * 1e3)
+        } else {
+            "—".into()
+        };
+        println!("| {n} | {:.3} | {cpu} |", ms(wall));
+    }
+    println!();
+}
+
+/// The rigid plunging foil: total wall time, the cost of a step early and
+/// late, and the ratio to the NumPy code's measured time.
+fn rigid_foil_table(quick: bool) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+    let steps = if quick { 60 } else { 1600 };
+    let case = plunging_foil(steps);
+    let mut marks = Vec::with_capacity(steps + 1);
+    let start = Instant::now();
+    let cpu_start = thread_cpu();
+    marks.push(start);
+    case.run(|_, _| marks.push(Instant::now()))?;
+    let cpu = cpu_since(cpu_start);
+    let wall = start.elapsed().as_secs_f64();
+    let step_ms = |k: usize| {
+        // The mean of the ten steps ending at step k.
+        let k = k.min(steps);
+        let from = k.saturating_sub(10);
+        ms(marks[k] - marks[from]) / (k - from) as f64
+    };
+    println!(
+        "## Rigid foil (NACA 0012, 40 panels, plunge h = 0.1 c, k = 0.5, 100 steps a cycle)\n"
+    );
+    println!("| steps | wall (s) | CPU (s) | ms per step at 50 | ms per step at the end | NumPy code, 1600 steps (s) | ratio (wall) |");
+    println!("|---|---|---|---|---|---|---|");
+    let ratio = if steps == 1600 {
+        format!("{:.0}×", NUMPY_RIGID_FOIL_S / wall)
+    } else {
+        "—".into()
+    };
+    let cpu = cpu.map_or("—".into(), |c| format!("{c:.3}"));
+    println!(
+        "| {steps} | {wall:.3} | {cpu} | {:.3} | {:.3} | {NUMPY_RIGID_FOIL_S} | {ratio} |",
+        step_ms(50),
+        step_ms(steps)
+    );
+    println!();
+    Ok(())
+}
+
+/// Time the calling thread has spent on a CPU, ns (Linux
+/// /proc/thread-self/schedstat); on one worker thread it is the run's cost
+/// without the waits of a loaded machine.
+fn thread_cpu() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().next()?.parse().ok()
+}
+
+/// Seconds on a CPU since `start` (a [`thread_cpu`] reading).
+fn cpu_since(start: Option<u64>) -> Option<f64> {
+    Some((thread_cpu()? - start?) as f64 * 1e-9)
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}

@@ -1,0 +1,85 @@
+//! The cases the cost of a step is measured on (`biofish bench`, the criterion
+//! benches): a foil trailing a wake of a given size, and the rigid
+//! plunging foil (NACA 0012, 40 panels, k = 0.5, h = 0.1 c, 100 steps a cycle),
+//! the case the NumPy Basu–Hancock code is compared on.
+
+use nalgebra::Vector2;
+
+use super::airfoil::{AirfoilCase, AirfoilMotion};
+use super::rigid_foil::RigidFoil;
+use crate::geometry::{NacaSection, RigidShape};
+use crate::hydro::{Flow, FlowParams, PointVortex};
+
+/// A reverse Kármán street of `n_wake` vortices trailing a foil whose trailing
+/// edge is at x = 1: spacing U·Δt (U = 1 m/s), alternating rows ±0.05 c every
+/// 200 vortices, as a plunging foil leaves behind; total circulation zero.
+pub fn street_wake(n_wake: usize, dt: f64) -> Flow {
+    let vortices = (0..n_wake)
+        .map(|i| {
+            let row = if (i / 200) % 2 == 0 { 1.0 } else { -1.0 };
+            PointVortex {
+                position: Vector2::new(1.0 + (n_wake - i) as f64 * dt, 0.05 * row),
+                gamma: 0.002 * row,
+            }
+        })
+        .collect();
+    Flow::with_wake(FlowParams::default(), vortices).expect("a finite wake")
+}
+
+/// The foil of [`street_wake`]: a NACA 0012 of unit chord, `panels` panels,
+/// pivot at the quarter chord.
+pub fn bench_foil(panels: usize) -> RigidShape {
+    RigidShape::naca(NacaSection::naca0012(), 1.0, panels, 0.25).expect("a valid NACA 0012")
+}
+
+/// The foil's coordinates and rates at time t of a plunge 0.1 sin 2t, flying
+/// at 1 m/s towards −x.
+pub fn bench_motion(t: f64) -> ([f64; 3], [f64; 3]) {
+    let w = 2.0;
+    (
+        [-t, 0.1 * (w * t).sin(), 0.0],
+        [-1.0, 0.1 * w * (w * t).cos(), 0.0],
+    )
+}
+
+/// The rigid-foil comparison case: a 40-panel NACA 0012 of unit chord at
+/// 1 m/s plunging with amplitude 0.1 c at k = 0.5, 100 steps a cycle, for
+/// `steps` steps.
+pub fn plunging_foil(steps: usize) -> AirfoilCase {
+    let k: f64 = 0.5;
+    let period = std::f64::consts::PI / k; // 2π/ω with ω = 2kU/c
+    let dt = period / 100.0;
+    AirfoilCase {
+        motion: AirfoilMotion::Plunge,
+        foil: RigidFoil {
+            panels: 40,
+            dt,
+            duration: steps as f64 * dt,
+            reduced_frequency: k,
+            ..RigidFoil::default()
+        },
+        alpha: 0.0,
+        plunge_amplitude: 0.1,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plunging_foil_takes_the_asked_steps_at_100_a_cycle() {
+        let case = plunging_foil(1600);
+        case.validate().unwrap();
+        assert_eq!(case.foil.steps(), 1600);
+        let cycle = 2.0 * std::f64::consts::PI / case.omega();
+        assert!((cycle / case.foil.dt - 100.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn street_wake_has_no_net_circulation() {
+        let flow = street_wake(800, 0.0025);
+        assert_eq!(flow.n_wake(), 800);
+        assert!(flow.wake_circulation().abs() < 1e-12);
+    }
+}

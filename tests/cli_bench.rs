@@ -1,0 +1,52 @@
+//! `biofish bench --quick` runs and prints its three tables (no timing is
+//! asserted: speed is measured by the command, not tested), and bad options
+//! are refused with an error naming them.
+
+use std::process::Command;
+
+fn biofish(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_biofish"))
+        .args(args)
+        .output()
+        .expect("biofish runs")
+}
+
+#[test]
+fn quick_bench_prints_the_three_tables() {
+    let out = biofish(&["bench", "--quick"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for heading in [
+        "## Default mission (40 panels)",
+        "## One step against the wake size (40 panels)",
+        "## Rigid foil (NACA 0012, 40 panels",
+    ] {
+        assert!(text.contains(heading), "no {heading:?} in\n{text}");
+    }
+    // The default mission ran its 0.1 s at the seed's step, 40 steps, and
+    // both wake sizes of the quick table have a row.
+    assert!(text.contains("| 0.0025 | 0.10 | 40 |"), "{text}");
+    assert!(
+        text.contains("\n| 100 | ") && text.contains("\n| 1000 | "),
+        "{text}"
+    );
+    assert!(text.contains("\n| 60 | "), "{text}");
+}
+
+#[test]
+fn bad_options_are_named() {
+    for (args, name) in [
+        (&["bench", "--quick", "--threads", "0"][..], "--threads"),
+        (&["bench", "--quick", "--dt", "-1"][..], "--dt"),
+        (&["bench", "--quick", "--duration", "nan"][..], "--duration"),
+    ] {
+        let out = biofish(args);
+        assert!(!out.status.success(), "{args:?} was accepted");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(name), "{args:?}: {err}");
+    }
+}
