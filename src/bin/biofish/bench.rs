@@ -120,28 +120,29 @@ fn wake_table(quick: bool) {
     let geom = shape.geometry(&q).expect("the bench foil");
     let mut solver = FlowSolver::new();
     println!("## One step against the wake size (40 panels)\n");
-    println!("| N_w | ms per step (wall) | ms per step (CPU) |");
+    println!("| N_w | ms per step (wall, min) | ms per step (CPU, mean) |");
     println!("|---|---|---|");
     for &n in sizes {
         let flow = street_wake(n, dt);
-        let repeats = if quick { 1 } else { (20_000 / n).clamp(3, 50) };
-        let (mut wall, mut cpu) = (Duration::MAX, f64::INFINITY);
-        for _ in 0..repeats {
+        // The minimum wall time of the repeats, and the mean time on a CPU
+        // over at least 0.2 s of them (the kernel counts it in ticks).
+        let (mut wall, mut repeats) = (Duration::MAX, 0);
+        let cpu_start = thread_cpu();
+        let cpu = loop {
             let mut f = flow.clone();
             let start = Instant::now();
-            let cpu_start = thread_cpu();
             let sol = solver.solve(&f, &geom, &qd, dt).expect("the bench solve");
             solver
                 .advance(&mut f, &geom, &sol, dt)
                 .expect("the bench advance");
             wall = wall.min(start.elapsed());
-            cpu = cpu.min(cpu_since(cpu_start).unwrap_or(f64::NAN));
-        }
-        let cpu = if cpu.is_finite() {
-            format!("{:.3}", cpu * 1e3)
-        } else {
-            "—".into()
+            repeats += 1;
+            let cpu = cpu_since(cpu_start);
+            if quick || repeats >= 1000 || (repeats >= 3 && cpu.is_none_or(|c| c >= 0.2)) {
+                break cpu;
+            }
         };
+        let cpu = cpu.map_or("—".into(), |c| format!("{:.3}", c * 1e3 / repeats as f64));
         println!("| {n} | {:.3} | {cpu} |", ms(wall));
     }
     println!();
