@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{77a70093-b2e6-b56f-9221-a5d8e7802bbe}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{504f3d7d-18cd-c186-5b5c-2984bf148999}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -105,7 +105,7 @@
     <ScalarVariable name="y" valueReference="7" description="Centre of mass, inertial y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="theta" valueReference="8" description="Body pitch (heading) in the inertial frame" causality="output" variability="continuous">
+    <ScalarVariable name="theta" valueReference="8" description="Heading: the body axis against the inertial x axis, counter-clockwise positive (the body pitch of the seed)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="u" valueReference="9" description="Centre-of-mass velocity along the body axis (forward)" causality="output" variability="continuous">
@@ -114,7 +114,7 @@
     <ScalarVariable name="v" valueReference="10" description="Centre-of-mass velocity across the body axis (to port)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="11" description="Body yaw rate" causality="output" variability="continuous">
+    <ScalarVariable name="omega" valueReference="11" description="Yaw rate d(theta)/dt, counter-clockwise positive" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="speed" valueReference="12" description="Centre-of-mass speed" causality="output" variability="continuous">
@@ -183,10 +183,10 @@
     <ScalarVariable name="wake_vortices" valueReference="33" description="Number of free vortices in the wake" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cross_track_error" valueReference="34" description="Mission: distance from the current leg (0 without a mission)" causality="output" variability="continuous">
+    <ScalarVariable name="cross_track_error" valueReference="34" description="Mission: signed distance from the active leg, positive left of the path (0 without a mission)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="waypoint_index" valueReference="35" description="Mission: index of the current waypoint (0 without a mission)" causality="output" variability="discrete">
+    <ScalarVariable name="waypoint_index" valueReference="35" description="Mission: index of the waypoint steered to (0-based; 0 without a mission)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="tail_root_angle" valueReference="36" description="Tail-root deflection theta_6 against the body frame" causality="output" variability="continuous">

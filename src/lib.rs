@@ -12,8 +12,10 @@
 //! - [`dynamics`]: floating-base multibody (CRBA, RNEA, hybrid dynamics, integrators);
 //! - [`coupling`]: the fluid–structure time loop and the [`coupling::Simulation`] facade;
 //! - [`control`]: maneuvers, guidance laws and networks;
+//! - [`outputs`]: the output schema, one name per quantity for the CSVs, Lua and the FMU;
 //! - [`scripting`]: the embedded Lua;
-//! - [`io`]: results files, plots and configuration.
+//! - [`mission`]: the closed guidance loop, results CSVs and standard plots;
+//! - [`io`]: results files and plots (no simulation types).
 
 pub mod body;
 pub mod control;
@@ -23,6 +25,8 @@ pub mod error;
 pub mod geometry;
 pub mod hydro;
 pub mod io;
+pub mod mission;
+pub mod outputs;
 pub mod scripting;
 
 pub use error::{Error, Result};

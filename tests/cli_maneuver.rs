@@ -49,13 +49,16 @@ fn a_turn_writes_the_columns_and_the_plots() {
         "v",
         "omega",
         "speed",
-        "tail_root",
+        "tail_root_angle",
     ];
     let joints: Vec<String> = (1..=6)
-        .flat_map(|i| [format!("q{i}"), format!("torque{i}")])
+        .flat_map(|i| [format!("spine_angle[{i}]"), format!("joint_torque[{i}]")])
+        .chain((1..=10).map(|i| format!("tail_angle[{i}]")))
         .collect();
     required.extend(joints.iter().map(String::as_str));
-    required.extend(["power", "gamma_total", "n_wake"]);
+    required.extend(["power", "gamma_total", "wake_vortices"]);
+    // The same columns as the schema's vehicle CSV, in its order.
+    assert_eq!(header, biofish::outputs::Record::Vehicle.columns());
     for c in required {
         assert!(header.contains(&c), "column {c} missing from {header:?}");
     }

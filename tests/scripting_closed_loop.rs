@@ -8,7 +8,8 @@
 
 mod scripting_support;
 
-use biofish::scripting::{run_mission, Limits, RunOptions, RunReport};
+use biofish::mission::{csv_columns, run_mission, RunOptions, RunReport};
+use biofish::scripting::Limits;
 use scripting_support::*;
 
 fn run(tag: &str, mission: &str) -> (RunReport, Vec<Vec<f64>>) {
@@ -31,10 +32,7 @@ fn run(tag: &str, mission: &str) -> (RunReport, Vec<Vec<f64>>) {
 }
 
 fn column(name: &str) -> usize {
-    biofish::scripting::CSV_COLUMNS
-        .iter()
-        .position(|c| *c == name)
-        .unwrap()
+    csv_columns().iter().position(|c| c == name).unwrap()
 }
 
 /// A 4 m square (four body lengths a side) from the seed's 1.14 m/s, LOS with a

@@ -178,7 +178,7 @@ fn controllers_ann_evaluates_the_weights_file_in_rust() {
          local y = net:eval({ 0.1, -0.2, 0.3 })\n\
          biofish.log(string.format('%.17g', y[1]))\n\
          return { duration = 5, waypoints = { {0, 0}, {10, 0} },\n\
-         guidance = ann.new{ network = net, inputs = { 'tail_root', 'omega', function(s) return s.y end } } }",
+         guidance = ann.new{ network = net, inputs = { 'tail_root_angle', 'omega', function(s) return s.y end } } }",
     );
     let logged: f64 = pilot.take_log()[0].message.parse().unwrap();
     assert_eq!(logged, net.eval(&[0.1, -0.2, 0.3]).unwrap()[0]);
@@ -285,9 +285,9 @@ fn lua_sees_the_state_and_path_helpers() {
          return { duration = 5, sample_time = 0.25, waypoints = { {0, 0}, {4, 0}, {4, 4} },\n\
          guidance = { update = function(self, s)\n\
            assert(s.t == 0 and s.x == 1 and s.y == 0.5 and s.speed == 2 and s.sample_time == 0.25)\n\
-           assert(#s.joint_angles == 6 and #s.joint_torques == 6 and s.joint_angles[6] == 0.06)\n\
+           assert(#s.spine_angle == 6 and #s.joint_torque == 6 and #s.tail_angle == 10 and s.spine_angle[6] == 0.06)\n\
            assert(s.waypoint_index == 2 and s.segment.index == 1 and s.segment.to[1] == 4)\n\
-           assert(s.cross_track == 0.5 and s.along_track == 1)\n\
+           assert(s.cross_track_error == 0.5 and s.along_track == 1 and s.finished == false)\n\
            local a, e = s.path:project(2, -1)\n\
            assert(a == 2 and e == -1)\n\
            local lx, ly = s.path:lookahead(3, 0, 2)\n\

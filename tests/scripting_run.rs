@@ -6,7 +6,8 @@ mod scripting_support;
 use std::path::Path;
 use std::process::Command;
 
-use biofish::scripting::{run_mission, Limits, RunOptions, CSV_COLUMNS};
+use biofish::mission::{csv_columns, run_mission, RunOptions};
+use biofish::scripting::Limits;
 use scripting_support::*;
 
 /// LOS with a random perturbation of the lookahead: the seeded `math.random`
@@ -16,13 +17,17 @@ const MISSION: &str =
     return { name = 'repeat', duration = 1.5, sample_time = 0.25, initial_heading = 0.3,\n\
     waypoints = { {0, 0}, {2, 0}, {2, 2} }, guidance = los }";
 
-fn run(dir: &Path, out: &str, plots: bool) -> biofish::scripting::RunReport {
+fn run(dir: &Path, out: &str, plots: bool) -> biofish::mission::RunReport {
     let (mission, mut pilot) = load(dir, Limits::default()).unwrap();
     let options = RunOptions {
         out_dir: dir.join(out),
         plots,
     };
     run_mission(&mission, &mut pilot, &options, &mut ()).unwrap()
+}
+
+fn column(name: &str) -> usize {
+    csv_columns().iter().position(|c| c == name).unwrap()
 }
 
 #[test]
@@ -44,7 +49,8 @@ fn the_same_mission_twice_gives_bit_identical_csv() {
     // The guidance did act: the joint angles are not all zero.
     let text = String::from_utf8(ta).unwrap();
     let last = text.lines().last().unwrap();
-    let q6: f64 = last.split(',').nth(14).unwrap().parse().unwrap();
+    let q6 = column("spine_angle[6]");
+    let q6: f64 = last.split(',').nth(q6).unwrap().parse().unwrap();
     assert!(q6 != 0.0);
 }
 
@@ -56,16 +62,16 @@ fn the_run_writes_the_columns_the_summary_and_the_plots() {
     let text = std::fs::read_to_string(&report.csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(header, CSV_COLUMNS);
+    assert_eq!(header, csv_columns());
     for needed in [
         "t",
         "x",
         "y",
         "theta",
         "speed",
-        "tail_root",
-        "torque1",
-        "torque6",
+        "tail_root_angle",
+        "joint_torque[1]",
+        "joint_torque[6]",
         "cross_track_error",
         "waypoint_index",
     ] {
@@ -122,8 +128,7 @@ fn a_faulted_script_does_not_stop_the_run() {
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
         .collect();
     assert_eq!(rows.len(), 801, "the run went on to the end");
-    let ok = CSV_COLUMNS.iter().position(|c| *c == "script_ok").unwrap();
-    let tail = CSV_COLUMNS.iter().position(|c| *c == "tail_root").unwrap();
+    let (ok, tail) = (column("script_ok"), column("tail_root_angle"));
     let at = |t: f64| rows.iter().find(|r| (r[0] - t).abs() < 1e-9).unwrap();
     assert_eq!(at(0.5)[ok], 1.0);
     assert_eq!(at(1.5)[ok], 0.0);

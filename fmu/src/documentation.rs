@@ -42,7 +42,7 @@ fn rows() -> Vec<[String; 7]> {
                 .map(|(lo, hi)| format!(", range [{lo:.4}, {hi:.4}]"))
                 .unwrap_or_default();
             [
-                v.name.to_owned(),
+                v.name.to_string(),
                 vr.to_string(),
                 v.causality().to_owned(),
                 type_name(v),

@@ -12,37 +12,15 @@
 //! fmi2Warning from the step in which it failed) and the vehicle continues on
 //! the straight, zero-deflection command.
 
-use std::ops::Deref;
 use std::path::{Path, PathBuf};
 
-use biofish::coupling::Outputs;
+use biofish::outputs::Progress;
 use biofish::scripting::{Limits, MissionSource, ModuleRoot, Pilot};
 
-/// What the output variables read: the simulation's outputs and the mission's
-/// path progress (zeros without a mission).
-pub struct Readout<'a> {
-    pub outputs: &'a Outputs,
-    pub cross_track_error: f64,
-    /// 0-based index of the waypoint being steered to.
-    pub waypoint_index: i32,
-}
-
-impl Deref for Readout<'_> {
-    type Target = Outputs;
-    fn deref(&self) -> &Outputs {
-        self.outputs
-    }
-}
-
-impl<'a> Readout<'a> {
-    pub fn new(outputs: &'a Outputs, pilot: Option<&Pilot>) -> Self {
-        Self {
-            outputs,
-            cross_track_error: pilot.map_or(0.0, Pilot::cross_track_error),
-            waypoint_index: pilot
-                .map_or(0, |p| i32::try_from(p.waypoint_index()).unwrap_or(i32::MAX)),
-        }
-    }
+/// The mission's progress for the output variables (`None` without a mission:
+/// the mission outputs then read 0).
+pub fn progress(pilot: Option<&Pilot>) -> Option<Progress> {
+    pilot.map(Pilot::progress)
 }
 
 /// Where the mission file is: an absolute path, or relative to `resources/`.

@@ -69,7 +69,7 @@ fn fnv1a64(bytes: &[u8], offset: u64) -> u64 {
 
 /// The units used by the table, in declaration order; unknown units are an error.
 fn used_units() -> io::Result<Vec<(&'static str, [i32; 4])>> {
-    for v in VARIABLES {
+    for v in VARIABLES.iter() {
         if !v.unit.is_empty() && !UNITS.iter().any(|(u, _)| *u == v.unit) {
             return Err(io::Error::other(format!(
                 "unit `{}` of `{}` is not in UNITS",
@@ -210,9 +210,9 @@ fn write_variable(
 ) -> io::Result<()> {
     let vr = vr.to_string();
     let mut attrs = vec![
-        ("name", v.name),
+        ("name", v.name.as_ref()),
         ("valueReference", vr.as_str()),
-        ("description", v.description),
+        ("description", v.description.as_ref()),
         ("causality", v.causality()),
         ("variability", v.variability()),
     ];

@@ -1,13 +1,19 @@
 //! The variable table: the single source of the FMU's variables.
 //!
-//! Value references are the positions in [`VARIABLES`]; modelDescription.xml,
-//! the docs' variable table and every `fmi2Get*`/`fmi2Set*` call are derived
-//! from it. Adding a variable is one line here (append, so that existing value
-//! references stay put).
+//! Value references are the positions in [`VARIABLES`]: the six joint-angle
+//! inputs, then the outputs of the library's output schema
+//! (`biofish::outputs::OUTPUTS`, those whose `sinks.fmu` is set, in schema
+//! order), then the parameters. modelDescription.xml, the docs' variable table
+//! and every `fmi2Get*`/`fmi2Set*` call are derived from it. Adding a
+//! parameter is one line here, an output one line in the schema (append either,
+//! so that existing value references stay put).
 
+use std::borrow::Cow;
 use std::f64::consts::FRAC_PI_3;
+use std::sync::LazyLock;
 
-use crate::mission::Readout;
+use biofish::outputs::{self, Group, Kind, OutputSpec, Sample};
+
 use crate::parameters::Parameters;
 
 /// Largest joint-angle setpoint accepted, rad: the ±60° navigation limit of
@@ -61,8 +67,6 @@ pub static INTEGRATOR: EnumType = EnumType {
 /// The enumeration types the table uses.
 pub static ENUM_TYPES: [&EnumType; 3] = [&DRAG_MODEL, &COUPLING_SCHEME, &INTEGRATOR];
 
-type RealOut = fn(&Readout) -> f64;
-type IntOut = fn(&Readout) -> i32;
 type RealGet = fn(&Parameters) -> f64;
 type RealSet = fn(&mut Parameters, f64);
 type IntGet = fn(&Parameters) -> i32;
@@ -75,8 +79,8 @@ type StrSet = fn(&mut Parameters, &str);
 pub enum Access {
     /// Real input: setpoint of joint angle `q_(i+1)`.
     JointAngle(usize),
-    RealOutput(RealOut),
-    IntegerOutput(IntOut),
+    /// Element `.1` (0-based) of an output of the schema.
+    Output(&'static OutputSpec, usize),
     RealParameter(RealGet, RealSet),
     IntegerParameter(IntGet, IntSet),
     EnumParameter(&'static EnumType, IntGet, IntSet),
@@ -104,19 +108,21 @@ impl Type {
 }
 
 /// One scalar variable.
+#[derive(Clone)]
 pub struct Variable {
-    pub name: &'static str,
+    pub name: Cow<'static, str>,
     /// SI unit as declared in UnitDefinitions; "" for none.
     pub unit: &'static str,
-    pub description: &'static str,
+    pub description: Cow<'static, str>,
     pub access: Access,
 }
 
 impl Variable {
     pub fn ty(&self) -> Type {
         match self.access {
-            Access::JointAngle(_) | Access::RealOutput(_) | Access::RealParameter(..) => Type::Real,
-            Access::IntegerOutput(_) | Access::IntegerParameter(..) => Type::Integer,
+            Access::JointAngle(_) | Access::RealParameter(..) => Type::Real,
+            Access::Output(spec, _) if spec.kind == Kind::Real => Type::Real,
+            Access::Output(..) | Access::IntegerParameter(..) => Type::Integer,
             Access::EnumParameter(..) => Type::Enumeration,
             Access::StringParameter(..) => Type::String,
         }
@@ -130,7 +136,7 @@ impl Variable {
     pub fn causality(&self) -> &'static str {
         match self.access {
             Access::JointAngle(_) => "input",
-            Access::RealOutput(_) | Access::IntegerOutput(_) => "output",
+            Access::Output(..) => "output",
             _ => "parameter",
         }
     }
@@ -145,8 +151,9 @@ impl Variable {
 
     pub fn variability(&self) -> &'static str {
         match self.access {
-            Access::JointAngle(_) | Access::RealOutput(_) => "continuous",
-            Access::IntegerOutput(_) => "discrete",
+            Access::JointAngle(_) => "continuous",
+            Access::Output(..) if self.ty() == Type::Real => "continuous",
+            Access::Output(..) => "discrete",
             _ => "fixed",
         }
     }
@@ -168,7 +175,15 @@ impl Variable {
                 Some(get(defaults).to_string())
             }
             Access::StringParameter(get, _) => Some(get(defaults).to_owned()),
-            Access::RealOutput(_) | Access::IntegerOutput(_) => None,
+            Access::Output(..) => None,
+        }
+    }
+
+    /// The value of an output (`None` for other variables).
+    pub fn read(&self, sample: &Sample) -> Option<f64> {
+        match self.access {
+            Access::Output(spec, i) => Some((spec.get)(sample, i)),
+            _ => None,
         }
     }
 }
@@ -186,9 +201,9 @@ const fn var(
     access: Access,
 ) -> Variable {
     Variable {
-        name,
+        name: Cow::Borrowed(name),
         unit,
-        description,
+        description: Cow::Borrowed(description),
         access,
     }
 }
@@ -197,52 +212,61 @@ fn count(n: usize) -> i32 {
     i32::try_from(n).unwrap_or(i32::MAX)
 }
 
-use Access::{
-    EnumParameter, IntegerOutput, IntegerParameter, JointAngle, RealOutput, RealParameter,
-    StringParameter,
-};
+/// An Integer output's value: the schema's getters return exact integers as `f64`.
+pub fn to_integer(x: f64) -> i32 {
+    // `as` saturates (and maps NaN to 0); counts stay far below i32::MAX.
+    x as i32
+}
+
+use Access::{EnumParameter, IntegerParameter, JointAngle, RealParameter, StringParameter};
 
 /// Every variable; its position is its value reference.
+pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
+    let outputs = outputs::fmu_outputs().map(|(spec, i)| Variable {
+        name: Cow::Owned(spec.element_name(i)),
+        unit: spec.unit,
+        description: Cow::Owned(output_description(spec, i)),
+        access: Access::Output(spec, i),
+    });
+    INPUTS
+        .iter()
+        .cloned()
+        .chain(outputs)
+        .chain(PARAMETERS.iter().cloned())
+        .collect()
+});
+
+/// An output's description in the model description: the schema's, with the
+/// FMU's conventions for indices and missions.
+fn output_description(spec: &OutputSpec, i: usize) -> String {
+    let mut text = spec.element_description(i);
+    let mut notes = Vec::new();
+    if spec.kind == Kind::Index {
+        notes.push("0-based");
+    }
+    if spec.group == Group::Mission {
+        notes.push("0 without a mission");
+    }
+    if !notes.is_empty() {
+        text.push_str(&format!(" ({})", notes.join("; ")));
+    }
+    text
+}
+
+/// The joint-angle setpoints, value references 0 to 5.
 #[rustfmt::skip]
-pub static VARIABLES: &[Variable] = &[
+static INPUTS: &[Variable] = &[
     var("joint_angle[1]", "rad", "Setpoint of relative joint angle q1 (servo-followed, SpineCommand::JointAngles)", JointAngle(0)),
     var("joint_angle[2]", "rad", "Setpoint of relative joint angle q2", JointAngle(1)),
     var("joint_angle[3]", "rad", "Setpoint of relative joint angle q3", JointAngle(2)),
     var("joint_angle[4]", "rad", "Setpoint of relative joint angle q4", JointAngle(3)),
     var("joint_angle[5]", "rad", "Setpoint of relative joint angle q5", JointAngle(4)),
     var("joint_angle[6]", "rad", "Setpoint of relative joint angle q6", JointAngle(5)),
-    var("x", "m", "Centre of mass, inertial x", RealOutput(|o| o.x)),
-    var("y", "m", "Centre of mass, inertial y", RealOutput(|o| o.y)),
-    var("theta", "rad", "Body pitch (heading) in the inertial frame", RealOutput(|o| o.theta)),
-    var("u", "m/s", "Centre-of-mass velocity along the body axis (forward)", RealOutput(|o| o.u)),
-    var("v", "m/s", "Centre-of-mass velocity across the body axis (to port)", RealOutput(|o| o.v)),
-    var("omega", "rad/s", "Body yaw rate", RealOutput(|o| o.omega)),
-    var("speed", "m/s", "Centre-of-mass speed", RealOutput(|o| o.speed)),
-    var("joint_torque[1]", "N.m", "Actuated joint torque Q1", RealOutput(|o| o.joint_torques[0])),
-    var("joint_torque[2]", "N.m", "Actuated joint torque Q2", RealOutput(|o| o.joint_torques[1])),
-    var("joint_torque[3]", "N.m", "Actuated joint torque Q3", RealOutput(|o| o.joint_torques[2])),
-    var("joint_torque[4]", "N.m", "Actuated joint torque Q4", RealOutput(|o| o.joint_torques[3])),
-    var("joint_torque[5]", "N.m", "Actuated joint torque Q5", RealOutput(|o| o.joint_torques[4])),
-    var("joint_torque[6]", "N.m", "Actuated joint torque Q6", RealOutput(|o| o.joint_torques[5])),
-    var("tail_angle[1]", "rad", "Passive tail joint angle q7", RealOutput(|o| o.tail_angles[0])),
-    var("tail_angle[2]", "rad", "Passive tail joint angle q8", RealOutput(|o| o.tail_angles[1])),
-    var("tail_angle[3]", "rad", "Passive tail joint angle q9", RealOutput(|o| o.tail_angles[2])),
-    var("tail_angle[4]", "rad", "Passive tail joint angle q10", RealOutput(|o| o.tail_angles[3])),
-    var("tail_angle[5]", "rad", "Passive tail joint angle q11", RealOutput(|o| o.tail_angles[4])),
-    var("tail_angle[6]", "rad", "Passive tail joint angle q12", RealOutput(|o| o.tail_angles[5])),
-    var("tail_angle[7]", "rad", "Passive tail joint angle q13", RealOutput(|o| o.tail_angles[6])),
-    var("tail_angle[8]", "rad", "Passive tail joint angle q14", RealOutput(|o| o.tail_angles[7])),
-    var("tail_angle[9]", "rad", "Passive tail joint angle q15", RealOutput(|o| o.tail_angles[8])),
-    var("tail_angle[10]", "rad", "Passive tail joint angle q16", RealOutput(|o| o.tail_angles[9])),
-    var("force_x", "N", "Total fluid force, inertial x", RealOutput(|o| o.force_x)),
-    var("force_y", "N", "Total fluid force, inertial y", RealOutput(|o| o.force_y)),
-    var("moment", "N.m", "Fluid moment about the centre of mass", RealOutput(|o| o.moment)),
-    var("power", "W", "Actuator power, sum of Q_i dq_i/dt", RealOutput(|o| o.power)),
-    var("wake_vortices", "", "Number of free vortices in the wake", IntegerOutput(|o| count(o.n_wake))),
-    var("cross_track_error", "m", "Mission: distance from the current leg (0 without a mission)", RealOutput(|o| o.cross_track_error)),
-    var("waypoint_index", "", "Mission: index of the current waypoint (0 without a mission)", IntegerOutput(|o| o.waypoint_index)),
-    var("tail_root_angle", "rad", "Tail-root deflection theta_6 against the body frame", RealOutput(|o| o.tail_root)),
-    var("energy", "J", "Actuator energy spent so far", RealOutput(|o| o.energy)),
+];
+
+/// The parameters, after the outputs.
+#[rustfmt::skip]
+static PARAMETERS: &[Variable] = &[
     var("mass", "kg", "Vehicle mass", RealParameter(|p| p.config.mass, |p, v| p.config.mass = v)),
     var("inertia", "kg.m2", "Yaw inertia about the centre of mass", RealParameter(|p| p.config.inertia, |p, v| p.config.inertia = v)),
     var("com_fraction", "", "Centre of mass behind the leading edge, fraction of chord", RealParameter(|p| p.config.com_fraction, |p, v| p.config.com_fraction = v)),
@@ -287,8 +311,8 @@ mod tests {
     #[test]
     fn names_are_unique() {
         let mut seen = HashSet::new();
-        for v in VARIABLES {
-            assert!(seen.insert(v.name), "duplicate {}", v.name);
+        for v in VARIABLES.iter() {
+            assert!(seen.insert(v.name.as_ref()), "duplicate {}", v.name);
         }
     }
 

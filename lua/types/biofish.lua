@@ -61,31 +61,39 @@ function Network:n_outputs() end
 ---@field radius? number  # m, circle of acceptance
 ---@field margin? number  # m, along track
 
----What guidance sees at every sample.
+-- biofish.State: generated from the output schema by `cargo xtask docs`, do not edit
+---What guidance sees at every sample (docs/outputs.md lists every output).
 ---@class biofish.State
----@field t number              # simulation time, s
----@field x number              # centre of mass, m
----@field y number
----@field theta number          # body pitch, rad
----@field u number              # velocity in body axes, m/s
----@field v number
----@field omega number          # yaw rate, rad/s (counter-clockwise positive)
----@field speed number          # m/s
----@field vx number             # inertial velocity, m/s
----@field vy number
----@field course number         # atan2(vy, vx), rad
----@field tail_root number      # tail-root deflection theta_6, rad
----@field joint_angles number[] # q1..q6, rad
----@field joint_torques number[] # Q1..Q6, N m
----@field power number          # W
----@field energy number         # J
----@field sample_time number    # s
----@field cross_track number    # m, positive left of the active segment
----@field along_track number    # m
----@field waypoint_index integer # 1-based index of the target waypoint
----@field finished boolean      # the last waypoint has been reached
----@field segment biofish.Segment
----@field path biofish.Path     # the mission path (read only)
+---@field t number # Simulation time from the start of the run, s
+---@field x number # Centre of mass, inertial x, m
+---@field y number # Centre of mass, inertial y, m
+---@field theta number # Heading: the body axis against the inertial x axis, counter-clockwise positive (the body pitch of the seed), rad
+---@field u number # Centre-of-mass velocity along the body axis (forward), m/s
+---@field v number # Centre-of-mass velocity across the body axis (to port), m/s
+---@field omega number # Yaw rate d(theta)/dt, counter-clockwise positive, rad/s
+---@field speed number # Centre-of-mass speed, m/s
+---@field joint_torque number[] # Actuated joint torque Q1..Q6, N.m
+---@field tail_angle number[] # Passive tail joint angle q7..q16, rad
+---@field force_x number # Total fluid force, inertial x, N
+---@field force_y number # Total fluid force, inertial y, N
+---@field moment number # Fluid moment about the centre of mass, N.m
+---@field power number # Actuator power, sum of Q_i dq_i/dt, W
+---@field wake_vortices integer # Number of free vortices in the wake
+---@field cross_track_error number # Mission: signed distance from the active leg, positive left of the path, m
+---@field waypoint_index integer # Mission: index of the waypoint steered to (1-based)
+---@field tail_root_angle number # Tail-root deflection theta_6 against the body frame, rad
+---@field energy number # Actuator energy spent so far, J
+---@field spine_angle number[] # Actuated joint angle q1..q6, rad
+---@field vx number # Centre-of-mass velocity, inertial x, m/s
+---@field vy number # Centre-of-mass velocity, inertial y, m/s
+---@field course number # Direction of the velocity, atan2(vy, vx), rad
+---@field gamma_total number # Bound plus wake circulation (zero by Kelvin's theorem), m2/s
+---@field along_track number # Mission: along-track distance on the active leg, m
+---@field finished boolean # Mission: the last waypoint has been reached
+---@field sample_time number # s between guidance calls
+---@field segment biofish.Segment # the active segment
+---@field path biofish.Path # the mission path (read only)
+-- end of biofish.State
 
 ---@class biofish.CStart
 ---@field theta_max number      # rad, |theta_max| <= 80 deg

@@ -1,12 +1,11 @@
-//! Results files (CSV, JSON), plots and configuration files.
+//! Results files (CSV, JSON) and plots: plain numbers and names, no simulation
+//! types (the results CSVs of the output schema are `mission::TrajectoryCsv`).
 
 mod csv;
 mod error;
 mod json;
 pub mod plot;
-mod trajectory;
 
 pub use csv::CsvWriter;
 pub use error::IoError;
 pub use json::write_json;
-pub use trajectory::{outputs_header, outputs_row, TrajectoryWriter};

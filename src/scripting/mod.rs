@@ -7,8 +7,11 @@
 //!   pilot's [`ModuleRoot`]s; a memory limit and an instruction budget per
 //!   call ([`Limits`]); a failing script is disabled and reported as
 //!   `file:line: message` while the vehicle continues on a safe command.
-//! - [`run_mission`] is the command line's loop: simulation, pilot, CSV,
-//!   summary, plots.
+//! - the guidance `state` table is generated from the output schema
+//!   ([`crate::outputs`]), and so is its LuaLS stub ([`state_stub`]);
+//! - the closed loop around a pilot (commands, rejection, fallback) and the
+//!   command line's mission run are in [`crate::mission`]; this module reads
+//!   and writes no files of results.
 //!
 //! The Lua API (`biofish.log`, `biofish.path`, `biofish.ann`, `require`) is
 //! registered one area per file under `api/`, all listed in `api::register_all`; `docs/lua.md` and
@@ -21,9 +24,9 @@ mod limits;
 mod mission;
 mod modules;
 mod pilot;
-mod run;
 mod sandbox;
 pub mod shipped;
+mod state;
 
 pub use api::LogEntry;
 pub use command::{
@@ -34,8 +37,8 @@ pub use limits::{Limits, HOOK_INTERVAL};
 pub use mission::{Mission, MAX_DURATION};
 pub use modules::ModuleRoot;
 pub use pilot::{MissionSource, Pilot};
-pub use run::{run_mission, MissionSummary, RunObserver, RunOptions, RunReport, CSV_COLUMNS};
 pub use sandbox::RANDOM_SEED;
+pub use state::{state_stub, CONTEXT, STUB_BEGIN, STUB_END};
 
 /// "a number", "an integer": a Lua type name with its indefinite article.
 pub(crate) fn with_article(word: &str) -> String {

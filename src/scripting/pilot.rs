@@ -24,8 +24,10 @@ use super::mission::{self, Mission};
 use super::modules::{self, ModuleRoot, Roots};
 use super::sandbox::{self, describe, has_position, lua_position, MEMORY_MESSAGE};
 use super::shipped;
+use super::state::state_table;
 use super::ScriptError;
 use crate::coupling::{Outputs, SpineCommand};
+use crate::outputs::{Progress, Sample};
 
 /// Where a mission's text comes from.
 #[derive(Clone, Debug)]
@@ -215,7 +217,9 @@ impl Pilot {
         if let Some(mut log) = self.lua.app_data_mut::<LogBuffer>() {
             log.t = t;
         }
-        let result = state_table(&self.lua, outputs, self, &self.path)
+        let progress = self.progress();
+        let sample = Sample::new(outputs, Some(&progress));
+        let result = state_table(&self.lua, &sample, self.sample_time, &self.path)
             .map_err(|e| format!("{}: {}", guidance.defined_at, describe(&e)))
             .and_then(|state| {
                 self.budget.start(self.limits.instructions_per_call);
@@ -261,6 +265,30 @@ impl Pilot {
         self.fallback_pending = true;
         // Free what the script held; the state stays for reading the path.
         let _ = self.lua.gc_collect();
+    }
+
+    /// Disables the script because the host rejected its command at time `t`:
+    /// the message names the guidance `update` (`file:line`) that returned it.
+    pub fn reject(&mut self, t: f64, error: &dyn std::fmt::Display) {
+        let at = self
+            .guidance
+            .as_ref()
+            .map_or("(disabled script)", |g| g.defined_at.as_str())
+            .to_owned();
+        self.disable(format!(
+            "{at}: guidance update at t = {t} s: command rejected: {error}"
+        ));
+    }
+
+    /// The mission outputs of the output schema.
+    pub fn progress(&self) -> Progress {
+        Progress {
+            cross_track_error: self.cross_track,
+            along_track: self.along_track,
+            waypoint_index: self.waypoint_index,
+            finished: self.finished,
+            script_ok: self.fault.is_none(),
+        }
     }
 
     /// The `file:line: message` that disabled the script, if it was.
@@ -411,44 +439,6 @@ fn protected_call(
         Err(mlua::Error::MemoryError(_)) => Err(memory_hit(budget.last_position())),
         Err(e) => Err(format!("{defined_at}: {}", describe(&e))),
     }
-}
-
-/// The `state` table a guidance object's `update` receives.
-fn state_table(lua: &Lua, o: &Outputs, pilot: &Pilot, path: &AnyUserData) -> mlua::Result<Table> {
-    let s = lua.create_table()?;
-    let (sn, c) = o.theta.sin_cos();
-    let (vx, vy) = (c * o.u - sn * o.v, sn * o.u + c * o.v);
-    for (k, v) in [
-        ("t", o.t),
-        ("x", o.x),
-        ("y", o.y),
-        ("theta", o.theta),
-        ("u", o.u),
-        ("v", o.v),
-        ("omega", o.omega),
-        ("speed", o.speed),
-        ("tail_root", o.tail_root),
-        ("vx", vx),
-        ("vy", vy),
-        ("course", vy.atan2(vx)),
-        ("power", o.power),
-        ("energy", o.energy),
-        ("sample_time", pilot.sample_time),
-        ("cross_track", pilot.cross_track),
-        ("along_track", pilot.along_track),
-    ] {
-        s.raw_set(k, v)?;
-    }
-    s.raw_set("joint_angles", lua.create_sequence_from(o.joint_angles)?)?;
-    s.raw_set("joint_torques", lua.create_sequence_from(o.joint_torques)?)?;
-    s.raw_set("waypoint_index", pilot.waypoint_index + 1)?;
-    s.raw_set("finished", pilot.finished)?;
-    {
-        let p = path.borrow::<LuaPath>()?;
-        s.raw_set("segment", api::segment_table(lua, &p.tracker)?)?;
-    }
-    s.raw_set("path", path.clone())?;
-    Ok(s)
 }
 
 #[cfg(test)]

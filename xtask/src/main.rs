@@ -3,7 +3,8 @@
 //! - `cargo xtask fmu`: builds `biofish-fmu` in release and packages `target/fmu/BioFish.fmu`;
 //! - `cargo xtask test`: every test (the FMU, the Rust workspace in release, the Python importer tests);
 //! - `cargo xtask model-description`: regenerates `modelDescription/modelDescription.xml`;
-//! - `cargo xtask docs`: regenerates the variable tables of `docs/fmu.md` and `README.md`.
+//! - `cargo xtask docs`: regenerates the variable tables of `docs/fmu.md` and `README.md`,
+//!   the output table of `docs/outputs.md` and the `biofish.State` class of `lua/types/biofish.lua`.
 
 mod package;
 

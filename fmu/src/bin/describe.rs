@@ -1,5 +1,6 @@
-//! Prints what BioFish.fmu declares, generated from its variable table:
-//! `biofish-fmu-describe model-description | markdown | html`.
+//! Prints what BioFish.fmu declares, generated from its variable table, and the
+//! files generated from the library's output schema:
+//! `biofish-fmu-describe model-description | markdown | html | outputs | lua-state`.
 
 use std::process::ExitCode;
 
@@ -12,8 +13,10 @@ fn main() -> ExitCode {
         "markdown" => documentation::markdown_table(),
         "html" => documentation::index_html(),
         "guid" => model_description::guid() + "\n",
+        "outputs" => biofish::outputs::markdown_table(),
+        "lua-state" => biofish::scripting::state_stub(),
         _ => {
-            eprintln!("usage: biofish-fmu-describe model-description | markdown | html | guid");
+            eprintln!("usage: biofish-fmu-describe model-description | markdown | html | guid | outputs | lua-state");
             return ExitCode::FAILURE;
         }
     };

@@ -1,12 +1,13 @@
 //! `fmi2DoStep`: one communication step served by fixed internal steps.
 
 use biofish::coupling::{CouplingError, Simulation, SpineCommand};
+use biofish::mission;
+use biofish::outputs::Sample;
 
 use super::Instance;
-use crate::mission::Readout;
 use crate::state::State;
 use crate::stepping::{next_substep, ABSORB};
-use crate::variables::{self, Access};
+use crate::variables::{self, Type};
 use crate::Status;
 
 impl Instance {
@@ -94,29 +95,29 @@ impl Instance {
     }
 
     /// Runs the mission's guidance on the current outputs (it samples at its own
-    /// rate) and applies its command. Returns true when the script failed in this
+    /// rate) and applies its command ([`biofish::mission::fly`], the loop the
+    /// command line runs too). Returns true when the script failed in this
     /// call: it is then disabled and the vehicle goes straight.
     pub(super) fn fly(&mut self) -> bool {
         let (Some(pilot), Some(sim)) = (self.pilot.as_mut(), self.model.sim.as_mut()) else {
             return false;
         };
-        let was_running = pilot.fault().is_none();
-        if let Some(cmd) = pilot.update(sim.outputs()) {
-            if let Err(e) = sim.command(cmd) {
-                pilot.disable(format!("its command was refused: {e}"));
-                if let Some(fallback) = pilot.update(sim.outputs()) {
-                    // The fallback is within every limit.
-                    let _ = sim.command(fallback);
-                }
+        let exchange = match mission::fly(pilot, sim) {
+            Ok(exchange) => exchange,
+            Err(e) => {
+                // The fallback is within every limit; say so if it is not.
+                self.logger.status(
+                    Status::Warning,
+                    &format!("mission: the straight fallback command was refused: {e}"),
+                );
+                return true;
             }
-        }
-        let log = pilot.take_log();
-        let fault = pilot.fault().filter(|_| was_running).map(str::to_owned);
-        for entry in log {
+        };
+        for entry in exchange.log {
             self.logger
                 .event(&format!("mission (t = {} s): {}", entry.t, entry.message));
         }
-        match fault {
+        match exchange.disabled {
             Some(message) => {
                 self.logger.status(
                     Status::Warning,
@@ -143,12 +144,15 @@ fn is_divergence(e: &CouplingError) -> bool {
 
 /// The FMU's own guard: every Real output must be finite after a sub-step.
 fn non_finite_output(sim: &Simulation) -> Option<CouplingError> {
-    let out = &Readout::new(sim.outputs(), None);
-    variables::VARIABLES.iter().find_map(|v| match v.access {
-        Access::RealOutput(get) if !get(out).is_finite() => Some(CouplingError::NonFinite {
-            t: sim.time(),
-            what: format!("output `{}` = {}", v.name, get(out)),
-        }),
-        _ => None,
-    })
+    let sample = Sample::new(sim.outputs(), None);
+    variables::VARIABLES
+        .iter()
+        .filter(|v| v.ty() == Type::Real)
+        .find_map(|v| match v.read(&sample) {
+            Some(x) if !x.is_finite() => Some(CouplingError::NonFinite {
+                t: sim.time(),
+                what: format!("output `{}` = {x}", v.name),
+            }),
+            _ => None,
+        })
 }

@@ -3,7 +3,9 @@
 use std::ffi::CString;
 
 use super::Instance;
-use crate::mission::Readout;
+use biofish::outputs::Sample;
+
+use crate::mission;
 use crate::parameters::Parameters;
 use crate::state::{Function, State};
 use crate::variables::{self, Access, Variable, JOINT_ANGLE_LIMIT};
@@ -40,6 +42,13 @@ impl Instance {
         Ok(vars)
     }
 
+    /// An output's value from the simulation and the mission's progress.
+    fn read_output(&self, v: &Variable) -> Option<f64> {
+        let sim = self.model.sim.as_ref()?;
+        let progress = mission::progress(self.pilot.as_ref());
+        v.read(&Sample::new(sim.outputs(), progress.as_ref()))
+    }
+
     fn lookup(&mut self, f: Function, vrs: &[u32]) -> Result<Vec<&'static Variable>, Status> {
         vrs.iter().map(|&vr| self.variable(f, vr)).collect()
     }
@@ -53,10 +62,12 @@ impl Instance {
         for (v, slot) in vars.iter().zip(values.iter_mut()) {
             *slot = match v.access {
                 Access::JointAngle(i) => self.model.inputs[i],
-                Access::RealOutput(get) => match &self.model.sim {
-                    Some(sim) => get(&Readout::new(sim.outputs(), self.pilot.as_ref())),
-                    None => return Status::Error,
-                },
+                Access::Output(..) if v.ty() == variables::Type::Real => {
+                    match self.read_output(v) {
+                        Some(x) => x,
+                        None => return Status::Error,
+                    }
+                }
                 Access::RealParameter(get, _) => get(&self.model.params),
                 _ => return self.wrong_type(f, v),
             };
@@ -72,10 +83,12 @@ impl Instance {
         };
         for (v, slot) in vars.iter().zip(values.iter_mut()) {
             *slot = match v.access {
-                Access::IntegerOutput(get) => match &self.model.sim {
-                    Some(sim) => get(&Readout::new(sim.outputs(), self.pilot.as_ref())),
-                    None => return Status::Error,
-                },
+                Access::Output(..) if v.ty() == variables::Type::Integer => {
+                    match self.read_output(v) {
+                        Some(x) => variables::to_integer(x),
+                        None => return Status::Error,
+                    }
+                }
                 Access::IntegerParameter(get, _) | Access::EnumParameter(_, get, _) => {
                     get(&self.model.params)
                 }
@@ -202,7 +215,7 @@ impl Instance {
                 Access::IntegerParameter(_, set) | Access::EnumParameter(_, _, set) => {
                     set(&mut params, x)
                 }
-                Access::IntegerOutput(_) => {
+                Access::Output(..) => {
                     return self.fail(
                         Status::Error,
                         format!("fmi2SetInteger: `{}` is an output", v.name),

@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use biofish::coupling::{CouplingScheme, DragModel, Outputs, SimConfig, Simulation, SpineCommand};
-use biofish::io::plot::{line_chart, Chart, Series};
-use biofish::io::TrajectoryWriter;
+use biofish::mission::{standard_plots, TrajectoryCsv};
+use biofish::outputs::Record;
 use clap::ValueEnum;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -148,10 +148,10 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
 
     let mut sim = Simulation::new(config)?;
     let mut schedule = commands(&args);
-    let mut writer = TrajectoryWriter::create(&args.csv)
+    let mut writer = TrajectoryCsv::create(&args.csv, Record::Vehicle)
         .map_err(|e| format!("--csv {}: {e}", args.csv.display()))?;
     let mut history = vec![sim.outputs().clone()];
-    writer.write(sim.outputs())?;
+    writer.write(sim.outputs(), None)?;
     let steps = (duration / sim.dt()).round() as u64;
     let progress = progress_bar(steps);
     let mut failure = None;
@@ -166,13 +166,14 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
             failure = Some(e);
             break;
         }
-        writer.write(sim.outputs())?;
+        writer.write(sim.outputs(), None)?;
         history.push(sim.outputs().clone());
         progress.inc(1);
     }
     progress.finish_and_clear();
     if let Some(dir) = &args.plot {
-        plots(dir, &history).map_err(|e| format!("--plot {}: {e}", dir.display()))?;
+        standard_plots(dir, "", &history, None)
+            .map_err(|e| format!("--plot {}: {e}", dir.display()))?;
     }
     report(args.kind, &history);
     match failure {
@@ -249,59 +250,6 @@ fn progress_bar(steps: u64) -> ProgressBar {
         bar.set_style(style);
     }
     bar
-}
-
-fn plots(dir: &Path, h: &[Outputs]) -> Result<(), Box<dyn std::error::Error>> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let series = |f: fn(&Outputs) -> (f64, f64)| h.iter().map(f).collect::<Vec<_>>();
-    let path = series(|o| (o.x, o.y));
-    let tail = series(|o| (o.t, o.tail_root.to_degrees()));
-    let torque = series(|o| (o.t, o.joint_torques[5]));
-    let speed = series(|o| (o.t, o.speed));
-    let charts = [
-        (
-            "trajectory.svg",
-            "Centre-of-mass trajectory",
-            "x (m)",
-            "y (m)",
-            true,
-            &path,
-        ),
-        (
-            "tail_root.svg",
-            "Tail-root deflection",
-            "t (s)",
-            "θ_TEroot (deg)",
-            false,
-            &tail,
-        ),
-        (
-            "torque6.svg",
-            "Joint-6 actuator torque",
-            "t (s)",
-            "Q6 (N·m)",
-            false,
-            &torque,
-        ),
-        ("speed.svg", "Speed", "t (s)", "speed (m/s)", false, &speed),
-    ];
-    for (file, title, x_label, y_label, equal_axes, points) in charts {
-        let chart = Chart {
-            title,
-            x_label,
-            y_label,
-            equal_axes,
-        };
-        line_chart(
-            &dir.join(file),
-            &chart,
-            &[Series {
-                name: title,
-                points,
-            }],
-        )?;
-    }
-    Ok(())
 }
 
 /// Prints the maneuver's key numbers.

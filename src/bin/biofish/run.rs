@@ -4,10 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use biofish::scripting::{
-    run_mission, LogEntry, Mission, MissionSource, ModuleRoot, Pilot, RunObserver, RunOptions,
-    MAX_DURATION,
-};
+use biofish::mission::{run_mission, RunObserver, RunOptions};
+use biofish::scripting::{LogEntry, Mission, MissionSource, ModuleRoot, Pilot, MAX_DURATION};
 use indicatif::{ProgressBar, ProgressStyle};
 
 #[derive(clap::Args)]

@@ -1,0 +1,161 @@
+//! Running a mission from the command line: the simulation, the pilot, and
+//! the results files.
+//!
+//! Every internal step: one guidance exchange ([`fly`]), one row of
+//! [`Record::Mission`] to `trajectory.csv`, then the simulation steps. At the
+//! end `summary.json` and the standard plots are written. The loop is the
+//! same for every mission, so a mission run twice writes identical files.
+
+use std::path::PathBuf;
+
+use serde::Serialize;
+
+use super::{fly, standard_plots, TrajectoryCsv};
+use crate::coupling::{Outputs, Simulation};
+use crate::io::write_json;
+use crate::outputs::Record;
+use crate::scripting::{LogEntry, Mission, Pilot};
+
+/// The columns of `trajectory.csv`, in order (the schema's [`Record::Mission`]).
+pub fn csv_columns() -> Vec<String> {
+    Record::Mission.columns()
+}
+
+/// Where results go.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    pub out_dir: PathBuf,
+    /// Write the SVG plots.
+    pub plots: bool,
+}
+
+/// Hooks for the host: progress and script messages.
+pub trait RunObserver {
+    /// Before the first step: the number of steps the run will take.
+    fn started(&mut self, _mission: &Mission, _steps: u64) {}
+    /// After each step.
+    fn progress(&mut self, _step: u64, _t: f64) {}
+    /// A message the script logged (or the note that it was disabled).
+    fn log(&mut self, _entry: &LogEntry) {}
+}
+
+/// An observer that ignores everything.
+impl RunObserver for () {}
+
+/// `summary.json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MissionSummary {
+    pub mission: String,
+    pub file: String,
+    /// Simulated time, s.
+    pub duration: f64,
+    pub steps: u64,
+    /// max |e| and √(mean e²) over every step of the cross-track error, m.
+    pub max_cross_track_error: f64,
+    pub rms_cross_track_error: f64,
+    pub reached_final_waypoint: bool,
+    /// 0-based index of the waypoint steered to at the end.
+    pub final_waypoint_index: usize,
+    pub waypoints: usize,
+    /// Actuator energy, J.
+    pub energy: f64,
+    pub final_x: f64,
+    pub final_y: f64,
+    pub final_speed: f64,
+    /// The script's `file:line: message` if it was disabled.
+    pub script_fault: Option<String>,
+    /// Why the simulation stopped before `duration`, if it did (e.g. a wake
+    /// vortex entering the body); the files hold everything up to then.
+    pub simulation_error: Option<String>,
+}
+
+/// What a run wrote.
+#[derive(Clone, Debug)]
+pub struct RunReport {
+    pub summary: MissionSummary,
+    pub csv: PathBuf,
+    pub summary_json: PathBuf,
+    pub plots: Vec<PathBuf>,
+}
+
+/// Runs `mission` with its `pilot` and writes `trajectory.csv`, `summary.json`
+/// and (if asked) `trajectory.svg`, `tail_root.svg`, `torque6.svg`, `speed.svg`
+/// into `options.out_dir`. A script fault does not stop the run; it is in
+/// the summary and in [`Pilot::fault`]. A simulation error mid-run ends it
+/// early: the files are still written and the summary's `simulation_error`
+/// says why. Errors setting up the run or writing files are returned.
+pub fn run_mission(
+    mission: &Mission,
+    pilot: &mut Pilot,
+    options: &RunOptions,
+    observer: &mut dyn RunObserver,
+) -> crate::Result<RunReport> {
+    let mut sim = Simulation::new(mission.config.clone())?;
+    let dt = sim.dt();
+    let steps = (mission.duration / dt - 1e-9).ceil().max(1.0) as u64;
+    let csv_path = options.out_dir.join("trajectory.csv");
+    let mut csv = TrajectoryCsv::create(&csv_path, Record::Mission)?;
+    observer.started(mission, steps);
+    let mut history: Vec<Outputs> = Vec::new();
+    let (mut max_e, mut sum_e2, mut rows) = (0.0f64, 0.0f64, 0u64);
+    let mut simulation_error = None;
+    for step in 0..=steps {
+        let exchange = fly(pilot, &mut sim)?;
+        for entry in &exchange.log {
+            observer.log(entry);
+        }
+        let progress = pilot.progress();
+        let e = progress.cross_track_error;
+        max_e = max_e.max(e.abs());
+        sum_e2 += e * e;
+        rows += 1;
+        csv.write(sim.outputs(), Some(&progress))?;
+        if options.plots {
+            history.push(sim.outputs().clone());
+        }
+        if step == steps {
+            break;
+        }
+        if let Err(e) = sim.step() {
+            simulation_error = Some(e.to_string());
+            break;
+        }
+        observer.progress(step + 1, sim.time());
+    }
+    let out = sim.outputs();
+    let summary = MissionSummary {
+        mission: mission.name.clone(),
+        file: mission.file.clone(),
+        duration: sim.time(),
+        steps,
+        max_cross_track_error: max_e,
+        rms_cross_track_error: (sum_e2 / rows as f64).sqrt(),
+        reached_final_waypoint: pilot.reached_final_waypoint(),
+        final_waypoint_index: pilot.waypoint_index(),
+        waypoints: mission.waypoints().len(),
+        energy: out.energy,
+        final_x: out.x,
+        final_y: out.y,
+        final_speed: out.speed,
+        script_fault: pilot.fault().map(str::to_string),
+        simulation_error,
+    };
+    let summary_json = options.out_dir.join("summary.json");
+    write_json(&summary_json, &summary)?;
+    let plots = if options.plots {
+        standard_plots(
+            &options.out_dir,
+            &mission.name,
+            &history,
+            Some(mission.waypoints()),
+        )?
+    } else {
+        Vec::new()
+    };
+    Ok(RunReport {
+        summary,
+        csv: csv_path,
+        summary_json,
+        plots,
+    })
+}
