@@ -361,6 +361,29 @@ mod tests {
     }
 
     #[test]
+    fn output_value_references_stay_where_importers_know_them() {
+        // Regression: the outputs moved to the schema; their VRs did not.
+        for (name, vr) in [
+            ("x", 6),
+            ("omega", 11),
+            ("joint_torque[1]", 13),
+            ("tail_angle[10]", 28),
+            ("power", 32),
+            ("wake_vortices", 33),
+            ("cross_track_error", 34),
+            ("waypoint_index", 35),
+            ("tail_root_angle", 36),
+            ("energy", 37),
+            ("mass", 38),
+            ("integrator", 58),
+        ] {
+            assert_eq!(vr_of(name), Some(vr), "{name}");
+        }
+        assert_eq!(by_vr(33).map(Variable::ty), Some(Type::Integer));
+        assert_eq!(by_vr(36).map(Variable::ty), Some(Type::Real));
+    }
+
+    #[test]
     fn every_joint_angle_input_has_its_own_index() {
         let indices: Vec<usize> = VARIABLES
             .iter()
