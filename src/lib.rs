@@ -15,7 +15,9 @@
 //! - [`outputs`]: the output schema, one name per quantity for the CSVs, Lua and the FMU;
 //! - [`scripting`]: the embedded Lua;
 //! - [`mission`]: the closed guidance loop, results CSVs and standard plots;
-//! - [`io`]: results files and plots (no simulation types).
+//! - [`io`]: results files and plots (no simulation types);
+//! - [`validation`]: the validation cases (rigid foils, thin-aerofoil theory,
+//!   the double pendulum) shared by tests, CLI and benchmarks.
 
 pub mod body;
 pub mod control;
@@ -28,5 +30,6 @@ pub mod io;
 pub mod mission;
 pub mod outputs;
 pub mod scripting;
+pub mod validation;
 
 pub use error::{Error, Result};
