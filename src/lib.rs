@@ -12,8 +12,10 @@
 //! - [`dynamics`]: floating-base multibody (CRBA, RNEA, hybrid dynamics, integrators);
 //! - [`coupling`]: the fluid–structure time loop and the [`coupling::Simulation`] facade;
 //! - [`control`]: maneuvers, guidance laws and networks;
+//! - [`outputs`]: the output schema, one name per quantity for the CSVs, Lua and the FMU;
 //! - [`scripting`]: the embedded Lua;
-//! - [`io`]: results files, plots and configuration;
+//! - [`mission`]: the closed guidance loop, results CSVs and standard plots;
+//! - [`io`]: results files and plots (no simulation types);
 //! - [`validation`]: the validation cases (rigid foils, thin-aerofoil theory,
 //!   the double pendulum) shared by tests, CLI and benchmarks.
 
@@ -25,6 +27,8 @@ pub mod error;
 pub mod geometry;
 pub mod hydro;
 pub mod io;
+pub mod mission;
+pub mod outputs;
 pub mod scripting;
 pub mod validation;
 
