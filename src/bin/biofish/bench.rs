@@ -8,7 +8,8 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use biofish::hydro::FlowSolver;
-use biofish::scripting::{run_mission, MissionSource, ModuleRoot, Pilot, RunOptions};
+use biofish::mission::{run_mission, RunOptions};
+use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 use biofish::validation::cost::{bench_foil, bench_motion, plunging_foil, street_wake};
 
 /// The NumPy Basu–Hancock code (mjfairch/ubem2d_python) on the rigid-foil
