@@ -1,5 +1,9 @@
-//! Invariants of the coupled run: Kelvin's theorem to round-off, mirror symmetry,
-//! bit-identical reruns and state restores, and vacuum equivalence at zero density.
+//! Invariants of the coupled run: mirror symmetry, bit-identical reruns and
+//! state restores, and (a bookkeeping check) zero total circulation to round-off.
+//!
+//! Kelvin's theorem holds by construction of the shed vortex (docs/references.md,
+//! "Kelvin's theorem"), so its test checks that the coupled loop's wake
+//! bookkeeping loses nothing, not the physics.
 
 use biofish::coupling::{Outputs, SimConfig, Simulation, SpineCommand};
 
@@ -40,7 +44,7 @@ fn cstart(theta_max: f64) -> Vec<(f64, SpineCommand)> {
 }
 
 #[test]
-fn kelvin_theorem_holds_to_round_off_during_a_c_start() {
+fn bookkeeping_total_circulation_stays_zero_to_round_off_during_a_c_start() {
     let out = run(cstart_config(), &cstart(1.2), 1.2);
     let mut sim = Simulation::new(cstart_config()).unwrap();
     sim.command(SpineCommand::CStart {
@@ -61,8 +65,9 @@ fn kelvin_theorem_holds_to_round_off_during_a_c_start() {
         largest > 1e-3,
         "the C-start sheds real vorticity ({largest})"
     );
-    // Bound + wake circulation is zero by construction of the shed vortex; what is
-    // left is the round-off of summing a few hundred vortices.
+    // Bound + wake circulation is zero by construction of the shed vortex (a
+    // bookkeeping check); what is left is the round-off of summing a few hundred
+    // vortices.
     for o in &out {
         assert!(
             o.gamma_total.abs() <= 1e-12 * largest.max(1.0),

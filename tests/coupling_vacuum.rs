@@ -1,11 +1,17 @@
-//! With zero fluid density the coupled run is the vacuum multibody model, bit for
-//! bit, and a vehicle started at rest keeps its centre of mass.
+//! With zero fluid density the production `Simulation` is a free multibody system
+//! in vacuum: no fluid load, the spine on its schedule exactly, linear and angular
+//! momentum conserved, the centre of mass of a vehicle at rest kept; and as the
+//! density falls to zero the fluid path converges to it linearly in ρ.
+//!
+//! The momentum invariants are theory (docs/references.md, "Invariants"): with no
+//! external force a free-floating chain keeps its linear momentum and its angular
+//! momentum however its shape changes.
 
 use biofish::control::SpineSchedule;
 use biofish::coupling::{SimConfig, Simulation, SpineCommand};
-use biofish::dynamics::{hybrid_dynamics, impose_rates, Stage, Workspace};
+use biofish::dynamics::{momentum, Workspace};
 use biofish::geometry::{N_ACTUATED, N_BASE};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::Vector2;
 
 const DT: f64 = 0.005;
 const START: f64 = 0.05;
@@ -19,77 +25,82 @@ fn vacuum() -> SimConfig {
     }
 }
 
-#[test]
-fn zero_density_reproduces_the_vacuum_multibody_results_exactly() {
-    let config = vacuum();
-    let mut sim = Simulation::new(config.clone()).unwrap();
-    let vehicle = sim.vehicle().clone();
+/// Linear momentum and angular momentum about the centre of mass of `sim`'s state.
+fn momenta(sim: &Simulation) -> (Vector2<f64>, f64) {
+    let vehicle = sim.vehicle();
     let model = vehicle.model();
-    let mut ws = Workspace::new(&model);
-    let (q0, qd0) = sim.coordinates();
-    let (mut q, mut qd) = (q0.clone(), qd0.clone());
+    let (q, qd) = sim.coordinates();
+    let com = vehicle.centre_of_mass(q.as_slice());
+    momentum(
+        &model,
+        &mut Workspace::new(&model),
+        q.as_slice(),
+        qd.as_slice(),
+        &com,
+    )
+    .unwrap()
+}
+
+/// A C-start in vacuum for 1 s at step `dt`: the largest departure of the spine
+/// from its schedule, of the linear and of the angular momentum from their
+/// initial values, and the largest tail-root angle.
+fn vacuum_c_start(dt: f64) -> (f64, f64, f64, f64) {
+    let mut sim = Simulation::new(SimConfig { dt, ..vacuum() }).unwrap();
+    let vehicle = sim.vehicle().clone();
     let mut schedule = SpineSchedule::straight(&vehicle.chain).unwrap();
-    let (mut t, mut commanded, mut moved) = (0.0, false, 0.0f64);
+    let (p0, l0) = momenta(&sim);
+    // Started at 0.3 m/s, straight and not turning: p = m v, L = 0.
+    assert!((p0.norm() - 10.0 * 0.3).abs() < 1e-12, "{p0}");
+    let (mut commanded, mut moved) = (false, 0.0f64);
+    let (mut dp, mut dl) = (0.0f64, 0.0f64);
+    let mut spine = 0.0f64;
     let a = N_BASE..N_BASE + N_ACTUATED;
-    for _ in 0..200 {
-        if !commanded && t >= START - 1e-9 {
+    while sim.time() < 1.0 - 1e-9 {
+        if !commanded && sim.time() >= START - 1e-9 {
             sim.command(SpineCommand::CStart {
                 theta_max: 1.3,
                 duration: 0.8,
             })
             .unwrap();
-            schedule.command_c_start(t, 1.3, 0.8).unwrap();
+            schedule.command_c_start(sim.time(), 1.3, 0.8).unwrap();
             commanded = true;
         }
         sim.step().unwrap();
-        // The multibody model alone: prescribed spine, tail springs, no fluid.
-        let (qn, mut qdn) = config
-            .integrator
-            .step(t, DT, &q, &qd, |s: &Stage| {
-                let (_, _, qdd) = schedule.eval(s.t);
-                let prescribed: Vec<(usize, f64)> = a.clone().zip(qdd).collect();
-                let mut tau = vehicle.passive_torques(s.q.as_slice(), s.qd.as_slice());
-                let n = s.q.len();
-                let mut extra = DMatrix::zeros(n, n);
-                let f_ext = DVector::zeros(n);
-                if let Some(imp) = &s.implicit {
-                    imp.apply(
-                        &vehicle.stiffness_diagonal(),
-                        &vehicle.damping_diagonal(),
-                        &mut extra,
-                        &mut tau,
-                    );
-                }
-                hybrid_dynamics(
-                    &model,
-                    &mut ws,
-                    s.q.as_slice(),
-                    s.qd.as_slice(),
-                    &prescribed,
-                    &tau,
-                    &f_ext,
-                    Some(&extra),
-                )
-                .map(|h| h.qdd)
-            })
-            .unwrap();
-        t += DT;
-        let mut qn = qn;
-        let (qa, qda, _) = schedule.eval(t);
-        let before = vehicle.centre_of_mass(qn.as_slice());
-        qn.as_mut_slice()[a.clone()].copy_from_slice(&qa);
-        let shift = before - vehicle.centre_of_mass(qn.as_slice());
-        qn[0] += shift.x;
-        qn[1] += shift.y;
-        let rates: Vec<(usize, f64)> = a.clone().zip(qda).collect();
-        impose_rates(&model, &mut ws, qn.as_slice(), &mut qdn, &rates, None).unwrap();
-        (q, qd) = (qn, qdn);
-        let (qs, qds) = sim.coordinates();
-        assert_eq!(qs, &q, "Q differs at t = {t}");
-        assert_eq!(qds, &qd, "Q̇ differs at t = {t}");
-        moved = moved.max(sim.outputs().tail_root.abs());
+        let o = sim.outputs();
+        // No fluid: no wake, no fluid force or moment.
+        assert_eq!(o.n_wake, 0);
+        assert_eq!((o.force_x, o.force_y, o.moment), (0.0, 0.0, 0.0));
+        // The prescribed spine holds exactly at the end of each step.
+        let (qa, qda, _) = schedule.eval(sim.time());
+        let (q, qd) = sim.coordinates();
+        for (k, i) in a.clone().enumerate() {
+            spine = spine.max((q[i] - qa[k]).abs()).max((qd[i] - qda[k]).abs());
+        }
+        let (p, l) = momenta(&sim);
+        dp = dp.max((p - p0).norm());
+        dl = dl.max((l - l0).abs());
+        moved = moved.max(o.tail_root.abs());
     }
-    assert!(moved > 0.5, "the spine moved ({moved})");
+    eprintln!("vacuum C-start, dt {dt}: spine error {spine:.2e}, |Δp| {dp:.3e} kg·m/s, |ΔL| {dl:.3e} kg·m²/s, tail root up to {moved:.3} rad");
+    (spine, dp, dl, moved)
+}
+
+#[test]
+fn zero_density_is_the_free_multibody_system_in_vacuum() {
+    let (spine, dp1, dl1, moved) = vacuum_c_start(DT);
+    let (_, dp2, dl2, _) = vacuum_c_start(DT / 2.0);
+    assert!(moved > 1.0, "the C-start bent the spine ({moved} rad)");
+    assert!(spine == 0.0, "spine off its schedule by {spine}");
+    // The impulse that imposes the spine's rates keeps the momentum, but the
+    // integrator keeps it only to its order (the momentum is Q-dependent in
+    // Q̇), so the drift must fall as Δt²: measured |Δp| 1.12e-2 → 2.89e-3 kg·m/s
+    // (order 1.95) and |ΔL| 1.11e-4 → 3.20e-5 kg·m²/s (order 1.80) at
+    // Δt = 5 ms → 2.5 ms, against p = 3 kg·m/s; bounds 2× the 2.5 ms drift.
+    let (op, ol) = ((dp1 / dp2).log2(), (dl1 / dl2).log2());
+    eprintln!("observed orders: linear momentum {op:.2}, angular momentum {ol:.2}");
+    assert!(op > 1.7 && ol > 1.6, "orders {op}, {ol}");
+    assert!(dp2 < 6e-3, "linear momentum drifted by {dp2} of 3 kg·m/s");
+    assert!(dl2 < 6.4e-5, "angular momentum drifted by {dl2} kg·m²/s");
 }
 
 /// Largest drift of the centre of mass of a vehicle started at rest in vacuum
@@ -137,4 +148,47 @@ fn a_vehicle_started_at_rest_in_vacuum_keeps_its_centre_of_mass() {
     );
     // Shape changes still reorient a free body (zero angular momentum, not zero angle).
     assert!(turned > 0.05, "{turned}");
+}
+
+/// Final coordinates of a short C-start at fluid density `rho`.
+fn c_start_at_density(rho: f64) -> Vec<f64> {
+    let mut sim = Simulation::new(SimConfig {
+        fluid_density: rho,
+        dt: 0.01,
+        ..vacuum()
+    })
+    .unwrap();
+    sim.command(SpineCommand::CStart {
+        theta_max: 1.0,
+        duration: 0.8,
+    })
+    .unwrap();
+    for _ in 0..30 {
+        sim.step().unwrap();
+    }
+    sim.coordinates().0.iter().copied().collect()
+}
+
+#[test]
+fn a_vanishing_density_converges_linearly_to_the_vacuum_run() {
+    // Every fluid load (added mass, pressure, friction) is proportional to ρ, so
+    // the fluid path at small ρ differs from the vacuum path (ρ = 0, no flow
+    // solved at all) by O(ρ): halving ρ halves the difference.
+    let vac = c_start_at_density(0.0);
+    let diff = |rho: f64| {
+        c_start_at_density(rho)
+            .iter()
+            .zip(&vac)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    };
+    let (d1, d2) = (diff(1e-3), diff(5e-4));
+    eprintln!(
+        "max |Q(ρ) − Q(0)|: {d1:.3e} at ρ = 1e-3, {d2:.3e} at 5e-4, ratio {:.3}",
+        d1 / d2
+    );
+    // Measured 1.88e-5 m at ρ = 1e-3 kg/m³ (the fluid path is really taken) and
+    // a ratio of 2.000 to three decimals.
+    assert!(d1 > 0.0 && d1 < 4e-5, "{d1}");
+    assert!((d1 / d2 - 2.0).abs() < 0.01, "ratio {}", d1 / d2);
 }

@@ -1,5 +1,10 @@
 //! The multibody recursions (CRBA, RNEA, ABA) reproduce the closed-form double
 //! compound pendulum and RBDL's planar-chain accelerations to round-off.
+//!
+//! Sources (docs/references.md, "Multibody dynamics"): the pendulum's closed
+//! form (Ginsberg 1988) as implemented by `DoublePendulum`; the six-decimal
+//! torques below are that closed form evaluated on chosen states, not published
+//! values; the chain accelerations are RBDL's own unit-test values.
 
 use biofish::dynamics::{
     bias_forces, forward_dynamics, inverse_dynamics, mass_matrix, DoublePendulum, PlanarModel,
@@ -73,8 +78,10 @@ fn inverse_dynamics_matches_the_closed_form_torque() {
 }
 
 #[test]
-fn published_pendulum_torques() {
-    // REFERENCES.md, given to 6 decimals.
+fn pendulum_torques_match_the_closed_form_evaluated_on_chosen_states() {
+    // The closed form evaluated by hand at these states, to 6 decimals
+    // (docs/references.md, "Double compound pendulum"): a check independent of
+    // `DoublePendulum`'s code, not a published value.
     let q = [0.3, -0.5];
     let qd = [0.7, -1.1];
     let qdd = [0.2, 0.4];
@@ -149,7 +156,8 @@ fn rbdl_chain(n: usize) -> PlanarModel {
 
 #[test]
 fn rbdl_two_and_three_link_chain_accelerations() {
-    // Published to 3 and 14 digits respectively.
+    // RBDL's tests/DynamicsTests.cc, given there to 3 and 14 digits
+    // (docs/references.md, "Planar chains").
     let cases: [(usize, &[f64], f64); 2] = [
         (2, &[-5.886, 3.924], 1e-12),
         (

@@ -21,7 +21,8 @@ fn torques_from_prescribed_motion_match_the_analytic_pendulum() {
     }
     // Same physics two ways; only round-off separates them.
     assert!(worst < 1e-9, "{worst}");
-    // REFERENCES.md values at t = 0 and 0.7 s (given to 6 decimals).
+    // The closed form on this chosen motion at t = 0 and 0.7 s, to 6 decimals
+    // (docs/references.md, "Double compound pendulum"; not published values).
     assert!((rows[0][3] + 0.257686).abs() < 1e-6 && (rows[0][4] - 0.950738).abs() < 1e-6);
     let r = rows[280];
     assert!((r[0] - 0.7).abs() < 1e-12);

@@ -45,7 +45,8 @@ fn validate_pendulum_writes_torques_and_round_trip_with_plots() {
     assert_eq!(header, "t,q1,q2,tau1,tau2");
     assert_eq!(rows.len(), 1201);
     assert!((rows[1200][0] - 3.0).abs() < 1e-12);
-    // τ(0) of REFERENCES.md.
+    // τ(0) of the closed form on this motion (docs/references.md, "Double
+    // compound pendulum"; not a published value).
     assert!((rows[0][3] + 0.257686).abs() < 1e-6 && (rows[0][4] - 0.950738).abs() < 1e-6);
     for svg in ["pendulum_angles.svg", "pendulum_torques.svg"] {
         assert!(std::fs::read_to_string(d.join(svg))

@@ -48,7 +48,8 @@ fn impulsive_run_writes_the_documented_columns() {
     assert_eq!(rows.len(), 40);
     let last = rows.last().unwrap();
     assert_eq!(last[col("n_wake")], 40.0);
-    // Kelvin in the output, and a lifting foil (Cl > 0 at positive incidence).
+    // Kelvin in the output (a bookkeeping check: zero by construction of the shed
+    // vortex, docs/references.md), and a lifting foil (Cl > 0 at positive incidence).
     for r in &rows {
         assert!((r[col("gamma_bound")] + r[col("gamma_wake")]).abs() < 1e-12);
     }

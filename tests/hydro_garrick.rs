@@ -56,7 +56,7 @@ fn thin_section_plunge_thrust_is_within_ten_percent_of_garrick() {
 fn naca0012_plunge_thrust_ratio_and_its_panel_convergence() {
     // Reported, not tuned: C_T / Garrick at k = 0.5, h* = 0.2 for 40, 80, 160
     // panels (measured 0.976, 0.993, 0.987). An independent Basu–Hancock code
-    // (REFERENCES.md) reports 0.64 → 0.73 → 0.76 for 40 → 100 → 200 panels; this
+    // (docs/references.md, "Garrick's thrust") reports 0.64 → 0.73 → 0.76 for 40 → 100 → 200 panels; this
     // Dirichlet formulation resolves the leading-edge suction already at 40 panels,
     // so its ratio is near 1 and changes by < 2 % with panel count. The assertion
     // pins that: within 10 % of Garrick and within 3 % between 80 and 160 panels.

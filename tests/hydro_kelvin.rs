@@ -1,6 +1,12 @@
-//! Kelvin's theorem holds to round-off over a deforming run, and the pressure
-//! split p_rest − ρ Σ Q̈_j φ_j equals unsteady Bernoulli with the full
-//! finite-difference ∂φ/∂t to O(Δt).
+//! The pressure split p_rest − ρ Σ Q̈_j φ_j equals unsteady Bernoulli with the
+//! full finite-difference ∂φ/∂t to O(Δt); and, as a bookkeeping check, the wake
+//! keeps the total circulation at zero to round-off over a deforming run.
+//!
+//! Kelvin's theorem holds here by construction: each step's shed vortex is
+//! defined as minus the change of bound circulation (docs/references.md,
+//! "Kelvin's theorem"). The circulation test therefore checks the bookkeeping
+//! (no vortex lost, doubled or mis-signed when the wake is advanced), not the
+//! physics.
 
 mod common;
 
@@ -27,7 +33,7 @@ fn motion(t: f64) -> ([f64; 5], [f64; 5], [f64; 5]) {
 }
 
 #[test]
-fn kelvin_holds_to_round_off_over_a_deforming_run() {
+fn bookkeeping_total_circulation_stays_zero_to_round_off_over_a_deforming_run() {
     let foil = DeformingFoil::new(0.12, 40);
     let mut flow = Flow::new(FlowParams::default()).unwrap();
     let mut solver = FlowSolver::new();

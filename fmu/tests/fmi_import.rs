@@ -8,29 +8,21 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
 
-/// The packaged FMU, or `None` (with a note) outside the project's test command.
-/// `cargo xtask test` sets BIOFISH_REQUIRE_FMU, so there a missing FMU fails.
-fn packaged_fmu() -> Option<PathBuf> {
+/// The packaged FMU (`$BIOFISH_FMU`, else `target/fmu/BioFish.fmu`). A missing
+/// FMU fails the test rather than skipping it: `cargo xtask test` packages it
+/// first, and a bare `cargo test` needs `cargo xtask fmu` before it.
+fn packaged_fmu() -> PathBuf {
     let path = std::env::var_os("BIOFISH_FMU")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
             PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu/BioFish.fmu")
         });
-    if path.is_file() {
-        return Some(path);
-    }
-    let required =
-        std::env::var_os("BIOFISH_REQUIRE_FMU").is_some() || std::env::var_os("CI").is_some();
     assert!(
-        !required,
-        "{} is missing: run `cargo xtask fmu`",
+        path.is_file(),
+        "{} is missing: run `cargo xtask fmu` (or `cargo xtask test`, which packages it)",
         path.display()
     );
-    eprintln!(
-        "note: {} not built (`cargo xtask fmu`); importer test not run",
-        path.display()
-    );
-    None
+    path
 }
 
 fn vr(import: &Fmi2Import, name: &str) -> u32 {
@@ -92,7 +84,7 @@ fn step(inst: &mut InstanceCS, r: &Refs, t: f64, h: f64) -> Vec<f64> {
 
 #[test]
 fn packaged_fmu_matches_this_source_and_swims_under_the_fmi_crate() {
-    let Some(path) = packaged_fmu() else { return };
+    let path = packaged_fmu();
     let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
     assert_eq!(
         import.model_description().guid,
@@ -122,7 +114,7 @@ fn packaged_fmu_matches_this_source_and_swims_under_the_fmi_crate() {
 
 #[test]
 fn serialized_state_continues_identically_in_a_second_instance() {
-    let Some(path) = packaged_fmu() else { return };
+    let path = packaged_fmu();
     let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
     let r = refs(&import);
     let mut a = start(&import, "a");

@@ -12,7 +12,8 @@
 //!
 //! ## Reference
 //! ITTC (1957) model–ship correlation line; Hoerner, *Fluid-Dynamic Drag* (1965),
-//! ch. 6 (form factors). REFERENCES.md "Swimming and drag".
+//! ch. 6 (form factors). The values the tests use: `docs/references.md`,
+//! "Skin friction".
 
 use nalgebra::{DVector, Vector2};
 

@@ -15,7 +15,8 @@
 //!
 //! ## Reference
 //! J. H. Ginsberg, *Advanced Engineering Dynamics*, Harper & Row 1988,
-//! pp. 305–307 (the seed's ref. 22); the formulas as in `REFERENCES.md`.
+//! pp. 305–307 (the seed's ref. 22); the formulas and the values the tests use
+//! are in `docs/references.md`.
 
 use nalgebra::{Matrix2, Vector2};
 

@@ -202,14 +202,25 @@ def test_missing_resource_directory_is_a_warning(slaves):
     raw(s, "fmi2FreeInstance", c)
 
 
-def test_mission_script_is_rejected_until_supported(slaves, vr):
-    s = slaves.new()
+def test_a_missing_mission_script_fails_initialization_naming_it(slaves, vr):
+    # Missions are supported (test_mission.py); a path that names no file under
+    # resources/ is refused at initialization with the path in the message, and
+    # the same instance accepts a shipped mission after a reset.
+    s = slaves.new(logging_on=True)
     s.setupExperiment(startTime=0.0)
     s.setString([vr["mission_script"]], ["missions/square.lua"])
     s.enterInitializationMode()
     assert s.getString([vr["mission_script"]]) == [b"missions/square.lua"]
     assert raw(s, "fmi2ExitInitializationMode", s.component) == ERROR
-    assert "mission_script" in s.log.text()
+    assert 'mission_script = "missions/square.lua"' in s.log.text(), s.log.text()
+    s.reset()
+    s.log.clear()
+    s.setupExperiment(startTime=0.0)
+    s.setReal([vr["dt"]], [0.01])
+    s.setString([vr["mission_script"]], ["lua/missions/square_los.lua"])
+    s.enterInitializationMode()
+    assert raw(s, "fmi2ExitInitializationMode", s.component) == OK, s.log.text()
+    assert "drives the spine" in s.log.text(), s.log.text()
 
 
 def test_divergence_is_discarded_with_the_last_successful_time(slaves, vr):

@@ -1,10 +1,11 @@
 """The binary's C ABI is the standard's (a C program built against fmpy's copy of
-fmi2Functions.h links and runs), and instances and FMU states do not leak memory
+fmi2Functions.h links and runs, and a state serialized into a second instance
+continues bit for bit), it exports the FMI 2.0 API and nothing else, and
+instances and FMU states do not leak memory
 (valgrind: 1000 instantiate/free cycles and a run with state get/set/serialize, no
 definitely or indirectly lost block; the "possibly lost" blocks are the thread pool's
 thread-local storage, which lives as long as the process)."""
 
-import os
 import pathlib
 import shutil
 import subprocess
@@ -17,22 +18,24 @@ HEADERS = pathlib.Path(fmpy.__file__).parent / "c-code"
 
 
 def require(tool):
+    """The tool's path; a missing tool fails the test (`.ci/run` installs gcc,
+    binutils and valgrind), so nothing the test command runs is silently skipped."""
     path = shutil.which(tool)
     if path is None:
-        if os.environ.get("CI"):
-            pytest.fail(f"{tool} is required in CI (.ci/run installs it)")
-        pytest.skip(f"{tool} not installed")
+        pytest.fail(f"{tool} is not installed: `.ci/run` installs it (apt-get install {tool})")
     return path
 
 
 @pytest.fixture(scope="module")
-def program(unzipdir, vr, tmp_path_factory):
+def program(unzipdir, md, vr, tmp_path_factory):
     gcc = require("gcc")
     assert (HEADERS / "fmi2Functions.h").is_file()
     bindir = pathlib.Path(unzipdir, "binaries", "linux64")
     exe = tmp_path_factory.mktemp("abi") / "abi_check"
     defines = [f"-DVR_DT={vr['dt']}", f"-DVR_X={vr['x']}", f"-DVR_WAKE={vr['wake_vortices']}",
-               f"-DVR_JOINT1={vr['joint_angle[1]']}"]
+               f"-DVR_JOINT1={vr['joint_angle[1]']}",
+               "-DVR_OUTPUTS=" + ",".join(str(v.valueReference) for v in md.modelVariables
+                                          if v.causality == "output" and v.type == "Real")]
     for i in range(2, 7):
         assert vr[f"joint_angle[{i}]"] == vr["joint_angle[1]"] + i - 1
     subprocess.run([gcc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-g", *defines,
@@ -51,16 +54,33 @@ def test_c_program_links_against_the_standard_header_and_runs(program, args):
     out = subprocess.run([program, *args, "run", "1"], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout.startswith("default 2.0: t = 1,"), out.stdout
+    # Over 1 s (20 steps) states are serialized at steps 0 and 25 > 20: one compared.
+    assert "restored states compared = 1" in out.stdout, out.stdout
+
+
+# The 34 functions of the FMI 2.0 Co-Simulation API (fmi2Functions.h: the common
+# functions, the FMU-state and derivative functions, and the Co-Simulation ones).
+FMI2_CS_API = {f"fmi2{name}" for name in """
+    GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment
+    EnterInitializationMode ExitInitializationMode Terminate Reset
+    GetReal GetInteger GetBoolean GetString SetReal SetInteger SetBoolean SetString
+    GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize SerializeFMUstate
+    DeSerializeFMUstate GetDirectionalDerivative
+    SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep
+    GetStatus GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus
+""".split()}
 
 
 def test_exports_only_the_fmi2_api(unzipdir):
+    assert len(FMI2_CS_API) == 34
     nm = require("nm")
     out = subprocess.run([nm, "-D", "--defined-only", f"{unzipdir}/binaries/linux64/BioFish.so"],
                          capture_output=True, text=True, check=True).stdout
-    symbols = {line.split()[-1] for line in out.splitlines() if " T " in line}
-    fmi = {s for s in symbols if s.startswith("fmi2")}
-    assert len(fmi) == 34, sorted(fmi)
-    assert "fmi2DoStep" in fmi and "fmi2DeSerializeFMUstate" in fmi
+    # Every defined dynamic symbol, whatever its type (code, data, weak, ...):
+    # "ADDRESS TYPE NAME"; versioned names are "NAME@VERSION".
+    exported = {line.split()[-1].split("@")[0] for line in out.splitlines() if line.strip()}
+    assert exported - FMI2_CS_API == set(), f"exported beyond the FMI 2.0 API: {sorted(exported - FMI2_CS_API)}"
+    assert FMI2_CS_API - exported == set(), f"missing FMI 2.0 functions: {sorted(FMI2_CS_API - exported)}"
 
 
 def valgrind(program, *argv):

@@ -5,10 +5,14 @@
  * leak check.
  *
  *   abi_check GUID RESOURCE_URI cycles N   N instantiate/free cycles
- *   abi_check GUID RESOURCE_URI run T      T seconds with FMU-state get/set/serialize
+ *   abi_check GUID RESOURCE_URI run T      T seconds with FMU-state get/set/serialize;
+ *                                          every serialized state is restored into a
+ *                                          second instance, which must then step to
+ *                                          the same outputs as the first, bit for bit
  *
  * Value references come from the model description, as -DVR_DT=… -DVR_X=…
- * -DVR_WAKE=… -DVR_JOINT1=… (joint_angle[1…6] are consecutive).
+ * -DVR_WAKE=… -DVR_JOINT1=… (joint_angle[1…6] are consecutive) and
+ * -DVR_OUTPUTS=a,b,… (every Real output).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -98,6 +102,31 @@ static int cycles(const char *guid, const char *resources, long n) {
     return 0;
 }
 
+static void wave(double t, double q[6]) {
+    for (int i = 0; i < 6; i++) q[i] = 0.2 * sin(2.0 * 3.141592653589793 * t - 0.6 * (i + 1));
+}
+
+static const fmi2ValueReference outputs[] = {VR_OUTPUTS};
+#define N_OUTPUTS (sizeof outputs / sizeof outputs[0])
+
+/* 0 if the two instances' Real outputs agree bit for bit, else 1 (with a message). */
+static int same_outputs(fmi2Component c, fmi2Component d, double t) {
+    fmi2Real a[N_OUTPUTS], b[N_OUTPUTS];
+    if (p_get_real(c, outputs, N_OUTPUTS, a) != fmi2OK ||
+        p_get_real(d, outputs, N_OUTPUTS, b) != fmi2OK) {
+        fprintf(stderr, "fmi2GetReal of the outputs failed at t = %g\n", t);
+        return 1;
+    }
+    for (size_t i = 0; i < N_OUTPUTS; i++) {
+        if (memcmp(&a[i], &b[i], sizeof a[i]) != 0) {
+            fprintf(stderr, "t = %g: output vr %u differs after restoring a serialized state: %.17g vs %.17g\n",
+                    t, outputs[i], a[i], b[i]);
+            return 1;
+        }
+    }
+    return 0;
+}
+
 static int run(const char *guid, const char *resources, double t_end) {
     fmi2Component c = p_instantiate("run", fmi2CoSimulation, guid, resources, &callbacks,
                                     fmi2False, fmi2False);
@@ -117,17 +146,25 @@ static int run(const char *guid, const char *resources, double t_end) {
     CHECK(p_enter(c));
     CHECK(p_exit(c));
     fmi2FMUstate state = NULL;
+    int compare = 0, compared = 0;
     for (int k = 0; k * h < t_end - 1e-9; k++) {
         double t = k * h, q[6];
-        for (int i = 0; i < 6; i++) q[i] = 0.2 * sin(2.0 * 3.141592653589793 * t - 0.6 * (i + 1));
+        wave(t, q);
         CHECK(p_set_real(c, joints, 6, q));
         CHECK(p_do_step(c, t, h, fmi2False));
+        if (compare) { /* the second instance stepped from the restored copy */
+            if (same_outputs(c, d, t + h)) return 1;
+            compare = 0;
+            compared++;
+        }
         if (k % 10 == 0) { /* take a state, step, roll back, step again */
             CHECK(p_get_state(c, &state));
             CHECK(p_do_step(c, t + h, h, fmi2False));
             CHECK(p_set_state(c, state));
         }
-        if (k % 25 == 0) { /* serialize into the second instance and compare */
+        if (k % 25 == 0 && (k + 1) * h < t_end - 1e-9) {
+            /* serialize into the second instance, step it with the input the first
+             * gets next, and compare after the first's next step */
             size_t size = 0;
             fmi2FMUstate copy = NULL;
             CHECK(p_state_size(c, state, &size));
@@ -137,6 +174,12 @@ static int run(const char *guid, const char *resources, double t_end) {
             CHECK(p_set_state(d, copy));
             CHECK(p_free_state(d, &copy));
             free(bytes);
+            if (same_outputs(c, d, t + h)) return 1;
+            double next[6];
+            wave(t + h, next);
+            CHECK(p_set_real(d, joints, 6, next));
+            CHECK(p_do_step(d, t + h, h, fmi2False));
+            compare = 1;
         }
     }
     CHECK(p_free_state(c, &state));
@@ -146,12 +189,13 @@ static int run(const char *guid, const char *resources, double t_end) {
     CHECK(p_get_real(c, &x_ref, 1, &x));
     CHECK(p_get_integer(c, &wake_ref, 1, &wake));
     CHECK(p_real_status(c, fmi2LastSuccessfulTime, &last));
-    printf("%s %s: t = %g, x = %g, wake vortices = %d\n", p_types(), p_version(), last, x, wake);
+    printf("%s %s: t = %g, x = %g, wake vortices = %d, restored states compared = %d\n", p_types(),
+           p_version(), last, x, wake, compared);
     CHECK(p_terminate(c));
     CHECK(p_reset(c));
     p_free(c);
     p_free(d);
-    return isfinite(x) && fabs(last - t_end) < 1e-9 ? 0 : 1;
+    return isfinite(x) && fabs(last - t_end) < 1e-9 && compared > 0 ? 0 : 1;
 }
 
 int main(int argc, char **argv) {
