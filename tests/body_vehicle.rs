@@ -174,13 +174,22 @@ fn passive_torques_are_spring_and_damper_on_the_tail_only() {
 }
 
 #[test]
-fn default_tail_first_mode_in_water_is_one_hertz_with_ten_percent_damping() {
-    // The documented rationale of DEFAULT_TAIL_STIFFNESS / DEFAULT_TAIL_DAMPING:
-    // thin-plate added mass, ρ = 1000 kg/m³, span 0.1217 m, body and spine held.
+fn default_tail_first_mode_in_water_is_0_98_hz_with_ten_percent_damping() {
+    // The documented rationale of DEFAULT_TAIL_STIFFNESS / DEFAULT_TAIL_DAMPING
+    // (src/body/vehicle.rs: a first mode in water of 0.98 Hz, below the 1.5–2 Hz
+    // of cruise tail beats): thin-plate added mass, ρ = 1000 kg/m³, span
+    // 0.1217 m, body and spine held. Design values of this code, not published
+    // ones (docs/references.md, "Regression values from this code").
     let v = Vehicle::default();
     let water = biofish::body::tail_modes_in_water(&v, 1000.0, 0.1217).unwrap();
     let f1 = water.frequencies_hz[0];
     let z1 = water.damping_ratios[0];
+    println!(
+        "tail in water: f1 = {f1:.4} Hz, ζ1 = {z1:.4}; in vacuum: f1 = {:.3} Hz",
+        biofish::body::tail_modes_in_water(&v, 0.0, 0.1217)
+            .unwrap()
+            .frequencies_hz[0]
+    );
     assert!((f1 - 0.98).abs() < 0.01, "f1 = {f1} Hz");
     assert!((z1 - 0.10).abs() < 0.005, "ζ1 = {z1}");
     // The water outweighs the tail's structure many times over.

@@ -197,3 +197,76 @@ fn config_file_values_are_not_overwritten_by_options_left_unset() {
     assert_eq!(t1, 0.005, "an option given on the command line wins");
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// (t, speed) rows of a `biofish maneuver cruise` run with `--drag drag`.
+fn cruise(dir: &std::path::Path, drag: &str, duration: f64) -> Vec<(f64, f64)> {
+    let csv = dir.join(format!("cruise-{drag}.csv"));
+    let out = biofish()
+        .args(["maneuver", "cruise", "--dt", "0.01", "--drag", drag])
+        .args(["--duration", &duration.to_string(), "--csv"])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|c| *c == name).unwrap();
+    let (t, speed) = (col("t"), col("speed"));
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
+            (v[t], v[speed])
+        })
+        .collect()
+}
+
+#[test]
+fn ittc_drag_slows_a_coasting_vehicle_at_the_friction_line_rate() {
+    // Coasting straight from 1.14 m/s with the tail passive. Inviscid (`paper`),
+    // the speed changes only by the start transient; with `ittc` the skin
+    // friction of docs/references.md, "Skin friction", decelerates it at
+    //   dV/dt ≈ −½ρ S C_f k V² / (m + m_a,surge),
+    // S = 2.03 c × span (the wetted area), C_f = 0.075/(log10 Re − 2)² at
+    // Re = V c/ν, k = 1.25, m = 10 kg, m_a,surge ≈ ρπ(t/2)² span (1.38 kg).
+    // The potential flow over the section is faster than V, so the wall slip —
+    // and the measured deceleration — exceed the flat-plate estimate.
+    let dir = scratch("drag");
+    let duration = 2.0;
+    let paper = cruise(&dir, "paper", duration);
+    let ittc = cruise(&dir, "ittc", duration);
+    assert_eq!(paper.len(), ittc.len());
+    let (rho, span, chord, nu, k, m) = (1000.0, 0.1217, 1.0, 1.0e-6, 1.25, 10.0);
+    let wetted = 2.03 * chord * span;
+    let added = rho * std::f64::consts::PI * 0.06f64.powi(2) * span;
+    // The speed lost to friction: the estimate integrated along the ITTC run.
+    let mut estimate = 0.0;
+    for w in ittc.windows(2) {
+        let v = w[0].1;
+        let cf = biofish::coupling::ittc57(v * chord / nu);
+        estimate += (w[1].0 - w[0].0) * 0.5 * rho * wetted * cf * k * v * v / (m + added);
+    }
+    let lost = paper.last().unwrap().1 - ittc.last().unwrap().1;
+    println!(
+        "coasting {duration} s: paper {:.4} → {:.4} m/s, ittc → {:.4} m/s; friction took {lost:.4} m/s, flat-plate estimate {estimate:.4} m/s (ratio {:.3})",
+        paper[0].1,
+        paper.last().unwrap().1,
+        ittc.last().unwrap().1,
+        lost / estimate
+    );
+    // Friction only ever slows: the ITTC run is never faster than the inviscid one.
+    for (p, i) in paper.iter().zip(&ittc).skip(1) {
+        assert!(i.1 < p.1, "t = {}: ittc {} vs paper {}", p.0, i.1, p.1);
+    }
+    // Measured: 0.158 m/s lost against the estimate's 0.137 (ratio 1.15); the
+    // bound admits twice that excess, and no less than the flat plate.
+    assert!(
+        (1.0..1.3).contains(&(lost / estimate)),
+        "speed lost {lost} m/s vs estimate {estimate} m/s"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

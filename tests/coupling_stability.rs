@@ -2,33 +2,76 @@
 //! with the vehicle's light body and tail, at every Δt; the implicit added-mass
 //! coupling stays bounded and converges as Δt → 0.
 
-use biofish::coupling::{CouplingScheme, SimConfig, Simulation, SpineCommand};
+use biofish::coupling::{CouplingError, CouplingScheme, SimConfig, Simulation, SpineCommand};
 use biofish::dynamics::{mass_matrix, Workspace};
 use biofish::geometry::{SkinBuilder, SkinParams};
 use biofish::hydro::{Flow, FlowParams, FlowSolver};
 use nalgebra::DMatrix;
 
-/// A turn started from cruise, run for `duration`: returns the final pose or the error.
-fn turn(config: SimConfig, duration: f64) -> Result<[f64; 3], String> {
-    let mut sim = Simulation::new(config).map_err(|e| e.to_string())?;
+/// How a run failed.
+#[derive(Debug)]
+enum Failure {
+    /// The state grew without bound: the speed passed 100 m/s (from 1.14) or the
+    /// yaw rate 1000 rad/s.
+    Grew { t: f64, speed: f64, omega: f64 },
+    /// The simulation stopped with an error; `omega` holds |ω| after each step
+    /// before it.
+    Stopped {
+        error: CouplingError,
+        omega: Vec<f64>,
+    },
+}
+
+impl Failure {
+    /// A divergence: the state grew without bound, or its yaw rate grew past ten
+    /// times that of the stable run `bounded` (|ω| after each step) over the
+    /// same steps, and then stopped the run as a non-finite state or a body
+    /// folded through itself or swallowing its wake.
+    fn is_divergence(&self, bounded: &[f64]) -> bool {
+        match self {
+            Failure::Grew { .. } => true,
+            Failure::Stopped { error, omega } => {
+                let peak = |w: &[f64]| w.iter().fold(0.0f64, |m, x| m.max(*x));
+                let n = omega.len().min(bounded.len());
+                peak(&omega[..n]) > 10.0 * peak(&bounded[..n])
+                    && matches!(
+                        error,
+                        CouplingError::NonFinite { .. }
+                            | CouplingError::SelfIntersection { .. }
+                            | CouplingError::VortexInsideBody { .. }
+                    )
+            }
+        }
+    }
+}
+
+/// A turn started from cruise, run for `duration`: returns the final pose and
+/// |ω| after each step, or how it failed.
+fn turn(config: SimConfig, duration: f64) -> Result<([f64; 3], Vec<f64>), Failure> {
+    let mut sim = Simulation::new(config).unwrap();
     sim.command(SpineCommand::TailRoot {
         angle: 0.5,
         ramp_time: 0.5,
     })
-    .map_err(|e| e.to_string())?;
+    .unwrap();
     let steps = (duration / sim.dt()).round() as usize;
+    let mut omega = Vec::new();
     for _ in 0..steps {
-        sim.step().map_err(|e| e.to_string())?;
+        if let Err(error) = sim.step() {
+            return Err(Failure::Stopped { error, omega });
+        }
         let o = sim.outputs();
+        omega.push(o.omega.abs());
         if o.speed > 100.0 || o.omega.abs() > 1e3 {
-            return Err(format!(
-                "diverged at t = {}: speed {}, ω {}",
-                o.t, o.speed, o.omega
-            ));
+            return Err(Failure::Grew {
+                t: o.t,
+                speed: o.speed,
+                omega: o.omega,
+            });
         }
     }
     let o = sim.outputs();
-    Ok([o.x, o.y, o.theta])
+    Ok(([o.x, o.y, o.theta], omega))
 }
 
 #[test]
@@ -74,13 +117,22 @@ fn explicit_coupling_diverges_at_every_time_step_and_the_implicit_one_does_not()
             dt,
             ..SimConfig::default()
         };
+        let (_, bounded) =
+            turn(implicit, 0.6).unwrap_or_else(|f| panic!("implicit coupling at dt = {dt}: {f:?}"));
         let e = turn(explicit, 0.6);
+        if let Err(Failure::Stopped { error, omega }) = &e {
+            let n = omega.len();
+            println!(
+                "dt = {dt}: explicit stopped after {n} steps ({error}), |ω| {omega:.3?}; implicit |ω| {:.4?}",
+                &bounded[..n.min(bounded.len())]
+            );
+        } else {
+            println!("dt = {dt}: explicit {e:?}");
+        }
         assert!(
-            e.is_err(),
-            "explicit coupling at dt = {dt} stayed bounded: {e:?}"
+            matches!(&e, Err(f) if f.is_divergence(&bounded)),
+            "explicit coupling at dt = {dt} did not diverge: {e:?}"
         );
-        let i = turn(implicit, 0.6);
-        assert!(i.is_ok(), "implicit coupling at dt = {dt}: {i:?}");
     }
 }
 
@@ -98,6 +150,7 @@ fn implicit_coupling_converges_as_the_time_step_falls() {
                 duration,
             )
             .unwrap()
+            .0
         })
         .collect();
     let diff = |a: &[f64; 3], b: &[f64; 3]| {

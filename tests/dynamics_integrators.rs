@@ -109,7 +109,15 @@ fn energy_drift_of_the_free_double_pendulum() {
 
 /// The vehicle in water, its tail loaded by the thin-plate added mass, the tail
 /// root ramped to 30°: the tail's stiff modes (≈ 1 kHz) at Δt = 2.5 ms.
-fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>, String> {
+/// How the stiff-tail run failed: the coordinates grew past 1000 rad (or became
+/// NaN) at time `t`, or a solver refused the state.
+#[derive(Debug)]
+enum TailFailure {
+    Diverged { t: f64, amax: f64 },
+    Solver(String),
+}
+
+fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>, TailFailure> {
     let v = Vehicle::default();
     let model = v.model();
     let mut ws = Workspace::new(&model);
@@ -134,9 +142,12 @@ fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>,
                 let (_, _, qdd) = schedule.eval(st.t);
                 vehicle_stage(&v, &model, &mut ws, st, &qdd, &zero, Some(&added)).map(|s| s.qdd)
             })
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| TailFailure::Solver(e.to_string()))?;
         if q.amax().is_nan() || q.amax() >= 1e3 {
-            return Err(format!("diverged at t = {}", k as f64 * dt));
+            return Err(TailFailure::Diverged {
+                t: k as f64 * dt,
+                amax: q.amax(),
+            });
         }
     }
     Ok(q)
@@ -144,8 +155,14 @@ fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>,
 
 #[test]
 fn implicit_midpoint_is_stable_on_the_stiff_tail_where_rk4_diverges() {
+    // RK4's stability limit |λΔt| ≲ 2.8 is far below the tail's ≈ 1 kHz modes at
+    // Δt = 2.5 ms: the joint angles must blow up (not merely fail to solve).
     let rk4 = tail_in_water(Integrator::Rk4, 0.0025, 0.5);
-    assert!(rk4.is_err(), "RK4 should diverge at the seed's step");
+    println!("RK4 on the stiff tail: {rk4:?}");
+    assert!(
+        matches!(rk4, Err(TailFailure::Diverged { .. })),
+        "RK4 should diverge at the seed's step: {rk4:?}"
+    );
     let q = tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025, 1.0).unwrap();
     // The tail follows its root: bounded joint angles of the order of the 30° command.
     let v = Vehicle::default();

@@ -60,9 +60,16 @@ fn forward_dynamics_from_those_torques_reproduces_the_motion_at_the_integrators_
             integ.name()
         );
     }
-    // At the seed's Δt = 0.0025 s the default scheme follows to well under 1e-3 rad.
+    // At the seed's Δt = 0.0025 s the default scheme follows the prescribed
+    // angles to 1.47e-5 rad over the 3 s (measured; a regression value from this
+    // code, docs/references.md): asserted within twice that.
     let rows = replay_torques(&p, Integrator::default(), 0.0025, 3.0).unwrap();
-    let last = rows.last().unwrap();
-    let (q, _, _) = prescribed_motion(3.0);
-    assert!((last[1] - q.x).abs() < 1e-3 && (last[2] - q.y).abs() < 1e-3);
+    let worst = rows
+        .iter()
+        .map(|r| {
+            let (q, _, _) = prescribed_motion(r[0]);
+            (r[1] - q.x).abs().max((r[2] - q.y).abs())
+        })
+        .fold(0.0, f64::max);
+    assert!(worst < 3e-5, "{worst}");
 }

@@ -64,13 +64,14 @@ fn validate_pendulum_writes_torques_and_round_trip_with_plots() {
     let (header, replay) = parse(&back);
     assert_eq!(header, "t,q1,q2");
     assert_eq!(replay.len(), rows.len());
-    // The default second-order scheme at Δt = 2.5 ms: 1.5e-5 rad measured.
+    // The default second-order scheme at Δt = 2.5 ms: 1.47e-5 rad measured (a
+    // regression value, docs/references.md); asserted within twice that.
     let worst = replay
         .iter()
         .zip(&rows)
         .map(|(a, b)| (a[1] - b[1]).abs().max((a[2] - b[2]).abs()))
         .fold(0.0, f64::max);
-    assert!(worst < 1e-4, "{worst}");
+    assert!(worst < 3e-5, "{worst}");
     for svg in ["roundtrip_angles.svg", "roundtrip_error.svg"] {
         assert!(d.join(svg).exists());
     }

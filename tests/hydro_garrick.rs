@@ -1,5 +1,6 @@
 //! Plunging propulsion: mean thrust of pure plunge against Garrick's
-//! C_T = π k² h*² (F² + G²), h* = 0.2, k = 0.5 and 1.
+//! C_T = π k² h*² (F² + G²), h* = 0.2, k = 0.5 and 1 (docs/references.md,
+//! "Garrick's thrust of pure plunge").
 
 use biofish::geometry::NacaSection;
 use biofish::hydro::theory::{garrick_plunge_thrust, theodorsen};
@@ -31,9 +32,10 @@ fn mean_thrust(thickness: f64, panels: usize, k: f64, h_star: f64) -> (f64, f64)
 }
 
 #[test]
-fn thin_section_plunge_thrust_is_within_ten_percent_of_garrick() {
+fn thin_section_plunge_thrust_and_efficiency_follow_garrick() {
     // Measured C_T / Garrick = 1.024 (k = 0.5) and 1.021 (k = 1), 160 panels;
-    // efficiency 0.627 / 0.539 against Garrick's 0.636 / 0.558.
+    // efficiency 0.627 / 0.539 against Garrick's 0.636 / 0.558 (−1.4 %, −3.4 %).
+    // Tolerances about twice that: thrust 5 %, efficiency 7 %.
     for k in [0.5, 1.0] {
         let (ct, eta) = mean_thrust(0.04, 160, k, 0.2);
         let garrick = garrick_plunge_thrust(k, 0.2);
@@ -41,12 +43,12 @@ fn thin_section_plunge_thrust_is_within_ten_percent_of_garrick() {
         let eta_garrick = c.norm_sqr() / c.re;
         println!("NACA 0004, k = {k}: C_T = {ct:.5}, Garrick {garrick:.5}, ratio {:.3}; efficiency {eta:.3} (Garrick {eta_garrick:.3})", ct / garrick);
         assert!(
-            (ct / garrick - 1.0).abs() < 0.10,
+            (ct / garrick - 1.0).abs() < 0.05,
             "k = {k}: {}",
             ct / garrick
         );
         assert!(
-            (eta / eta_garrick - 1.0).abs() < 0.10,
+            (eta / eta_garrick - 1.0).abs() < 0.07,
             "k = {k}: efficiency {eta}"
         );
     }
@@ -59,7 +61,8 @@ fn naca0012_plunge_thrust_ratio_and_its_panel_convergence() {
     // (docs/references.md, "Garrick's thrust") reports 0.64 → 0.73 → 0.76 for 40 → 100 → 200 panels; this
     // Dirichlet formulation resolves the leading-edge suction already at 40 panels,
     // so its ratio is near 1 and changes by < 2 % with panel count. The assertion
-    // pins that: within 10 % of Garrick and within 3 % between 80 and 160 panels.
+    // pins that at twice the measured deviations: within 5 % of Garrick (largest
+    // measured 2.4 %) and within 1.2 % between 80 and 160 panels (measured 0.6 %).
     let garrick = garrick_plunge_thrust(0.5, 0.2);
     let ratios: Vec<f64> = [40, 80, 160]
         .into_iter()
@@ -72,6 +75,6 @@ fn naca0012_plunge_thrust_ratio_and_its_panel_convergence() {
             ct / garrick
         })
         .collect();
-    assert!(ratios.iter().all(|r| (r - 1.0).abs() < 0.10), "{ratios:?}");
-    assert!((ratios[2] / ratios[1] - 1.0).abs() < 0.03, "{ratios:?}");
+    assert!(ratios.iter().all(|r| (r - 1.0).abs() < 0.05), "{ratios:?}");
+    assert!((ratios[2] / ratios[1] - 1.0).abs() < 0.012, "{ratios:?}");
 }

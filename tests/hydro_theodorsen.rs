@@ -1,12 +1,19 @@
-//! Harmonic plunge: lift amplitude and phase follow Theodorsen's function,
-//! C_L/h* = 2πik C(k) − πk², and of harmonic pitch about the quarter chord,
-//! once the response is periodic.
+//! Harmonic plunge and pitch: the lift's amplitude and phase follow Theodorsen's
+//! C_L/h* = 2πik C(k) − πk² and, about any pivot a, C_L/α₀ = π(ik + a k²) +
+//! 2π C(k)(1 + ik(½ − a)), once the response is periodic (docs/references.md,
+//! "Harmonic plunge", "Harmonic pitch about any pivot").
 
 use biofish::geometry::NacaSection;
 use biofish::hydro::theory::{pitch_lift, plunge_lift};
 use biofish::hydro::{AirfoilCase, AirfoilMotion, AirfoilSample};
 use nalgebra::Complex;
 use std::f64::consts::PI;
+
+/// Amplitude tolerance of the thin-section pitch cases (the 4 % section's excess
+/// lift slope, measured 2.9–3.7 %) and phase tolerance, twice the largest
+/// measured phase error (1.02°).
+const PITCH_AMP_TOL: f64 = 0.05;
+const PITCH_PHASE_TOL: f64 = 2.0;
 
 /// Plunge of a unit-chord foil at unit speed: y = H sin ωt, so the downward
 /// plunge of Theodorsen's convention is h = −H sin ωt = Re[i H e^{iωt}].
@@ -50,8 +57,9 @@ fn plunge_lift_follows_theodorsen_at_k_0_1_0_5_and_1() {
     // h* = 0.02: small amplitude (linear); 64 steps a cycle; 3 cycles at k = 0.1
     // and 4 otherwise, the last one fitted (the start transient has decayed to
     // well under 1 % by then). NACA 0004 is the thin section thin-plate theory
-    // describes; measured ratios 1.030 / 1.042 / 1.032 and phase errors within
-    // 1°, the excess being the 4 % section's larger lift slope (≈ 1 + 0.77 t/c).
+    // describes; measured ratios 1.030 / 1.042 / 1.032 and phase errors +0.13°,
+    // −0.44°, −1.29°, the excess being the 4 % section's larger lift slope
+    // (≈ 1 + 0.77 t/c). Phase tolerance 2.5°, twice the largest error.
     for (k, cycles) in [(0.1, 3.0), (0.5, 4.0), (1.0, 4.0)] {
         let h_star = 0.02;
         let (case, run) = plunge(0.04, 120, k, h_star, 64.0, cycles);
@@ -65,7 +73,7 @@ fn plunge_lift_follows_theodorsen_at_k_0_1_0_5_and_1() {
             (ratio - 1.0).abs() < 0.05,
             "k = {k}: amplitude ratio {ratio}"
         );
-        assert!(dphase.abs() < 5.0, "k = {k}: phase error {dphase}°");
+        assert!(dphase.abs() < 2.5, "k = {k}: phase error {dphase}°");
     }
 }
 
@@ -73,7 +81,8 @@ fn plunge_lift_follows_theodorsen_at_k_0_1_0_5_and_1() {
 fn naca0012_plunge_lift_amplitude_and_phase() {
     // Reported for the 12 % section, which thin-plate theory covers less well:
     // measured ratios 1.070 (k = 0.1, its steady lift slope at 80 panels is
-    // 1.078 × 2π), 1.032 (0.5), 0.998 (1.0); phases within 2.5°.
+    // 1.078 × 2π), 1.032 (0.5), 0.998 (1.0); phase errors −1.17°, −2.45°,
+    // −2.09°, so 5° is twice the largest.
     for (k, cycles, tol) in [(0.1, 3.0, 0.09), (0.5, 4.0, 0.05), (1.0, 4.0, 0.05)] {
         let h_star = 0.02;
         let (case, run) = plunge(0.12, 80, k, h_star, 64.0, cycles);
@@ -87,39 +96,66 @@ fn naca0012_plunge_lift_amplitude_and_phase() {
     }
 }
 
+/// Harmonic pitch α = 1° sin ωt of a NACA 0004 (120 panels, 160 steps a cycle,
+/// 4 cycles, the last fitted) about the pivot at `pivot` × chord: the amplitude
+/// ratio and phase error (degrees) of the lift against Theodorsen's
+/// C_L/α₀ = π(ik + a k²) + 2π C(k)(1 + ik(½ − a)), a = 2 pivot − 1
+/// (docs/references.md, "Harmonic pitch about any pivot").
+fn pitch_response(k: f64, pivot: f64) -> (f64, f64) {
+    let period = PI / k;
+    let amp = 1f64.to_radians();
+    let case = AirfoilCase {
+        motion: AirfoilMotion::Pitch,
+        section: NacaSection::new(0.04).unwrap(),
+        panels: 120,
+        dt: period / 160.0,
+        duration: 4.0 * period,
+        pitch_amplitude: amp,
+        pivot,
+        reduced_frequency: k,
+        ..AirfoilCase::default()
+    };
+    let run = case.run(|_, _| {}).unwrap();
+    // α = P sin ωt = Re[−iP e^{iωt}]; reuse the plunge fit with h* → −P.
+    let got = lift_response(&case, &run, -amp);
+    let theory = pitch_lift(k, 2.0 * pivot - 1.0);
+    let ratio = got.norm() / theory.norm();
+    let dphase = (got / theory).arg().to_degrees();
+    println!(
+        "pitch about x/c = {pivot}, k = {k}: |C_L|/α₀ = {:.4} (Theodorsen {:.4}, ratio {ratio:.4}), phase error {dphase:.2}°",
+        got.norm(),
+        theory.norm()
+    );
+    (ratio, dphase)
+}
+
 #[test]
 fn pitch_lift_about_the_quarter_chord_follows_theodorsen() {
-    // α = 1° sin ωt about x/c = 0.25 (a = −½), NACA 0004, 120 panels, 160 steps a
-    // cycle, 4 cycles, the last fitted. Measured amplitude ratios 1.036 (k = 0.5)
-    // and 1.029 (k = 1), phase errors −0.5° and −1.0°. Pitch converges more
-    // slowly in Δt than plunge: at k = 0.5 the ratio is 1.051 with 64 steps a
-    // cycle, 1.036 with 160, 1.030 with 314.
+    // About x/c = 0.25 (a = −½). Measured amplitude ratios 1.036 (k = 0.5) and
+    // 1.029 (k = 1), phase errors −0.52° and −1.02°. Pitch converges more slowly
+    // in Δt than plunge: at k = 0.5 the ratio is 1.051 with 64 steps a cycle,
+    // 1.036 with 160, 1.030 with 314.
     for k in [0.5, 1.0] {
-        let period = PI / k;
-        let amp = 1f64.to_radians();
-        let case = AirfoilCase {
-            motion: AirfoilMotion::Pitch,
-            section: NacaSection::new(0.04).unwrap(),
-            panels: 120,
-            dt: period / 160.0,
-            duration: 4.0 * period,
-            pitch_amplitude: amp,
-            pivot: 0.25,
-            reduced_frequency: k,
-            ..AirfoilCase::default()
-        };
-        let run = case.run(|_, _| {}).unwrap();
-        // α = P sin ωt = Re[−iP e^{iωt}]; reuse the plunge fit with h* → −P.
-        let got = lift_response(&case, &run, -amp);
-        let theory = pitch_lift(k, -0.5);
-        let ratio = got.norm() / theory.norm();
-        let dphase = (got / theory).arg().to_degrees();
-        println!(
-            "pitch k = {k}: |C_L|/α₀ = {:.4} (Theodorsen {:.4}), phase error {dphase:.2}°",
-            got.norm(),
-            theory.norm()
+        let (ratio, dphase) = pitch_response(k, 0.25);
+        assert!((ratio - 1.0).abs() < PITCH_AMP_TOL, "k = {k}: {ratio}");
+        assert!(dphase.abs() < PITCH_PHASE_TOL, "k = {k}: {dphase}°");
+    }
+}
+
+#[test]
+fn pitch_lift_about_other_pivots_follows_theodorsen() {
+    // The pivot enters Theodorsen's lift through a: the added-mass term π a k²
+    // and the pitch-rate downwash ik(½ − a) at the three-quarter chord. About the
+    // mid-chord (a = 0) and the three-quarter chord (a = ½, where the pitch rate
+    // adds no circulatory lift) at k = 1, where the a-dependent terms are
+    // largest: measured amplitude ratios 1.030 (a = 0) and 1.032 (a = ½), phase
+    // errors −1.07° and −1.05°, as about the quarter chord.
+    for pivot in [0.5, 0.75] {
+        let (ratio, dphase) = pitch_response(1.0, pivot);
+        assert!(
+            (ratio - 1.0).abs() < PITCH_AMP_TOL,
+            "pivot {pivot}: {ratio}"
         );
-        assert!((ratio - 1.0).abs() < 0.05, "k = {k}: {ratio}");
-        assert!(dphase.abs() < 5.0, "k = {k}: {dphase}°");
+        assert!(dphase.abs() < PITCH_PHASE_TOL, "pivot {pivot}: {dphase}°");
     }
 }

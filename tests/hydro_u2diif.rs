@@ -1,5 +1,6 @@
-//! Against an independent unsteady panel code (U2DIIF, Teng 1987): the lift,
-//! moment and drag of a NACA 0015 plunging at k = 2.15, y = −0.018 c sin ωt.
+//! Against an independent unsteady panel code (U2DIIF, Teng 1987; data in
+//! docs/references.md, "External data"): the lift, moment and drag of a NACA 0015
+//! plunging at k = 2.15, y = −0.018 c sin ωt, converged in panels and time step.
 
 use biofish::geometry::NacaSection;
 use biofish::hydro::theory::plunge_lift;
@@ -37,21 +38,20 @@ fn harmonic(points: &[(f64, f64)]) -> (f64, Complex<f64>) {
     (x[0], Complex::new(x[1], -x[2]))
 }
 
-#[test]
-fn plunging_naca0015_matches_u2diif() {
-    let cl_ref = read("u2diif_CL.txt");
-    let cm_ref = read("u2diif_CM.txt");
-    let cd_ref = read("u2diif_50CD.txt");
-    let k = 2.15;
-    let period = PI / k;
+const K: f64 = 2.15;
+
+/// The complex C_L and C_M,LE amplitudes and the mean C_D over the third cycle
+/// with `panels` panels and `steps` steps a cycle.
+fn third_cycle(panels: usize, steps: f64) -> (Complex<f64>, Complex<f64>, f64) {
+    let period = PI / K;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
         section: NacaSection::new(0.15).unwrap(),
-        panels: 120,
-        dt: period / 64.0,
+        panels,
+        dt: period / steps,
         duration: 3.0 * period,
         plunge_amplitude: -0.018,
-        reduced_frequency: k,
+        reduced_frequency: K,
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();
@@ -68,6 +68,16 @@ fn plunging_naca0015_matches_u2diif() {
     // Moment about the leading edge: the chord is along x, so M_LE = M_c/4 − c/4 · L.
     let (_, cm) = ours(&|r| r.cm - 0.25 * r.cl);
     let (cd_mean, _) = ours(&|r| -r.ct);
+    (cl, cm, cd_mean)
+}
+
+#[test]
+fn plunging_naca0015_matches_u2diif() {
+    let cl_ref = read("u2diif_CL.txt");
+    let cm_ref = read("u2diif_CM.txt");
+    let cd_ref = read("u2diif_50CD.txt");
+    let k = K;
+    let (cl, cm, cd_mean) = third_cycle(120, 64.0);
     let (_, cl_u) = harmonic(&cl_ref);
     let (_, cm_u) = harmonic(&cm_ref);
     let (cd_u, _) = harmonic(
@@ -90,8 +100,8 @@ fn plunging_naca0015_matches_u2diif() {
         dphase(cm, cm_u)
     );
     println!("mean C_D {cd_mean:.5} (U2DIIF {cd_u:.5})");
-    // Digitised by hand (noise of a few per cent). Measured, converged in panels
-    // (60 → 200) and step (T/64 → T/128): C_L amplitude 3–4 % above U2DIIF and 4 %
+    // Digitised by hand (noise of a few per cent). Measured at 120 panels and
+    // T/64 (its convergence is asserted in the next test): C_L amplitude 4 % above U2DIIF and 4 %
     // below Theodorsen's thin plate (h*|2πikC − πk²| = 0.555), phase 8–9° ahead of
     // the digitised curve (the same shift in C_M suggests part of it is the time
     // origin of the digitised cycle); C_M,LE amplitude 12 % above; mean thrust
@@ -106,4 +116,35 @@ fn plunging_naca0015_matches_u2diif() {
     assert!((cm.norm() / cm_u.norm() - 1.0).abs() < 0.15);
     assert!(dphase(cm, cm_u).abs() < 10.0);
     assert!(cd_mean < 0.0 && (cd_mean / cd_u - 1.0).abs() < 0.35);
+}
+
+#[test]
+fn the_u2diif_comparison_is_converged_in_panels_and_time_step() {
+    // The comparison above rests on 120 panels and T/64 being converged well
+    // inside its tolerances. Measured: 60 → 120 panels moves the C_L amplitude by
+    // 2.6 %, the C_M,LE amplitude by 3.6 % and the mean drag by 4.6 %; T/128 moves
+    // them by 0.11 %, 0.01 % and 0.48 %. Asserted within about twice that.
+    let (cl, cm, cd) = third_cycle(120, 64.0);
+    for (what, (cl2, cm2, cd2), amplitude_tol, drag_tol) in [
+        ("60 panels", third_cycle(60, 64.0), 0.072, 0.092),
+        ("T/128", third_cycle(120, 128.0), 0.0022, 0.0096),
+    ] {
+        let d = [
+            (cl2.norm() / cl.norm() - 1.0).abs(),
+            (cm2.norm() / cm.norm() - 1.0).abs(),
+            (cd2 / cd - 1.0).abs(),
+        ];
+        println!(
+            "{what}: C_L amplitude {:+.3} %, C_M,LE {:+.3} %, mean C_D {:+.3} %, C_L phase {:+.2}°",
+            100.0 * (cl2.norm() / cl.norm() - 1.0),
+            100.0 * (cm2.norm() / cm.norm() - 1.0),
+            100.0 * (cd2 / cd - 1.0),
+            (cl2 / cl).arg().to_degrees()
+        );
+        assert!(
+            d[0] < amplitude_tol && d[1] < amplitude_tol,
+            "{what}: {d:?}"
+        );
+        assert!(d[2] < drag_tol, "{what}: {d:?}");
+    }
 }

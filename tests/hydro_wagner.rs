@@ -1,18 +1,19 @@
-//! Impulsive start: the lift of a thin section follows Wagner's function; a
-//! 12 % section lags it by the documented thickness effect.
+//! Impulsive start: the lift of a thin section follows Wagner's function
+//! (docs/references.md, "Wagner's function"); a 12 % section lags it by the
+//! documented thickness effect, converged in Δt and panel count.
 
 use biofish::geometry::NacaSection;
 use biofish::hydro::theory::wagner_jones;
 use biofish::hydro::{AirfoilCase, AirfoilMotion};
 
-/// Cl(s)/Cl(∞) at s = 2Ut/c for s = 1, 2, 4, 10, with Cl(∞) from the steady solve.
-fn wagner_ratios(thickness: f64, panels: usize) -> Vec<f64> {
+/// Cl(s)/Cl(∞) at s = 2Ut/c for s = 1, 2, 4, 10, with Cl(∞) from the steady
+/// solve, at time step `dt` (c/U).
+fn wagner_ratios_at(thickness: f64, panels: usize, dt: f64) -> Vec<f64> {
     let base = AirfoilCase {
         section: NacaSection::new(thickness).unwrap(),
         alpha: 2f64.to_radians(),
         panels,
-        // Δt = 0.02 c/U: Δs = 0.04; halving it changes the ratios by < 0.2 %.
-        dt: 0.02,
+        dt,
         duration: 5.0,
         ..AirfoilCase::default()
     };
@@ -43,10 +44,16 @@ fn wagner_ratios(thickness: f64, panels: usize) -> Vec<f64> {
         .collect()
 }
 
+/// Δt = 0.02 c/U: Δs = 0.04 (halving it: see the thick-section test).
+fn wagner_ratios(thickness: f64, panels: usize) -> Vec<f64> {
+    wagner_ratios_at(thickness, panels, 0.02)
+}
+
+/// The exact Wagner function at s = 1, 2, 4, 10 (docs/references.md).
 const EXACT: [f64; 4] = [0.601, 0.669, 0.758, 0.875];
 
 #[test]
-fn thin_section_lift_follows_wagner_within_five_percent() {
+fn thin_section_lift_follows_wagner_within_one_and_a_half_percent() {
     let r = wagner_ratios(0.04, 160);
     for (i, (got, exact)) in r.iter().zip(EXACT).enumerate() {
         println!(
@@ -54,10 +61,11 @@ fn thin_section_lift_follows_wagner_within_five_percent() {
             [1, 2, 4, 10][i],
             wagner_jones([1.0, 2.0, 4.0, 10.0][i])
         );
-        // Measured within 1 %: the discrete start (the first shed sheet spans one
-        // step) and the 4 % thickness account for it.
+        // Measured −0.62, −0.67, −0.66, −0.41 %: the discrete start (the first
+        // shed sheet spans one step) and the 4 % thickness account for it.
+        // Tolerance 1.4 %, twice the largest.
         assert!(
-            (got / exact - 1.0).abs() < 0.05,
+            (got / exact - 1.0).abs() < 0.014,
             "s index {i}: {got} vs {exact}"
         );
     }
@@ -73,10 +81,12 @@ fn thick_section_lift_lags_wagner_by_the_thickness_effect() {
         );
     }
     // A 12 % section builds up its circulation more slowly than the flat plate:
-    // measured −6.2 %, −4.9 %, −3.6 %, −1.9 % at s = 1, 2, 4, 10 (unchanged by
-    // halving Δt; 40 → 160 panels moves them by < 1.5 %). The thin section above
-    // shows the solver itself follows Wagner; here the ratio must stay below
-    // Wagner at every s, approach it as s grows, and be within 8 %, 6 %, 5 %, 3 %.
+    // measured −6.2 %, −4.9 %, −3.6 %, −1.9 % at s = 1, 2, 4, 10. The thin section
+    // above shows the solver itself follows Wagner; here the ratio must stay
+    // below Wagner at every s, approach it as s grows, and be within 8 %, 6 %,
+    // 5 %, 3 %; and it must be converged (asserted below): halving Δt moves the
+    // ratios by up to 0.43 % (measured), halving the panel count to 40 by up to
+    // 4.2 % (at s = 1); asserted within twice that, 0.85 % and 8.4 %.
     for (i, tol) in [0.08, 0.06, 0.05, 0.03].iter().enumerate() {
         let rel = r[i] / EXACT[i] - 1.0;
         assert!(rel < 0.0 && rel > -tol, "s index {i}: {rel}");
@@ -84,4 +94,20 @@ fn thick_section_lift_lags_wagner_by_the_thickness_effect() {
     for i in 1..4 {
         assert!(r[i] / EXACT[i] > r[i - 1] / EXACT[i - 1]);
     }
+    let half_dt = wagner_ratios_at(0.12, 80, 0.01);
+    let coarse = wagner_ratios(0.12, 40);
+    let change = |other: &[f64]| {
+        r.iter()
+            .zip(other)
+            .map(|(a, b)| (b / a - 1.0).abs())
+            .fold(0.0, f64::max)
+    };
+    let (dt_change, panel_change) = (change(&half_dt), change(&coarse));
+    println!(
+        "NACA 0012: largest change {:.3} % halving Δt, {:.3} % at 40 panels",
+        100.0 * dt_change,
+        100.0 * panel_change
+    );
+    assert!(dt_change < 0.0085, "halving Δt: {dt_change}");
+    assert!(panel_change < 0.084, "40 panels: {panel_change}");
 }

@@ -3,8 +3,11 @@
 //!
 //! These tests drive the coupled fluid–structure `Simulation` through the Lua
 //! pilot. To keep them to seconds they run at Δt = 0.01 s, four times the
-//! seed's 2.5 ms: the square mission's track at Δt = 2.5 ms agrees with it to
-//! about 2 mm after 13 s.
+//! seed's 2.5 ms. The last test asserts what that costs over the square
+//! mission's first leg and turn; over the whole 12 s mission the two tracks were
+//! measured (once, a three-minute run, not asserted here) to agree to about 2 mm.
+//! The bounds and measured values are regression values from this code
+//! (docs/references.md).
 
 mod scripting_support;
 
@@ -46,15 +49,19 @@ fn column(name: &str) -> usize {
 /// reached. Right after each switch the error is the 1 m to the next leg; the
 /// turns (tail root up to ~55°, turning radius about one body length) must not
 /// overshoot beyond it. Measured: max 0.994 m, rms 0.369 m, reached at ~11 s.
+/// The square mission of the test below, for `duration` s at step `dt`.
+fn square(duration: f64, dt: f64) -> String {
+    format!(
+        "return {{ duration = {duration}, sample_time = 0.5, initial_speed = 1.14, dt = {dt},\n\
+         waypoints = {{ {{0, 0}}, {{4, 0}}, {{4, 4}}, {{0, 4}}, {{0, 2}} }},\n\
+         switching = require('path.switching').along_track{{ margin = 1.0 }},\n\
+         guidance = require('guidance.los').new{{ lookahead = 1.5 }} }}"
+    )
+}
+
 #[test]
 fn los_holds_a_square_path_within_the_stated_cross_track_error() {
-    let (report, _) = run(
-        "closed-square",
-        "return { duration = 12.0, sample_time = 0.5, initial_speed = 1.14, dt = 0.01,\n\
-         waypoints = { {0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 2} },\n\
-         switching = require('path.switching').along_track{ margin = 1.0 },\n\
-         guidance = require('guidance.los').new{ lookahead = 1.5 } }",
-    );
+    let (report, _) = run("closed-square", &square(12.0, 0.01));
     let s = &report.summary;
     assert!(s.simulation_error.is_none(), "{:?}", s.simulation_error);
     assert!(
@@ -107,4 +114,28 @@ fn a_burst_raises_the_speed() {
     let (t, speed) = (column("t"), column("speed"));
     let after: f64 = rows.iter().find(|r| r[t] >= 3.0).unwrap()[speed];
     assert!(after >= 0.96, "speed 1 s after the burst: {after} m/s");
+}
+
+/// The Δt = 0.01 s these tests use against the seed's 2.5 ms, over the square
+/// mission's first 3.5 s: the straight first leg, the waypoint switch at
+/// x = 3 m and the start of the turn (tail root up to ≈ 0.5 rad).
+#[test]
+fn the_coarse_step_follows_the_seeds_step_through_the_first_turn() {
+    let (_, coarse) = run("closed-dt-coarse", &square(3.5, 0.01));
+    let (_, fine) = run("closed-dt-fine", &square(3.5, 0.0025));
+    let (t, x, y, root) = (column("t"), column("x"), column("y"), column("tail_root"));
+    let mut worst = 0.0f64;
+    let mut compared = 0;
+    for c in &coarse {
+        if let Some(f) = fine.iter().find(|f| (f[t] - c[t]).abs() < 1e-9) {
+            worst = worst.max((c[x] - f[x]).hypot(c[y] - f[y]));
+            compared += 1;
+        }
+    }
+    let turned = coarse.iter().fold(0.0f64, |m, r| m.max(r[root].abs()));
+    println!("Δt 0.01 vs 0.0025 s over 3.5 s: largest track difference {worst:.3e} m over {compared} rows; tail root up to {turned:.3} rad");
+    assert!(compared > 300, "{compared} common rows");
+    assert!(turned > 0.2, "the first turn has begun ({turned} rad)");
+    // Measured 1.06e-4 m (tail root up to 1.05 rad); bound twice that.
+    assert!(worst < 2.2e-4, "track difference {worst} m");
 }

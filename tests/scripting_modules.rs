@@ -352,11 +352,15 @@ fn math_random_is_seeded_the_same_in_every_pilot() {
 /// `guidance.steering`; R₁ = 1 m per rad puts the ±60° turn at about one body
 /// length, as the seed's Case 3 turn on the spot). Integrated by explicit Euler
 /// at the solver's 2.5 ms. Returns (max |e| after the first 2 s, last waypoint reached).
-fn unicycle_run(tag: &str, mission: &str, duration: f64) -> (f64, bool) {
+/// Runs `mission` on the unicycle stand-in: the largest |cross-track error|
+/// after the first 2 s, whether the last waypoint was reached, and the distance
+/// from the start at each whole second.
+fn unicycle_run(tag: &str, mission: &str, duration: f64) -> (f64, bool, Vec<f64>) {
     let (_, mut pilot) = load_mission(tag, mission);
     let (v, tau, r1, dt) = (1.14, 0.3, 1.0, 0.0025);
     let (mut x, mut y, mut psi, mut delta, mut target) = (0.0f64, 0.0f64, 0.0f64, 0.0, 0.0);
     let mut max_e = 0.0f64;
+    let mut distance = Vec::new();
     let steps = (duration / dt) as usize;
     for k in 0..=steps {
         let t = k as f64 * dt;
@@ -371,12 +375,15 @@ fn unicycle_run(tag: &str, mission: &str, duration: f64) -> (f64, bool) {
         if t > 2.0 {
             max_e = max_e.max(pilot.cross_track_error().abs());
         }
+        if k % 400 == 0 {
+            distance.push(x.hypot(y));
+        }
         delta += dt * (target - delta) / tau;
         psi += dt * omega;
         x += dt * v * psi.cos();
         y += dt * v * psi.sin();
     }
-    (max_e, pilot.reached_final_waypoint())
+    (max_e, pilot.reached_final_waypoint(), distance)
 }
 
 const SQUARE: &str = "waypoints = { {0, 0}, {6, 0}, {6, 6}, {0, 6}, {0, 0} }";
@@ -389,7 +396,7 @@ const SQUARE: &str = "waypoints = { {0, 0}, {6, 0}, {6, 6}, {0, 6}, {0, 0} }";
 /// (|e| ≈ 20 m), so the bound is a real check.
 #[test]
 fn los_follows_a_square_on_a_unicycle_stand_in() {
-    let (max_e, done) = unicycle_run(
+    let (max_e, done, _) = unicycle_run(
         "mod-unicycle-los",
         &format!(
             "return {{ duration = 30, {SQUARE},\n\
@@ -404,7 +411,7 @@ fn los_follows_a_square_on_a_unicycle_stand_in() {
 
 #[test]
 fn pure_pursuit_follows_a_square_on_a_unicycle_stand_in() {
-    let (max_e, done) = unicycle_run(
+    let (max_e, done, _) = unicycle_run(
         "mod-unicycle-pp",
         &format!(
             "return {{ duration = 30, {SQUARE},\n\
@@ -419,7 +426,12 @@ fn pure_pursuit_follows_a_square_on_a_unicycle_stand_in() {
 
 #[test]
 fn a_flipped_turn_sign_diverges_on_the_unicycle_stand_in() {
-    let (max_e, _) = unicycle_run(
+    // Flipped, every correction turns the vehicle further off the path: it must
+    // leave the 6 m square for good, not merely overshoot. Measured: max |e| =
+    // 19.0 m, the distance from the start growing every second to 26.3 m at 26 s.
+    // Asserted: |e| beyond 5 m, the distance growing through the last 10 s and
+    // ending beyond 13 m (half the measured, 1.5 × the square's diagonal).
+    let (max_e, _, distance) = unicycle_run(
         "mod-unicycle-flipped",
         &format!(
             "return {{ duration = 30, {SQUARE},\n\
@@ -427,7 +439,14 @@ fn a_flipped_turn_sign_diverges_on_the_unicycle_stand_in() {
         ),
         26.0,
     );
+    println!("flipped turn sign: max |e| = {max_e:.2} m, distance from the start each second {distance:.1?}");
     assert!(max_e > 5.0, "max |e| = {max_e} m");
+    let late = &distance[distance.len() - 11..];
+    assert!(
+        late.windows(2).all(|w| w[1] > w[0]),
+        "distance not growing: {late:?}"
+    );
+    assert!(*late.last().unwrap() > 13.0, "{late:?}");
 }
 
 #[test]
