@@ -8,6 +8,17 @@ fn biofish() -> Command {
     Command::new(env!("CARGO_BIN_EXE_biofish"))
 }
 
+/// Runs `cmd`, which must succeed, and returns the CSV it wrote to `csv`.
+fn csv_of(cmd: &mut Command, csv: &std::path::Path) -> String {
+    let out = cmd.arg("--csv").arg(csv).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::read_to_string(csv).unwrap()
+}
+
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("biofish-cli-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -158,20 +169,13 @@ fn config_file_values_are_not_overwritten_by_options_left_unset() {
     std::fs::write(&config, r#"{"dt": 0.01, "initial_speed": 0.3}"#).unwrap();
     let csv = dir.join("t.csv");
     let run = |extra: &[&str]| {
-        let out = biofish()
-            .args(["maneuver", "turn", "--duration", "0.05", "--config"])
-            .arg(&config)
-            .args(extra)
-            .arg("--csv")
-            .arg(&csv)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        let text = csv_of(
+            biofish()
+                .args(["maneuver", "turn", "--duration", "0.05", "--config"])
+                .arg(&config)
+                .args(extra),
+            &csv,
         );
-        let text = std::fs::read_to_string(&csv).unwrap();
         let row: Vec<f64> = text
             .lines()
             .nth(2)
@@ -200,19 +204,12 @@ fn config_file_values_are_not_overwritten_by_options_left_unset() {
 
 /// (t, speed) rows of a `biofish maneuver cruise` run with `--drag drag`.
 fn cruise(dir: &std::path::Path, drag: &str, duration: f64) -> Vec<(f64, f64)> {
-    let csv = dir.join(format!("cruise-{drag}.csv"));
-    let out = biofish()
-        .args(["maneuver", "cruise", "--dt", "0.01", "--drag", drag])
-        .args(["--duration", &duration.to_string(), "--csv"])
-        .arg(&csv)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let text = csv_of(
+        biofish()
+            .args(["maneuver", "cruise", "--dt", "0.01", "--drag", drag])
+            .args(["--duration", &duration.to_string()]),
+        &dir.join(format!("cruise-{drag}.csv")),
     );
-    let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|c| *c == name).unwrap();

@@ -104,10 +104,13 @@ fn packaged_fmu_matches_this_source_and_swims_under_the_fmi_crate() {
         }
         assert!(last.iter().all(|x| x.is_finite()), "step {k}: {last:?}");
     }
-    // 2 s after a start at 1.14 m/s the centre of mass has moved on the order of
-    // metres; 0.5 m leaves room for the fluid's deceleration.
+    // From t = 0.05 to 2 s after a start at 1.14 m/s: inviscid (no drag model),
+    // the spine wave can only speed the vehicle up, so it covers at least 90 % of
+    // 1.14 m/s × 1.95 s = 2.0 m. Measured 2.8 m (through fmpy; a regression value
+    // from this code, docs/references.md); the upper bound is twice that.
     let travelled = (last[0] - first[0]).hypot(last[1] - first[1]);
-    assert!(travelled > 0.5, "travelled {travelled} m");
+    println!("travelled {travelled:.4} m");
+    assert!((2.0..5.6).contains(&travelled), "travelled {travelled} m");
     assert_eq!(inst.last_successful_time().unwrap(), n as f64 * h);
     inst.terminate().unwrap();
 }

@@ -130,17 +130,19 @@ mod tests {
             total.y.abs() < 1e-9 * total.x,
             "symmetric section: no side force {total}"
         );
-        // Flat-plate bound: ½ρ C_f k u² × (wetted length ≈ 2.03 c for 12 %), the
-        // tangential slip being u cos(slope) ≤ u on every panel.
+        // Flat-plate bound: ½ρ C_f k u² × (wetted length ≈ 2.03 c for 12 %). Here
+        // the slip is u cos β on a panel at slope β, so its drag is u² cos³β per
+        // unit length: the total falls short of the plate by the section's slopes
+        // (measured 0.958 of it); bound: twice that shortfall.
         let wetted: f64 = geom.lengths.iter().sum();
         let plate = 0.5 * 1000.0 * cf * u * u * wetted;
         assert!(
-            total.x < plate && total.x > 0.97 * plate,
+            total.x < plate && total.x > 0.916 * plate,
             "{} vs {plate}",
             total.x
         );
-        // The generalised surge force is the drag itself; the rigid-body rates do no
-        // work on the fluid's tangential slip but dissipate: load · q̇ < 0.
+        // The generalised surge force is the drag itself, and friction takes power
+        // from the body's motion: load · q̇ < 0.
         assert!((load[0] - total.x).abs() < 1e-12 * total.x);
         assert!(load.dot(&nalgebra::DVector::from_row_slice(&[-u, 0.0, 0.0])) < 0.0);
     }
@@ -205,7 +207,9 @@ mod tests {
         }
         let scale = load.amax();
         println!("friction load vs virtual work: max |ΔQ_j| = {worst:.2e} of {scale:.3e}");
-        assert!(scale > 1.0 && worst < 1e-6 * scale, "{worst} of {scale}");
+        // The central difference's round-off, ≈ 1e-16 / ε = 1e-10 relative
+        // (measured 1.0e-10), bounds the agreement.
+        assert!(scale > 1.0 && worst < 1e-9 * scale, "{worst} of {scale}");
     }
 
     #[test]

@@ -41,15 +41,23 @@ def test_ittc_drag_slows_a_coasting_vehicle_at_the_friction_line_rate(fmu_path):
     estimate = flat_plate_loss(t, ittc)
     print(f"FMU coasting {DURATION} s: friction took {lost:.4f} m/s, flat-plate estimate {estimate:.4f} m/s")
     # The slip over the section exceeds V (potential flow is faster over it), so
-    # the loss exceeds the flat-plate estimate; measured ratio RATIO_MEASURED.
-    assert 1.0 < lost / estimate < 2.0, (lost, estimate)
+    # the loss exceeds the flat-plate estimate: measured 0.158 against 0.138 m/s
+    # (ratio 1.15, as through the CLI); the bound admits twice that excess.
+    assert 1.0 < lost / estimate < 1.3, (lost, estimate)
 
 
 def test_the_friction_loss_scales_with_the_form_factor(fmu_path):
     _, paper = coast(fmu_path)
     _, k125 = coast(fmu_path, drag_model=2)
     _, k250 = coast(fmu_path, drag_model=2, drag_form_factor=2.5)
-    ratio = (paper[-1] - k250[-1]) / (paper[-1] - k125[-1])
-    # Friction is linear in k; the doubled drag also slows the vehicle more, which
-    # lowers V^2 a little, so the ratio is just under 2 (measured RATIO_K).
-    assert 1.9 < ratio < 2.0, ratio
+    lost1, lost2 = paper[-1] - k125[-1], paper[-1] - k250[-1]
+    # Friction is linear in k, but a faster-slowing vehicle feels less of it
+    # (drag ~ V^2): with dV/dt = -a k V^2, V = V0/(1 + x), x = a k V0 t, the loss is
+    # V0 x/(1 + x); doubling k doubles x, so lost2/lost1 = 2(1 + x)/(1 + 2x) with
+    # x = lost1/(V0 - lost1). Measured 1.772 against 1.757 from that law (C_f
+    # rises as Re falls, a little more loss); asserted within 2 %, twice that.
+    v0 = 1.14
+    x = lost1 / (v0 - lost1)
+    expected = 2.0 * (1.0 + x) / (1.0 + 2.0 * x)
+    print(f"form factor 2.5 against 1.25: loss ratio {lost2 / lost1:.4f}, V^2 law {expected:.4f}")
+    assert abs(lost2 / lost1 / expected - 1.0) < 0.02, (lost2 / lost1, expected)

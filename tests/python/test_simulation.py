@@ -60,10 +60,13 @@ def test_spine_wave_for_five_seconds_gives_finite_outputs_and_motion(fmu_path):
     assert r["time"][-1] == pytest.approx(5.0)
     for name in outputs:
         assert np.all(np.isfinite(r[name])), name
-    # The vehicle moves: it starts at 1.14 m/s, so over 5 s it covers metres;
-    # 0.5 m leaves room for any deceleration by the real fluid loads.
+    # The vehicle swims: it starts at 1.14 m/s and, inviscid (no drag model), the
+    # spine wave can only speed it up, so over 5 s it covers at least 90 % of
+    # 1.14 m/s x 5 s = 5.1 m. Measured 9.20 m (a regression value from this code,
+    # docs/references.md); the upper bound is twice that.
     travelled = math.hypot(r["x"][-1] - r["x"][0], r["y"][-1] - r["y"][0])
-    assert travelled > 0.5, travelled
+    print(f"travelled {travelled:.4f} m in 5 s")
+    assert 5.1 < travelled < 18.4, travelled
     # The spine follows the wave: the six 0.2 rad joints add up, with their phase
     # lags, to a tail-root swing of 0.2·|Σ e^{-0.6ik}| ≈ 0.66 rad amplitude; the
     # servo lag and the fluid reduce it, but not below a quarter.

@@ -167,6 +167,7 @@ static int run(const char *guid, const char *resources, double t_end) {
              * gets next, and compare after the first's next step */
             size_t size = 0;
             fmi2FMUstate copy = NULL;
+            CHECK(p_get_state(c, &state)); /* the current state, updated in place */
             CHECK(p_state_size(c, state, &size));
             fmi2Byte *bytes = malloc(size);
             CHECK(p_serialize(c, state, bytes, size));
