@@ -17,12 +17,16 @@ HERE = pathlib.Path(__file__).parent
 HEADERS = pathlib.Path(fmpy.__file__).parent / "c-code"
 
 
+# The Debian package of each tool the tests run (`.ci/run` installs them).
+PACKAGES = {"gcc": "gcc", "nm": "binutils", "valgrind": "valgrind"}
+
+
 def require(tool):
-    """The tool's path; a missing tool fails the test (`.ci/run` installs gcc,
-    binutils and valgrind), so nothing the test command runs is silently skipped."""
+    """The tool's path; a missing tool fails the test rather than skipping it, so
+    nothing the test command runs is silently left out."""
     path = shutil.which(tool)
     if path is None:
-        pytest.fail(f"{tool} is not installed: `.ci/run` installs it (apt-get install {tool})")
+        pytest.fail(f"{tool} is not installed: `.ci/run` installs it (apt-get install {PACKAGES[tool]})")
     return path
 
 
