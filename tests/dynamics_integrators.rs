@@ -157,12 +157,13 @@ fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>,
 fn implicit_midpoint_is_stable_on_the_stiff_tail_where_rk4_diverges() {
     // RK4's stability limit |λΔt| ≲ 2.8 is far below the tail's ≈ 1 kHz modes at
     // Δt = 2.5 ms: the joint angles must blow up (not merely fail to solve).
-    let rk4 = tail_in_water(Integrator::Rk4, 0.0025, 0.5);
-    println!("RK4 on the stiff tail: {rk4:?}");
-    assert!(
-        matches!(rk4, Err(TailFailure::Diverged { .. })),
-        "RK4 should diverge at the seed's step: {rk4:?}"
-    );
+    match tail_in_water(Integrator::Rk4, 0.0025, 0.5) {
+        Err(TailFailure::Diverged { t, amax }) => {
+            println!("RK4 on the stiff tail: max |q| = {amax:.3e} at t = {t} s")
+        }
+        Err(TailFailure::Solver(e)) => panic!("RK4 stopped without diverging: {e}"),
+        Ok(q) => panic!("RK4 stayed bounded at the seed's step: {q}"),
+    }
     let q = tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025, 1.0).unwrap();
     // The tail follows its root: bounded joint angles of the order of the 30° command.
     let v = Vehicle::default();
