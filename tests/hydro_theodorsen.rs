@@ -4,8 +4,8 @@
 //! "Harmonic plunge", "Harmonic pitch about any pivot").
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::{pitch_lift, plunge_lift};
-use biofish::hydro::{AirfoilCase, AirfoilMotion, AirfoilSample};
+use biofish::validation::theory::{pitch_lift, plunge_lift};
+use biofish::validation::{AirfoilCase, AirfoilMotion, AirfoilSample, RigidFoil};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -28,12 +28,15 @@ pub fn plunge(
     let period = PI / k;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
-        section: NacaSection::new(thickness).unwrap(),
-        panels,
-        dt: period / steps_per_cycle,
-        duration: cycles * period,
         plunge_amplitude: 0.5 * h_star,
-        reduced_frequency: k,
+        foil: RigidFoil {
+            section: NacaSection::new(thickness).unwrap(),
+            panels,
+            dt: period / steps_per_cycle,
+            duration: cycles * period,
+            reduced_frequency: k,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();
@@ -43,7 +46,7 @@ pub fn plunge(
 /// The complex lift per complex h* = i h*, fitted over the last cycle.
 fn lift_response(case: &AirfoilCase, run: &[AirfoilSample], h_star: f64) -> Complex<f64> {
     let w = case.omega();
-    let t0 = case.duration - 2.0 * PI / w;
+    let t0 = case.foil.duration - 2.0 * PI / w;
     let last: Vec<_> = run.iter().filter(|r| r.t > t0 + 1e-9).collect();
     let n = last.len() as f64;
     let a = 2.0 / n * last.iter().map(|r| r.cl * (w * r.t).cos()).sum::<f64>();
@@ -106,13 +109,16 @@ fn pitch_response(k: f64, pivot: f64) -> (f64, f64) {
     let amp = 1f64.to_radians();
     let case = AirfoilCase {
         motion: AirfoilMotion::Pitch,
-        section: NacaSection::new(0.04).unwrap(),
-        panels: 120,
-        dt: period / 160.0,
-        duration: 4.0 * period,
-        pitch_amplitude: amp,
-        pivot,
-        reduced_frequency: k,
+        foil: RigidFoil {
+            section: NacaSection::new(0.04).unwrap(),
+            panels: 120,
+            dt: period / 160.0,
+            duration: 4.0 * period,
+            pitch_amplitude: amp,
+            pivot,
+            reduced_frequency: k,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();

@@ -3,8 +3,8 @@
 //! plunging at k = 2.15, y = −0.018 c sin ωt, converged in panels and time step.
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::plunge_lift;
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::theory::plunge_lift;
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use nalgebra::{Complex, Matrix3, Vector3};
 use std::f64::consts::PI;
 
@@ -46,17 +46,20 @@ fn third_cycle(panels: usize, steps: f64) -> (Complex<f64>, Complex<f64>, f64) {
     let period = PI / K;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
-        section: NacaSection::new(0.15).unwrap(),
-        panels,
-        dt: period / steps,
-        duration: 3.0 * period,
         plunge_amplitude: -0.018,
-        reduced_frequency: K,
+        foil: RigidFoil {
+            section: NacaSection::new(0.15).unwrap(),
+            panels,
+            dt: period / steps,
+            duration: 3.0 * period,
+            reduced_frequency: K,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();
     let third: Vec<_> = run.iter().filter(|r| r.t > 2.0 * period + 1e-9).collect();
-    let ours = |f: &dyn Fn(&biofish::hydro::AirfoilSample) -> f64| {
+    let ours = |f: &dyn Fn(&biofish::validation::AirfoilSample) -> f64| {
         harmonic(
             &third
                 .iter()

@@ -3,18 +3,21 @@
 //! documented thickness effect, converged in Δt and panel count.
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::wagner_jones;
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::theory::wagner_jones;
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 
 /// Cl(s)/Cl(∞) at s = 2Ut/c for s = 1, 2, 4, 10, with Cl(∞) from the steady
 /// solve, at time step `dt` (c/U).
 fn wagner_ratios_at(thickness: f64, panels: usize, dt: f64) -> Vec<f64> {
     let base = AirfoilCase {
-        section: NacaSection::new(thickness).unwrap(),
         alpha: 2f64.to_radians(),
-        panels,
-        dt,
-        duration: 5.0,
+        foil: RigidFoil {
+            section: NacaSection::new(thickness).unwrap(),
+            panels,
+            dt,
+            duration: 5.0,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let steady = AirfoilCase {
