@@ -14,7 +14,8 @@ use crate::geometry::{N_ACTUATED, N_BASE};
 use crate::hydro::integrate_loads;
 
 /// Everything a user reads after a step. Pose `x`, `y` is the vehicle's centre
-/// of mass in the inertial frame; `theta` is the body pitch.
+/// of mass in the inertial frame; `theta` is the heading (the seed's body pitch).
+/// The names users see are the output schema's (`crate::outputs`, docs/outputs.md).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     pub t: f64,
@@ -24,7 +25,7 @@ pub struct Outputs {
     /// Velocity of the centre of mass in body axes (u forward, v to port), m/s.
     pub u: f64,
     pub v: f64,
-    /// Body pitch rate, rad/s.
+    /// Yaw rate dθ/dt (the heading's rate), rad/s.
     pub omega: f64,
     /// Speed of the centre of mass, m/s.
     pub speed: f64,
