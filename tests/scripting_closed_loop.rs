@@ -121,7 +121,7 @@ fn a_burst_raises_the_speed() {
 fn the_coarse_step_follows_the_seeds_step_through_the_first_turn() {
     let (_, coarse) = run("closed-dt-coarse", &square(3.5, 0.01));
     let (_, fine) = run("closed-dt-fine", &square(3.5, 0.0025));
-    let (t, x, y, root) = (column("t"), column("x"), column("y"), column("tail_root"));
+    let (t, x, y, root) = (column("t"), column("x"), column("y"), column("tail_root_angle"));
     let mut worst = 0.0f64;
     let mut compared = 0;
     for c in &coarse {
