@@ -15,4 +15,7 @@ pub enum GeometryError {
          the bend must stay below the point where the skin folds or touches"
     )]
     SelfIntersection { detail: String },
+    /// A section coordinate file that cannot be used, at `file` or `file:line`.
+    #[error("section file {location}: {detail}")]
+    SectionFile { location: String, detail: String },
 }

@@ -1,5 +1,5 @@
 //! Vehicle geometry: the camber-line link chain, NACA thickness, the spline
-//! skin and its panelling.
+//! skin and its panelling, and sections read from coordinate files.
 
 mod chain;
 mod error;
@@ -7,6 +7,7 @@ mod intersect;
 mod naca;
 mod panels;
 mod rigid;
+mod section_file;
 mod skin;
 mod spline;
 
@@ -15,4 +16,5 @@ pub use error::GeometryError;
 pub use naca::NacaSection;
 pub use panels::BodyGeometry;
 pub use rigid::{RigidShape, MIN_RIGID_PANELS};
+pub use section_file::{CoordinateSection, MAX_TE_GAP, MIN_SECTION_POINTS};
 pub use skin::{build_skin, SkinBuilder, SkinParams, JOINT_FD_STEP, MAX_PANELS, MIN_PANELS};

@@ -1,5 +1,6 @@
 //! Rigid panelled bodies for validation and the `airfoil` command: a NACA 00TT
-//! foil with cosine spacing, a circle and an ellipse.
+//! foil with cosine spacing, a section from a coordinate file, a circle and an
+//! ellipse.
 //!
 //! Each shape is stored once in its own local frame and placed by the rigid
 //! coordinates `Q = [x_pivot, y_pivot, α]`: a local point ξ sits at
@@ -18,7 +19,7 @@ use std::f64::consts::PI;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::{BodyGeometry, GeometryError, NacaSection};
+use super::{BodyGeometry, CoordinateSection, GeometryError, NacaSection};
 
 /// Smallest panel count a rigid shape accepts.
 pub const MIN_RIGID_PANELS: usize = 8;
@@ -44,22 +45,7 @@ impl RigidShape {
         n_panels: usize,
         pivot_fraction: f64,
     ) -> Result<Self, GeometryError> {
-        positive("chord", chord)?;
-        check_panels(n_panels)?;
-        if n_panels % 2 != 0 {
-            return Err(GeometryError::InvalidParameter {
-                name: "panels",
-                value: n_panels.to_string(),
-                limit: "a foil needs an even panel count (half on each side)".into(),
-            });
-        }
-        if !pivot_fraction.is_finite() || pivot_fraction.abs() > 100.0 {
-            return Err(GeometryError::InvalidParameter {
-                name: "pivot",
-                value: pivot_fraction.to_string(),
-                limit: "must be finite, within ±100 chords of the leading edge".into(),
-            });
-        }
+        check_foil(chord, n_panels, pivot_fraction)?;
         let m = n_panels / 2;
         let station = |i: usize| {
             let x = 0.5 * (1.0 - (PI * i as f64 / m as f64).cos());
@@ -79,6 +65,24 @@ impl RigidShape {
         nodes[n_panels] = nodes[0];
         Ok(Self {
             local_nodes: nodes,
+            pivot: Vector2::new(pivot_fraction * chord, 0.0),
+        })
+    }
+
+    /// A section read from coordinates (see [`CoordinateSection`]), scaled to
+    /// chord `chord` with its leading edge at the local origin and the chord
+    /// along +x, re-panelled with `n_panels` (even, at least
+    /// [`MIN_RIGID_PANELS`]) cosine-spaced panels, half on each side. The pivot
+    /// lies on the chord at `pivot_fraction · chord` from the leading edge.
+    pub fn section(
+        section: &CoordinateSection,
+        chord: f64,
+        n_panels: usize,
+        pivot_fraction: f64,
+    ) -> Result<Self, GeometryError> {
+        check_foil(chord, n_panels, pivot_fraction)?;
+        Ok(Self {
+            local_nodes: section.nodes(chord, n_panels)?,
             pivot: Vector2::new(pivot_fraction * chord, 0.0),
         })
     }
@@ -163,6 +167,27 @@ fn positive(name: &'static str, value: f64) -> Result<(), GeometryError> {
             limit: "must be finite and > 0".into(),
         })
     }
+}
+
+/// The chord, an even panel count and the pivot of a foil.
+fn check_foil(chord: f64, n_panels: usize, pivot_fraction: f64) -> Result<(), GeometryError> {
+    positive("chord", chord)?;
+    check_panels(n_panels)?;
+    if n_panels % 2 != 0 {
+        return Err(GeometryError::InvalidParameter {
+            name: "panels",
+            value: n_panels.to_string(),
+            limit: "a foil needs an even panel count (half on each side)".into(),
+        });
+    }
+    if !pivot_fraction.is_finite() || pivot_fraction.abs() > 100.0 {
+        return Err(GeometryError::InvalidParameter {
+            name: "pivot",
+            value: pivot_fraction.to_string(),
+            limit: "must be finite, within ±100 chords of the leading edge".into(),
+        });
+    }
+    Ok(())
 }
 
 fn check_panels(n_panels: usize) -> Result<(), GeometryError> {

@@ -1,7 +1,8 @@
-//! A rigid symmetric NACA section in canonical motions: the validation cases of
-//! the panel method (steady incidence, Wagner's impulsive start, Theodorsen's
-//! and Garrick's harmonic plunge, harmonic pitch) and the `biofish airfoil`
-//! command share this driver.
+//! A rigid section (symmetric NACA, or read from a coordinate file) in
+//! canonical motions: the validation cases of the panel method (steady
+//! incidence, Wagner's impulsive start, Theodorsen's and Garrick's harmonic
+//! plunge, harmonic pitch, a pitch ramp) and the `biofish airfoil` command
+//! share this driver.
 //!
 //! The foil flies at speed U towards −x through still fluid, its leading edge
 //! on the left, so in its own frame the stream runs along +x. It starts
@@ -10,8 +11,13 @@
 //!
 //! ```text
 //! x_pivot = −U t,   y_pivot = H sin ωt (plunge, positive up),
-//! α = α₀ + P sin ωt (nose-up incidence, pitch), α_geo = −α,   ω = 2kU/c.
+//! α = α₀ + P sin ωt (nose-up incidence, pitch), α_geo = −α,   ω = 2kU/c,
+//! α = α₀ + P (3τ² − 2τ³), τ = min(t/T_r, 1) (ramp).
 //! ```
+//!
+//! The ramp is the smooth cubic of Teng's U2DIIF case as ubem2d reproduces it
+//! (`validation/u2diif_ramp/ramp.py` of mjfairch/ubem2d_python): incidence and
+//! pitch rate are continuous, the pitch acceleration jumps at both ends.
 //!
 //! Coefficients are on ½ρU²c: `cl` = F_y, `ct` = −F_x (thrust, along the
 //! motion), `cm` about the quarter chord, nose-up positive (on ½ρU²c²), and
@@ -21,7 +27,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{integrate_loads, Flow, FlowParams, FlowSolver, HydroError};
-use crate::geometry::{BodyGeometry, NacaSection, RigidShape};
+use crate::geometry::{BodyGeometry, CoordinateSection, NacaSection, RigidShape};
 
 /// The prescribed motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -35,6 +41,9 @@ pub enum AirfoilMotion {
     Plunge,
     /// Harmonic pitch of amplitude P about the pivot at reduced frequency k.
     Pitch,
+    /// A smooth ramp in pitch about the pivot, from α₀ to α₀ + P over the
+    /// ramp time T_r.
+    Ramp,
 }
 
 /// One case of a rigid foil in a canonical motion. SI units, angles in radians.
@@ -42,6 +51,9 @@ pub enum AirfoilMotion {
 pub struct AirfoilCase {
     pub motion: AirfoilMotion,
     pub section: NacaSection,
+    /// A section from a coordinate file; when set it replaces `section`.
+    #[serde(default)]
+    pub coordinates: Option<CoordinateSection>,
     /// Chord c, m.
     pub chord: f64,
     /// Flight speed U, m/s.
@@ -56,8 +68,11 @@ pub struct AirfoilCase {
     pub alpha: f64,
     /// Plunge amplitude H of the pivot, m (positive up).
     pub plunge_amplitude: f64,
-    /// Pitch amplitude P, rad (nose-up).
+    /// Pitch amplitude P, rad (nose-up); the rise of the ramp.
     pub pitch_amplitude: f64,
+    /// Duration T_r of the ramp, s.
+    #[serde(default = "default_ramp_time")]
+    pub ramp_time: f64,
     /// Pivot as a fraction of chord from the leading edge.
     pub pivot: f64,
     /// Reduced frequency k = ωc / 2U.
@@ -82,11 +97,16 @@ pub struct AirfoilSample {
     pub alpha: f64,
 }
 
+fn default_ramp_time() -> f64 {
+    1.5
+}
+
 impl Default for AirfoilCase {
     fn default() -> Self {
         Self {
             motion: AirfoilMotion::Impulsive,
             section: NacaSection::naca0012(),
+            coordinates: None,
             chord: 1.0,
             speed: 1.0,
             panels: 80,
@@ -95,6 +115,7 @@ impl Default for AirfoilCase {
             alpha: 0.0,
             plunge_amplitude: 0.0,
             pitch_amplitude: 0.0,
+            ramp_time: default_ramp_time(),
             pivot: 0.25,
             reduced_frequency: 0.5,
             flow: FlowParams::default(),
@@ -140,6 +161,15 @@ impl AirfoilCase {
                 "must be finite and > 0 for plunge and pitch",
             ));
         }
+        if self.motion == AirfoilMotion::Ramp
+            && !(self.ramp_time.is_finite() && self.ramp_time > 0.0)
+        {
+            return Err(HydroError::invalid(
+                "ramp_time",
+                self.ramp_time,
+                "must be finite and > 0 for a ramp",
+            ));
+        }
         if self.duration / self.dt > 1e6 {
             return Err(HydroError::invalid(
                 "duration",
@@ -166,6 +196,17 @@ impl AirfoilCase {
                 let p = self.pitch_amplitude;
                 (a, va, aa) = (self.alpha + p * s, p * w * c, -p * w * w * s);
             }
+            AirfoilMotion::Ramp => {
+                let (p, tr) = (self.pitch_amplitude, self.ramp_time);
+                if t < tr {
+                    let tau = t / tr;
+                    a += p * tau * tau * (3.0 - 2.0 * tau);
+                    va = p * 6.0 * tau * (1.0 - tau) / tr;
+                    aa = p * 6.0 * (1.0 - 2.0 * tau) / (tr * tr);
+                } else {
+                    a += p;
+                }
+            }
             AirfoilMotion::Steady | AirfoilMotion::Impulsive => {}
         }
         (
@@ -175,13 +216,21 @@ impl AirfoilCase {
         )
     }
 
+    /// The panelled section: `coordinates` if given, else the NACA `section`.
+    pub fn shape(&self) -> Result<RigidShape, crate::geometry::GeometryError> {
+        match &self.coordinates {
+            Some(c) => RigidShape::section(c, self.chord, self.panels, self.pivot),
+            None => RigidShape::naca(self.section, self.chord, self.panels, self.pivot),
+        }
+    }
+
     /// Runs the case; `progress(step, steps)` is called after each step.
     pub fn run(
         &self,
         mut progress: impl FnMut(usize, usize),
     ) -> Result<Vec<AirfoilSample>, crate::Error> {
         self.validate()?;
-        let shape = RigidShape::naca(self.section, self.chord, self.panels, self.pivot)?;
+        let shape = self.shape()?;
         let mut solver = FlowSolver::new();
         let q_inf = 0.5 * self.flow.density * self.speed * self.speed * self.chord;
         let sample = |t: f64,

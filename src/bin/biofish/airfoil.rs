@@ -1,12 +1,12 @@
-//! `biofish airfoil`: a rigid symmetric NACA section in canonical motions,
-//! written as CSV.
+//! `biofish airfoil`: a rigid section (symmetric NACA, or from a coordinate
+//! file) in canonical motions, written as CSV.
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use biofish::geometry::NacaSection;
+use biofish::geometry::{CoordinateSection, NacaSection};
 use biofish::hydro::{AirfoilCase, AirfoilMotion, FlowParams};
 use clap::ValueEnum;
 
@@ -20,6 +20,8 @@ pub enum Motion {
     Plunge,
     /// Harmonic pitch α = A + P sin(ωt) about --pivot, P = --pitch-amplitude-deg.
     Pitch,
+    /// Pitch ramp about --pivot from A to A + P over --ramp-time, α = A + P(3τ² − 2τ³).
+    Ramp,
 }
 
 const COLUMNS: &str = "\
@@ -47,7 +49,7 @@ pub struct Args {
     /// Plunge amplitude H of the pivot, metres (plunge).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     amplitude: f64,
-    /// Pitch amplitude P, degrees (pitch).
+    /// Pitch amplitude P, degrees (pitch; the rise of a ramp).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pitch_amplitude_deg: f64,
     /// Pivot of the pitch (and the point the plunge moves) as a fraction of chord from the LE.
@@ -59,6 +61,15 @@ pub struct Args {
     /// Symmetric NACA 4-digit section 00TT.
     #[arg(long, default_value = "0012")]
     naca: String,
+    /// Section coordinate file instead of --naca: Selig (name line, then x y from
+    /// the TE over the upper surface to the LE and back; the reverse order too),
+    /// Lednicer, or a first line `n le` (U2DIIF). Normalised to --chord, re-panelled
+    /// with --panels; a trailing-edge gap of up to 0.5 % chord is closed.
+    #[arg(long, value_name = "FILE", conflicts_with = "naca")]
+    section: Option<PathBuf>,
+    /// Duration of the ramp, s [default: 1.5 c/U].
+    #[arg(long, allow_negative_numbers = true)]
+    ramp_time: Option<f64>,
     /// Flight speed U, m/s.
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     speed: f64,
@@ -91,12 +102,19 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         Motion::Impulsive => AirfoilMotion::Impulsive,
         Motion::Plunge => AirfoilMotion::Plunge,
         Motion::Pitch => AirfoilMotion::Pitch,
+        Motion::Ramp => AirfoilMotion::Ramp,
     };
     let section = NacaSection::from_designation(&args.naca)?;
+    let coordinates = args
+        .section
+        .as_deref()
+        .map(CoordinateSection::from_file)
+        .transpose()?;
     check_options(&args, motion)?;
     let mut case = AirfoilCase {
         motion,
         section,
+        coordinates,
         chord: args.chord,
         speed: args.speed,
         panels: args.panels,
@@ -105,6 +123,7 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         alpha: args.alpha_deg.to_radians(),
         plunge_amplitude: args.amplitude,
         pitch_amplitude: args.pitch_amplitude_deg.to_radians(),
+        ramp_time: args.ramp_time.unwrap_or(1.5 * args.chord / args.speed),
         pivot: args.pivot,
         reduced_frequency: args.reduced_frequency,
         flow: FlowParams {
@@ -211,7 +230,11 @@ fn check_options(args: &Args, motion: AirfoilMotion) -> Result<(), String> {
             biofish::geometry::MAX_PANELS
         ));
     }
-    for (name, v) in [("--dt", args.dt), ("--duration", args.duration)] {
+    for (name, v) in [
+        ("--dt", args.dt),
+        ("--duration", args.duration),
+        ("--ramp-time", args.ramp_time),
+    ] {
         if let Some(v) = v {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("{name} = {v}: must be finite and > 0"));

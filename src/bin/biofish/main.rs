@@ -22,7 +22,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// A rigid NACA section in canonical motions (steady, impulsive, plunge, pitch).
+    /// A rigid section (NACA or a coordinate file) in canonical motions (steady, impulsive, plunge, pitch, ramp).
     Airfoil(airfoil::Args),
     /// Multibody validation cases.
     #[command(subcommand)]
