@@ -3,7 +3,7 @@
 //! NACA 0015 and the loads of the pitching von Mises section.
 //!
 //! A study, not a quick check (a few minutes in release): run with
-//! `cargo test --release --test validation_convergence -- --ignored --nocapture`.
+//! `cargo test --release --test validation_convergence -- --ignored --nocapture --test-threads 1`.
 //! It prints the tables of docs/validation.md and asserts that the finest two
 //! resolutions agree, so the converged side is ours.
 
