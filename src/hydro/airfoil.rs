@@ -15,9 +15,10 @@
 //! α = α₀ + P (3τ² − 2τ³), τ = min(t/T_r, 1) (ramp).
 //! ```
 //!
-//! The ramp is the smooth cubic of Teng's U2DIIF case as ubem2d reproduces it
-//! (`validation/u2diif_ramp/ramp.py` of mjfairch/ubem2d_python): incidence and
-//! pitch rate are continuous, the pitch acceleration jumps at both ends.
+//! The ramp is the smooth cubic ubem2d uses to reproduce Teng's U2DIIF ramp
+//! (`validation/u2diif_ramp/ramp.py` of mjfairch/ubem2d_python; the thesis's
+//! own ramp shape is not known here): incidence and pitch rate are
+//! continuous, the pitch acceleration jumps at both ends.
 //!
 //! Coefficients are on ½ρU²c: `cl` = F_y, `ct` = −F_x (thrust, along the
 //! motion), `cm` about the quarter chord, nose-up positive (on ½ρU²c²), and

@@ -82,7 +82,7 @@ pub struct Args {
     /// Time step, s [default: 0.02 c/U, and at most a 64th of the period].
     #[arg(long, allow_negative_numbers = true)]
     dt: Option<f64>,
-    /// Simulated time, s [default: 10 c/U for impulsive, 4 periods for plunge and pitch].
+    /// Simulated time, s [default: 10 c/U for impulsive and ramp, 4 periods for plunge and pitch].
     #[arg(long, allow_negative_numbers = true)]
     duration: Option<f64>,
     /// Core radius of the wake vortices as a fraction of chord.
