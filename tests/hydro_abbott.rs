@@ -5,7 +5,7 @@
 mod reference_data;
 
 use biofish::geometry::{CoordinateSection, NacaSection};
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use nalgebra::Vector2;
 use reference_data::*;
 use std::f64::consts::PI;
@@ -13,8 +13,11 @@ use std::f64::consts::PI;
 fn steady_cl(coordinates: Option<CoordinateSection>, alpha: f64) -> f64 {
     AirfoilCase {
         motion: AirfoilMotion::Steady,
-        coordinates,
-        panels: 160,
+        foil: RigidFoil {
+            coordinates,
+            panels: 160,
+            ..RigidFoil::default()
+        },
         alpha,
         ..AirfoilCase::default()
     }

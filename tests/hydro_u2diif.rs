@@ -4,8 +4,8 @@
 mod reference_data;
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::theory::plunge_lift;
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::theory::plunge_lift;
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use reference_data::*;
 use std::f64::consts::PI;
 
@@ -20,12 +20,15 @@ fn plunging_naca0015_matches_u2diif() {
     let period = PI / k;
     let case = AirfoilCase {
         motion: AirfoilMotion::Plunge,
-        section: NacaSection::new(0.15).unwrap(),
-        panels: 120,
-        dt: period / 64.0,
-        duration: 3.0 * period,
         plunge_amplitude: -0.018,
-        reduced_frequency: k,
+        foil: RigidFoil {
+            section: NacaSection::new(0.15).unwrap(),
+            panels: 120,
+            dt: period / 64.0,
+            duration: 3.0 * period,
+            reduced_frequency: k,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     };
     let run = case.run(|_, _| {}).unwrap();

@@ -4,8 +4,8 @@
 
 mod reference_data;
 
-use biofish::hydro::theory::{pitch_lift, theodorsen};
-use biofish::hydro::{AirfoilCase, AirfoilMotion};
+use biofish::validation::theory::{pitch_lift, theodorsen};
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use nalgebra::Complex;
 use reference_data::*;
 use std::f64::consts::PI;
@@ -29,13 +29,16 @@ fn pitching_von_mises_against_u2diif_and_theodorsen() {
     let period = PI / K;
     let run = AirfoilCase {
         motion: AirfoilMotion::Pitch,
-        coordinates: Some(von_mises()),
-        panels: 120,
-        dt: period / 64.0,
-        duration: 3.0 * period,
-        pitch_amplitude: AMPLITUDE,
-        pivot: 0.0,
-        reduced_frequency: K,
+        foil: RigidFoil {
+            coordinates: Some(von_mises()),
+            panels: 120,
+            dt: period / 64.0,
+            duration: 3.0 * period,
+            pitch_amplitude: AMPLITUDE,
+            pivot: 0.0,
+            reduced_frequency: K,
+            ..RigidFoil::default()
+        },
         ..AirfoilCase::default()
     }
     .run(|_, _| {})

@@ -4,24 +4,27 @@
 
 mod reference_data;
 
-use biofish::hydro::{AirfoilCase, AirfoilMotion, AirfoilSample};
+use biofish::validation::{AirfoilCase, AirfoilMotion, AirfoilSample, RigidFoil};
 use reference_data::*;
 
 fn case(motion: AirfoilMotion) -> AirfoilCase {
     AirfoilCase {
         motion,
-        coordinates: Some(von_mises()),
-        panels: 160,
-        dt: 0.02,
-        duration: 6.1,
+        foil: RigidFoil {
+            coordinates: Some(von_mises()),
+            panels: 160,
+            dt: 0.02,
+            duration: 6.1,
+            pitch_amplitude: 0.1,
+            pivot: 0.5,
+            ..RigidFoil::default()
+        },
         alpha: if motion == AirfoilMotion::Steady {
             0.1
         } else {
             0.0
         },
-        pitch_amplitude: 0.1,
         ramp_time: 1.5,
-        pivot: 0.5,
         ..AirfoilCase::default()
     }
 }

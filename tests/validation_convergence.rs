@@ -10,7 +10,8 @@
 mod reference_data;
 
 use biofish::geometry::NacaSection;
-use biofish::hydro::{AirfoilCase, AirfoilMotion, FlowParams};
+use biofish::hydro::FlowParams;
+use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
 use reference_data::*;
 use std::f64::consts::PI;
 
@@ -37,16 +38,19 @@ fn plunging_naca0015_mean_thrust_converges() {
     let thrust = |panels: usize, per_period: f64, core: f64, cycles: f64| {
         let run = AirfoilCase {
             motion: AirfoilMotion::Plunge,
-            section: NacaSection::new(0.15).unwrap(),
-            panels,
-            dt: period / per_period,
-            duration: cycles * period,
-            plunge_amplitude: -0.018,
-            reduced_frequency: k,
-            flow: FlowParams {
-                core_radius: core,
-                ..FlowParams::default()
+            foil: RigidFoil {
+                section: NacaSection::new(0.15).unwrap(),
+                panels,
+                dt: period / per_period,
+                duration: cycles * period,
+                reduced_frequency: k,
+                flow: FlowParams {
+                    core_radius: core,
+                    ..FlowParams::default()
+                },
+                ..RigidFoil::default()
             },
+            plunge_amplitude: -0.018,
             ..AirfoilCase::default()
         }
         .run(|_, _| {})
@@ -97,13 +101,16 @@ fn pitching_von_mises_loads_converge() {
     let loads = |panels: usize, per_period: f64| {
         let run = AirfoilCase {
             motion: AirfoilMotion::Pitch,
-            coordinates: Some(von_mises()),
-            panels,
-            dt: period / per_period,
-            duration: 3.0 * period,
-            pitch_amplitude: 0.01,
-            pivot: 0.0,
-            reduced_frequency: k,
+            foil: RigidFoil {
+                coordinates: Some(von_mises()),
+                panels,
+                dt: period / per_period,
+                duration: 3.0 * period,
+                pitch_amplitude: 0.01,
+                pivot: 0.0,
+                reduced_frequency: k,
+                ..RigidFoil::default()
+            },
             ..AirfoilCase::default()
         }
         .run(|_, _| {})

@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use biofish::geometry::CoordinateSection;
-use biofish::hydro::AirfoilSample;
+use biofish::validation::AirfoilSample;
 use nalgebra::{Complex, Matrix3, Vector3};
 use std::f64::consts::PI;
 use std::path::PathBuf;
