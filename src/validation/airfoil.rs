@@ -1,14 +1,21 @@
-//! A rigid symmetric NACA section in canonical motions: the validation cases of
-//! the panel method (steady incidence, Wagner's impulsive start, Theodorsen's
-//! and Garrick's harmonic plunge, harmonic pitch) and the `biofish airfoil`
-//! command share this driver.
+//! A rigid section (symmetric NACA, or read from a coordinate file) in
+//! canonical motions: the validation cases of the panel method (steady
+//! incidence, Wagner's impulsive start, Theodorsen's and Garrick's harmonic
+//! plunge, harmonic pitch, a pitch ramp) and the `biofish airfoil` command
+//! share this driver.
 //!
 //! The foil and its frame are those of [`RigidFoil`]; the motion is
 //!
 //! ```text
 //! x_pivot = −U t,   y_pivot = H sin ωt (plunge, positive up),
-//! α = α₀ + P sin ωt (nose-up incidence, pitch), α_geo = −α,   ω = 2kU/c.
+//! α = α₀ + P sin ωt (nose-up incidence, pitch), α_geo = −α,   ω = 2kU/c,
+//! α = α₀ + P (3τ² − 2τ³), τ = min(t/T_r, 1) (ramp).
 //! ```
+//!
+//! The ramp is the smooth cubic ubem2d uses to reproduce Teng's U2DIIF ramp
+//! (`validation/u2diif_ramp/ramp.py` of mjfairch/ubem2d_python; the thesis's
+//! own ramp shape is not known here): incidence and pitch rate are
+//! continuous, the pitch acceleration jumps at both ends.
 //!
 //! Coefficients are on ½ρU²c: `cl` = F_y, `ct` = −F_x (thrust, along the
 //! motion), `cm` about the quarter chord, nose-up positive (on ½ρU²c²), and
@@ -33,6 +40,9 @@ pub enum AirfoilMotion {
     Plunge,
     /// Harmonic pitch of amplitude P about the pivot at reduced frequency k.
     Pitch,
+    /// A smooth ramp in pitch about the pivot, from α₀ to α₀ + P over the
+    /// ramp time T_r.
+    Ramp,
 }
 
 /// One case of a rigid foil in a canonical motion. SI units, angles in radians.
@@ -40,12 +50,20 @@ pub enum AirfoilMotion {
 pub struct AirfoilCase {
     pub motion: AirfoilMotion,
     /// The foil, the flow and the time step; its pitch amplitude is the
-    /// motion's P (used by [`AirfoilMotion::Pitch`]).
+    /// motion's P (used by [`AirfoilMotion::Pitch`], the rise of
+    /// [`AirfoilMotion::Ramp`]).
     pub foil: RigidFoil,
     /// Mean nose-up incidence α₀, rad.
     pub alpha: f64,
     /// Plunge amplitude H of the pivot, m (positive up).
     pub plunge_amplitude: f64,
+    /// Duration T_r of the ramp, s.
+    #[serde(default = "default_ramp_time")]
+    pub ramp_time: f64,
+}
+
+fn default_ramp_time() -> f64 {
+    1.5
 }
 
 /// One output row.
@@ -73,6 +91,7 @@ impl Default for AirfoilCase {
             foil: RigidFoil::default(),
             alpha: 0.0,
             plunge_amplitude: 0.0,
+            ramp_time: default_ramp_time(),
         }
     }
 }
@@ -107,6 +126,17 @@ impl AirfoilCase {
                         )
                     })
             })
+            .or_else(|| {
+                (self.motion == AirfoilMotion::Ramp
+                    && !(self.ramp_time.is_finite() && self.ramp_time > 0.0))
+                    .then(|| {
+                        Invalid::new(
+                            "ramp_time",
+                            self.ramp_time,
+                            "must be finite and > 0 for a ramp",
+                        )
+                    })
+            })
             .or_else(|| foil.check_steps());
         match invalid {
             Some(Invalid { name, value, limit }) => Err(HydroError::invalid(name, value, limit)),
@@ -129,6 +159,17 @@ impl AirfoilCase {
             AirfoilMotion::Pitch => {
                 let (p, vp, ap) = self.foil.pitch(t);
                 (a, va, aa) = (self.alpha + p, vp, ap);
+            }
+            AirfoilMotion::Ramp => {
+                let (p, tr) = (self.foil.pitch_amplitude, self.ramp_time);
+                if t < tr {
+                    let tau = t / tr;
+                    a += p * tau * tau * (3.0 - 2.0 * tau);
+                    va = p * 6.0 * tau * (1.0 - tau) / tr;
+                    aa = p * 6.0 * (1.0 - 2.0 * tau) / (tr * tr);
+                } else {
+                    a += p;
+                }
             }
             AirfoilMotion::Steady | AirfoilMotion::Impulsive => {}
         }
