@@ -22,7 +22,8 @@ fn torques_from_prescribed_motion_match_the_analytic_pendulum() {
     }
     // Same physics two ways; only round-off separates them.
     assert!(worst < 1e-9, "{worst}");
-    // REFERENCES.md values at t = 0 and 0.7 s (given to 6 decimals).
+    // The closed form on this chosen motion at t = 0 and 0.7 s, to 6 decimals
+    // (docs/references.md, "Double compound pendulum"; not published values).
     assert!((rows[0][3] + 0.257686).abs() < 1e-6 && (rows[0][4] - 0.950738).abs() < 1e-6);
     let r = rows[280];
     assert!((r[0] - 0.7).abs() < 1e-12);
@@ -60,9 +61,16 @@ fn forward_dynamics_from_those_torques_reproduces_the_motion_at_the_integrators_
             integ.name()
         );
     }
-    // At the seed's Δt = 0.0025 s the default scheme follows to well under 1e-3 rad.
+    // At the seed's Δt = 0.0025 s the default scheme follows the prescribed
+    // angles to 1.47e-5 rad over the 3 s (measured; a regression value from this
+    // code, docs/references.md): asserted within twice that.
     let rows = replay_torques(&p, Integrator::default(), 0.0025, 3.0).unwrap();
-    let last = rows.last().unwrap();
-    let (q, _, _) = prescribed_motion(3.0);
-    assert!((last[1] - q.x).abs() < 1e-3 && (last[2] - q.y).abs() < 1e-3);
+    let worst = rows
+        .iter()
+        .map(|r| {
+            let (q, _, _) = prescribed_motion(r[0]);
+            (r[1] - q.x).abs().max((r[2] - q.y).abs())
+        })
+        .fold(0.0, f64::max);
+    assert!(worst < 3e-5, "{worst}");
 }

@@ -60,6 +60,7 @@ pub fn plunging_foil(steps: usize) -> AirfoilCase {
         },
         alpha: 0.0,
         plunge_amplitude: 0.1,
+        ..AirfoilCase::default()
     }
 }
 

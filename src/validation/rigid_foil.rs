@@ -17,18 +17,21 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::geometry::{BodyGeometry, GeometryError, NacaSection, RigidShape};
+use crate::geometry::{BodyGeometry, CoordinateSection, GeometryError, NacaSection, RigidShape};
 use crate::hydro::{Flow, FlowParams, FlowSolution, FlowSolver, HydroError};
 
 /// Most steps a case may take.
 const MAX_STEPS: f64 = 1e6;
 
-/// A rigid NACA section in a flow, and how long and how finely it is
-/// simulated. SI units, angles in radians.
+/// A rigid section (NACA, or from a coordinate file) in a flow, and how long
+/// and how finely it is simulated. SI units, angles in radians.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RigidFoil {
     pub section: NacaSection,
+    /// A section from a coordinate file; when set it replaces `section`.
+    #[serde(default)]
+    pub coordinates: Option<CoordinateSection>,
     /// Chord c, m.
     pub chord: f64,
     /// Flight speed U, m/s.
@@ -55,6 +58,7 @@ impl Default for RigidFoil {
     fn default() -> Self {
         Self {
             section: NacaSection::naca0012(),
+            coordinates: None,
             chord: 1.0,
             speed: 1.0,
             panels: 80,
@@ -89,6 +93,14 @@ impl RigidFoil {
     /// Angular frequency ω = 2kU/c.
     pub fn omega(&self) -> f64 {
         2.0 * self.reduced_frequency * self.speed / self.chord
+    }
+
+    /// The panelled section: `coordinates` if given, else the NACA `section`.
+    pub fn shape(&self) -> Result<RigidShape, GeometryError> {
+        match &self.coordinates {
+            Some(c) => RigidShape::section(c, self.chord, self.panels, self.pivot),
+            None => RigidShape::naca(self.section, self.chord, self.panels, self.pivot),
+        }
     }
 
     /// Dynamic pressure times chord, ½ρU²c: the scale of the coefficients.
@@ -166,7 +178,7 @@ pub struct FoilRun {
 impl FoilRun {
     /// The foil at rest in fluid at rest. `foil` must be checked.
     pub fn new(foil: &RigidFoil) -> Result<Self, crate::Error> {
-        let shape = RigidShape::naca(foil.section, foil.chord, foil.panels, foil.pivot)?;
+        let shape = foil.shape()?;
         // The foil is rigid: its influence matrices are kept from its own frame.
         let solver = FlowSolver::for_rigid_body(&shape.geometry(&[0.0; 3])?)?;
         Ok(Self {
