@@ -13,9 +13,11 @@
 //! - [`coupling`]: the fluid–structure time loop and the [`coupling::Simulation`] facade;
 //! - [`control`]: maneuvers, guidance laws and networks;
 //! - [`scripting`]: the embedded Lua;
-//! - [`io`]: results files, plots and configuration.
+//! - [`io`]: results files, plots and configuration;
+//! - [`check`]: the one invalid-parameter error and its checks.
 
 pub mod body;
+pub mod check;
 pub mod control;
 pub mod coupling;
 pub mod dynamics;

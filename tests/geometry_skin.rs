@@ -1,7 +1,7 @@
 //! The deforming NACA 0012 skin over the link chain is the analytic section when straight, stays watertight, smooth and area-preserving when bent, is mirror- and rigid-motion-equivariant, and its Jacobian is the derivative of the node positions.
 
 use biofish::geometry::{
-    build_skin, BodyGeometry, GeometryError, LinkChain, NacaSection, SkinParams, MIN_PANELS,
+    build_skin, BodyGeometry, GeometryError, LinkChain, NacaSection, SkinParams, MIN_SKIN_PANELS,
 };
 use nalgebra::Vector2;
 use std::f64::consts::PI;
@@ -448,7 +448,7 @@ fn coiled_chain_touching_itself_is_a_self_intersection_error() {
 fn bad_inputs_give_errors_naming_the_parameter() {
     let chain = chain();
     let q = straight(&chain);
-    for panels in [0, MIN_PANELS - 2, 41, 100_001] {
+    for panels in [0, MIN_SKIN_PANELS - 2, 41, 100_001] {
         let e = build_skin(&chain, &q, &params(panels)).unwrap_err();
         let text = e.to_string();
         assert!(text.contains("panels") && text.contains("even"), "{text}");

@@ -31,7 +31,7 @@ fn bad_time_steps_and_velocities_name_the_parameter() {
     let m = message(s.solve(&flow, &g, &[-1.0, 0.0], 0.01));
     assert!(m.contains("`qdot`") && m.contains("(3)"), "{m}");
     let m = message(s.solve(&flow, &g, &[-1.0, f64::NAN, 0.0], 0.01));
-    assert!(m.contains("`qdot`") && m.contains("finite"), "{m}");
+    assert!(m.contains("`qdot[1]`") && m.contains("finite"), "{m}");
 }
 
 #[test]

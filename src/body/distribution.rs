@@ -26,6 +26,7 @@ use nalgebra::Vector2;
 
 use super::link::{BaseBody, Link};
 use super::BodyError;
+use crate::check::{self, InvalidParameter};
 use crate::geometry::{LinkChain, NacaSection};
 
 /// Share of the vehicle mass carried by the links (the rest is the base body).
@@ -61,17 +62,9 @@ pub fn scaled_distribution(
     com_fraction: f64,
 ) -> Result<(BaseBody, Vec<Link>), BodyError> {
     for (name, v) in [("mass", mass), ("inertia", inertia)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(BodyError::field(name, v, "must be finite and > 0"));
-        }
+        check::positive(name, v)?;
     }
-    if !(com_fraction.is_finite() && com_fraction > 0.0 && com_fraction < 1.0) {
-        return Err(BodyError::field(
-            "com_fraction",
-            com_fraction,
-            "must lie in (0, 1)",
-        ));
-    }
+    check::between("com_fraction", com_fraction, 0.0, 1.0)?;
     let chord = chain.total_length();
     let section = NacaSection::naca0012();
     let s = chain.joint_arc_lengths();
@@ -104,7 +97,7 @@ pub fn scaled_distribution(
     let cx = com_fraction * chord;
     let xb = (mass * cx - first) / base_mass;
     if !(0.0..=chord).contains(&xb) {
-        return Err(BodyError::field(
+        return Err(InvalidParameter::new(
             "com_fraction",
             com_fraction,
             &format!(
@@ -112,11 +105,12 @@ pub fn scaled_distribution(
                  would need its centre of mass at {xb:.4} m, outside the hull",
                 first / link_mass / chord
             ),
-        ));
+        )
+        .into());
     }
     let ib = inertia + mass * cx * cx - base_mass * xb * xb - second;
     if ib <= 0.0 {
-        return Err(BodyError::field(
+        return Err(InvalidParameter::new(
             "inertia",
             inertia,
             &format!(
@@ -124,7 +118,8 @@ pub fn scaled_distribution(
                  already give about the centre of mass",
                 inertia - ib
             ),
-        ));
+        )
+        .into());
     }
     let base = BaseBody {
         mass: base_mass,

@@ -4,6 +4,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::BodyError;
+use crate::check;
 
 /// One link of the camber-line chain (vertebra or tail segment).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -32,36 +33,22 @@ pub struct BaseBody {
     pub inertia: f64,
 }
 
-pub(crate) fn positive(field: String, value: f64) -> Result<(), BodyError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(BodyError::field(field, value, "must be finite and > 0"))
-    }
-}
-
-pub(crate) fn finite(field: String, value: f64) -> Result<(), BodyError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(BodyError::field(field, value, "must be finite"))
-    }
-}
-
 impl Link {
     pub(crate) fn validate(&self, i: usize) -> Result<(), BodyError> {
-        positive(format!("links[{i}].length"), self.length)?;
-        positive(format!("links[{i}].mass"), self.mass)?;
-        positive(format!("links[{i}].inertia"), self.inertia)?;
-        finite(format!("links[{i}].com"), self.com)
+        check::positive(format!("links[{i}].length"), self.length)?;
+        check::positive(format!("links[{i}].mass"), self.mass)?;
+        check::positive(format!("links[{i}].inertia"), self.inertia)?;
+        check::finite(format!("links[{i}].com"), self.com)?;
+        Ok(())
     }
 }
 
 impl BaseBody {
     pub(crate) fn validate(&self) -> Result<(), BodyError> {
-        positive("base.mass".into(), self.mass)?;
-        positive("base.inertia".into(), self.inertia)?;
-        finite("base.com[0]".into(), self.com.x)?;
-        finite("base.com[1]".into(), self.com.y)
+        check::positive("base.mass", self.mass)?;
+        check::positive("base.inertia", self.inertia)?;
+        check::finite("base.com[0]", self.com.x)?;
+        check::finite("base.com[1]", self.com.y)?;
+        Ok(())
     }
 }

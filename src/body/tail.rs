@@ -30,6 +30,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use super::{BodyError, Vehicle};
+use crate::check;
 use crate::dynamics::{mass_matrix, Workspace};
 
 /// Natural frequencies (Hz, ascending) and modal damping ratios of the tail in water.
@@ -96,9 +97,7 @@ pub fn tail_modes_in_water(
     span: f64,
 ) -> Result<TailModes, BodyError> {
     for (name, v) in [("fluid_density", fluid_density), ("span", span)] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(BodyError::field(name, v, "must be finite and >= 0"));
-        }
+        check::non_negative(name, v)?;
     }
     let model = vehicle.model();
     let q = vec![0.0; vehicle.n_coords()];

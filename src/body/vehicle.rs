@@ -7,8 +7,9 @@ use nalgebra::{DVector, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::distribution::scaled_distribution;
-use super::link::{positive, BaseBody, Link};
+use super::link::{BaseBody, Link};
 use super::BodyError;
+use crate::check::{self, InvalidParameter};
 use crate::dynamics::{self, Joint, JointKind, PlanarModel, RigidBody, Workspace};
 use crate::geometry::{LinkChain, N_ACTUATED, N_BASE};
 
@@ -103,9 +104,9 @@ impl Vehicle {
         tail_stiffness: f64,
         tail_damping: f64,
     ) -> Result<Vehicle, BodyError> {
-        positive("chord".into(), chord)?;
+        check::positive("chord", chord)?;
         let chain = LinkChain::uniform(chord, 0.6, N_ACTUATED, 10)
-            .map_err(|e| BodyError::field("chord", chord, &e.to_string()))?;
+            .map_err(|e| InvalidParameter::new("chord", chord, e.to_string()))?;
         let (base, links) = scaled_distribution(&chain, mass, inertia, com_fraction)?;
         let n_tail = chain.n_links() - N_ACTUATED;
         Vehicle::from_spec(VehicleSpec {
@@ -120,11 +121,12 @@ impl Vehicle {
     pub fn from_spec(spec: VehicleSpec) -> Result<Vehicle, BodyError> {
         spec.base.validate()?;
         if spec.links.len() <= N_ACTUATED {
-            return Err(BodyError::InvalidField {
-                field: "links".into(),
-                value: format!("{} links", spec.links.len()),
-                limit: format!("need more than {N_ACTUATED} (the actuated spine) "),
-            });
+            return Err(InvalidParameter::new(
+                "links",
+                format_args!("{} links", spec.links.len()),
+                format!("need more than {N_ACTUATED} (the actuated spine)"),
+            )
+            .into());
         }
         for (i, l) in spec.links.iter().enumerate() {
             l.validate(i)?;
@@ -135,28 +137,19 @@ impl Vehicle {
             ("tail_damping", &spec.tail_damping),
         ] {
             if v.len() != n_tail {
-                return Err(BodyError::InvalidField {
-                    field: name.into(),
-                    value: format!("{} values", v.len()),
-                    limit: format!("need one per tail joint ({n_tail})"),
-                });
+                return Err(InvalidParameter::new(
+                    name,
+                    format_args!("{} values", v.len()),
+                    format!("need one per tail joint ({n_tail})"),
+                )
+                .into());
             }
             for (i, &x) in v.iter().enumerate() {
-                if !(x.is_finite() && x >= 0.0) {
-                    return Err(BodyError::field(
-                        format!("{name}[{i}]"),
-                        x,
-                        "must be finite and >= 0",
-                    ));
-                }
+                check::non_negative(format!("{name}[{i}]"), x)?;
             }
         }
         let chain = LinkChain::from_lengths(spec.links.iter().map(|l| l.length).collect())
-            .map_err(|e| BodyError::InvalidField {
-                field: "links.length".into(),
-                value: String::new(),
-                limit: e.to_string(),
-            })?;
+            .map_err(|e| InvalidParameter::new("links.length", "", e.to_string()))?;
         Ok(Vehicle {
             chain,
             base: spec.base,

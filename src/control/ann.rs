@@ -45,8 +45,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::error::invalid;
 use super::ControlError;
+use crate::check::{self, InvalidParameter};
 
 /// The tag in the `format` field of a weights file.
 pub const MLP_FORMAT: &str = "biofish-mlp-1";
@@ -118,44 +118,47 @@ impl Mlp {
     /// number is finite with max > min for every scaled row.
     pub fn validate(&self) -> Result<(), ControlError> {
         if self.format != MLP_FORMAT {
-            return Err(invalid("format", &self.format, "must be \"biofish-mlp-1\""));
+            return Err(
+                InvalidParameter::new("format", &self.format, "must be \"biofish-mlp-1\"").into(),
+            );
         }
         check_range("input", &self.input_min, &self.input_max)?;
         check_range("output", &self.output_min, &self.output_max)?;
         if self.layers.is_empty() {
-            return Err(invalid("layers", "[]", "at least one layer"));
+            return Err(InvalidParameter::new("layers", "[]", "at least one layer").into());
         }
         let mut width = self.n_inputs();
         for (l, layer) in self.layers.iter().enumerate() {
             let name = |what: &str| format!("layers[{}].{what}", l + 1);
             if layer.weights.is_empty() || layer.weights.len() != layer.biases.len() {
-                return Err(invalid(
+                return Err(InvalidParameter::new(
                     name("biases"),
                     format!("{} values", layer.biases.len()),
                     &format!("must match the {} weight rows (> 0)", layer.weights.len()),
-                ));
+                )
+                .into());
             }
             for (r, row) in layer.weights.iter().enumerate() {
                 if row.len() != width {
-                    return Err(invalid(
+                    return Err(InvalidParameter::new(
                         format!("layers[{}].weights[{}]", l + 1, r + 1),
                         format!("{} values", row.len()),
                         &format!("must have {width}, the width of the layer before"),
-                    ));
+                    )
+                    .into());
                 }
             }
             let all = layer.weights.iter().flatten().chain(&layer.biases);
-            if let Some(v) = all.copied().find(|v| !v.is_finite()) {
-                return Err(invalid(name("weights"), v, "every value must be finite"));
-            }
+            check::all_finite(name("weights"), all)?;
             width = layer.weights.len();
         }
         if width != self.n_outputs() {
-            return Err(invalid(
+            return Err(InvalidParameter::new(
                 "output_min",
                 format!("{} values", self.n_outputs()),
                 &format!("must match the last layer's {width} neurons"),
-            ));
+            )
+            .into());
         }
         Ok(())
     }
@@ -163,15 +166,14 @@ impl Mlp {
     /// Evaluates the network on one input vector (see the module docs).
     pub fn eval(&self, x: &[f64]) -> Result<Vec<f64>, ControlError> {
         if x.len() != self.n_inputs() {
-            return Err(invalid(
+            return Err(InvalidParameter::new(
                 "inputs",
                 format!("{} values", x.len()),
                 &format!("the network takes {}", self.n_inputs()),
-            ));
+            )
+            .into());
         }
-        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
-            return Err(invalid("inputs", v, "must be finite"));
-        }
+        check::all_finite("inputs", x)?;
         let mut a: Vec<f64> = x
             .iter()
             .zip(self.input_min.iter().zip(&self.input_max))
@@ -200,19 +202,21 @@ impl Mlp {
 
 fn check_range(which: &str, min: &[f64], max: &[f64]) -> Result<(), ControlError> {
     if min.is_empty() || min.len() != max.len() {
-        return Err(invalid(
+        return Err(InvalidParameter::new(
             format!("{which}_max"),
             format!("{} values", max.len()),
             &format!("must match {which}_min's {} values (> 0)", min.len()),
-        ));
+        )
+        .into());
     }
     for (i, (lo, hi)) in min.iter().zip(max).enumerate() {
         if !(lo.is_finite() && hi.is_finite() && hi > lo) {
-            return Err(invalid(
+            return Err(InvalidParameter::new(
                 format!("{which}_max[{}]", i + 1),
                 hi,
                 &format!("must be finite and > {which}_min[{}] = {lo}", i + 1),
-            ));
+            )
+            .into());
         }
     }
     Ok(())

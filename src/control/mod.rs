@@ -13,5 +13,8 @@ pub use circle::fit_circle;
 pub use error::ControlError;
 pub use path::{PathTracker, Projection, Segment, Switching};
 pub use ramp::{fifth_order_ramp, QuinticSegment};
-pub use schedule::{AngleProfile, SpineSchedule, FAST_START_LIMIT_DEG, NAVIGATION_LIMIT_DEG};
+pub use schedule::{
+    AngleProfile, SpineSchedule, FAST_START_LIMIT, FAST_START_LIMIT_DEG, NAVIGATION_LIMIT,
+    NAVIGATION_LIMIT_DEG,
+};
 pub use spine::{SpineShape, SpineState};

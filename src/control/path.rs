@@ -23,8 +23,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::invalid;
 use super::ControlError;
+use crate::check::{self, InvalidParameter};
 
 /// When the vehicle is taken to have reached the waypoint it is heading for.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -46,18 +46,10 @@ impl Default for Switching {
 impl Switching {
     fn validate(&self) -> Result<(), ControlError> {
         match *self {
-            Switching::CircleOfAcceptance { radius } if !(radius.is_finite() && radius > 0.0) => {
-                Err(invalid(
-                    "switching.radius",
-                    radius,
-                    "must be finite and > 0",
-                ))
-            }
-            Switching::AlongTrack { margin } if !(margin.is_finite() && margin >= 0.0) => Err(
-                invalid("switching.margin", margin, "must be finite and >= 0"),
-            ),
-            _ => Ok(()),
-        }
+            Switching::CircleOfAcceptance { radius } => check::positive("switching.radius", radius),
+            Switching::AlongTrack { margin } => check::non_negative("switching.margin", margin),
+        }?;
+        Ok(())
     }
 }
 
@@ -118,28 +110,29 @@ impl PathTracker {
     /// At least two waypoints, all finite, consecutive ones distinct.
     pub fn new(waypoints: Vec<[f64; 2]>, switching: Switching) -> Result<Self, ControlError> {
         if waypoints.len() < 2 {
-            return Err(invalid(
+            return Err(InvalidParameter::new(
                 "waypoints",
                 format!("{} point(s)", waypoints.len()),
                 "a path needs at least 2 waypoints",
-            ));
+            )
+            .into());
         }
         for (i, w) in waypoints.iter().enumerate() {
-            if !(w[0].is_finite() && w[1].is_finite()) {
-                return Err(invalid(
-                    format!("waypoints[{}]", i + 1),
-                    format!("{{{}, {}}}", w[0], w[1]),
-                    "must be finite",
-                ));
-            }
+            check::ensure(
+                w[0].is_finite() && w[1].is_finite(),
+                format!("waypoints[{}]", i + 1),
+                format_args!("{{{}, {}}}", w[0], w[1]),
+                "must be finite",
+            )?;
         }
         for (i, pair) in waypoints.windows(2).enumerate() {
             if (pair[1][0] - pair[0][0]).hypot(pair[1][1] - pair[0][1]) < 1e-9 {
-                return Err(invalid(
+                return Err(InvalidParameter::new(
                     format!("waypoints[{}]", i + 2),
                     format!("{{{}, {}}}", pair[1][0], pair[1][1]),
                     "must differ from the waypoint before it",
-                ));
+                )
+                .into());
             }
         }
         switching.validate()?;

@@ -20,12 +20,19 @@ use serde::{Deserialize, Serialize};
 use super::ramp::QuinticSegment;
 use super::spine::{SpineShape, SpineState};
 use crate::body::BodyError;
+use crate::check;
 use crate::geometry::LinkChain;
 
-/// Navigation limit of the tail-root (and head) angle, degrees.
+/// Navigation limit of the tail-root (and head) angle, degrees: the seed's ±60°.
+/// The one definition of this limit: the Lua commands, the spine drive, the
+/// FMU's joint-angle inputs and the CLI all use it (or [`NAVIGATION_LIMIT`]).
 pub const NAVIGATION_LIMIT_DEG: f64 = 60.0;
+/// [`NAVIGATION_LIMIT_DEG`] in radians (π/3).
+pub const NAVIGATION_LIMIT: f64 = NAVIGATION_LIMIT_DEG.to_radians();
 /// Fast-start limit of θmax, degrees.
 pub const FAST_START_LIMIT_DEG: f64 = 80.0;
+/// [`FAST_START_LIMIT_DEG`] in radians.
+pub const FAST_START_LIMIT: f64 = FAST_START_LIMIT_DEG.to_radians();
 
 /// An angle in time: `initial` until the first segment, then piecewise quintics.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -88,9 +95,7 @@ fn check_limit(
     limit_deg: f64,
     maneuver: &'static str,
 ) -> Result<(), BodyError> {
-    if !angle.is_finite() {
-        return Err(BodyError::field(name.to_string(), angle, "must be finite"));
-    }
+    check::finite(name, angle)?;
     if angle.abs() > limit_deg.to_radians() * (1.0 + 1e-12) {
         return Err(BodyError::JointLimit {
             name: name.into(),
@@ -103,23 +108,13 @@ fn check_limit(
 }
 
 fn check_duration(name: &str, value: f64) -> Result<(), BodyError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(BodyError::field(
-            name.to_string(),
-            value,
-            "must be finite and > 0",
-        ))
-    }
+    check::positive(name, value)?;
+    Ok(())
 }
 
 fn check_time(t: f64) -> Result<(), BodyError> {
-    if t.is_finite() {
-        Ok(())
-    } else {
-        Err(BodyError::field("t", t, "must be finite"))
-    }
+    check::finite("t", t)?;
+    Ok(())
 }
 
 impl SpineSchedule {

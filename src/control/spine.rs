@@ -21,6 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ramp::fifth_order_ramp;
 use crate::body::BodyError;
+use crate::check::{self, InvalidParameter};
 use crate::geometry::{LinkChain, N_ACTUATED};
 
 /// Where along the camber line the spine bends (Eq. 1's s1, s2) and where each
@@ -50,26 +51,26 @@ impl SpineShape {
     pub fn new(chain: &LinkChain, s1: f64, s2: f64) -> Result<Self, BodyError> {
         let link_s = Self::midpoints(chain)?;
         let last = link_s[N_ACTUATED - 1];
-        if !(s1.is_finite() && s1 >= 0.0) {
-            return Err(BodyError::field("s1", s1, "must be finite and >= 0"));
-        }
+        check::non_negative("s1", s1)?;
         if !(s2.is_finite() && s2 > s1 && s2 <= last + 1e-12) {
-            return Err(BodyError::field(
+            return Err(InvalidParameter::new(
                 "s2",
                 s2,
                 &format!("must lie in (s1 = {s1}, {last}] (the midpoint of link 6)"),
-            ));
+            )
+            .into());
         }
         Ok(Self { s1, s2, link_s })
     }
 
     fn midpoints(chain: &LinkChain) -> Result<[f64; N_ACTUATED], BodyError> {
         if chain.n_links() < N_ACTUATED {
-            return Err(BodyError::InvalidField {
-                field: "chain".into(),
-                value: format!("{} links", chain.n_links()),
-                limit: format!("needs at least {N_ACTUATED}"),
-            });
+            return Err(InvalidParameter::new(
+                "chain",
+                format_args!("{} links", chain.n_links()),
+                format!("needs at least {N_ACTUATED}"),
+            )
+            .into());
         }
         let s = chain.joint_arc_lengths();
         Ok(std::array::from_fn(|i| 0.5 * (s[i] + s[i + 1])))

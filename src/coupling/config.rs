@@ -3,7 +3,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::CouplingError;
+use crate::check::{self, InvalidParameter};
 use crate::dynamics::Integrator;
+use crate::geometry::MIN_SKIN_PANELS;
 
 /// Smallest and largest internal time step, s.
 pub const MIN_DT: f64 = 1e-5;
@@ -120,9 +122,7 @@ impl SimConfig {
             ("servo_frequency", self.servo_frequency),
         ];
         for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(invalid(name, value, "must be finite and > 0"));
-            }
+            check::positive(name, value)?;
         }
         let non_negative = [
             ("fluid_density", self.fluid_density),
@@ -131,18 +131,14 @@ impl SimConfig {
             ("initial_speed", self.initial_speed),
         ];
         for (name, value) in non_negative {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(invalid(name, value, "must be finite and >= 0"));
-            }
+            check::non_negative(name, value)?;
         }
         for (name, value) in [
             ("initial_heading", self.initial_heading),
             ("initial_x", self.initial_x),
             ("initial_y", self.initial_y),
         ] {
-            if !value.is_finite() {
-                return Err(invalid(name, value, "must be finite"));
-            }
+            check::finite(name, value)?;
         }
         // Bounds that keep a run meaningful: at least 20 steps per convective time
         // of the default vehicle, at most 1e5 steps per simulated second.
@@ -167,43 +163,26 @@ impl SimConfig {
                 "must lie in (0, 1)",
             ));
         }
-        if self.panels < 16 {
-            return Err(CouplingError::InvalidParameter {
-                name: "panels",
-                value: self.panels.to_string(),
-                limit: "must be at least 16".into(),
-            });
-        }
+        check::ensure(
+            self.panels >= MIN_SKIN_PANELS,
+            "panels",
+            self.panels,
+            format!("must be at least {MIN_SKIN_PANELS}"),
+        )?;
         if let DragModel::Ittc57 {
             form_factor,
             kinematic_viscosity,
         } = self.drag
         {
-            if !(form_factor.is_finite() && form_factor >= 1.0) {
-                return Err(invalid(
-                    "drag.form_factor",
-                    form_factor,
-                    "must be finite and >= 1",
-                ));
-            }
-            if !(kinematic_viscosity.is_finite() && kinematic_viscosity > 0.0) {
-                return Err(invalid(
-                    "drag.kinematic_viscosity",
-                    kinematic_viscosity,
-                    "must be finite and > 0",
-                ));
-            }
+            check::at_least("drag.form_factor", form_factor, 1.0)?;
+            check::positive("drag.kinematic_viscosity", kinematic_viscosity)?;
         }
         Ok(())
     }
 }
 
 fn invalid(name: &'static str, value: f64, limit: &str) -> CouplingError {
-    CouplingError::InvalidParameter {
-        name,
-        value: value.to_string(),
-        limit: limit.into(),
-    }
+    InvalidParameter::new(name, value, limit).into()
 }
 
 #[cfg(test)]

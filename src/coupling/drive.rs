@@ -12,7 +12,10 @@
 use serde::{Deserialize, Serialize};
 
 use super::{CouplingError, SpineCommand};
-use crate::control::{fifth_order_ramp, QuinticSegment, SpineSchedule, SpineState};
+use crate::control::{
+    fifth_order_ramp, QuinticSegment, SpineSchedule, SpineState, NAVIGATION_LIMIT,
+    NAVIGATION_LIMIT_DEG,
+};
 use crate::geometry::{LinkChain, N_ACTUATED};
 
 /// Continuous undulation of the tail root, ramped in over one period.
@@ -143,9 +146,9 @@ impl SpineDrive {
                 amplitude,
                 frequency,
             } => {
-                if !amplitude.is_finite() || amplitude.abs() > 60f64.to_radians() {
+                if !amplitude.is_finite() || amplitude.abs() > NAVIGATION_LIMIT {
                     return Err(bad(format!(
-                        "undulation amplitude {amplitude} rad exceeds ±60°"
+                        "undulation amplitude {amplitude} rad exceeds ±{NAVIGATION_LIMIT_DEG}°"
                     )));
                 }
                 if !(frequency.is_finite() && frequency > 0.0) {

@@ -57,8 +57,10 @@
 use nalgebra::{Complex, Vector2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::fmt::Display;
 
-use super::{CouplingError, CouplingScheme};
+use super::{CouplingError, CouplingScheme, SolverError};
+use crate::check::{self, InvalidParameter};
 use crate::geometry::{NacaSection, RigidShape};
 use crate::hydro::theory::theodorsen;
 use crate::hydro::{Flow, FlowParams, FlowSolution, FlowSolver};
@@ -210,18 +212,14 @@ impl FreePlungeCase {
             ("reduced_frequency", self.reduced_frequency),
             ("mass", self.mass),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(invalid(name, v, "must be finite and > 0").into());
-            }
+            check::positive(name, v).map_err(CouplingError::from)?;
         }
         for (name, v) in [
             ("pitch_amplitude", self.pitch_amplitude),
             ("pivot", self.pivot),
             ("initial_velocity", self.initial_velocity),
         ] {
-            if !v.is_finite() {
-                return Err(invalid(name, v, "must be finite").into());
-            }
+            check::finite(name, v).map_err(CouplingError::from)?;
         }
         if self.pitch_amplitude.abs() > 0.5 {
             return Err(invalid(
@@ -380,20 +378,12 @@ impl FreePlunge {
     }
 }
 
-fn invalid(name: &'static str, value: impl ToString, limit: impl Into<String>) -> CouplingError {
-    CouplingError::InvalidParameter {
-        name,
-        value: value.to_string(),
-        limit: limit.into(),
-    }
+fn invalid(name: &'static str, value: impl Display, limit: impl Into<String>) -> CouplingError {
+    InvalidParameter::new(name, value, limit).into()
 }
 
-fn solver_error(t: f64, source: crate::Error) -> crate::Error {
-    CouplingError::Solver {
-        t,
-        source: Box::new(source),
-    }
-    .into()
+fn solver_error(t: f64, source: SolverError) -> crate::Error {
+    CouplingError::Solver { t, source }.into()
 }
 
 #[cfg(test)]

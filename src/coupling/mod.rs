@@ -12,6 +12,6 @@ mod simulation;
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig};
 pub use drag::ittc57;
-pub use error::CouplingError;
+pub use error::{CouplingError, SolverError};
 pub use free_plunge::{theodorsen_free_plunge, FreePlunge, FreePlungeCase, FreePlungeSample};
 pub use simulation::{Outputs, Simulation, HEADING_OFFSET, STATE_FORMAT_VERSION};

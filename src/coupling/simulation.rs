@@ -37,6 +37,7 @@ use super::drag::friction_load;
 use super::drive::{Prescribed, SpineDrive};
 use super::{CouplingError, CouplingScheme, SimConfig, SpineCommand};
 use crate::body::Vehicle;
+use crate::check;
 use crate::dynamics::{
     hybrid_dynamics, impose_rates, DynamicsError, Implicit, PlanarModel, Stage, Workspace,
 };
@@ -179,14 +180,14 @@ impl Simulation {
             config.tail_stiffness,
             config.tail_damping,
         )
-        .map_err(|e| CouplingError::Setup(Box::new(e.into())))?;
+        .map_err(|e| CouplingError::Setup(e.into()))?;
         let flow = if config.fluid_density > 0.0 {
             let params = FlowParams {
                 density: config.fluid_density,
                 core_radius: CORE_RADIUS_FRACTION * config.chord,
                 ..FlowParams::default()
             };
-            Some(Flow::new(params).map_err(|e| CouplingError::Setup(Box::new(e.into())))?)
+            Some(Flow::new(params).map_err(|e| CouplingError::Setup(e.into()))?)
         } else {
             None
         };
@@ -286,13 +287,7 @@ impl Simulation {
     /// the time of the failure is in the message; the state may be part-way
     /// through the step, so restore a saved state to continue.
     pub fn step_by(&mut self, dt: f64) -> Result<(), CouplingError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(CouplingError::InvalidParameter {
-                name: "dt",
-                value: dt.to_string(),
-                limit: "must be finite and > 0".into(),
-            });
-        }
+        check::positive("dt", dt)?;
         let t = self.t;
         self.ensure_current()?;
         let (buffers, current) = self.work.take_current();
@@ -337,7 +332,7 @@ impl Simulation {
                     };
                     let (hybrid, _) = accelerations(&ctx, buffers, stage, body)?;
                     qdd_last.copy_from(&hybrid.qdd);
-                    Ok(hybrid.qdd)
+                    Ok::<_, CouplingError>(hybrid.qdd)
                 })?;
         // Prescribed kinematics hold exactly at the end of the step.
         let a = N_BASE..N_BASE + N_ACTUATED;
@@ -426,7 +421,7 @@ impl Simulation {
                     ..SkinParams::default()
                 },
             )
-            .map_err(|e| CouplingError::Setup(Box::new(e.into())))?;
+            .map_err(|e| CouplingError::Setup(e.into()))?;
             self.work.0 = Some(Buffers {
                 ws: Workspace::new(&model),
                 model,
@@ -638,7 +633,7 @@ fn geometry_error(t: f64, e: GeometryError) -> CouplingError {
         GeometryError::SelfIntersection { detail } => CouplingError::SelfIntersection { t, detail },
         e => CouplingError::Solver {
             t,
-            source: Box::new(e.into()),
+            source: e.into(),
         },
     }
 }
@@ -648,7 +643,7 @@ fn hydro_error(t: f64, e: HydroError) -> CouplingError {
         HydroError::VortexInsideBody { index, .. } => CouplingError::VortexInsideBody { t, index },
         e => CouplingError::Solver {
             t,
-            source: Box::new(e.into()),
+            source: e.into(),
         },
     }
 }
@@ -656,7 +651,7 @@ fn hydro_error(t: f64, e: HydroError) -> CouplingError {
 fn dynamics_error(t: f64, e: DynamicsError) -> CouplingError {
     CouplingError::Solver {
         t,
-        source: Box::new(e.into()),
+        source: e.into(),
     }
 }
 

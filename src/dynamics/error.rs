@@ -1,14 +1,13 @@
 use thiserror::Error;
 
+use crate::check::InvalidParameter;
+
 /// Errors of the multibody solvers.
 #[derive(Debug, Error)]
 pub enum DynamicsError {
-    #[error("invalid parameter `{name}` = {value}: {limit}")]
-    InvalidParameter {
-        name: &'static str,
-        value: String,
-        limit: String,
-    },
+    /// A parameter outside its allowed range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParameter),
     #[error("`{what}` has length {got}, expected {expected}")]
     Dimension {
         what: &'static str,

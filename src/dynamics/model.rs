@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::spatial::{self, Force, Motion};
 use super::DynamicsError;
+use crate::check::InvalidParameter;
 
 /// Kind of a one-degree-of-freedom joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -109,11 +110,7 @@ impl PlanarModel {
     /// joint must move some mass (otherwise the mass matrix is singular).
     pub fn validate(&self) -> Result<(), DynamicsError> {
         if self.joints.is_empty() {
-            return Err(DynamicsError::InvalidParameter {
-                name: "joints",
-                value: "[]".into(),
-                limit: "at least one joint".into(),
-            });
+            return Err(InvalidParameter::new("joints", "[]", "at least one joint").into());
         }
         for (k, j) in self.joints.iter().enumerate() {
             let b = &j.body;
@@ -121,27 +118,30 @@ impl PlanarModel {
                 .iter()
                 .all(|v| v.is_finite());
             if !finite || b.mass < 0.0 || b.inertia < 0.0 {
-                return Err(DynamicsError::InvalidParameter {
-                    name: "joints.body",
-                    value: format!("joint {k}: {b:?}"),
-                    limit: "mass and inertia must be finite and >= 0".into(),
-                });
+                return Err(InvalidParameter::new(
+                    "joints.body",
+                    format_args!("joint {k}: {b:?}"),
+                    "mass and inertia must be finite and >= 0",
+                )
+                .into());
             }
         }
         let last = self.joints.last().expect("non-empty").body;
         if !(last.mass > 0.0 && last.inertia > 0.0) {
-            return Err(DynamicsError::InvalidParameter {
-                name: "joints.body",
-                value: format!("last body {last:?}"),
-                limit: "the outermost body needs mass > 0 and inertia > 0".into(),
-            });
+            return Err(InvalidParameter::new(
+                "joints.body",
+                format_args!("last body {last:?}"),
+                "the outermost body needs mass > 0 and inertia > 0",
+            )
+            .into());
         }
         if !(self.gravity.x.is_finite() && self.gravity.y.is_finite()) {
-            return Err(DynamicsError::InvalidParameter {
-                name: "gravity",
-                value: format!("{:?}", self.gravity),
-                limit: "must be finite".into(),
-            });
+            return Err(InvalidParameter::new(
+                "gravity",
+                format_args!("{:?}", self.gravity),
+                "must be finite",
+            )
+            .into());
         }
         Ok(())
     }

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::model::{positions, velocities, PlanarModel, Workspace};
 use super::spatial::{point_force, Force};
 use super::DynamicsError;
+use crate::check::InvalidParameter;
 
 /// Linear momentum (inertial frame) and angular momentum about `point` of the
 /// whole system: `Σ_k I_k v_k`, shifted from the world origin to `point`.
@@ -74,11 +75,9 @@ pub fn generalised_force(
     let mut per_body = vec![Force::zeros(); n];
     for load in loads {
         if load.body >= n {
-            return Err(DynamicsError::InvalidParameter {
-                name: "loads.body",
-                value: load.body.to_string(),
-                limit: format!("must be < {n}"),
-            });
+            return Err(
+                InvalidParameter::new("loads.body", load.body, format!("must be < {n}")).into(),
+            );
         }
         let vals = [
             load.point.x,

@@ -15,6 +15,7 @@ use nalgebra::DVector;
 
 use super::pendulum::{prescribed_motion, DoublePendulum};
 use super::{forward_dynamics, inverse_dynamics, DynamicsError, Integrator, Workspace};
+use crate::check;
 
 /// One row `t, q1, q2, τ1, τ2`.
 pub type TorqueRow = [f64; 5];
@@ -24,20 +25,8 @@ pub type AngleRow = [f64; 3];
 /// Number of steps of `dt` in `[0, t_end]` (rounded; `t_end` must be a whole
 /// number of steps within 1e-9).
 fn steps(dt: f64, t_end: f64) -> Result<usize, DynamicsError> {
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(DynamicsError::InvalidParameter {
-            name: "dt",
-            value: dt.to_string(),
-            limit: "must be finite and > 0".into(),
-        });
-    }
-    if !(t_end.is_finite() && t_end >= dt) {
-        return Err(DynamicsError::InvalidParameter {
-            name: "t_end",
-            value: t_end.to_string(),
-            limit: format!("must be finite and >= dt = {dt}"),
-        });
-    }
+    check::positive("dt", dt)?;
+    check::at_least("t_end", t_end, dt)?;
     Ok((t_end / dt).round() as usize)
 }
 

@@ -20,6 +20,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::GeometryError;
+use crate::check;
 
 /// Number of base coordinates `(x0, y0, θ)` at the front of `Q`.
 pub const N_BASE: usize = 3;
@@ -41,23 +42,14 @@ impl LinkChain {
         n_body: usize,
         n_tail: usize,
     ) -> Result<Self, GeometryError> {
-        if !(chord.is_finite() && chord > 0.0) {
-            return Err(invalid("chord", chord, "must be finite and > 0"));
-        }
-        if !(body_fraction.is_finite() && body_fraction > 0.0 && body_fraction < 1.0) {
-            return Err(invalid(
-                "body_fraction",
-                body_fraction,
-                "must lie in (0, 1)",
-            ));
-        }
-        if n_body == 0 || n_tail == 0 {
-            return Err(GeometryError::InvalidParameter {
-                name: "links",
-                value: format!("{n_body} body, {n_tail} tail"),
-                limit: "at least one body link and one tail link".into(),
-            });
-        }
+        check::positive("chord", chord)?;
+        check::between("body_fraction", body_fraction, 0.0, 1.0)?;
+        check::ensure(
+            n_body > 0 && n_tail > 0,
+            "links",
+            format_args!("{n_body} body, {n_tail} tail"),
+            "at least one body link and one tail link",
+        )?;
         let body = chord * body_fraction / n_body as f64;
         let tail = chord * (1.0 - body_fraction) / n_tail as f64;
         let mut lengths = vec![body; n_body];
@@ -73,19 +65,9 @@ impl LinkChain {
 
     /// A chain from explicit lengths, validated.
     pub fn from_lengths(lengths: Vec<f64>) -> Result<Self, GeometryError> {
-        if lengths.is_empty() {
-            return Err(GeometryError::InvalidParameter {
-                name: "lengths",
-                value: "[]".into(),
-                limit: "at least one link".into(),
-            });
-        }
-        if let Some(&l) = lengths.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
-            return Err(invalid(
-                "lengths",
-                l,
-                "every link length must be finite and > 0",
-            ));
+        check::ensure(!lengths.is_empty(), "lengths", "[]", "at least one link")?;
+        for (i, &l) in lengths.iter().enumerate() {
+            check::positive(format!("lengths[{i}]"), l)?;
         }
         Ok(Self { lengths })
     }
@@ -140,14 +122,6 @@ impl LinkChain {
             points.push(p);
         }
         points
-    }
-}
-
-fn invalid(name: &'static str, value: f64, limit: &str) -> GeometryError {
-    GeometryError::InvalidParameter {
-        name,
-        value: value.to_string(),
-        limit: limit.into(),
     }
 }
 

@@ -1,14 +1,13 @@
 use thiserror::Error;
 
+use crate::check::InvalidParameter;
+
 /// Errors building the body geometry.
 #[derive(Debug, Error)]
 pub enum GeometryError {
-    #[error("invalid parameter `{name}` = {value}: {limit}")]
-    InvalidParameter {
-        name: &'static str,
-        value: String,
-        limit: String,
-    },
+    /// A parameter outside its allowed range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParameter),
     /// The joint angles bend the body so far that its skin crosses itself.
     #[error(
         "joint angles `q` make the skin intersect itself ({detail}); \

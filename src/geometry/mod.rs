@@ -15,4 +15,4 @@ pub use error::GeometryError;
 pub use naca::NacaSection;
 pub use panels::BodyGeometry;
 pub use rigid::{RigidShape, MIN_RIGID_PANELS};
-pub use skin::{build_skin, SkinBuilder, SkinParams, JOINT_FD_STEP, MAX_PANELS, MIN_PANELS};
+pub use skin::{build_skin, SkinBuilder, SkinParams, JOINT_FD_STEP, MAX_PANELS, MIN_SKIN_PANELS};

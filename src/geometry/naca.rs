@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::GeometryError;
+use crate::check::{self, InvalidParameter};
 
 /// A symmetric NACA 00TT section with a closed trailing edge.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -13,22 +14,24 @@ pub struct NacaSection {
 
 impl NacaSection {
     pub fn new(thickness: f64) -> Result<Self, GeometryError> {
-        if !(thickness.is_finite() && thickness > 0.0 && thickness <= 0.4) {
-            return Err(GeometryError::InvalidParameter {
-                name: "thickness",
-                value: thickness.to_string(),
-                limit: "must lie in (0, 0.4]".into(),
-            });
-        }
+        check::ensure(
+            thickness.is_finite() && thickness > 0.0 && thickness <= 0.4,
+            "thickness",
+            thickness,
+            "must lie in (0, 0.4]",
+        )?;
         Ok(Self { thickness })
     }
 
     /// From a designation such as `"0012"`.
     pub fn from_designation(digits: &str) -> Result<Self, GeometryError> {
-        let bad = || GeometryError::InvalidParameter {
-            name: "naca",
-            value: digits.to_string(),
-            limit: "a symmetric 4-digit designation 00TT with TT in 01..=40".into(),
+        let bad = || -> GeometryError {
+            InvalidParameter::new(
+                "naca",
+                digits,
+                "a symmetric 4-digit designation 00TT with TT in 01..=40",
+            )
+            .into()
         };
         if digits.len() != 4 || !digits.starts_with("00") {
             return Err(bad());

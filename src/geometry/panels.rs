@@ -5,6 +5,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::GeometryError;
+use crate::check::InvalidParameter;
 
 /// Straight panels between nodes ordered clockwise in the usual airfoil sense:
 /// from the trailing edge along the lower surface to the leading edge and back
@@ -38,10 +39,8 @@ impl BodyGeometry {
         link_of_panel: Vec<usize>,
     ) -> Result<Self, GeometryError> {
         let n = nodes.len().saturating_sub(1);
-        let invalid = |limit: String| GeometryError::InvalidParameter {
-            name: "nodes",
-            value: format!("{} nodes", nodes.len()),
-            limit,
+        let invalid = |limit: String| -> GeometryError {
+            InvalidParameter::new("nodes", format_args!("{} nodes", nodes.len()), limit).into()
         };
         if n < 3 {
             return Err(invalid("a closed loop needs at least 4 nodes".into()));

@@ -19,6 +19,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{BodyGeometry, GeometryError, NacaSection};
+use crate::check;
 
 /// Smallest panel count a rigid shape accepts.
 pub const MIN_RIGID_PANELS: usize = 8;
@@ -44,22 +45,20 @@ impl RigidShape {
         n_panels: usize,
         pivot_fraction: f64,
     ) -> Result<Self, GeometryError> {
-        positive("chord", chord)?;
+        check::positive("chord", chord)?;
         check_panels(n_panels)?;
-        if n_panels % 2 != 0 {
-            return Err(GeometryError::InvalidParameter {
-                name: "panels",
-                value: n_panels.to_string(),
-                limit: "a foil needs an even panel count (half on each side)".into(),
-            });
-        }
-        if !pivot_fraction.is_finite() || pivot_fraction.abs() > 100.0 {
-            return Err(GeometryError::InvalidParameter {
-                name: "pivot",
-                value: pivot_fraction.to_string(),
-                limit: "must be finite, within ±100 chords of the leading edge".into(),
-            });
-        }
+        check::ensure(
+            n_panels % 2 == 0,
+            "panels",
+            n_panels,
+            "a foil needs an even panel count (half on each side)",
+        )?;
+        check::ensure(
+            pivot_fraction.is_finite() && pivot_fraction.abs() <= 100.0,
+            "pivot",
+            pivot_fraction,
+            "must be finite, within ±100 chords of the leading edge",
+        )?;
         let m = n_panels / 2;
         let station = |i: usize| {
             let x = 0.5 * (1.0 - (PI * i as f64 / m as f64).cos());
@@ -86,7 +85,7 @@ impl RigidShape {
     /// A circle of radius `radius` about the local origin (the pivot), with
     /// `n_panels` equal panels.
     pub fn circle(radius: f64, n_panels: usize) -> Result<Self, GeometryError> {
-        positive("radius", radius)?;
+        check::positive("radius", radius)?;
         Self::ellipse(radius, radius, n_panels)
     }
 
@@ -94,8 +93,8 @@ impl RigidShape {
     /// local origin (the pivot). Nodes are equally spaced in the parametric
     /// angle, which clusters them at the ends of the major axis.
     pub fn ellipse(semi_x: f64, semi_y: f64, n_panels: usize) -> Result<Self, GeometryError> {
-        positive("semi_x", semi_x)?;
-        positive("semi_y", semi_y)?;
+        check::positive("semi_x", semi_x)?;
+        check::positive("semi_y", semi_y)?;
         check_panels(n_panels)?;
         let mut nodes: Vec<_> = (0..=n_panels)
             .map(|k| {
@@ -133,13 +132,7 @@ impl RigidShape {
 
     /// The panelled body placed at rigid coordinates `q = [x_pivot, y_pivot, α]`.
     pub fn geometry(&self, q: &[f64; 3]) -> Result<BodyGeometry, GeometryError> {
-        if let Some(v) = q.iter().find(|v| !v.is_finite()) {
-            return Err(GeometryError::InvalidParameter {
-                name: "q",
-                value: v.to_string(),
-                limit: "rigid coordinates must be finite".into(),
-            });
-        }
+        check::finite_slice("q", q)?;
         let origin = Vector2::new(q[0], q[1]);
         let nodes: Vec<_> = self.local_nodes.iter().map(|p| self.place(q, *p)).collect();
         let jacobian = nodes
@@ -153,26 +146,13 @@ impl RigidShape {
     }
 }
 
-fn positive(name: &'static str, value: f64) -> Result<(), GeometryError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(GeometryError::InvalidParameter {
-            name,
-            value: value.to_string(),
-            limit: "must be finite and > 0".into(),
-        })
-    }
-}
-
 fn check_panels(n_panels: usize) -> Result<(), GeometryError> {
-    if n_panels < MIN_RIGID_PANELS {
-        return Err(GeometryError::InvalidParameter {
-            name: "panels",
-            value: n_panels.to_string(),
-            limit: format!("must be at least {MIN_RIGID_PANELS}"),
-        });
-    }
+    check::ensure(
+        n_panels >= MIN_RIGID_PANELS,
+        "panels",
+        n_panels,
+        format!("must be at least {MIN_RIGID_PANELS}"),
+    )?;
     Ok(())
 }
 

@@ -53,11 +53,15 @@ use serde::{Deserialize, Serialize};
 use super::intersect::first_crossing;
 use super::spline::{End, Spline};
 use super::{BodyGeometry, GeometryError, LinkChain, NacaSection, N_BASE};
+use crate::check::{self, InvalidParameter};
 
-/// Fewest panels accepted: 8 per side still resolves the nose and the
-/// trailing edge with cosine clustering; fewer makes the panel method's
-/// quadrature meaningless.
-pub const MIN_PANELS: usize = 16;
+/// Fewest panels on the vehicle's skin: 8 per side still resolves the nose and
+/// the trailing edge of the 16-link body with cosine clustering; fewer makes the
+/// panel method's quadrature meaningless. [`SimConfig`](crate::coupling::SimConfig),
+/// the FMU's `panels` parameter and the CLI use this bound. It is stricter than
+/// [`hydro::MIN_PANELS`](crate::hydro::MIN_PANELS), the flow solver's own
+/// algebraic minimum for any closed body (rigid test foils included).
+pub const MIN_SKIN_PANELS: usize = 16;
 /// Most panels accepted: bounds the O(N²) self-intersection test and the
 /// solver's dense N × N system.
 pub const MAX_PANELS: usize = 2000;
@@ -74,7 +78,7 @@ pub const JOINT_FD_STEP: f64 = 1e-5;
 pub struct SkinParams {
     /// Thickness distribution laid over the camber line (default NACA 0012).
     pub section: NacaSection,
-    /// Number of panels N: even, in `MIN_PANELS..=MAX_PANELS` (default 40).
+    /// Number of panels N: even, in `MIN_SKIN_PANELS..=MAX_PANELS` (default 40).
     pub panels: usize,
 }
 
@@ -91,15 +95,16 @@ impl SkinParams {
     /// Checks the panel count (even, within limits) and the section.
     pub fn validate(&self) -> Result<(), GeometryError> {
         let n = self.panels;
-        if !(MIN_PANELS..=MAX_PANELS).contains(&n) || n % 2 != 0 {
-            return Err(GeometryError::InvalidParameter {
-                name: "panels",
-                value: n.to_string(),
-                limit: format!(
-                    "must be even and in {MIN_PANELS}..={MAX_PANELS} \
+        if !(MIN_SKIN_PANELS..=MAX_PANELS).contains(&n) || n % 2 != 0 {
+            return Err(InvalidParameter::new(
+                "panels",
+                n,
+                format!(
+                    "must be even and in {MIN_SKIN_PANELS}..={MAX_PANELS} \
                      (even so the LE and TE are nodes)"
                 ),
-            });
+            )
+            .into());
         }
         NacaSection::new(self.section.thickness)?;
         Ok(())
@@ -189,22 +194,17 @@ impl SkinBuilder {
     pub fn build(&mut self, q: &[f64]) -> Result<BodyGeometry, GeometryError> {
         let nc = self.chain.n_coords();
         if q.len() != nc {
-            return Err(GeometryError::InvalidParameter {
-                name: "q",
-                value: format!("{} coordinates", q.len()),
-                limit: format!(
+            return Err(InvalidParameter::new(
+                "q",
+                format_args!("{} coordinates", q.len()),
+                format!(
                     "Q = [x0, y0, θ, q1..q{}] must have {nc} entries",
                     self.chain.n_links()
                 ),
-            });
+            )
+            .into());
         }
-        if let Some((i, v)) = q.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(GeometryError::InvalidParameter {
-                name: "q",
-                value: format!("Q[{i}] = {v}"),
-                limit: "every generalised coordinate must be finite".into(),
-            });
-        }
+        check::finite_slice("Q", q)?;
         self.shape(q);
         self.check_valid()?;
         let nodes = self.nodes.clone();
@@ -397,9 +397,9 @@ mod tests {
             panels,
             ..SkinParams::default()
         };
-        assert!(with(MIN_PANELS).validate().is_ok());
+        assert!(with(MIN_SKIN_PANELS).validate().is_ok());
         assert!(with(MAX_PANELS).validate().is_ok());
-        for bad in [MIN_PANELS - 2, MIN_PANELS + 1, MAX_PANELS + 2] {
+        for bad in [MIN_SKIN_PANELS - 2, MIN_SKIN_PANELS + 1, MAX_PANELS + 2] {
             let e = with(bad).validate().unwrap_err().to_string();
             assert!(
                 e.contains("`panels`") && e.contains(&bad.to_string()),

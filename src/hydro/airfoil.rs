@@ -21,6 +21,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::{integrate_loads, Flow, FlowParams, FlowSolver, HydroError};
+use crate::check::{self, InvalidParameter};
 use crate::geometry::{BodyGeometry, NacaSection, RigidShape};
 
 /// The prescribed motion.
@@ -117,9 +118,7 @@ impl AirfoilCase {
             ("dt", self.dt),
             ("duration", self.duration),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(HydroError::invalid(name, v, "must be finite and > 0"));
-            }
+            check::positive(name, v)?;
         }
         for (name, v) in [
             ("alpha", self.alpha),
@@ -127,25 +126,25 @@ impl AirfoilCase {
             ("pitch_amplitude", self.pitch_amplitude),
             ("pivot", self.pivot),
         ] {
-            if !v.is_finite() {
-                return Err(HydroError::invalid(name, v, "must be finite"));
-            }
+            check::finite(name, v)?;
         }
         if matches!(self.motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch)
             && !(self.reduced_frequency.is_finite() && self.reduced_frequency > 0.0)
         {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "reduced_frequency",
                 self.reduced_frequency,
                 "must be finite and > 0 for plunge and pitch",
-            ));
+            )
+            .into());
         }
         if self.duration / self.dt > 1e6 {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "duration",
                 self.duration,
                 format!("at most 1e6 steps of dt = {}", self.dt),
-            ));
+            )
+            .into());
         }
         Ok(())
     }

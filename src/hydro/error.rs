@@ -1,14 +1,13 @@
 use thiserror::Error;
 
+use crate::check::InvalidParameter;
+
 /// Errors of the flow solver.
 #[derive(Debug, Error)]
 pub enum HydroError {
-    #[error("invalid parameter `{name}` = {value}: {limit}")]
-    InvalidParameter {
-        name: &'static str,
-        value: String,
-        limit: String,
-    },
+    /// A parameter outside its allowed range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParameter),
     /// The panel system could not be solved (degenerate or self-intersecting body).
     #[error("the panel system is singular: {0}")]
     Singular(String),
@@ -18,18 +17,4 @@ pub enum HydroError {
     /// A non-finite number appeared in the solution.
     #[error("non-finite {what} in the flow solution")]
     NonFinite { what: &'static str },
-}
-
-impl HydroError {
-    pub(crate) fn invalid(
-        name: &'static str,
-        value: impl ToString,
-        limit: impl Into<String>,
-    ) -> Self {
-        Self::InvalidParameter {
-            name,
-            value: value.to_string(),
-            limit: limit.into(),
-        }
-    }
 }

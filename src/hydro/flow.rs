@@ -4,6 +4,7 @@ use nalgebra::{DMatrix, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::{FlowParams, HydroError};
+use crate::check::InvalidParameter;
 
 /// A free wake vortex: position in the inertial frame (m) and circulation
 /// (m²/s, counter-clockwise positive).
@@ -61,11 +62,12 @@ impl Flow {
         if let Some(i) = vortices.iter().position(|v| {
             !(v.gamma.is_finite() && v.position.x.is_finite() && v.position.y.is_finite())
         }) {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "vortices",
                 format!("vortex {i}"),
                 "positions and circulations must be finite",
-            ));
+            )
+            .into());
         }
         let mut flow = Self::new(params)?;
         flow.velocities = vec![Vector2::zeros(); vortices.len()];

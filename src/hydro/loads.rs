@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use super::influence::cross;
 use super::HydroError;
+use crate::check::InvalidParameter;
 use crate::geometry::BodyGeometry;
 
 /// Fluid loads per unit span on the body.
@@ -37,29 +38,32 @@ pub fn integrate_loads(
 ) -> Result<Loads, HydroError> {
     let n = geom.n_panels();
     if pressure.len() != n {
-        return Err(HydroError::invalid(
+        return Err(InvalidParameter::new(
             "pressure",
             format!("{} entries", pressure.len()),
             format!("must have one per panel ({n})"),
-        ));
+        )
+        .into());
     }
     if qdot.len() != geom.n_coords() {
-        return Err(HydroError::invalid(
+        return Err(InvalidParameter::new(
             "qdot",
             format!("{} entries", qdot.len()),
             format!(
                 "must have one per generalised coordinate ({})",
                 geom.n_coords()
             ),
-        ));
+        )
+        .into());
     }
     let chained = !geom.link_of_panel.is_empty();
     if chained && geom.link_of_panel.len() != n {
-        return Err(HydroError::invalid(
+        return Err(InvalidParameter::new(
             "geom.link_of_panel",
             format!("{} entries", geom.link_of_panel.len()),
             format!("must have one per panel ({n}) or none"),
-        ));
+        )
+        .into());
     }
     let n_links = link_points.len();
     let mut loads = Loads {
@@ -77,11 +81,12 @@ pub fn integrate_loads(
         let link = if chained { geom.link_of_panel[k] } else { 0 };
         if n_links > 0 {
             if link >= n_links {
-                return Err(HydroError::invalid(
+                return Err(InvalidParameter::new(
                     "link_points",
                     format!("{n_links} points"),
                     format!("panel {k} belongs to link {link}"),
-                ));
+                )
+                .into());
             }
             loads.link_forces[link] += f;
             loads.link_moments[link] += cross(&(c - link_points[link]), &f);

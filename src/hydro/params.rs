@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::HydroError;
+use crate::check::{self, InvalidParameter};
 
 /// Fluid and wake-model parameters. Unknown fields are an error when loaded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -35,29 +36,18 @@ impl Default for FlowParams {
 impl FlowParams {
     /// Checks every field; the error names the field and its limit.
     pub fn validate(&self) -> Result<(), HydroError> {
-        if !(self.density.is_finite() && self.density > 0.0) {
-            return Err(HydroError::invalid(
-                "density",
-                self.density,
-                "must be finite and > 0",
-            ));
-        }
-        if !(self.core_radius.is_finite() && self.core_radius > 0.0) {
-            return Err(HydroError::invalid(
-                "core_radius",
-                self.core_radius,
-                "must be finite and > 0",
-            ));
-        }
+        check::positive("density", self.density)?;
+        check::positive("core_radius", self.core_radius)?;
         if !(self.shed_fraction.is_finite()
             && self.shed_fraction > 0.0
             && self.shed_fraction <= 1.0)
         {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "shed_fraction",
                 self.shed_fraction,
                 "must lie in (0, 1]",
-            ));
+            )
+            .into());
         }
         Ok(())
     }

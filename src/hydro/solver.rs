@@ -11,10 +11,13 @@ use super::influence::{
 };
 use super::lu::Lu;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
+use crate::check::{self, InvalidParameter};
 use crate::geometry::BodyGeometry;
 
 /// Smallest panel count the solver accepts (the surface gradient needs three
-/// control points on each side of the trailing edge).
+/// control points on each side of the trailing edge). This is the algebra's
+/// bound for any closed body; the vehicle's skin needs more,
+/// [`geometry::MIN_SKIN_PANELS`](crate::geometry::MIN_SKIN_PANELS).
 pub const MIN_PANELS: usize = 6;
 
 /// Scratch buffers of the panel solver; they are reused from step to step.
@@ -76,13 +79,11 @@ impl FlowSolver {
         qdot: &[f64],
         dt: f64,
     ) -> Result<FlowSolution, HydroError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(HydroError::invalid("dt", dt, "must be finite and > 0"));
-        }
+        check::positive("dt", dt)?;
         check_inputs(flow.params(), geom, qdot)?;
         if let Some(prev) = flow.previous() {
             if prev.unit_potentials.shape() != (geom.n_panels(), geom.n_coords()) {
-                return Err(HydroError::invalid(
+                return Err(InvalidParameter::new(
                     "geom",
                     format!(
                         "{} panels, {} coordinates",
@@ -94,7 +95,8 @@ impl FlowSolver {
                         prev.unit_potentials.nrows(),
                         prev.unit_potentials.ncols()
                     ),
-                ));
+                )
+                .into());
             }
         }
         let te = geom.nodes[0];
@@ -126,11 +128,12 @@ impl FlowSolver {
         check_inputs(params, geom, qdot)?;
         let v = node_velocity(geom, 0, qdot);
         if v.norm().is_nan() || v.norm() == 0.0 {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "qdot",
                 "a trailing edge at rest",
                 "a steady solution needs a moving trailing edge",
-            ));
+            )
+            .into());
         }
         self.wake_pos.clear();
         self.run(params, geom, qdot, WakeMode::Steady { dir: -v / v.norm() })
@@ -403,38 +406,37 @@ fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Resul
     params.validate()?;
     let n = geom.n_panels();
     if n < MIN_PANELS {
-        return Err(HydroError::invalid(
-            "panels",
-            n,
-            format!("must be at least {MIN_PANELS}"),
-        ));
+        return Err(
+            InvalidParameter::new("panels", n, format!("must be at least {MIN_PANELS}")).into(),
+        );
     }
     if geom.jacobian.len() != n || geom.jacobian.iter().any(|r| r.len() != geom.n_coords()) {
-        return Err(HydroError::invalid(
+        return Err(InvalidParameter::new(
             "geom",
             "inconsistent Jacobian",
             "one row of nQ entries per control point",
-        ));
+        )
+        .into());
     }
     if qdot.len() != geom.n_coords() {
-        return Err(HydroError::invalid(
+        return Err(InvalidParameter::new(
             "qdot",
             format!("{} entries", qdot.len()),
             format!(
                 "must have one per generalised coordinate ({})",
                 geom.n_coords()
             ),
-        ));
+        )
+        .into());
     }
-    if let Some(v) = qdot.iter().find(|v| !v.is_finite()) {
-        return Err(HydroError::invalid("qdot", v, "must be finite"));
-    }
+    check::finite_slice("qdot", qdot)?;
     if let Some((a, b)) = crossing_panels(geom) {
-        return Err(HydroError::invalid(
+        return Err(InvalidParameter::new(
             "geom",
             format!("panels {a} and {b} cross"),
             "the body surface must not intersect itself",
-        ));
+        )
+        .into());
     }
     Ok(())
 }

@@ -25,6 +25,7 @@ use rayon::prelude::*;
 use super::flow::SurfaceHistory;
 use super::influence::{source_velocity, INV_2PI};
 use super::{Flow, FlowSolution, FlowSolver, HydroError, PointVortex};
+use crate::check::InvalidParameter;
 use crate::geometry::BodyGeometry;
 
 impl FlowSolver {
@@ -40,21 +41,23 @@ impl FlowSolver {
         dt: f64,
     ) -> Result<(), HydroError> {
         if sol.steady {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "sol",
                 "a steady solution",
                 "only an unsteady solution can be committed",
-            ));
+            )
+            .into());
         }
         if dt != sol.dt {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "dt",
                 dt,
                 format!("must equal the dt of the solution ({})", sol.dt),
-            ));
+            )
+            .into());
         }
         if sol.n_wake != flow.n_wake() || sol.potential.len() != geom.n_panels() {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "sol",
                 format!(
                     "{} wake vortices, {} panels",
@@ -66,7 +69,8 @@ impl FlowSolver {
                     flow.n_wake(),
                     geom.n_panels()
                 ),
-            ));
+            )
+            .into());
         }
         let delta2 = flow.params().core_radius.powi(2);
         flow.predict(dt, &mut self.wake_pos);

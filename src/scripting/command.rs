@@ -13,12 +13,17 @@
 use mlua::{Lua, LuaSerdeExt, Value};
 use serde::Deserialize;
 
+use crate::control::{
+    FAST_START_LIMIT, FAST_START_LIMIT_DEG, NAVIGATION_LIMIT, NAVIGATION_LIMIT_DEG,
+};
 use crate::coupling::SpineCommand;
 
-/// Navigation limit of the tail-root deflection, rad (±60°, the seed's limit).
-pub const TAIL_ROOT_LIMIT: f64 = std::f64::consts::PI / 3.0;
-/// Limit of a C-start's θmax and of the summed joint angles, rad (±80°).
-pub const CSTART_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
+/// Navigation limit of the tail-root deflection, rad: [`NAVIGATION_LIMIT`]
+/// (±60°, the seed's limit).
+pub const TAIL_ROOT_LIMIT: f64 = NAVIGATION_LIMIT;
+/// Limit of a C-start's θmax and of the summed joint angles, rad:
+/// [`FAST_START_LIMIT`] (±80°).
+pub const CSTART_LIMIT: f64 = FAST_START_LIMIT;
 /// ΔTa of a C-start when the command gives none, s (the seed's 2.0 s).
 pub const DEFAULT_CSTART_DURATION: f64 = 2.0;
 /// Ramp time of the fallback command, s.
@@ -97,7 +102,7 @@ pub(crate) fn from_lua(
     if let Some(angle) = table.tail_root {
         if !(angle.is_finite() && angle.abs() <= TAIL_ROOT_LIMIT) {
             return Err(format!(
-                "tail_root = {angle} rad ({:.1}°) exceeds the navigation limit ±60°",
+                "tail_root = {angle} rad ({:.1}°) exceeds the navigation limit ±{NAVIGATION_LIMIT_DEG}°",
                 deg(angle)
             ));
         }
@@ -117,7 +122,7 @@ pub(crate) fn from_lua(
         let sum: f64 = angles.iter().sum();
         if sum.abs() > CSTART_LIMIT {
             return Err(format!(
-                "joint_angles sum to a tail-root deflection of {:.1}°, beyond ±80°",
+                "joint_angles sum to a tail-root deflection of {:.1}°, beyond ±{FAST_START_LIMIT_DEG}°",
                 deg(sum)
             ));
         }
@@ -126,7 +131,7 @@ pub(crate) fn from_lua(
     if let Some(u) = table.undulate {
         if !(u.amplitude.is_finite() && u.amplitude.abs() <= TAIL_ROOT_LIMIT) {
             return Err(format!(
-                "undulate.amplitude = {} rad ({:.1}°) exceeds the navigation limit ±60°",
+                "undulate.amplitude = {} rad ({:.1}°) exceeds the navigation limit ±{NAVIGATION_LIMIT_DEG}°",
                 u.amplitude,
                 deg(u.amplitude)
             ));
@@ -145,7 +150,7 @@ pub(crate) fn from_lua(
     let cstart = table.cstart.expect("one field is set");
     if !(cstart.theta_max.is_finite() && cstart.theta_max.abs() <= CSTART_LIMIT) {
         return Err(format!(
-            "cstart.theta_max = {} rad ({:.1}°) exceeds ±80°",
+            "cstart.theta_max = {} rad ({:.1}°) exceeds ±{FAST_START_LIMIT_DEG}°",
             cstart.theta_max,
             deg(cstart.theta_max)
         ));

@@ -1,14 +1,13 @@
 use thiserror::Error;
 
+use crate::check::InvalidParameter;
+
 /// Errors of the Lua layer. Script errors read `file:line: message`.
 #[derive(Debug, Error)]
 pub enum ScriptError {
-    #[error("invalid parameter `{name}` = {value}: {limit}")]
-    InvalidParameter {
-        name: &'static str,
-        value: String,
-        limit: String,
-    },
+    /// A parameter outside its allowed range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParameter),
     /// A syntax error or an error while running the mission file or a module it requires.
     #[error("{0}")]
     Load(String),

@@ -25,6 +25,7 @@ use super::modules::{self, ModuleRoot, Roots};
 use super::sandbox::{self, describe, has_position, lua_position, MEMORY_MESSAGE};
 use super::shipped;
 use super::ScriptError;
+use crate::check::{self, InvalidParameter};
 use crate::coupling::{Outputs, SpineCommand};
 
 /// Where a mission's text comes from.
@@ -337,20 +338,15 @@ fn check_limits(limits: &Limits) -> Result<(), ScriptError> {
         ("instructions_per_call", limits.instructions_per_call),
         ("instructions_load", limits.instructions_load),
     ] {
-        if value < min_instructions {
-            return Err(ScriptError::InvalidParameter {
-                name,
-                value: value.to_string(),
-                limit: format!("must be >= {min_instructions}"),
-            });
-        }
+        check::ensure(
+            value >= min_instructions,
+            name,
+            value,
+            format!("must be >= {min_instructions}"),
+        )?;
     }
     if limits.memory < 1 << 20 {
-        return Err(ScriptError::InvalidParameter {
-            name: "memory",
-            value: limits.memory.to_string(),
-            limit: "must be >= 1 MiB".into(),
-        });
+        return Err(InvalidParameter::new("memory", limits.memory, "must be >= 1 MiB").into());
     }
     Ok(())
 }
