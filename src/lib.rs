@@ -16,6 +16,9 @@
 //! - [`io`]: results files, plots and configuration;
 //! - [`check`]: the one invalid-parameter error and its checks.
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 pub mod body;
 pub mod check;
 pub mod control;

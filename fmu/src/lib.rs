@@ -7,9 +7,15 @@
 //! - [`stepping`]: how the fixed internal step serves any communication step;
 //! - [`uri`]: the resource-location URI;
 //! - [`model_description`], [`documentation`]: generated descriptions;
+//! - [`error`]: [`FmuError`], why a call failed, turned into a status and a
+//!   log message by the instance;
 //! - `ffi`: the C boundary, the only place with `unsafe` and `extern "C"`.
 
+#![deny(unsafe_code)]
+
 pub mod documentation;
+pub mod error;
+#[allow(unsafe_code)]
 mod ffi;
 pub mod instance;
 pub mod logger;
@@ -23,4 +29,5 @@ pub mod stepping;
 pub mod uri;
 pub mod variables;
 
+pub use error::FmuError;
 pub use status::Status;

@@ -13,6 +13,7 @@
 //! FMI 2.0 standard, section 2.1.5 (`fmi2CallbackLogger`, `fmi2SetDebugLogging`)
 //! and section 2.2.4 (`LogCategories`).
 
+use crate::error::FmuError;
 use crate::Status;
 
 /// The log categories declared in modelDescription.xml.
@@ -109,7 +110,7 @@ impl Logger {
         &mut self,
         logging_on: bool,
         categories: &[&str],
-    ) -> Result<(), String> {
+    ) -> Result<(), FmuError> {
         let mut enabled = self.enabled;
         if categories.is_empty() {
             enabled = [logging_on; Category::ALL.len()];
@@ -117,10 +118,10 @@ impl Logger {
         for name in categories {
             let category = Category::from_name(name).ok_or_else(|| {
                 let known: Vec<_> = Category::ALL.iter().map(|c| c.name()).collect();
-                format!(
-                    "unknown log category \"{name}\"; known: {}",
-                    known.join(", ")
-                )
+                FmuError::LogCategory {
+                    name: (*name).to_owned(),
+                    known: known.join(", "),
+                }
             })?;
             enabled[category as usize] = logging_on;
         }

@@ -18,6 +18,8 @@ use std::path::{Path, PathBuf};
 use biofish::coupling::Outputs;
 use biofish::scripting::{Limits, MissionSource, ModuleRoot, Pilot};
 
+use crate::error::FmuError;
+
 /// What the output variables read: the simulation's outputs and the mission's
 /// path progress (zeros without a mission).
 pub struct Readout<'a> {
@@ -46,21 +48,22 @@ impl<'a> Readout<'a> {
 }
 
 /// Where the mission file is: an absolute path, or relative to `resources/`.
-pub fn resolve(script: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
+pub fn resolve(script: &str, resources: Option<&Path>) -> Result<PathBuf, FmuError> {
     let path = Path::new(script);
     if path.is_absolute() {
         return Ok(path.to_path_buf());
     }
     match resources {
         Some(dir) => Ok(dir.join(path)),
-        None => Err(format!(
-            "mission_script = \"{script}\" is relative, but the importer gave no resource location"
-        )),
+        None => Err(FmuError::Mission {
+            script: script.into(),
+            message: "the path is relative, but the importer gave no resource location".into(),
+        }),
     }
 }
 
 /// Loads the mission's pilot for an FMU stepping internally by `dt`.
-pub fn load(script: &str, resources: Option<&Path>, dt: f64) -> Result<Pilot, String> {
+pub fn load(script: &str, resources: Option<&Path>, dt: f64) -> Result<Pilot, FmuError> {
     let file = resolve(script, resources)?;
     let mut roots = Vec::new();
     if let Some(dir) = resources {
@@ -71,13 +74,19 @@ pub fn load(script: &str, resources: Option<&Path>, dt: f64) -> Result<Pilot, St
     }
     roots.push(ModuleRoot::Shipped);
     let (mission, pilot) = Pilot::load_with(MissionSource::File(file), roots, Limits::default())
-        .map_err(|e| format!("mission_script = \"{script}\": {e}"))?;
+        .map_err(|e| FmuError::Mission {
+            script: script.into(),
+            message: e.to_string(),
+        })?;
     // Guidance can act only between internal steps.
     if mission.sample_time < dt {
-        return Err(format!(
-            "mission_script = \"{script}\": sample_time = {} s is shorter than the internal step dt = {dt} s",
-            mission.sample_time
-        ));
+        return Err(FmuError::Mission {
+            script: script.into(),
+            message: format!(
+                "sample_time = {} s is shorter than the internal step dt = {dt} s",
+                mission.sample_time
+            ),
+        });
     }
     Ok(pilot)
 }
@@ -100,6 +109,6 @@ mod tests {
     #[test]
     fn a_missing_script_names_itself() {
         let e = load("/nonexistent/m.lua", None, 0.01).err().unwrap();
-        assert!(e.contains("/nonexistent/m.lua"), "{e}");
+        assert!(e.to_string().contains("/nonexistent/m.lua"), "{e}");
     }
 }

@@ -9,6 +9,7 @@
 use biofish::coupling::Simulation;
 use serde::{Deserialize, Serialize};
 
+use crate::error::FmuError;
 use crate::parameters::Parameters;
 use crate::state::State;
 
@@ -61,8 +62,8 @@ pub const FMU_STATE_VERSION: u32 = 1;
 impl Model {
     /// Versioned, pointer-free bytes:
     /// `MAGIC | version u32 | fields length u64 | fields (JSON) | 0 or 1 | Simulation::save_state`.
-    pub fn serialize(&self) -> Result<Vec<u8>, String> {
-        let fields = serde_json::to_vec(self).map_err(|e| format!("FMU state: {e}"))?;
+    pub fn serialize(&self) -> Result<Vec<u8>, FmuError> {
+        let fields = serde_json::to_vec(self).map_err(|e| FmuError::FmuState(e.to_string()))?;
         let mut bytes = Vec::with_capacity(fields.len() + 64);
         bytes.extend_from_slice(MAGIC);
         bytes.extend_from_slice(&FMU_STATE_VERSION.to_le_bytes());
@@ -79,35 +80,35 @@ impl Model {
     }
 
     /// Reads bytes written by [`serialize`](Self::serialize).
-    pub fn deserialize(bytes: &[u8]) -> Result<Model, String> {
-        let rest = bytes
-            .strip_prefix(MAGIC)
-            .ok_or("serialized FMU state: not a BioFish FMU state (bad magic bytes)")?;
+    pub fn deserialize(bytes: &[u8]) -> Result<Model, FmuError> {
+        let rest = bytes.strip_prefix(MAGIC).ok_or_else(|| {
+            FmuError::FmuState("not a BioFish FMU state (bad magic bytes)".into())
+        })?;
         let (version, rest) = rest
             .split_first_chunk::<4>()
-            .ok_or("serialized FMU state: truncated header")?;
+            .ok_or_else(|| FmuError::FmuState("truncated header".into()))?;
         let version = u32::from_le_bytes(*version);
         if version != FMU_STATE_VERSION {
-            return Err(format!(
-                "serialized FMU state: format version {version}, this FMU reads {FMU_STATE_VERSION}"
-            ));
+            return Err(FmuError::FmuState(format!(
+                "format version {version}, this FMU reads {FMU_STATE_VERSION}"
+            )));
         }
         let (len, rest) = rest
             .split_first_chunk::<8>()
-            .ok_or("serialized FMU state: truncated header")?;
+            .ok_or_else(|| FmuError::FmuState("truncated header".into()))?;
         let len = usize::try_from(u64::from_le_bytes(*len))
             .ok()
             .filter(|&n| n < rest.len())
-            .ok_or("serialized FMU state: truncated fields")?;
+            .ok_or_else(|| FmuError::FmuState("truncated fields".into()))?;
         let (fields, rest) = rest.split_at(len);
         let mut model: Model =
-            serde_json::from_slice(fields).map_err(|e| format!("serialized FMU state: {e}"))?;
+            serde_json::from_slice(fields).map_err(|e| FmuError::FmuState(e.to_string()))?;
         model.sim = match rest.split_first() {
             Some((0, [])) => None,
-            Some((1, sim)) => Some(
-                Simulation::load_state(sim).map_err(|e| format!("serialized FMU state: {e}"))?,
-            ),
-            _ => return Err("serialized FMU state: bad simulation marker".into()),
+            Some((1, sim)) => {
+                Some(Simulation::load_state(sim).map_err(|e| FmuError::FmuState(e.to_string()))?)
+            }
+            _ => return Err(FmuError::FmuState("bad simulation marker".into())),
         };
         Ok(model)
     }

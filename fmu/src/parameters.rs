@@ -1,9 +1,12 @@
 //! The FMU's parameters: [`SimConfig`] plus what the FMU flattens out of it
 //! (the drag model's enumeration and its coefficients) and the mission script.
 
+use biofish::check::{self, InvalidParameter};
 use biofish::coupling::{CouplingScheme, DragModel, SimConfig};
 use biofish::dynamics::Integrator;
 use serde::{Deserialize, Serialize};
+
+use crate::error::FmuError;
 
 /// Enumeration value of `drag_model`.
 pub const DRAG_PAPER: i32 = 1;
@@ -78,7 +81,7 @@ impl Default for Parameters {
 
 impl Parameters {
     /// The simulation's configuration; the error names the parameter and its limit.
-    pub fn to_config(&self) -> Result<SimConfig, String> {
+    pub fn to_config(&self) -> Result<SimConfig, FmuError> {
         let mut config = self.config.clone();
         config.drag = match self.drag_model {
             DRAG_PAPER => DragModel::Paper,
@@ -87,45 +90,43 @@ impl Parameters {
                 kinematic_viscosity: self.drag_kinematic_viscosity,
             },
             other => {
-                return Err(format!(
-                    "invalid parameter `drag_model` = {other}: must be {DRAG_PAPER} (paper) or {DRAG_ITTC57} (ittc57)"
-                ))
+                return Err(InvalidParameter::new(
+                    "drag_model",
+                    other,
+                    format!("must be {DRAG_PAPER} (paper) or {DRAG_ITTC57} (ittc57)"),
+                )
+                .into())
             }
         };
         config.coupling = match self.coupling {
             COUPLING_ADDED_MASS_IMPLICIT => CouplingScheme::AddedMassImplicit,
             COUPLING_EXPLICIT => CouplingScheme::Explicit,
             other => {
-                return Err(format!(
-                    "invalid parameter `coupling` = {other}: must be {COUPLING_ADDED_MASS_IMPLICIT} (added_mass_implicit) or {COUPLING_EXPLICIT} (explicit)"
-                ))
+                return Err(InvalidParameter::new(
+                    "coupling",
+                    other,
+                    format!(
+                        "must be {COUPLING_ADDED_MASS_IMPLICIT} (added_mass_implicit) or {COUPLING_EXPLICIT} (explicit)"
+                    ),
+                )
+                .into())
             }
         };
         config.integrator = usize::try_from(self.integrator - 1)
             .ok()
             .and_then(|i| INTEGRATORS.get(i).copied())
             .ok_or_else(|| {
-                format!(
-                    "invalid parameter `integrator` = {}: must be 1 to {}",
+                InvalidParameter::new(
+                    "integrator",
                     self.integrator,
-                    INTEGRATORS.len()
+                    format!("must be 1 to {}", INTEGRATORS.len()),
                 )
             })?;
         // The drag coefficients are checked even while unused, so that a bad
         // value is reported when it is set, not when the model is switched.
-        if !(self.drag_form_factor.is_finite() && self.drag_form_factor >= 1.0) {
-            return Err(format!(
-                "invalid parameter `drag_form_factor` = {}: must be finite and >= 1",
-                self.drag_form_factor
-            ));
-        }
-        if !(self.drag_kinematic_viscosity.is_finite() && self.drag_kinematic_viscosity > 0.0) {
-            return Err(format!(
-                "invalid parameter `drag_kinematic_viscosity` = {}: must be finite and > 0",
-                self.drag_kinematic_viscosity
-            ));
-        }
-        config.validate().map_err(|e| e.to_string())?;
+        check::at_least("drag_form_factor", self.drag_form_factor, 1.0)?;
+        check::positive("drag_kinematic_viscosity", self.drag_kinematic_viscosity)?;
+        config.validate()?;
         Ok(config)
     }
 }
@@ -151,12 +152,20 @@ mod tests {
             drag_model: 7,
             ..Parameters::default()
         };
-        assert!(p.to_config().unwrap_err().contains("`drag_model` = 7"));
+        assert!(p
+            .to_config()
+            .unwrap_err()
+            .to_string()
+            .contains("`drag_model` = 7"));
         let p = Parameters {
             coupling: 0,
             ..Parameters::default()
         };
-        assert!(p.to_config().unwrap_err().contains("`coupling` = 0"));
+        assert!(p
+            .to_config()
+            .unwrap_err()
+            .to_string()
+            .contains("`coupling` = 0"));
     }
 
     #[test]

@@ -11,25 +11,31 @@
 
 use std::path::PathBuf;
 
+use crate::error::FmuError;
+
 /// The local directory a resource URI names.
-pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
+pub fn resource_dir(uri: &str) -> Result<PathBuf, FmuError> {
+    let bad = |message: String| FmuError::ResourceLocation {
+        uri: uri.into(),
+        message,
+    };
     let path = if let Some(rest) = uri.strip_prefix("file://localhost/") {
         format!("/{rest}")
     } else if let Some(rest) = uri.strip_prefix("file:///") {
         format!("/{rest}")
     } else if let Some(rest) = uri.strip_prefix("file://") {
         let host = rest.split('/').next().unwrap_or_default();
-        return Err(format!(
-            "resource location \"{uri}\" names host \"{host}\"; only local files (file:///, file:/, file://localhost/) are supported"
-        ));
+        return Err(bad(format!(
+            "names host \"{host}\"; only local files (file:///, file:/, file://localhost/) are supported"
+        )));
     } else if let Some(rest) = uri.strip_prefix("file:/") {
         format!("/{rest}")
     } else {
-        return Err(format!(
-            "resource location \"{uri}\" is not a file URI (file:///, file:/ or file://localhost/)"
+        return Err(bad(
+            "is not a file URI (file:///, file:/ or file://localhost/)".into(),
         ));
     };
-    let decoded = percent_decode(&path).map_err(|e| format!("resource location \"{uri}\": {e}"))?;
+    let decoded = percent_decode(&path).map_err(bad)?;
     Ok(PathBuf::from(decoded))
 }
 
@@ -86,15 +92,19 @@ mod tests {
     fn other_schemes_hosts_and_bad_escapes_are_errors() {
         assert!(resource_dir("http://example.org/r")
             .unwrap_err()
+            .to_string()
             .contains("not a file URI"));
         assert!(resource_dir("file://server/share")
             .unwrap_err()
+            .to_string()
             .contains("server"));
         assert!(resource_dir("file:///tmp/%G1")
             .unwrap_err()
+            .to_string()
             .contains("percent"));
         assert!(resource_dir("file:///tmp/%2")
             .unwrap_err()
+            .to_string()
             .contains("percent"));
         assert!(resource_dir("file:///tmp/%FF").is_err());
         assert!(resource_dir("/tmp/resources").is_err());

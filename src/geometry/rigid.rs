@@ -202,6 +202,6 @@ mod tests {
             .unwrap()
             .geometry(&[f64::NAN, 0.0, 0.0])
             .unwrap_err();
-        assert!(e.to_string().contains("`q`"), "{e}");
+        assert!(e.to_string().contains("`q[0]`"), "{e}");
     }
 }

@@ -13,6 +13,7 @@
 use mlua::{Lua, LuaSerdeExt, Value};
 use serde::Deserialize;
 
+use crate::check;
 use crate::control::{
     FAST_START_LIMIT, FAST_START_LIMIT_DEG, NAVIGATION_LIMIT, NAVIGATION_LIMIT_DEG,
 };
@@ -107,18 +108,14 @@ pub(crate) fn from_lua(
             ));
         }
         let ramp_time = table.ramp_time.unwrap_or(default_ramp);
-        if !(ramp_time.is_finite() && ramp_time > 0.0) {
-            return Err(format!("ramp_time = {ramp_time} s must be finite and > 0"));
-        }
+        check::positive("ramp_time", ramp_time).map_err(|e| e.to_string())?;
         return Ok(Some(SpineCommand::TailRoot { angle, ramp_time }));
     }
     if let Some(angles) = table.joint_angles {
         let angles: [f64; 6] = angles
             .try_into()
             .map_err(|a: Vec<f64>| format!("joint_angles has {} values, expected 6", a.len()))?;
-        if let Some(a) = angles.iter().find(|a| !a.is_finite()) {
-            return Err(format!("joint angle {a} is not finite"));
-        }
+        check::finite_slice("joint_angles", &angles).map_err(|e| e.to_string())?;
         let sum: f64 = angles.iter().sum();
         if sum.abs() > CSTART_LIMIT {
             return Err(format!(
@@ -136,12 +133,7 @@ pub(crate) fn from_lua(
                 deg(u.amplitude)
             ));
         }
-        if !(u.frequency.is_finite() && u.frequency > 0.0) {
-            return Err(format!(
-                "undulate.frequency = {} Hz must be finite and > 0",
-                u.frequency
-            ));
-        }
+        check::positive("undulate.frequency", u.frequency).map_err(|e| e.to_string())?;
         return Ok(Some(SpineCommand::Undulate {
             amplitude: u.amplitude,
             frequency: u.frequency,
@@ -156,11 +148,7 @@ pub(crate) fn from_lua(
         ));
     }
     let duration = cstart.duration.unwrap_or(DEFAULT_CSTART_DURATION);
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(format!(
-            "cstart.duration = {duration} s must be finite and > 0"
-        ));
-    }
+    check::positive("cstart.duration", duration).map_err(|e| e.to_string())?;
     Ok(Some(SpineCommand::CStart {
         theta_max: cstart.theta_max,
         duration,

@@ -5,6 +5,8 @@
 //! - `cargo xtask model-description`: regenerates `modelDescription/modelDescription.xml`;
 //! - `cargo xtask docs`: regenerates the variable tables of `docs/fmu.md` and `README.md`.
 
+#![forbid(unsafe_code)]
+
 mod package;
 
 use std::path::{Path, PathBuf};

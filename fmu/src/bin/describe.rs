@@ -1,6 +1,8 @@
 //! Prints what BioFish.fmu declares, generated from its variable table:
 //! `biofish-fmu-describe model-description | markdown | html`.
 
+#![forbid(unsafe_code)]
+
 use std::process::ExitCode;
 
 use biofish_fmu::{documentation, model_description};

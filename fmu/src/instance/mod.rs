@@ -8,13 +8,14 @@
 use std::ffi::CString;
 use std::path::PathBuf;
 
+use biofish::check;
 use biofish::coupling::Simulation;
 use biofish::scripting::Pilot;
 
 use crate::logger::Logger;
 use crate::model::Model;
 use crate::state::{Function, State};
-use crate::{mission, model_description, uri, Status};
+use crate::{mission, model_description, uri, FmuError, Status};
 
 /// An FMU state handed out by `fmi2GetFMUstate`: a full copy of the [`Model`].
 pub struct Snapshot(pub Model);
@@ -44,31 +45,34 @@ pub struct InstantiateArgs<'a> {
 impl Instance {
     /// `fmi2Instantiate`. On error the reason has been logged.
     pub fn instantiate(args: InstantiateArgs, mut logger: Logger) -> Option<Instance> {
+        let refuse = |logger: &mut Logger, e: FmuError| {
+            logger.status(e.status(), &format!("fmi2Instantiate: {e}"));
+        };
         let name = match args.name {
             Some(n) if !n.trim().is_empty() => n.to_owned(),
             _ => {
-                logger.status(
-                    Status::Error,
-                    "fmi2Instantiate: instanceName must be a non-empty string",
-                );
+                refuse(&mut logger, FmuError::InstanceName);
                 return None;
             }
         };
         if args.fmu_type != 1 {
-            logger.status(
-                Status::Error,
-                &format!("fmi2Instantiate: fmuType {} is not supported: BioFish is a Co-Simulation FMU (fmi2CoSimulation = 1)", args.fmu_type),
+            refuse(
+                &mut logger,
+                FmuError::FmuType {
+                    fmu_type: args.fmu_type,
+                },
             );
             return None;
         }
         let guid = model_description::guid();
         if args.guid != Some(guid.as_str()) {
-            logger.status(
-                Status::Error,
-                &format!(
-                    "fmi2Instantiate: wrong GUID {:?}: this binary is {guid}; the modelDescription.xml does not belong to it",
-                    args.guid.unwrap_or("(null)")
-                ),
+            let got = args.guid.unwrap_or("(null)").to_owned();
+            refuse(
+                &mut logger,
+                FmuError::Guid {
+                    got,
+                    expected: guid,
+                },
             );
             return None;
         }
@@ -88,7 +92,7 @@ impl Instance {
                     Some(dir)
                 }
                 Err(e) => {
-                    logger.status(Status::Error, &format!("fmi2Instantiate: {e}"));
+                    refuse(&mut logger, e);
                     return None;
                 }
             },
@@ -123,13 +127,11 @@ impl Instance {
         if f.allowed().contains(state) {
             Ok(())
         } else {
-            Err(self.fail(
-                Status::Error,
-                format!(
-                    "{}: Illegal call sequence: not allowed in state {}",
-                    f.c_name(),
-                    state.name()
-                ),
+            Err(self.fail_with(
+                f.c_name(),
+                FmuError::IllegalCall {
+                    state: state.name(),
+                },
             ))
         }
     }
@@ -138,6 +140,12 @@ impl Instance {
     pub fn fail(&mut self, status: Status, message: impl AsRef<str>) -> Status {
         self.logger.status(status, message.as_ref());
         status
+    }
+
+    /// Logs `"{function}: {error}"` with the error's status and returns that status.
+    pub fn fail_with(&mut self, function: &str, error: FmuError) -> Status {
+        let status = error.status();
+        self.fail(status, format!("{function}: {error}"))
     }
 
     /// After a panic was caught at the boundary: the instance is in error.
@@ -149,24 +157,17 @@ impl Instance {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
         match self.logger.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
-            Err(e) => self.fail(Status::Error, format!("fmi2SetDebugLogging: {e}")),
+            Err(e) => self.fail_with("fmi2SetDebugLogging", e),
         }
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
-        if !start.is_finite() {
-            return self.fail(
-                Status::Error,
-                format!("fmi2SetupExperiment: startTime = {start} must be finite"),
-            );
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return self.fail(
-                    Status::Error,
-                    format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"),
-                );
-            }
+        let checked = check::finite("startTime", start).and_then(|start| match stop {
+            Some(stop) => check::at_least("stopTime", stop, start).map(|_| ()),
+            None => Ok(()),
+        });
+        if let Err(e) = checked {
+            return self.fail_with("fmi2SetupExperiment", e.into());
         }
         self.model.start_time = start;
         self.model.stop_time = stop;
@@ -198,9 +199,7 @@ impl Instance {
                     ));
                     self.pilot = Some(pilot);
                 }
-                Err(e) => {
-                    return self.fail(Status::Error, format!("fmi2ExitInitializationMode: {e}"))
-                }
+                Err(e) => return self.fail_with("fmi2ExitInitializationMode", e),
             }
         }
         self.model.state = State::StepComplete;
@@ -238,10 +237,10 @@ impl Instance {
                 .model
                 .params
                 .to_config()
-                .and_then(|c| Simulation::new(c).map_err(|e| e.to_string()));
+                .and_then(|c| Simulation::new(c).map_err(FmuError::from));
             match sim {
                 Ok(sim) => self.model.sim = Some(sim),
-                Err(e) => return Err(self.fail(Status::Error, format!("{f}: {e}"))),
+                Err(e) => return Err(self.fail_with(f, e)),
             }
         }
         self.model.sim.as_ref().ok_or(Status::Error)
@@ -259,20 +258,14 @@ impl Instance {
     /// cannot be saved).
     pub fn snapshot(&mut self) -> Result<Snapshot, Status> {
         if self.pilot.is_some() {
-            return Err(self.fail(
-                Status::Error,
-                "fmi2GetFMUstate: FMU states are not available while mission_script drives the vehicle (the Lua state cannot be saved)",
-            ));
+            return Err(self.fail_with("fmi2GetFMUstate", FmuError::StatesUnavailable));
         }
         Ok(Snapshot(self.model.clone()))
     }
 
     pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
         if self.pilot.is_some() {
-            return self.fail(
-                Status::Error,
-                "fmi2SetFMUstate: FMU states are not available while mission_script drives the vehicle (the Lua state cannot be saved)",
-            );
+            return self.fail_with("fmi2SetFMUstate", FmuError::StatesUnavailable);
         }
         self.model = snapshot.0.clone();
         self.logger
@@ -284,13 +277,13 @@ impl Instance {
         snapshot
             .0
             .serialize()
-            .map_err(|e| self.fail(Status::Error, format!("fmi2SerializeFMUstate: {e}")))
+            .map_err(|e| self.fail_with("fmi2SerializeFMUstate", e))
     }
 
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<Snapshot, Status> {
         Model::deserialize(bytes)
             .map(Snapshot)
-            .map_err(|e| self.fail(Status::Error, format!("fmi2DeSerializeFMUstate: {e}")))
+            .map_err(|e| self.fail_with("fmi2DeSerializeFMUstate", e))
     }
 }
 

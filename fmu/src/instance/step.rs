@@ -1,5 +1,6 @@
 //! `fmi2DoStep`: one communication step served by fixed internal steps.
 
+use biofish::check;
 use biofish::coupling::{CouplingError, Simulation, SpineCommand};
 
 use super::Instance;
@@ -7,37 +8,26 @@ use crate::mission::Readout;
 use crate::state::State;
 use crate::stepping::{next_substep, ABSORB};
 use crate::variables::{self, Access};
-use crate::Status;
+use crate::{FmuError, Status};
+
+/// The C name of the call, the prefix of its log messages.
+const F: &str = "fmi2DoStep";
 
 impl Instance {
     /// `fmi2DoStep`: advances from `t` to `t + h` (see [`crate::stepping`]).
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
-        if !(h.is_finite() && h > 0.0) {
-            return self.fail(
-                Status::Error,
-                format!("fmi2DoStep: communicationStepSize h = {h} must be finite and > 0"),
-            );
+        if let Err(e) = check::positive("communicationStepSize", h) {
+            return self.fail_with(F, e.into());
         }
         let dt = self.model.params.config.dt;
         let now = self.model.time;
         let tolerance = (1e-12 * now.abs().max(1.0)).max(ABSORB * dt);
         if !t.is_finite() || (t - now).abs() > tolerance {
-            return self.fail(
-                Status::Error,
-                format!(
-                    "fmi2DoStep: currentCommunicationPoint = {t} but the instance is at t = {now}"
-                ),
-            );
+            return self.fail_with(F, FmuError::CommunicationPoint { t, now });
         }
         if let Some(stop) = self.model.stop_time {
             if t + h > stop + tolerance {
-                return self.fail(
-                    Status::Error,
-                    format!(
-                        "fmi2DoStep: t + h = {} is beyond stopTime = {stop} of fmi2SetupExperiment",
-                        t + h
-                    ),
-                );
+                return self.fail_with(F, FmuError::BeyondStopTime { end: t + h, stop });
             }
         }
         let start = self.model.start_time;
@@ -46,14 +36,11 @@ impl Instance {
         let target = t + h - start;
         loop {
             let Some(sim) = self.model.sim.as_mut() else {
-                return self.fail(
-                    Status::Error,
-                    "fmi2DoStep: the simulation was not initialized",
-                );
+                return self.fail_with(F, FmuError::NotInitialized);
             };
             if self.pilot.is_none() && self.model.command_pending {
                 if let Err(e) = sim.command(SpineCommand::JointAngles { angles: inputs }) {
-                    return self.fail(Status::Error, format!("fmi2DoStep: {e}"));
+                    return self.fail_with(F, e.into());
                 }
                 self.model.command_pending = false;
             }
@@ -71,16 +58,18 @@ impl Instance {
                 if discard {
                     self.model.state = State::StepFailed;
                     self.model.terminate_requested = true;
-                    return self.fail(
-                        Status::Discard,
-                        format!(
-                            "fmi2DoStep: the simulation diverged in the step from t = {t} ({e}); last successful time {}",
-                            start + reached
-                        ),
+                    let last_successful_time = start + reached;
+                    return self.fail_with(
+                        F,
+                        FmuError::Diverged {
+                            t,
+                            last_successful_time,
+                            source: e,
+                        },
                     );
                 }
                 self.model.state = State::Error;
-                return self.fail(Status::Error, format!("fmi2DoStep: {e}"));
+                return self.fail_with(F, e.into());
             }
             faulted |= self.fly();
         }

@@ -2,32 +2,28 @@
 
 use std::ffi::CString;
 
+use biofish::check;
+
 use super::Instance;
 use crate::mission::Readout;
 use crate::parameters::Parameters;
 use crate::state::{Function, State};
 use crate::variables::{self, Access, Variable, JOINT_ANGLE_LIMIT};
-use crate::Status;
+use crate::{FmuError, Status};
 
 impl Instance {
     fn variable(&mut self, f: Function, vr: u32) -> Result<&'static Variable, Status> {
-        variables::by_vr(vr).ok_or_else(|| {
-            self.fail(
-                Status::Error,
-                format!("{}: unknown value reference {vr}", f.c_name()),
-            )
-        })
+        variables::by_vr(vr)
+            .ok_or_else(|| self.fail_with(f.c_name(), FmuError::UnknownValueReference { vr }))
     }
 
     fn wrong_type(&mut self, f: Function, v: &Variable) -> Status {
-        self.fail(
-            Status::Error,
-            format!(
-                "{}: variable `{}` is of type {}",
-                f.c_name(),
-                v.name,
-                v.ty().name()
-            ),
+        self.fail_with(
+            f.c_name(),
+            FmuError::WrongType {
+                name: v.name,
+                ty: v.ty().name(),
+            },
         )
     }
 
@@ -112,14 +108,12 @@ impl Instance {
     fn check_settable(&mut self, f: Function, v: &Variable) -> Result<(), Status> {
         let state = self.model.state;
         if v.is_parameter() && !matches!(state, State::Instantiated | State::InitializationMode) {
-            return Err(self.fail(
-                Status::Error,
-                format!(
-                    "{}: parameter `{}` is fixed: it can be set only before fmi2ExitInitializationMode (state is {})",
-                    f.c_name(),
-                    v.name,
-                    state.name()
-                ),
+            return Err(self.fail_with(
+                f.c_name(),
+                FmuError::ParameterFixed {
+                    name: v.name,
+                    state: state.name(),
+                },
             ));
         }
         Ok(())
@@ -131,10 +125,7 @@ impl Instance {
             return Status::Ok;
         }
         if let Err(e) = params.to_config() {
-            return self.fail(
-                Status::Error,
-                format!("{}: {e}; the previous value is kept", f.c_name()),
-            );
+            return self.fail_with(f.c_name(), FmuError::kept(e));
         }
         self.model.params = params;
         self.model.sim = None;
@@ -157,22 +148,20 @@ impl Instance {
                 Access::JointAngle(i) => {
                     if !(x.is_finite() && x.abs() <= JOINT_ANGLE_LIMIT) {
                         let kept = self.model.inputs[i];
-                        return self.fail(
-                            Status::Error,
-                            format!(
-                                "fmi2SetReal: `{}` = {x} rejected: must be finite and within [-{JOINT_ANGLE_LIMIT}, {JOINT_ANGLE_LIMIT}] rad (±60°); the previous input {kept} is kept",
-                                v.name
-                            ),
+                        return self.fail_with(
+                            f.c_name(),
+                            FmuError::InputRejected {
+                                name: v.name,
+                                value: x,
+                                kept,
+                            },
                         );
                     }
                     inputs[i] = x;
                 }
                 Access::RealParameter(_, set) => {
-                    if !x.is_finite() {
-                        return self.fail(
-                            Status::Error,
-                            format!("fmi2SetReal: parameter `{}` = {x} must be finite; the previous value is kept", v.name),
-                        );
+                    if let Err(e) = check::finite(v.name, x) {
+                        return self.fail_with(f.c_name(), FmuError::kept(e.into()));
                     }
                     set(&mut params, x);
                 }
@@ -203,10 +192,7 @@ impl Instance {
                     set(&mut params, x)
                 }
                 Access::IntegerOutput(_) => {
-                    return self.fail(
-                        Status::Error,
-                        format!("fmi2SetInteger: `{}` is an output", v.name),
-                    )
+                    return self.fail_with(f.c_name(), FmuError::Output { name: v.name })
                 }
                 _ => return self.wrong_type(f, v),
             }

@@ -6,6 +6,7 @@ use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use biofish::check;
 use biofish::geometry::NacaSection;
 use biofish::hydro::{AirfoilCase, AirfoilMotion, FlowParams};
 use clap::ValueEnum;
@@ -165,57 +166,40 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
 
 /// Checks the options the defaults are derived from, so an error names the
 /// option the user gave rather than a derived quantity.
-fn check_options(args: &Args, motion: AirfoilMotion) -> Result<(), String> {
+fn check_options(args: &Args, motion: AirfoilMotion) -> Result<(), check::InvalidParameter> {
     let positive = [
         ("--chord", args.chord),
         ("--speed", args.speed),
         ("--core-radius", args.core_radius),
     ];
     for (name, v) in positive {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(format!("{name} = {v}: must be finite and > 0"));
-        }
+        check::positive(name, v)?;
     }
-    if matches!(motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch)
-        && !(args.reduced_frequency.is_finite() && args.reduced_frequency > 0.0)
-    {
-        return Err(format!(
-            "--reduced-frequency = {}: must be finite and > 0 for plunge and pitch",
-            args.reduced_frequency
-        ));
+    if matches!(motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch) {
+        check::positive("--reduced-frequency", args.reduced_frequency)?;
     }
     for (name, v) in [
         ("--alpha-deg", args.alpha_deg),
         ("--pitch-amplitude-deg", args.pitch_amplitude_deg),
     ] {
-        if !(v.is_finite() && v.abs() <= 90.0) {
-            return Err(format!("{name} = {v}: must lie in [-90, 90] degrees"));
-        }
+        check::in_range(name, v, -90.0, 90.0)?;
     }
-    if !(args.pivot.is_finite() && (-1.0..=2.0).contains(&args.pivot)) {
-        return Err(format!(
-            "--pivot = {}: must lie in [-1, 2] chords from the leading edge",
-            args.pivot
-        ));
-    }
-    if !(args.amplitude.is_finite() && args.amplitude.abs() <= 10.0 * args.chord) {
-        return Err(format!(
-            "--amplitude = {}: must be finite and at most 10 chords",
-            args.amplitude
-        ));
-    }
-    if args.panels > biofish::geometry::MAX_PANELS {
-        return Err(format!(
-            "--panels = {}: at most {}",
-            args.panels,
-            biofish::geometry::MAX_PANELS
-        ));
-    }
+    check::in_range("--pivot", args.pivot, -1.0, 2.0)?;
+    check::ensure(
+        args.amplitude.is_finite() && args.amplitude.abs() <= 10.0 * args.chord,
+        "--amplitude",
+        args.amplitude,
+        "must be finite and at most 10 chords",
+    )?;
+    check::ensure(
+        args.panels <= biofish::geometry::MAX_PANELS,
+        "--panels",
+        args.panels,
+        format!("at most {}", biofish::geometry::MAX_PANELS),
+    )?;
     for (name, v) in [("--dt", args.dt), ("--duration", args.duration)] {
         if let Some(v) = v {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("{name} = {v}: must be finite and > 0"));
-            }
+            check::positive(name, v)?;
         }
     }
     Ok(())

@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use biofish::check;
 use biofish::coupling::{CouplingScheme, DragModel, Outputs, SimConfig, Simulation, SpineCommand};
 use biofish::io::plot::{line_chart, Chart, Series};
 use biofish::io::TrajectoryWriter;
@@ -135,9 +136,7 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         Kind::Cstart | Kind::Swim => 4.0,
         Kind::Cruise => 5.0,
     });
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(format!("--duration {duration} must be finite and > 0").into());
-    }
+    check::positive("--duration", duration)?;
     if duration < config.dt {
         return Err(format!(
             "--duration {duration} is shorter than one time step (dt = {})",

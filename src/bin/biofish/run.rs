@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use biofish::check;
 use biofish::scripting::{
     run_mission, LogEntry, Mission, MissionSource, ModuleRoot, Pilot, RunObserver, RunOptions,
     MAX_DURATION,
@@ -50,12 +51,12 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     };
     let (mut mission, mut pilot) = Pilot::load_with(source, roots, Default::default())?;
     if let Some(duration) = args.duration {
-        if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-            return Err(format!(
-                "--duration {duration}: must be finite, > 0 and <= {MAX_DURATION} s"
-            )
-            .into());
-        }
+        check::ensure(
+            duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION,
+            "--duration",
+            duration,
+            format!("must be finite, > 0 and <= {MAX_DURATION} s"),
+        )?;
         mission.duration = duration;
     }
     let options = RunOptions {
