@@ -5,14 +5,12 @@
 //! from it. Adding a variable is one line here (append, so that existing value
 //! references stay put).
 
-use std::f64::consts::FRAC_PI_3;
-
 use crate::mission::Readout;
 use crate::parameters::Parameters;
 
-/// Largest joint-angle setpoint accepted, rad: the ±60° navigation limit of
-/// `Simulation::command`.
-pub const JOINT_ANGLE_LIMIT: f64 = FRAC_PI_3;
+/// Largest joint-angle setpoint accepted, rad: the ±60° navigation limit
+/// [`biofish::control::NAVIGATION_LIMIT`].
+pub const JOINT_ANGLE_LIMIT: f64 = biofish::control::NAVIGATION_LIMIT;
 
 /// An FMI enumeration type: items numbered from 1.
 pub struct EnumType {
@@ -363,8 +361,25 @@ mod tests {
     }
 
     #[test]
+    fn descriptions_quote_the_library_limits() {
+        // Descriptions are static text; they must agree with the constants the
+        // checks use.
+        let panels = VARIABLES.iter().find(|v| v.name == "panels").unwrap();
+        let bound = format!("at least {}", biofish::geometry::MIN_SKIN_PANELS);
+        assert!(
+            panels.description.contains(&bound),
+            "{}",
+            panels.description
+        );
+        assert_eq!(
+            JOINT_ANGLE_LIMIT.to_degrees().round(),
+            biofish::control::NAVIGATION_LIMIT_DEG
+        );
+    }
+
+    #[test]
     fn reals_format_to_the_same_bits() {
-        for x in [0.0, 10.0, 0.0025, 1.14, 0.1217, 1e-6, -FRAC_PI_3] {
+        for x in [0.0, 10.0, 0.0025, 1.14, 0.1217, 1e-6, -JOINT_ANGLE_LIMIT] {
             assert_eq!(
                 format_real(x).parse::<f64>().unwrap().to_bits(),
                 x.to_bits()

@@ -36,10 +36,13 @@ use crate::dynamics::{mass_matrix, Workspace};
 /// Natural frequencies (Hz, ascending) and modal damping ratios of the tail in water.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TailModes {
+    /// Natural frequencies of the tail modes in water, Hz, ascending.
     pub frequencies_hz: Vec<f64>,
+    /// Damping ratio of each mode, in the order of `frequencies_hz`.
     pub damping_ratios: Vec<f64>,
     /// The structural and added tail mass matrices used.
     pub structural_mass: DMatrix<f64>,
+    /// The fluid's added-mass matrix over the tail coordinates.
     pub added_mass: DMatrix<f64>,
 }
 

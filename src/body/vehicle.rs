@@ -39,8 +39,11 @@ pub const DEFAULT_TAIL_DAMPING: f64 = 2.6;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "VehicleSpec", into = "VehicleSpec")]
 pub struct Vehicle {
+    /// Link lengths of the camber line, nose first.
     pub chain: LinkChain,
+    /// The base body (payload and ballast) hinged to the head link.
     pub base: BaseBody,
+    /// Mass properties of each link, nose first.
     pub links: Vec<Link>,
     /// N·m/rad, one per tail joint.
     pub tail_stiffness: Vec<f64>,
@@ -52,9 +55,13 @@ pub struct Vehicle {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSpec {
+    /// The base body.
     pub base: BaseBody,
+    /// The links, nose first; their lengths make the chain.
     pub links: Vec<Link>,
+    /// N·m/rad, one per tail joint.
     pub tail_stiffness: Vec<f64>,
+    /// N·m·s/rad, one per tail joint.
     pub tail_damping: Vec<f64>,
 }
 
@@ -179,6 +186,7 @@ impl Vehicle {
         N_BASE + self.links.len()
     }
 
+    /// Number of links (actuated and tail).
     pub fn n_links(&self) -> usize {
         self.links.len()
     }
@@ -198,6 +206,7 @@ impl Vehicle {
         N_BASE + i
     }
 
+    /// Total mass, kg: base body plus links.
     pub fn total_mass(&self) -> f64 {
         self.base.mass + self.links.iter().map(|l| l.mass).sum::<f64>()
     }

@@ -55,8 +55,10 @@ pub const MLP_FORMAT: &str = "biofish-mlp-1";
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Activation {
+    /// Hyperbolic tangent (MATLAB's `tansig`).
     #[serde(alias = "tansig")]
     Tanh,
+    /// Identity (MATLAB's `purelin`).
     #[serde(alias = "purelin")]
     Linear,
 }
@@ -65,8 +67,11 @@ pub enum Activation {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Layer {
+    /// The transfer function f.
     pub activation: Activation,
+    /// Weight matrix W, one row per neuron, one column per input of the layer.
     pub weights: Vec<Vec<f64>>,
+    /// Bias b, one per neuron.
     pub biases: Vec<f64>,
 }
 
@@ -74,18 +79,26 @@ pub struct Layer {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Mlp {
+    /// The file format tag, [`MLP_FORMAT`].
     pub format: String,
     /// Free text: where the weights come from.
     #[serde(default)]
     pub description: String,
+    /// Names of the inputs, in order (documentation only).
     #[serde(default)]
     pub inputs: Vec<String>,
+    /// Names of the outputs, in order (documentation only).
     #[serde(default)]
     pub outputs: Vec<String>,
+    /// Lower end of each input's range, mapped to −1.
     pub input_min: Vec<f64>,
+    /// Upper end of each input's range, mapped to +1.
     pub input_max: Vec<f64>,
+    /// Lower end of each output's range, mapped from −1.
     pub output_min: Vec<f64>,
+    /// Upper end of each output's range, mapped from +1.
     pub output_max: Vec<f64>,
+    /// The layers, input side first.
     pub layers: Vec<Layer>,
 }
 
@@ -106,10 +119,12 @@ impl Mlp {
             .map_err(|e| ControlError::Weights(format!("{}: {e}", path.display())))
     }
 
+    /// Number of inputs.
     pub fn n_inputs(&self) -> usize {
         self.input_min.len()
     }
 
+    /// Number of outputs.
     pub fn n_outputs(&self) -> usize {
         self.output_min.len()
     }

@@ -8,6 +8,7 @@ pub enum ControlError {
     /// A parameter outside its allowed range.
     #[error(transparent)]
     Invalid(#[from] InvalidParameter),
+    /// A weights file could not be read or parsed.
     #[error("network weights: {0}")]
     Weights(String),
 }

@@ -31,9 +31,15 @@ use crate::check::{self, InvalidParameter};
 #[serde(rename_all = "snake_case", tag = "kind", deny_unknown_fields)]
 pub enum Switching {
     /// Inside a circle of `radius` (m) about the waypoint.
-    CircleOfAcceptance { radius: f64 },
+    CircleOfAcceptance {
+        /// Radius of the circle, m.
+        radius: f64,
+    },
     /// When the along-track distance comes within `margin` (m) of the segment's end.
-    AlongTrack { margin: f64 },
+    AlongTrack {
+        /// Distance before the segment's end, m.
+        margin: f64,
+    },
 }
 
 impl Default for Switching {
@@ -56,8 +62,11 @@ impl Switching {
 /// One straight piece of the path, from waypoint `index` to waypoint `index + 1`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
+    /// Index of the waypoint the segment starts at (0-based).
     pub index: usize,
+    /// The start waypoint, m.
     pub start: [f64; 2],
+    /// The end waypoint, m.
     pub end: [f64; 2],
 }
 
@@ -71,6 +80,7 @@ pub struct Projection {
 }
 
 impl Segment {
+    /// Length, m.
     pub fn length(&self) -> f64 {
         (self.end[0] - self.start[0]).hypot(self.end[1] - self.start[1])
     }
@@ -144,10 +154,12 @@ impl PathTracker {
         })
     }
 
+    /// The waypoints, m.
     pub fn waypoints(&self) -> &[[f64; 2]] {
         &self.waypoints
     }
 
+    /// The switching rule.
     pub fn switching(&self) -> Switching {
         self.switching
     }

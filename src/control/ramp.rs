@@ -31,7 +31,9 @@ pub fn fifth_order_ramp(u: f64) -> (f64, f64, f64) {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct QuinticSegment {
+    /// Start time, s.
     pub t0: f64,
+    /// Duration T, s.
     pub duration: f64,
     /// The angle held after the end.
     pub end: f64,
@@ -60,6 +62,7 @@ impl QuinticSegment {
         }
     }
 
+    /// The time the ramp ends, s.
     pub fn end_time(&self) -> f64 {
         self.t0 + self.duration
     }

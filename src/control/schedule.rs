@@ -38,11 +38,14 @@ pub const FAST_START_LIMIT: f64 = FAST_START_LIMIT_DEG.to_radians();
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AngleProfile {
+    /// The angle before the first segment, rad.
     pub initial: f64,
+    /// The ramps, in time order.
     pub segments: Vec<QuinticSegment>,
 }
 
 impl AngleProfile {
+    /// A profile holding `angle` for ever.
     pub fn constant(angle: f64) -> Self {
         Self {
             initial: angle,
@@ -84,8 +87,11 @@ impl AngleProfile {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpineSchedule {
+    /// The Eq. 1 bend between s1 and s2.
     pub shape: SpineShape,
+    /// θ_LE(t), the head angle.
     pub leading: AngleProfile,
+    /// θ_TE(t), the tail-root angle.
     pub trailing: AngleProfile,
 }
 

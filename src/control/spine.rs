@@ -31,6 +31,7 @@ use crate::geometry::{LinkChain, N_ACTUATED};
 pub struct SpineShape {
     /// Start and end of the bend, arc length from the nose, m.
     pub s1: f64,
+    /// End of the bend, arc length from the nose, m.
     pub s2: f64,
     /// Mid-length arc position of each actuated link, m.
     pub link_s: [f64; N_ACTUATED],

@@ -33,7 +33,9 @@ pub enum DragModel {
     Paper,
     /// ITTC-57 friction line on the wetted length times a form factor.
     Ittc57 {
+        /// Form factor k on the flat-plate friction (>= 1).
         form_factor: f64,
+        /// Kinematic viscosity of the fluid, m²/s.
         kinematic_viscosity: f64,
     },
 }
@@ -69,6 +71,7 @@ pub struct SimConfig {
     pub initial_heading: f64,
     /// Initial position of the leading edge, m.
     pub initial_x: f64,
+    /// Initial position of the leading edge, m.
     pub initial_y: f64,
     /// Skin-friction model.
     pub drag: DragModel,

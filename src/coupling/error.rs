@@ -13,20 +13,50 @@ pub enum CouplingError {
     /// A parameter outside its allowed range.
     #[error(transparent)]
     Invalid(#[from] InvalidParameter),
+    /// A spine command refused at simulation time `t`.
     #[error("invalid command at t = {t} s: {message}")]
-    InvalidCommand { t: f64, message: String },
+    InvalidCommand {
+        /// Simulation time, s.
+        t: f64,
+        /// Why the command was refused.
+        message: String,
+    },
+    /// A coordinate, rate or output became NaN or infinite.
     #[error("non-finite state at t = {t} s: {what}")]
-    NonFinite { t: f64, what: String },
+    NonFinite {
+        /// Simulation time, s.
+        t: f64,
+        /// Which value, and its value.
+        what: String,
+    },
+    /// The skin crossed itself.
     #[error("the body intersects itself at t = {t} s: {detail}")]
-    SelfIntersection { t: f64, detail: String },
+    SelfIntersection {
+        /// Simulation time, s.
+        t: f64,
+        /// Where the skin crosses.
+        detail: String,
+    },
+    /// A wake vortex was convected into the body.
     #[error("wake vortex {index} entered the body at t = {t} s")]
-    VortexInsideBody { t: f64, index: usize },
+    VortexInsideBody {
+        /// Simulation time, s.
+        t: f64,
+        /// The vortex's index in the wake.
+        index: usize,
+    },
     /// A solver the loop calls failed at `t`.
     #[error("at t = {t} s: {source}")]
-    Solver { t: f64, source: SolverError },
+    Solver {
+        /// Simulation time, s.
+        t: f64,
+        /// The solver's error.
+        source: SolverError,
+    },
     /// Building the vehicle, the flow or the buffers failed.
     #[error("{0}")]
     Setup(SolverError),
+    /// A saved state could not be read (format, version).
     #[error("saved state: {0}")]
     State(String),
 }

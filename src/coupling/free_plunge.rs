@@ -102,6 +102,7 @@ pub fn theodorsen_free_plunge(k: f64, a: f64, mass_ratio: f64) -> Complex<f64> {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FreePlungeCase {
+    /// The thickness section.
     pub section: NacaSection,
     /// Chord c, m.
     pub chord: f64,
@@ -123,9 +124,11 @@ pub struct FreePlungeCase {
     pub mass: f64,
     /// Plunge velocity at t = 0 (positive up), m/s.
     pub initial_velocity: f64,
+    /// Implicit or explicit added mass.
     pub scheme: CouplingScheme,
     /// Flow solves per step (1: predictor only; 2: one trapezoidal correction).
     pub corrector_solves: usize,
+    /// Fluid density, vortex core and shedding.
     pub flow: FlowParams,
 }
 
@@ -154,11 +157,13 @@ impl Default for FreePlungeCase {
 /// One output row.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FreePlungeSample {
+    /// Time, s.
     pub t: f64,
     /// Pivot height, m (positive up).
     pub y: f64,
     /// Plunge velocity and acceleration, m/s, m/s².
     pub vy: f64,
+    /// Plunge acceleration, m/s².
     pub ay: f64,
     /// Nose-up incidence, rad.
     pub alpha: f64,
@@ -166,6 +171,7 @@ pub struct FreePlungeSample {
     pub cl: f64,
     /// Added mass M_a,yy per unit span, kg/m.
     pub added_mass: f64,
+    /// Circulation bound to the foil, m²/s.
     pub gamma_bound: f64,
 }
 
@@ -282,6 +288,7 @@ pub struct FreePlunge {
 }
 
 impl FreePlunge {
+    /// The foil at y = 0 with plunge velocity `initial_velocity` in fluid at rest; validates `case`.
     pub fn new(case: FreePlungeCase) -> Result<Self, crate::Error> {
         case.validate()?;
         let shape = RigidShape::naca(case.section, case.chord, case.panels, case.pivot)?;
@@ -299,6 +306,7 @@ impl FreePlunge {
         })
     }
 
+    /// The case being run.
     pub fn case(&self) -> &FreePlungeCase {
         &self.case
     }

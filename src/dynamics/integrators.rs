@@ -46,10 +46,15 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Integrator {
+    /// The seed's explicit Euler: position and velocity advanced with the rates at the start of the step (first order).
     ExplicitEuler,
+    /// Symplectic Euler: rates first, then positions with the new rates (first order).
     SemiImplicitEuler,
+    /// Heun's method, the explicit trapezoidal rule (second order).
     Heun,
+    /// Classical fourth-order Runge–Kutta.
     Rk4,
+    /// The linearly implicit midpoint rule, tail springs and dampers implicit (second order; the default).
     #[default]
     LinearlyImplicitMidpoint,
 }
@@ -58,8 +63,11 @@ pub enum Integrator {
 /// `(M + W) q̈ = F + W a_ref` with `W = damping_weight · D + stiffness_weight · K`.
 #[derive(Clone, Copy, Debug)]
 pub struct Implicit<'a> {
+    /// Weight of the damping matrix D in `W`.
     pub damping_weight: f64,
+    /// Weight of the stiffness matrix K in `W`.
     pub stiffness_weight: f64,
+    /// The reference acceleration the implicit correction is taken about.
     pub a_ref: &'a DVector<f64>,
 }
 
@@ -84,8 +92,11 @@ impl Implicit<'_> {
 /// One evaluation of the acceleration.
 #[derive(Clone, Copy, Debug)]
 pub struct Stage<'a> {
+    /// Time of the stage, s.
     pub t: f64,
+    /// Generalised coordinates at the stage.
     pub q: &'a DVector<f64>,
+    /// Generalised velocities at the stage.
     pub qd: &'a DVector<f64>,
     /// `None` for explicit schemes.
     pub implicit: Option<Implicit<'a>>,

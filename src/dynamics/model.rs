@@ -39,6 +39,7 @@ pub struct RigidBody {
 }
 
 impl RigidBody {
+    /// A body without mass or inertia (a joint that only carries its child).
     pub const MASSLESS: RigidBody = RigidBody {
         mass: 0.0,
         com: Vector2::new(0.0, 0.0),
@@ -49,18 +50,22 @@ impl RigidBody {
 /// A joint and the body it carries.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Joint {
+    /// Revolute, or prismatic along the parent frame's x or y axis.
     pub kind: JointKind,
     /// Joint point in the parent body's frame, m.
     pub offset: Vector2<f64>,
+    /// The body the joint carries.
     pub body: RigidBody,
 }
 
 /// A planar serial chain. `Q[k]` is the coordinate of `joints[k]`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlanarModel {
+    /// The joints, root first; joint k's parent is joint k − 1.
     pub joints: Vec<Joint>,
     /// Position and orientation of the root frame (the parent of joint 0).
     pub root_origin: Vector2<f64>,
+    /// Orientation of the root frame, rad.
     pub root_angle: f64,
     /// Gravitational acceleration, m/s² (zero for a neutrally buoyant vehicle).
     pub gravity: Vector2<f64>,
@@ -195,6 +200,7 @@ pub struct Workspace {
 }
 
 impl Workspace {
+    /// Buffers sized for `model`.
     pub fn new(model: &PlanarModel) -> Self {
         let n = model.n_coords();
         Self {

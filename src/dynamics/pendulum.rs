@@ -24,10 +24,15 @@ use super::model::{PlanarModel, RigidBody};
 /// Parameters of the double compound pendulum.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DoublePendulum {
+    /// Mass of bar 1, kg.
     pub m1: f64,
+    /// Mass of bar 2, kg.
     pub m2: f64,
+    /// Length of bar 1, m.
     pub l1: f64,
+    /// Length of bar 2, m.
     pub l2: f64,
+    /// Gravitational acceleration, m/s².
     pub g: f64,
 }
 
@@ -66,6 +71,7 @@ impl DoublePendulum {
         self.m2 * self.l1 * self.l2 / 2.0
     }
 
+    /// The mass matrix `M(q)` (module docs).
     pub fn mass_matrix(&self, q: &Vector2<f64>) -> Matrix2<f64> {
         let (m1, m2, l1, l2) = (self.m1, self.m2, self.l1, self.l2);
         let hc = self.h() * q.y.cos();
@@ -78,11 +84,13 @@ impl DoublePendulum {
         )
     }
 
+    /// The Coriolis and centrifugal torques `c(q, q̇)`.
     pub fn coriolis(&self, q: &Vector2<f64>, qd: &Vector2<f64>) -> Vector2<f64> {
         let hs = self.h() * q.y.sin();
         Vector2::new(-hs * (2.0 * qd.x * qd.y + qd.y * qd.y), hs * qd.x * qd.x)
     }
 
+    /// The gravity torques `g(q)`.
     pub fn gravity(&self, q: &Vector2<f64>) -> Vector2<f64> {
         let (m1, m2, l1, l2, g) = (self.m1, self.m2, self.l1, self.l2, self.g);
         let s12 = (q.x + q.y).sin();

@@ -30,6 +30,7 @@ pub const N_ACTUATED: usize = 6;
 /// Link lengths of the camber line, nose to trailing edge, m.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LinkChain {
+    /// Link lengths, m, nose first.
     pub lengths: Vec<f64>,
 }
 
@@ -72,6 +73,7 @@ impl LinkChain {
         Ok(Self { lengths })
     }
 
+    /// Number of links.
     pub fn n_links(&self) -> usize {
         self.lengths.len()
     }

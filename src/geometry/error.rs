@@ -13,5 +13,8 @@ pub enum GeometryError {
         "joint angles `q` make the skin intersect itself ({detail}); \
          the bend must stay below the point where the skin folds or touches"
     )]
-    SelfIntersection { detail: String },
+    SelfIntersection {
+        /// Where the skin crosses.
+        detail: String,
+    },
 }

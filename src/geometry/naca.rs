@@ -13,6 +13,7 @@ pub struct NacaSection {
 }
 
 impl NacaSection {
+    /// A section of `thickness` (fraction of chord, in (0, 0.4]).
     pub fn new(thickness: f64) -> Result<Self, GeometryError> {
         check::ensure(
             thickness.is_finite() && thickness > 0.0 && thickness <= 0.4,
@@ -43,6 +44,7 @@ impl NacaSection {
         Self::new(tt as f64 / 100.0)
     }
 
+    /// NACA 0012, the vehicle's section.
     pub fn naca0012() -> Self {
         Self { thickness: 0.12 }
     }

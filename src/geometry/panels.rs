@@ -13,12 +13,15 @@ use crate::check::InvalidParameter;
 /// `nodes.len() == n_panels + 1`. Normals point out of the body into the fluid.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct BodyGeometry {
+    /// Panel end points, clockwise, the last equal to the first.
     pub nodes: Vec<Vector2<f64>>,
     /// Panel midpoints.
     pub control_points: Vec<Vector2<f64>>,
+    /// Outward unit normals, into the fluid.
     pub normals: Vec<Vector2<f64>>,
     /// Unit tangents, from node k to node k+1.
     pub tangents: Vec<Vector2<f64>>,
+    /// Panel lengths, m.
     pub lengths: Vec<f64>,
     /// `node_jacobian[k][j]` = ∂(node k)/∂Q_j.
     pub node_jacobian: Vec<Vec<Vector2<f64>>>,
@@ -99,6 +102,7 @@ impl BodyGeometry {
         })
     }
 
+    /// Number of panels.
     pub fn n_panels(&self) -> usize {
         self.lengths.len()
     }

@@ -109,6 +109,7 @@ impl RigidShape {
         })
     }
 
+    /// Number of panels.
     pub fn n_panels(&self) -> usize {
         self.local_nodes.len() - 1
     }

@@ -160,6 +160,7 @@ pub struct SkinBuilder {
 }
 
 impl SkinBuilder {
+    /// A builder for `chain` with `params` (validated); allocates its buffers once.
     pub fn new(chain: &LinkChain, params: &SkinParams) -> Result<Self, GeometryError> {
         params.validate()?;
         let m = params.stations_per_side();
@@ -186,6 +187,7 @@ impl SkinBuilder {
         })
     }
 
+    /// The section and panel count.
     pub fn params(&self) -> &SkinParams {
         &self.params
     }

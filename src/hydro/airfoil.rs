@@ -41,7 +41,9 @@ pub enum AirfoilMotion {
 /// One case of a rigid foil in a canonical motion. SI units, angles in radians.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AirfoilCase {
+    /// The canonical motion.
     pub motion: AirfoilMotion,
+    /// The thickness section.
     pub section: NacaSection,
     /// Chord c, m.
     pub chord: f64,
@@ -63,19 +65,28 @@ pub struct AirfoilCase {
     pub pivot: f64,
     /// Reduced frequency k = ωc / 2U.
     pub reduced_frequency: f64,
+    /// Fluid density, vortex core and shedding.
     pub flow: FlowParams,
 }
 
 /// One output row.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct AirfoilSample {
+    /// Time, s.
     pub t: f64,
+    /// Lift coefficient, F_y on ½ρU²c.
     pub cl: f64,
+    /// Thrust coefficient, −F_x on ½ρU²c.
     pub ct: f64,
+    /// Moment coefficient about the quarter chord, nose-up positive, on ½ρU²c².
     pub cm: f64,
+    /// Power put into the fluid, on ½ρU³c.
     pub cpow: f64,
+    /// Circulation bound to the foil, m²/s.
     pub gamma_bound: f64,
+    /// Total circulation of the wake, m²/s.
     pub gamma_wake: f64,
+    /// Number of wake vortices.
     pub n_wake: usize,
     /// Pivot height, m.
     pub h: f64,

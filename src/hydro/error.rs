@@ -13,8 +13,18 @@ pub enum HydroError {
     Singular(String),
     /// A wake vortex was convected into the body.
     #[error("wake vortex {index} at ({x}, {y}) entered the body")]
-    VortexInsideBody { index: usize, x: f64, y: f64 },
+    VortexInsideBody {
+        /// The vortex's index in the wake.
+        index: usize,
+        /// Its position, m.
+        x: f64,
+        /// Its position, m.
+        y: f64,
+    },
     /// A non-finite number appeared in the solution.
     #[error("non-finite {what} in the flow solution")]
-    NonFinite { what: &'static str },
+    NonFinite {
+        /// Which quantity.
+        what: &'static str,
+    },
 }

@@ -10,7 +10,9 @@ use crate::check::InvalidParameter;
 /// (m²/s, counter-clockwise positive).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PointVortex {
+    /// Position in the inertial frame, m.
     pub position: Vector2<f64>,
+    /// Circulation, m²/s, counter-clockwise positive.
     pub gamma: f64,
 }
 
@@ -76,6 +78,7 @@ impl Flow {
         Ok(flow)
     }
 
+    /// Density, vortex core radius and shedding parameters.
     pub fn params(&self) -> &FlowParams {
         &self.params
     }
@@ -85,6 +88,7 @@ impl Flow {
         self.steps
     }
 
+    /// Number of free wake vortices.
     pub fn n_wake(&self) -> usize {
         self.vortices.len()
     }

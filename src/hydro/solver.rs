@@ -58,6 +58,7 @@ enum WakeMode<'a> {
 }
 
 impl FlowSolver {
+    /// A solver with empty buffers; they are sized on the first solve.
     pub fn new() -> Self {
         Self::default()
     }

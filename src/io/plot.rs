@@ -8,14 +8,19 @@ use super::IoError;
 
 /// One named curve of (x, y) points.
 pub struct Series<'a> {
+    /// Legend entry.
     pub name: &'a str,
+    /// The points, in drawing order.
     pub points: &'a [(f64, f64)],
 }
 
 /// What a chart shows.
 pub struct Chart<'a> {
+    /// Chart title.
     pub title: &'a str,
+    /// Label of the x axis.
     pub x_label: &'a str,
+    /// Label of the y axis.
     pub y_label: &'a str,
     /// Equal scales on both axes (for trajectories).
     pub equal_axes: bool,

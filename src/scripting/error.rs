@@ -14,13 +14,22 @@ pub enum ScriptError {
     /// The mission table is malformed: `file: field `name`: message`.
     #[error("{file}: mission field `{field}`: {message}")]
     Mission {
+        /// The mission file.
         file: String,
+        /// The field of the mission table.
         field: String,
+        /// What is wrong with it.
         message: String,
     },
     /// A file the mission names could not be read.
     #[error("{path}: {message}")]
-    File { path: String, message: String },
+    File {
+        /// The file as the mission names it.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// An error of the Lua runtime outside a script's own code.
     #[error("Lua: {0}")]
     Lua(String),
 }

@@ -19,12 +19,16 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const Fmi2Real,
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(c, Function::GetDirectionalDerivative, |inst| {
-        inst.fail(
-            Status::Error,
-            "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false)",
-        )
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        with_instance(c, Function::GetDirectionalDerivative, |inst| {
+            inst.fail(
+                Status::Error,
+                "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false)",
+            )
+        })
+    }
 }
 
 #[no_mangle]
@@ -35,12 +39,16 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const Fmi2Integer,
     _value: *const Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(c, Function::SetRealInputDerivatives, |inst| {
-        inst.fail(
-            Status::Error,
-            "fmi2SetRealInputDerivatives: not supported (canInterpolateInputs = false)",
-        )
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        with_instance(c, Function::SetRealInputDerivatives, |inst| {
+            inst.fail(
+                Status::Error,
+                "fmi2SetRealInputDerivatives: not supported (canInterpolateInputs = false)",
+            )
+        })
+    }
 }
 
 #[no_mangle]
@@ -51,12 +59,16 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(c, Function::GetRealOutputDerivatives, |inst| {
-        inst.fail(
-            Status::Error,
-            "fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0)",
-        )
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        with_instance(c, Function::GetRealOutputDerivatives, |inst| {
+            inst.fail(
+                Status::Error,
+                "fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0)",
+            )
+        })
+    }
 }
 
 #[no_mangle]
@@ -66,16 +78,24 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: Fmi2Real,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
 ) -> Fmi2Status {
-    with_instance(c, Function::DoStep, |inst| {
-        inst.do_step(current_communication_point, communication_step_size)
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        with_instance(c, Function::DoStep, |inst| {
+            inst.do_step(current_communication_point, communication_step_size)
+        })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-    // fmi2DoStep never returns fmi2Pending, so there is never a step to cancel:
-    // the state check refuses every call.
-    with_instance(c, Function::CancelStep, |_| Status::Error)
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        // fmi2DoStep never returns fmi2Pending, so there is never a step to cancel:
+        // the state check refuses every call.
+        with_instance(c, Function::CancelStep, |_| Status::Error)
+    }
 }
 
 #[no_mangle]
@@ -84,23 +104,27 @@ pub unsafe extern "C" fn fmi2GetStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Status,
 ) -> Fmi2Status {
-    let f = Function::GetStatus;
-    with_instance(c, f, |inst| {
-        if kind != FMI2_DO_STEP_STATUS {
-            return unsupported_kind(inst, f, kind);
-        }
-        // Steps run synchronously: there is never a pending step.
-        let status = if inst.terminate_requested() {
-            Status::Discard
-        } else {
-            Status::Ok
-        };
-        if write(value, status as Fmi2Status) {
-            Status::Ok
-        } else {
-            null_argument(inst, f, "value")
-        }
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::GetStatus;
+        with_instance(c, f, |inst| {
+            if kind != FMI2_DO_STEP_STATUS {
+                return unsupported_kind(inst, f, kind);
+            }
+            // Steps run synchronously: there is never a pending step.
+            let status = if inst.terminate_requested() {
+                Status::Discard
+            } else {
+                Status::Ok
+            };
+            if write(value, status as Fmi2Status) {
+                Status::Ok
+            } else {
+                null_argument(inst, f, "value")
+            }
+        })
+    }
 }
 
 #[no_mangle]
@@ -109,17 +133,21 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    let f = Function::GetRealStatus;
-    with_instance(c, f, |inst| {
-        if kind != FMI2_LAST_SUCCESSFUL_TIME {
-            return unsupported_kind(inst, f, kind);
-        }
-        if write(value, inst.last_successful_time()) {
-            Status::Ok
-        } else {
-            null_argument(inst, f, "value")
-        }
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::GetRealStatus;
+        with_instance(c, f, |inst| {
+            if kind != FMI2_LAST_SUCCESSFUL_TIME {
+                return unsupported_kind(inst, f, kind);
+            }
+            if write(value, inst.last_successful_time()) {
+                Status::Ok
+            } else {
+                null_argument(inst, f, "value")
+            }
+        })
+    }
 }
 
 #[no_mangle]
@@ -128,8 +156,12 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     kind: Fmi2StatusKind,
     _value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    let f = Function::GetIntegerStatus;
-    with_instance(c, f, |inst| unsupported_kind(inst, f, kind))
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::GetIntegerStatus;
+        with_instance(c, f, |inst| unsupported_kind(inst, f, kind))
+    }
 }
 
 #[no_mangle]
@@ -138,22 +170,26 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    let f = Function::GetBooleanStatus;
-    with_instance(c, f, |inst| {
-        if kind != FMI2_TERMINATED {
-            return unsupported_kind(inst, f, kind);
-        }
-        let terminated = if inst.terminate_requested() {
-            FMI2_TRUE
-        } else {
-            FMI2_FALSE
-        };
-        if write(value, terminated) {
-            Status::Ok
-        } else {
-            null_argument(inst, f, "value")
-        }
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::GetBooleanStatus;
+        with_instance(c, f, |inst| {
+            if kind != FMI2_TERMINATED {
+                return unsupported_kind(inst, f, kind);
+            }
+            let terminated = if inst.terminate_requested() {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            };
+            if write(value, terminated) {
+                Status::Ok
+            } else {
+                null_argument(inst, f, "value")
+            }
+        })
+    }
 }
 
 #[no_mangle]
@@ -162,18 +198,22 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    let f = Function::GetStringStatus;
-    with_instance(c, f, |inst| {
-        if kind != FMI2_PENDING_STATUS {
-            return unsupported_kind(inst, f, kind);
-        }
-        // No step is ever pending.
-        if write(value, c"no pending step".as_ptr()) {
-            Status::Ok
-        } else {
-            null_argument(inst, f, "value")
-        }
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::GetStringStatus;
+        with_instance(c, f, |inst| {
+            if kind != FMI2_PENDING_STATUS {
+                return unsupported_kind(inst, f, kind);
+            }
+            // No step is ever pending.
+            if write(value, c"no pending step".as_ptr()) {
+                Status::Ok
+            } else {
+                null_argument(inst, f, "value")
+            }
+        })
+    }
 }
 
 fn unsupported_kind(inst: &mut Instance, f: Function, kind: Fmi2StatusKind) -> Status {

@@ -30,26 +30,30 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n_categories: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    let f = Function::SetDebugLogging;
-    with_instance(c, f, |inst| {
-        let Some(ptrs) = slice(categories, n_categories) else {
-            return null_argument(inst, f, "categories");
-        };
-        let mut names = Vec::with_capacity(ptrs.len());
-        for &p in ptrs {
-            match string(p) {
-                Some(Ok(s)) => names.push(s),
-                Some(Err(_)) => {
-                    return inst.fail(
-                        Status::Error,
-                        "fmi2SetDebugLogging: a category name is not UTF-8",
-                    )
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::SetDebugLogging;
+        with_instance(c, f, |inst| {
+            let Some(ptrs) = slice(categories, n_categories) else {
+                return null_argument(inst, f, "categories");
+            };
+            let mut names = Vec::with_capacity(ptrs.len());
+            for &p in ptrs {
+                match string(p) {
+                    Some(Ok(s)) => names.push(s),
+                    Some(Err(_)) => {
+                        return inst.fail(
+                            Status::Error,
+                            "fmi2SetDebugLogging: a category name is not UTF-8",
+                        )
+                    }
+                    None => return null_argument(inst, f, "categories[i]"),
                 }
-                None => return null_argument(inst, f, "categories[i]"),
             }
-        }
-        inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
-    })
+            inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
+        })
+    }
 }
 
 #[no_mangle]
@@ -62,41 +66,47 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
-    guard(std::ptr::null_mut(), || {
-        // SAFETY: null or a valid struct, which is copied.
-        let Some(functions) = (unsafe { functions.as_ref() }).copied() else {
-            return std::ptr::null_mut();
-        };
-        let name = string(instance_name).and_then(Result::ok);
-        let mut logger = logger(&functions, name, logging_on != FMI2_FALSE);
-        let guid = string(fmu_guid).and_then(Result::ok);
-        let resource_location = match string(fmu_resource_location) {
-            None => None,
-            Some(Ok(s)) => Some(s),
-            Some(Err(_)) => {
-                logger.status(
-                    Status::Error,
-                    "fmi2Instantiate: fmuResourceLocation is not UTF-8",
-                );
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        guard(std::ptr::null_mut(), || {
+            // SAFETY: null or a valid struct, which is copied.
+            let Some(functions) = (unsafe { functions.as_ref() }).copied() else {
                 return std::ptr::null_mut();
+            };
+            let name = string(instance_name).and_then(Result::ok);
+            let mut logger = logger(&functions, name, logging_on != FMI2_FALSE);
+            let guid = string(fmu_guid).and_then(Result::ok);
+            let resource_location = match string(fmu_resource_location) {
+                None => None,
+                Some(Ok(s)) => Some(s),
+                Some(Err(_)) => {
+                    logger.status(
+                        Status::Error,
+                        "fmi2Instantiate: fmuResourceLocation is not UTF-8",
+                    );
+                    return std::ptr::null_mut();
+                }
+            };
+            let args = InstantiateArgs {
+                name,
+                fmu_type,
+                guid,
+                resource_location,
+            };
+            match Instance::instantiate(args, logger) {
+                Some(inst) => into_component(inst),
+                None => std::ptr::null_mut(),
             }
-        };
-        let args = InstantiateArgs {
-            name,
-            fmu_type,
-            guid,
-            resource_location,
-        };
-        match Instance::instantiate(args, logger) {
-            Some(inst) => into_component(inst),
-            None => std::ptr::null_mut(),
-        }
-    })
+        })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-    guard((), || free_component(c))
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe { guard((), || free_component(c)) }
 }
 
 #[no_mangle]
@@ -108,38 +118,54 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: Fmi2Boolean,
     stop_time: Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(c, Function::SetupExperiment, |inst| {
-        let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
-        inst.setup_experiment(start_time, stop)
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        with_instance(c, Function::SetupExperiment, |inst| {
+            let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
+            inst.setup_experiment(start_time, stop)
+        })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    with_instance(
-        c,
-        Function::EnterInitializationMode,
-        Instance::enter_initialization_mode,
-    )
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        with_instance(
+            c,
+            Function::EnterInitializationMode,
+            Instance::enter_initialization_mode,
+        )
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    with_instance(
-        c,
-        Function::ExitInitializationMode,
-        Instance::exit_initialization_mode,
-    )
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        with_instance(
+            c,
+            Function::ExitInitializationMode,
+            Instance::exit_initialization_mode,
+        )
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-    with_instance(c, Function::Terminate, Instance::terminate)
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe { with_instance(c, Function::Terminate, Instance::terminate) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
-    with_instance(c, Function::Reset, Instance::reset)
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe { with_instance(c, Function::Reset, Instance::reset) }
 }
 
 /// The value references and the value buffer of a get/set call, or the
@@ -151,9 +177,13 @@ unsafe fn arrays<'a, T>(
     nvr: usize,
     value: *const T,
 ) -> Result<(&'a [u32], &'a [T]), Status> {
-    let vrs = slice(vr, nvr).ok_or_else(|| null_argument(inst, f, "vr"))?;
-    let values = slice(value, nvr).ok_or_else(|| null_argument(inst, f, "value"))?;
-    Ok((vrs, values))
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let vrs = slice(vr, nvr).ok_or_else(|| null_argument(inst, f, "vr"))?;
+        let values = slice(value, nvr).ok_or_else(|| null_argument(inst, f, "value"))?;
+        Ok((vrs, values))
+    }
 }
 
 unsafe fn arrays_mut<'a, T>(
@@ -163,9 +193,13 @@ unsafe fn arrays_mut<'a, T>(
     nvr: usize,
     value: *mut T,
 ) -> Result<(&'a [u32], &'a mut [T]), Status> {
-    let vrs = slice(vr, nvr).ok_or_else(|| null_argument(inst, f, "vr"))?;
-    let values = slice_mut(value, nvr).ok_or_else(|| null_argument(inst, f, "value"))?;
-    Ok((vrs, values))
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let vrs = slice(vr, nvr).ok_or_else(|| null_argument(inst, f, "vr"))?;
+        let values = slice_mut(value, nvr).ok_or_else(|| null_argument(inst, f, "value"))?;
+        Ok((vrs, values))
+    }
 }
 
 /// An exported `fmi2Get*`/`fmi2Set*` whose values map one to one onto an
@@ -181,10 +215,13 @@ macro_rules! value_access {
             value: $value,
         ) -> Fmi2Status {
             let f = $f;
-            with_instance(c, f, |inst| match $arrays(inst, f, vr, nvr, value) {
-                Ok((vrs, values)) => inst.$method(vrs, values),
-                Err(s) => s,
-            })
+            // SAFETY: as for the other exports; `$arrays` checks the pointers.
+            unsafe {
+                with_instance(c, f, |inst| match $arrays(inst, f, vr, nvr, value) {
+                    Ok((vrs, values)) => inst.$method(vrs, values),
+                    Err(s) => s,
+                })
+            }
         }
     };
 }
@@ -225,11 +262,15 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    let f = Function::GetBoolean;
-    with_instance(c, f, |inst| match arrays_mut(inst, f, vr, nvr, value) {
-        Ok((vrs, _)) => inst.get_boolean(vrs),
-        Err(s) => s,
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::GetBoolean;
+        with_instance(c, f, |inst| match arrays_mut(inst, f, vr, nvr, value) {
+            Ok((vrs, _)) => inst.get_boolean(vrs),
+            Err(s) => s,
+        })
+    }
 }
 
 #[no_mangle]
@@ -239,19 +280,23 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    let f = Function::GetString;
-    with_instance(c, f, |inst| match arrays_mut(inst, f, vr, nvr, value) {
-        Ok((vrs, values)) => match inst.get_string(vrs) {
-            Ok(strings) => {
-                for (slot, s) in values.iter_mut().zip(strings) {
-                    *slot = s.as_ptr();
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::GetString;
+        with_instance(c, f, |inst| match arrays_mut(inst, f, vr, nvr, value) {
+            Ok((vrs, values)) => match inst.get_string(vrs) {
+                Ok(strings) => {
+                    for (slot, s) in values.iter_mut().zip(strings) {
+                        *slot = s.as_ptr();
+                    }
+                    Status::Ok
                 }
-                Status::Ok
-            }
+                Err(s) => s,
+            },
             Err(s) => s,
-        },
-        Err(s) => s,
-    })
+        })
+    }
 }
 
 #[no_mangle]
@@ -261,11 +306,15 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
-    let f = Function::SetBoolean;
-    with_instance(c, f, |inst| match arrays(inst, f, vr, nvr, value) {
-        Ok((vrs, _)) => inst.set_boolean(vrs),
-        Err(s) => s,
-    })
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::SetBoolean;
+        with_instance(c, f, |inst| match arrays(inst, f, vr, nvr, value) {
+            Ok((vrs, _)) => inst.set_boolean(vrs),
+            Err(s) => s,
+        })
+    }
 }
 
 #[no_mangle]
@@ -275,21 +324,25 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
-    let f = Function::SetString;
-    with_instance(c, f, |inst| match arrays(inst, f, vr, nvr, value) {
-        Ok((vrs, ptrs)) => {
-            let mut values = Vec::with_capacity(ptrs.len());
-            for &p in ptrs {
-                match string(p) {
-                    Some(Ok(s)) => values.push(s),
-                    Some(Err(_)) => {
-                        return inst.fail(Status::Error, "fmi2SetString: value is not UTF-8")
+    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
+    // pointer is checked by the `boundary` helpers before use.
+    unsafe {
+        let f = Function::SetString;
+        with_instance(c, f, |inst| match arrays(inst, f, vr, nvr, value) {
+            Ok((vrs, ptrs)) => {
+                let mut values = Vec::with_capacity(ptrs.len());
+                for &p in ptrs {
+                    match string(p) {
+                        Some(Ok(s)) => values.push(s),
+                        Some(Err(_)) => {
+                            return inst.fail(Status::Error, "fmi2SetString: value is not UTF-8")
+                        }
+                        None => return null_argument(inst, f, "value[i]"),
                     }
-                    None => return null_argument(inst, f, "value[i]"),
                 }
+                inst.set_string(vrs, &values)
             }
-            inst.set_string(vrs, &values)
-        }
-        Err(s) => s,
-    })
+            Err(s) => s,
+        })
+    }
 }
