@@ -222,7 +222,7 @@ mod tests {
         let e = log
             .set_debug_logging(false, &["logEvents", "logNope"])
             .unwrap_err();
-        assert!(e.contains("logNope"), "{e}");
+        assert!(e.to_string().contains("logNope"), "{e}");
         assert!(log.passes(Status::Ok, Category::Events));
     }
 }

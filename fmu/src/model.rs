@@ -154,6 +154,7 @@ mod tests {
         let bytes = stepped().serialize().unwrap();
         assert!(Model::deserialize(&bytes[..3])
             .unwrap_err()
+            .to_string()
             .contains("magic"));
         assert!(Model::deserialize(&bytes[..10]).is_err());
         assert!(Model::deserialize(&bytes[..bytes.len() - 5]).is_err());
@@ -161,6 +162,7 @@ mod tests {
         wrong[4] = 99;
         assert!(Model::deserialize(&wrong)
             .unwrap_err()
+            .to_string()
             .contains("version 99"));
         assert!(Model::deserialize(&[]).is_err());
     }

@@ -71,7 +71,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     unsafe {
         guard(std::ptr::null_mut(), || {
             // SAFETY: null or a valid struct, which is copied.
-            let Some(functions) = (unsafe { functions.as_ref() }).copied() else {
+            let Some(functions) = functions.as_ref().copied() else {
                 return std::ptr::null_mut();
             };
             let name = string(instance_name).and_then(Result::ok);

@@ -24,7 +24,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
             };
             // SAFETY: `state` is non-null, and the importer passes a slot valid for
             // reads and writes.
-            unsafe { store(state, snap) };
+            store(state, snap);
             Status::Ok
         })
     }
@@ -57,10 +57,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
                 return null_argument(inst, f, "FMUstate");
             }
             // SAFETY: `state` is non-null and valid for reads and writes.
-            unsafe {
-                free_state(*state);
-                *state = std::ptr::null_mut();
-            }
+            free_state(*state);
+            *state = std::ptr::null_mut();
             Status::Ok
         })
     }
@@ -147,7 +145,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             };
             // SAFETY: `state` is non-null, and the importer passes a slot valid for
             // reads and writes.
-            unsafe { store(state, snap) };
+            store(state, snap);
             Status::Ok
         })
     }
@@ -159,15 +157,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 /// # Safety
 /// `state` must be non-null and valid for reads and writes.
 unsafe fn store(state: *mut Fmi2FmuState, snap: Snapshot) {
-    // SAFETY: the caller keeps the FMI contract (see `ffi`); every
-    // pointer is checked by the `boundary` helpers before use.
     unsafe {
-        unsafe {
-            match snapshot(*state) {
-                Some(old) => *old = snap,
-                None => {
-                    write(state, into_state(snap));
-                }
+        match snapshot(*state) {
+            Some(old) => *old = snap,
+            None => {
+                write(state, into_state(snap));
             }
         }
     }
