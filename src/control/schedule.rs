@@ -27,8 +27,10 @@ use crate::geometry::LinkChain;
 /// The one definition of this limit: the Lua commands, the spine drive, the
 /// FMU's joint-angle inputs and the CLI all use it (or [`NAVIGATION_LIMIT`]).
 pub const NAVIGATION_LIMIT_DEG: f64 = 60.0;
-/// [`NAVIGATION_LIMIT_DEG`] in radians (π/3).
-pub const NAVIGATION_LIMIT: f64 = NAVIGATION_LIMIT_DEG.to_radians();
+/// [`NAVIGATION_LIMIT_DEG`] in radians: π/3 correctly rounded (one ulp above
+/// `60f64.to_radians()`, so a value that passes in degrees passes here; the
+/// FMU declares it as the joint-angle inputs' range).
+pub const NAVIGATION_LIMIT: f64 = std::f64::consts::FRAC_PI_3;
 /// Fast-start limit of θmax, degrees.
 pub const FAST_START_LIMIT_DEG: f64 = 80.0;
 /// [`FAST_START_LIMIT_DEG`] in radians.
@@ -189,5 +191,17 @@ impl SpineSchedule {
         self.trailing.then(theta_max / 2.0, quarter);
         self.trailing.then(0.0, quarter);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_limits_in_radians_are_the_limits_in_degrees() {
+        assert!((NAVIGATION_LIMIT.to_degrees() - NAVIGATION_LIMIT_DEG).abs() < 1e-12);
+        assert!(NAVIGATION_LIMIT >= NAVIGATION_LIMIT_DEG.to_radians());
+        assert!((FAST_START_LIMIT.to_degrees() - FAST_START_LIMIT_DEG).abs() < 1e-12);
     }
 }
