@@ -14,6 +14,8 @@
 //! - [`control`]: maneuvers, guidance laws and networks;
 //! - [`scripting`]: the embedded Lua;
 //! - [`io`]: results files, plots and configuration;
+//! - [`validation`]: the validation cases (rigid foils, thin-aerofoil theory,
+//!   the double pendulum) shared by tests, CLI and benchmarks;
 //! - [`check`]: the one invalid-parameter error and its checks.
 
 #![forbid(unsafe_code)]
@@ -29,5 +31,6 @@ pub mod geometry;
 pub mod hydro;
 pub mod io;
 pub mod scripting;
+pub mod validation;
 
 pub use error::{Error, Result};
