@@ -12,7 +12,7 @@ use std::path::Path;
 const ALLOWED: &[(&str, &[&str])] = &[
     ("check", &[]),
     ("geometry", &["check"]),
-    ("hydro", &["check", "geometry", "Error"]),
+    ("hydro", &["check", "geometry"]),
     ("dynamics", &["check"]),
     ("body", &["check", "geometry", "dynamics"]),
     ("control", &["check", "geometry", "body"]),
@@ -29,6 +29,12 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "check", "geometry", "control", "coupling", "io", "Result", "Error",
         ],
     ),
+    (
+        "validation",
+        &[
+            "check", "geometry", "hydro", "dynamics", "coupling", "Error",
+        ],
+    ),
 ];
 
 const MODULES: &[&str] = &[
@@ -41,6 +47,7 @@ const MODULES: &[&str] = &[
     "coupling",
     "io",
     "scripting",
+    "validation",
     "error",
     "Error",
     "Result",
