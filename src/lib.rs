@@ -17,9 +17,14 @@
 //! - [`mission`]: the closed guidance loop, results CSVs and standard plots;
 //! - [`io`]: results files and plots (no simulation types);
 //! - [`validation`]: the validation cases (rigid foils, thin-aerofoil theory,
-//!   the double pendulum) shared by tests, CLI and benchmarks.
+//!   the double pendulum) shared by tests, CLI and benchmarks;
+//! - [`check`]: the one invalid-parameter error and its checks.
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod body;
+pub mod check;
 pub mod control;
 pub mod coupling;
 pub mod dynamics;

@@ -30,15 +30,19 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use super::{BodyError, Vehicle};
+use crate::check;
 use crate::dynamics::{mass_matrix, Workspace};
 
 /// Natural frequencies (Hz, ascending) and modal damping ratios of the tail in water.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TailModes {
+    /// Natural frequencies of the tail modes in water, Hz, ascending.
     pub frequencies_hz: Vec<f64>,
+    /// Damping ratio of each mode, in the order of `frequencies_hz`.
     pub damping_ratios: Vec<f64>,
     /// The structural and added tail mass matrices used.
     pub structural_mass: DMatrix<f64>,
+    /// The fluid's added-mass matrix over the tail coordinates.
     pub added_mass: DMatrix<f64>,
 }
 
@@ -96,9 +100,7 @@ pub fn tail_modes_in_water(
     span: f64,
 ) -> Result<TailModes, BodyError> {
     for (name, v) in [("fluid_density", fluid_density), ("span", span)] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(BodyError::field(name, v, "must be finite and >= 0"));
-        }
+        check::non_negative(name, v)?;
     }
     let model = vehicle.model();
     let q = vec![0.0; vehicle.n_coords()];

@@ -16,7 +16,7 @@ mod stepper;
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig};
 pub use drag::ittc57;
-pub use error::CouplingError;
+pub use error::{CouplingError, SolverError};
 pub use outputs::Outputs;
 pub use simulation::Simulation;
 pub use snapshot::STATE_FORMAT_VERSION;

@@ -43,6 +43,7 @@ use super::state::State;
 use super::stepper::{self, Work};
 use super::{CouplingError, SimConfig, SpineCommand};
 use crate::body::Vehicle;
+use crate::check;
 use crate::geometry::{N_ACTUATED, N_BASE};
 use crate::hydro::Flow;
 
@@ -74,7 +75,7 @@ impl Simulation {
             config.tail_stiffness,
             config.tail_damping,
         )
-        .map_err(|e| CouplingError::Setup(Box::new(e.into())))?;
+        .map_err(|e| CouplingError::Setup(e.into()))?;
         let state = State::initial(&config, &vehicle)?;
         let mut sim = Self {
             vehicle,
@@ -157,13 +158,7 @@ impl Simulation {
     /// the time of the failure is in the message; the state may be part-way
     /// through the step, so restore a saved state to continue.
     pub fn step_by(&mut self, dt: f64) -> Result<(), CouplingError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(CouplingError::InvalidParameter {
-                name: "dt",
-                value: dt.to_string(),
-                limit: "must be finite and > 0".into(),
-            });
-        }
+        check::positive("dt", dt)?;
         stepper::advance(
             &self.config,
             &self.vehicle,

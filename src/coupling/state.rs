@@ -47,7 +47,7 @@ impl State {
                 core_radius: CORE_RADIUS_FRACTION * config.chord,
                 ..FlowParams::default()
             };
-            Some(Flow::new(params).map_err(|e| CouplingError::Setup(Box::new(e.into())))?)
+            Some(Flow::new(params).map_err(|e| CouplingError::Setup(e.into()))?)
         } else {
             None
         };

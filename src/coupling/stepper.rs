@@ -48,7 +48,7 @@ impl Work {
                     ..SkinParams::default()
                 },
             )
-            .map_err(|e| CouplingError::Setup(Box::new(e.into())))?;
+            .map_err(|e| CouplingError::Setup(e.into()))?;
             self.0 = Some(Buffers {
                 ws: Workspace::new(&model),
                 model,
@@ -157,7 +157,7 @@ pub(super) fn advance(
             };
             let (hybrid, _) = accelerations(&ctx, buffers, stage, body)?;
             qdd_last.copy_from(&hybrid.qdd);
-            Ok(hybrid.qdd)
+            Ok::<_, CouplingError>(hybrid.qdd)
         })?;
     // Prescribed kinematics hold exactly at the end of the step.
     let a = N_BASE..N_BASE + N_ACTUATED;
@@ -218,7 +218,7 @@ fn geometry_error(t: f64, e: GeometryError) -> CouplingError {
         GeometryError::SelfIntersection { detail } => CouplingError::SelfIntersection { t, detail },
         e => CouplingError::Solver {
             t,
-            source: Box::new(e.into()),
+            source: e.into(),
         },
     }
 }
@@ -228,7 +228,7 @@ pub(super) fn hydro_error(t: f64, e: HydroError) -> CouplingError {
         HydroError::VortexInsideBody { index, .. } => CouplingError::VortexInsideBody { t, index },
         e => CouplingError::Solver {
             t,
-            source: Box::new(e.into()),
+            source: e.into(),
         },
     }
 }
@@ -236,6 +236,6 @@ pub(super) fn hydro_error(t: f64, e: HydroError) -> CouplingError {
 pub(super) fn dynamics_error(t: f64, e: DynamicsError) -> CouplingError {
     CouplingError::Solver {
         t,
-        source: Box::new(e.into()),
+        source: e.into(),
     }
 }

@@ -4,12 +4,15 @@ use nalgebra::{DMatrix, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::{FlowParams, HydroError};
+use crate::check::InvalidParameter;
 
 /// A free wake vortex: position in the inertial frame (m) and circulation
 /// (m²/s, counter-clockwise positive).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PointVortex {
+    /// Position in the inertial frame, m.
     pub position: Vector2<f64>,
+    /// Circulation, m²/s, counter-clockwise positive.
     pub gamma: f64,
 }
 
@@ -61,11 +64,12 @@ impl Flow {
         if let Some(i) = vortices.iter().position(|v| {
             !(v.gamma.is_finite() && v.position.x.is_finite() && v.position.y.is_finite())
         }) {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "vortices",
                 format!("vortex {i}"),
                 "positions and circulations must be finite",
-            ));
+            )
+            .into());
         }
         let mut flow = Self::new(params)?;
         flow.velocities = vec![Vector2::zeros(); vortices.len()];
@@ -74,6 +78,7 @@ impl Flow {
         Ok(flow)
     }
 
+    /// Density, vortex core radius and shedding parameters.
     pub fn params(&self) -> &FlowParams {
         &self.params
     }
@@ -83,6 +88,7 @@ impl Flow {
         self.steps
     }
 
+    /// Number of free wake vortices.
     pub fn n_wake(&self) -> usize {
         self.vortices.len()
     }

@@ -24,7 +24,8 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::rigid_foil::{FoilRun, Invalid, RigidFoil};
+use super::rigid_foil::{FoilRun, RigidFoil};
+use crate::check;
 use crate::geometry::BodyGeometry;
 use crate::hydro::{integrate_loads, HydroError};
 
@@ -107,41 +108,31 @@ impl AirfoilCase {
         let foil = &self.foil;
         foil.flow.validate()?;
         let oscillating = matches!(self.motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch);
-        let invalid = foil
-            .check(
-                &[],
-                &[
-                    ("alpha", self.alpha),
-                    ("plunge_amplitude", self.plunge_amplitude),
-                ],
-            )
-            .or_else(|| {
-                (oscillating
-                    && !(foil.reduced_frequency.is_finite() && foil.reduced_frequency > 0.0))
-                    .then(|| {
-                        Invalid::new(
-                            "reduced_frequency",
-                            foil.reduced_frequency,
-                            "must be finite and > 0 for plunge and pitch",
-                        )
-                    })
-            })
-            .or_else(|| {
-                (self.motion == AirfoilMotion::Ramp
-                    && !(self.ramp_time.is_finite() && self.ramp_time > 0.0))
-                    .then(|| {
-                        Invalid::new(
-                            "ramp_time",
-                            self.ramp_time,
-                            "must be finite and > 0 for a ramp",
-                        )
-                    })
-            })
-            .or_else(|| foil.check_steps());
-        match invalid {
-            Some(Invalid { name, value, limit }) => Err(HydroError::invalid(name, value, limit)),
-            None => Ok(()),
+        foil.check(
+            &[],
+            &[
+                ("alpha", self.alpha),
+                ("plunge_amplitude", self.plunge_amplitude),
+            ],
+        )?;
+        if oscillating {
+            check::ensure(
+                foil.reduced_frequency.is_finite() && foil.reduced_frequency > 0.0,
+                "reduced_frequency",
+                foil.reduced_frequency,
+                "must be finite and > 0 for plunge and pitch",
+            )?;
         }
+        if self.motion == AirfoilMotion::Ramp {
+            check::ensure(
+                self.ramp_time.is_finite() && self.ramp_time > 0.0,
+                "ramp_time",
+                self.ramp_time,
+                "must be finite and > 0 for a ramp",
+            )?;
+        }
+        foil.check_steps()?;
+        Ok(())
     }
 
     /// Rigid coordinates, velocities and accelerations at time t ≥ 0 (after the

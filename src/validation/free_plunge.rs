@@ -58,9 +58,10 @@ use nalgebra::{Complex, Vector2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use super::rigid_foil::{FoilRun, Invalid, RigidFoil};
+use super::rigid_foil::{FoilRun, RigidFoil};
 use super::theory::theodorsen;
-use crate::coupling::{CouplingError, CouplingScheme};
+use crate::check;
+use crate::coupling::{CouplingError, CouplingScheme, SolverError};
 use crate::hydro::FlowSolution;
 
 /// Complex free-plunge amplitude per pitch amplitude, Y = y / (b α₀), of a
@@ -186,7 +187,7 @@ impl FreePlungeCase {
     pub fn validate(&self) -> Result<(), crate::Error> {
         let foil = &self.foil;
         foil.flow.validate()?;
-        let invalid = foil
+        let checked = foil
             .check(
                 &[
                     ("reduced_frequency", foil.reduced_frequency),
@@ -194,31 +195,24 @@ impl FreePlungeCase {
                 ],
                 &[("initial_velocity", self.initial_velocity)],
             )
-            .or_else(|| {
-                (foil.pitch_amplitude.abs() > 0.5).then(|| {
-                    Invalid::new(
-                        "pitch_amplitude",
-                        foil.pitch_amplitude,
-                        "at most 0.5 rad (an attached-flow model)",
-                    )
-                })
+            .and_then(|()| {
+                check::ensure(
+                    !(foil.pitch_amplitude.abs() > 0.5),
+                    "pitch_amplitude",
+                    foil.pitch_amplitude,
+                    "at most 0.5 rad (an attached-flow model)",
+                )
             })
-            .or_else(|| {
-                (!(1..=10).contains(&self.corrector_solves)).then(|| {
-                    Invalid::new(
-                        "corrector_solves",
-                        self.corrector_solves,
-                        "must lie in 1..=10",
-                    )
-                })
+            .and_then(|()| {
+                check::ensure(
+                    (1..=10).contains(&self.corrector_solves),
+                    "corrector_solves",
+                    self.corrector_solves,
+                    "must lie in 1..=10",
+                )
             })
-            .or_else(|| foil.check_steps());
-        match invalid {
-            Some(Invalid { name, value, limit }) => {
-                Err(CouplingError::InvalidParameter { name, value, limit }.into())
-            }
-            None => Ok(()),
-        }
+            .and_then(|()| foil.check_steps());
+        checked.map_err(|e| CouplingError::from(e).into())
     }
 
     /// Prescribed x and α_geo (coordinates 0 and 2) with their rates and
@@ -337,12 +331,8 @@ impl FreePlunge {
     }
 }
 
-fn solver_error(t: f64, source: crate::Error) -> crate::Error {
-    CouplingError::Solver {
-        t,
-        source: Box::new(source),
-    }
-    .into()
+fn solver_error(t: f64, source: SolverError) -> crate::Error {
+    CouplingError::Solver { t, source }.into()
 }
 
 #[cfg(test)]

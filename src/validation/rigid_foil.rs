@@ -17,6 +17,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::check::{self, InvalidParameter};
 use crate::geometry::{BodyGeometry, CoordinateSection, GeometryError, NacaSection, RigidShape};
 use crate::hydro::{Flow, FlowParams, FlowSolution, FlowSolver, HydroError};
 
@@ -72,23 +73,6 @@ impl Default for RigidFoil {
     }
 }
 
-/// A field that fails its check: name, value and the limit it breaks.
-pub(crate) struct Invalid {
-    pub name: &'static str,
-    pub value: String,
-    pub limit: String,
-}
-
-impl Invalid {
-    pub fn new(name: &'static str, value: impl ToString, limit: impl Into<String>) -> Self {
-        Self {
-            name,
-            value: value.to_string(),
-            limit: limit.into(),
-        }
-    }
-}
-
 impl RigidFoil {
     /// Angular frequency ω = 2kU/c.
     pub fn omega(&self) -> f64 {
@@ -129,39 +113,34 @@ impl RigidFoil {
         &self,
         positive: &[(&'static str, f64)],
         finite: &[(&'static str, f64)],
-    ) -> Option<Invalid> {
+    ) -> Result<(), InvalidParameter> {
         let base = [
             ("chord", self.chord),
             ("speed", self.speed),
             ("dt", self.dt),
             ("duration", self.duration),
         ];
-        if let Some((name, v)) = base
-            .iter()
-            .chain(positive)
-            .find(|(_, v)| !(v.is_finite() && *v > 0.0))
-        {
-            return Some(Invalid::new(name, v, "must be finite and > 0"));
+        for &(name, v) in base.iter().chain(positive) {
+            check::positive(name, v)?;
         }
         let base = [
             ("pitch_amplitude", self.pitch_amplitude),
             ("pivot", self.pivot),
         ];
-        if let Some((name, v)) = base.iter().chain(finite).find(|(_, v)| !v.is_finite()) {
-            return Some(Invalid::new(name, v, "must be finite"));
+        for &(name, v) in base.iter().chain(finite) {
+            check::finite(name, v)?;
         }
-        None
+        Ok(())
     }
 
     /// The step count's check, last of a case's.
-    pub(crate) fn check_steps(&self) -> Option<Invalid> {
-        (self.duration / self.dt > MAX_STEPS).then(|| {
-            Invalid::new(
-                "duration",
-                self.duration,
-                format!("at most 1e6 steps of dt = {}", self.dt),
-            )
-        })
+    pub(crate) fn check_steps(&self) -> Result<(), InvalidParameter> {
+        check::ensure(
+            !(self.duration / self.dt > MAX_STEPS),
+            "duration",
+            self.duration,
+            format!("at most 1e6 steps of dt = {}", self.dt),
+        )
     }
 }
 
