@@ -18,12 +18,17 @@ use crate::hydro::integrate_loads;
 /// The names users see are the output schema's (`crate::outputs`, docs/outputs.md).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
+    /// Simulation time, s.
     pub t: f64,
+    /// Centre of mass, inertial x, m.
     pub x: f64,
+    /// Centre of mass, inertial y, m.
     pub y: f64,
+    /// Heading θ (the body pitch) in the inertial frame, rad.
     pub theta: f64,
     /// Velocity of the centre of mass in body axes (u forward, v to port), m/s.
     pub u: f64,
+    /// Velocity of the centre of mass across the body axis (to port), m/s.
     pub v: f64,
     /// Yaw rate dθ/dt (the heading's rate), rad/s.
     pub omega: f64,
@@ -40,7 +45,9 @@ pub struct Outputs {
     /// Total fluid force (inertial frame, friction included), N, and moment about
     /// the centre of mass, N·m.
     pub force_x: f64,
+    /// Total fluid force, inertial y, N.
     pub force_y: f64,
+    /// Fluid moment about the centre of mass, N·m.
     pub moment: f64,
     /// Actuator power Σ Q_i q̇_i, W.
     pub power: f64,
@@ -48,6 +55,7 @@ pub struct Outputs {
     pub energy: f64,
     /// Bound plus wake circulation, m²/s (zero by Kelvin's theorem).
     pub gamma_total: f64,
+    /// Number of free vortices in the wake.
     pub n_wake: usize,
 }
 

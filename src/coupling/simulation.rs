@@ -88,6 +88,7 @@ impl Simulation {
         Ok(sim)
     }
 
+    /// The configuration the simulation was built from.
     pub fn config(&self) -> &SimConfig {
         &self.config
     }

@@ -24,6 +24,7 @@ pub fn csv_columns() -> Vec<String> {
 /// Where results go.
 #[derive(Clone, Debug)]
 pub struct RunOptions {
+    /// Folder for the CSV, the summary and the plots (created if missing).
     pub out_dir: PathBuf,
     /// Write the SVG plots.
     pub plots: bool,
@@ -45,22 +46,31 @@ impl RunObserver for () {}
 /// `summary.json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MissionSummary {
+    /// The mission's name.
     pub mission: String,
+    /// The mission file, as given.
     pub file: String,
     /// Simulated time, s.
     pub duration: f64,
+    /// Time steps taken.
     pub steps: u64,
-    /// max |e| and √(mean e²) over every step of the cross-track error, m.
+    /// max |e| over every step of the cross-track error, m.
     pub max_cross_track_error: f64,
+    /// √(mean e²) of the cross-track error, m.
     pub rms_cross_track_error: f64,
+    /// Whether the last waypoint was reached.
     pub reached_final_waypoint: bool,
     /// 0-based index of the waypoint steered to at the end.
     pub final_waypoint_index: usize,
+    /// Number of waypoints of the path.
     pub waypoints: usize,
     /// Actuator energy, J.
     pub energy: f64,
+    /// Centre of mass at the end, inertial x, m.
     pub final_x: f64,
+    /// Centre of mass at the end, inertial y, m.
     pub final_y: f64,
+    /// Speed at the end, m/s.
     pub final_speed: f64,
     /// The script's `file:line: message` if it was disabled.
     pub script_fault: Option<String>,
@@ -72,9 +82,13 @@ pub struct MissionSummary {
 /// What a run wrote.
 #[derive(Clone, Debug)]
 pub struct RunReport {
+    /// What `summary.json` holds.
     pub summary: MissionSummary,
+    /// The trajectory CSV.
     pub csv: PathBuf,
+    /// `summary.json`.
     pub summary_json: PathBuf,
+    /// The SVG plots written.
     pub plots: Vec<PathBuf>,
 }
 

@@ -53,6 +53,7 @@ pub struct Mission {
 }
 
 impl Mission {
+    /// The path's waypoints, m.
     pub fn waypoints(&self) -> &[[f64; 2]] {
         self.path.waypoints()
     }

@@ -36,7 +36,12 @@ pub enum MissionSource {
     /// A file on disk.
     File(PathBuf),
     /// Text with the name used in messages (e.g. `lua/missions/default.lua`).
-    Text { name: String, text: String },
+    Text {
+        /// The name used in messages.
+        name: String,
+        /// The Lua source.
+        text: String,
+    },
 }
 
 impl MissionSource {
@@ -331,6 +336,7 @@ impl Pilot {
         self.lua.used_memory()
     }
 
+    /// The script's CPU and memory budgets.
     pub fn limits(&self) -> Limits {
         self.limits
     }

@@ -22,6 +22,7 @@ pub const CONTEXT: [(&str, &str, &str); 3] = [
 /// Markers around the generated class in `lua/types/biofish.lua`.
 pub const STUB_BEGIN: &str =
     "-- biofish.State: generated from the output schema by `cargo xtask docs`, do not edit";
+/// End marker of the generated class in `lua/types/biofish.lua`.
 pub const STUB_END: &str = "-- end of biofish.State";
 
 fn lua_outputs() -> impl Iterator<Item = &'static OutputSpec> {

@@ -49,6 +49,7 @@ pub enum AirfoilMotion {
 /// One case of a rigid foil in a canonical motion. SI units, angles in radians.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AirfoilCase {
+    /// The prescribed motion.
     pub motion: AirfoilMotion,
     /// The foil, the flow and the time step; its pitch amplitude is the
     /// motion's P (used by [`AirfoilMotion::Pitch`], the rise of
@@ -70,13 +71,21 @@ fn default_ramp_time() -> f64 {
 /// One output row.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct AirfoilSample {
+    /// Time, s.
     pub t: f64,
+    /// Lift coefficient.
     pub cl: f64,
+    /// Thrust coefficient (−drag).
     pub ct: f64,
+    /// Moment coefficient about the quarter chord, nose-up positive.
     pub cm: f64,
+    /// Power coefficient of the prescribed motion.
     pub cpow: f64,
+    /// Bound circulation, m²/s.
     pub gamma_bound: f64,
+    /// Wake circulation, m²/s.
     pub gamma_wake: f64,
+    /// Number of wake vortices.
     pub n_wake: usize,
     /// Pivot height, m.
     pub h: f64,

@@ -108,6 +108,7 @@ pub struct FreePlungeCase {
     pub mass: f64,
     /// Plunge velocity at t = 0 (positive up), m/s.
     pub initial_velocity: f64,
+    /// Fluid–structure coupling scheme.
     pub scheme: CouplingScheme,
     /// Flow solves per step (1: predictor only; 2: one trapezoidal correction).
     pub corrector_solves: usize,
@@ -135,11 +136,13 @@ impl Default for FreePlungeCase {
 /// One output row.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FreePlungeSample {
+    /// Time, s.
     pub t: f64,
     /// Pivot height, m (positive up).
     pub y: f64,
     /// Plunge velocity and acceleration, m/s, m/s².
     pub vy: f64,
+    /// Plunge acceleration, m/s².
     pub ay: f64,
     /// Nose-up incidence, rad.
     pub alpha: f64,
@@ -147,6 +150,7 @@ pub struct FreePlungeSample {
     pub cl: f64,
     /// Added mass M_a,yy per unit span, kg/m.
     pub added_mass: f64,
+    /// Bound circulation, m²/s.
     pub gamma_bound: f64,
 }
 
@@ -240,6 +244,7 @@ pub struct FreePlunge {
 }
 
 impl FreePlunge {
+    /// A run of `case`, checked, at t = 0.
     pub fn new(case: FreePlungeCase) -> Result<Self, crate::Error> {
         case.validate()?;
         let run = FoilRun::new(&case.foil)?;
@@ -253,6 +258,7 @@ impl FreePlunge {
         })
     }
 
+    /// The case being run.
     pub fn case(&self) -> &FreePlungeCase {
         &self.case
     }

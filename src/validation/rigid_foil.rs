@@ -29,6 +29,7 @@ const MAX_STEPS: f64 = 1e6;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RigidFoil {
+    /// The NACA 00TT section (unless `coordinates` is set).
     pub section: NacaSection,
     /// A section from a coordinate file; when set it replaces `section`.
     #[serde(default)]
@@ -166,6 +167,7 @@ impl FoilRun {
         })
     }
 
+    /// The panelled foil.
     pub fn shape(&self) -> &RigidShape {
         &self.shape
     }

@@ -14,6 +14,7 @@ const MAX_LOG_BYTES: usize = 1 << 20;
 pub struct LogEntry {
     /// Simulation time, s.
     pub t: f64,
+    /// The text.
     pub message: String,
 }
 
