@@ -1,15 +1,16 @@
 //! One step of the panel solver (solve + advance) at N = 40 panels with a wake
-//! of 1 000, 4 000 and 8 000 vortices (direct O(N_w²) wake sum, rayon).
+//! of 1 000, 4 000 and 8 000 vortices, with the default wake treecode and with
+//! the direct O(N_w²) sum (rayon).
 
 use biofish::geometry::{NacaSection, RigidShape};
-use biofish::hydro::{Flow, FlowParams, FlowSolver, PointVortex};
+use biofish::hydro::{Flow, FlowParams, FlowSolver, PointVortex, WakeSummation};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use nalgebra::Vector2;
 
 /// A reverse Kármán street of `n_wake` vortices trailing a foil whose TE is at
 /// x = 1: spacing U·Δt, alternating rows ±0.05 c every 200 vortices, as a plunging
 /// foil leaves behind; total circulation zero.
-fn flow_with_wake(n_wake: usize, dt: f64) -> Flow {
+fn flow_with_wake(n_wake: usize, dt: f64, wake: WakeSummation) -> Flow {
     let vortices = (0..n_wake)
         .map(|i| {
             let row = if (i / 200) % 2 == 0 { 1.0 } else { -1.0 };
@@ -19,7 +20,11 @@ fn flow_with_wake(n_wake: usize, dt: f64) -> Flow {
             }
         })
         .collect();
-    Flow::with_wake(FlowParams::default(), vortices).unwrap()
+    let params = FlowParams {
+        wake_summation: wake,
+        ..FlowParams::default()
+    };
+    Flow::with_wake(params, vortices).unwrap()
 }
 
 fn motion(t: f64) -> ([f64; 3], [f64; 3]) {
@@ -35,22 +40,27 @@ fn bench(c: &mut Criterion) {
     let dt = 0.0025;
     let mut group = c.benchmark_group("hydro_step_n40");
     group.sample_size(10);
-    for n_wake in [1000, 4000, 8000] {
-        let flow = flow_with_wake(n_wake, dt);
-        let mut solver = FlowSolver::new();
-        let (q, qd) = motion(0.0);
-        let geom = shape.geometry(&q).unwrap();
-        group.bench_with_input(BenchmarkId::from_parameter(n_wake), &n_wake, |b, _| {
-            b.iter_batched(
-                || flow.clone(),
-                |mut f| {
-                    let sol = solver.solve(&f, &geom, &qd, dt).unwrap();
-                    solver.advance(&mut f, &geom, &sol, dt).unwrap();
-                    f
-                },
-                criterion::BatchSize::LargeInput,
-            )
-        });
+    for (name, wake) in [
+        ("treecode", WakeSummation::default()),
+        ("direct", WakeSummation::Direct),
+    ] {
+        for n_wake in [1000, 4000, 8000] {
+            let flow = flow_with_wake(n_wake, dt, wake);
+            let mut solver = FlowSolver::new();
+            let (q, qd) = motion(0.0);
+            let geom = shape.geometry(&q).unwrap();
+            group.bench_with_input(BenchmarkId::new(name, n_wake), &n_wake, |b, _| {
+                b.iter_batched(
+                    || flow.clone(),
+                    |mut f| {
+                        let sol = solver.solve(&f, &geom, &qd, dt).unwrap();
+                        solver.advance(&mut f, &geom, &sol, dt).unwrap();
+                        f
+                    },
+                    criterion::BatchSize::LargeInput,
+                )
+            });
+        }
     }
     group.finish();
 }

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::CouplingError;
 use crate::dynamics::Integrator;
+use crate::hydro::{Amalgamation, WakeSummation};
 
 /// Smallest and largest internal time step, s.
 pub const MIN_DT: f64 = 1e-5;
@@ -81,6 +82,12 @@ pub struct SimConfig {
     /// default tail (modes up to ~600 Hz) at any practical dt and are kept for
     /// soft tails and comparison.
     pub integrator: Integrator,
+    /// How the wake is summed: the treecode (default) or `direct`, the O(N_w²)
+    /// reference (see `hydro::treecode` and docs/performance.md).
+    pub wake: WakeSummation,
+    /// Far-wake amalgamation, distances in m (see `hydro::Amalgamation`);
+    /// `None` keeps every shed vortex.
+    pub amalgamation: Option<Amalgamation>,
 }
 
 impl Default for SimConfig {
@@ -104,6 +111,8 @@ impl Default for SimConfig {
             coupling: CouplingScheme::AddedMassImplicit,
             servo_frequency: 40.0,
             integrator: Integrator::default(),
+            wake: WakeSummation::default(),
+            amalgamation: None,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The fluid–structure time loop and the [`Simulation`] facade that the CLI,
 //! the Lua layer and the FMU drive.
 
+mod cases;
 mod command;
 mod config;
 mod drag;
@@ -9,6 +10,7 @@ mod error;
 mod free_plunge;
 mod simulation;
 
+pub use cases::{Deviation, Maneuver};
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig};
 pub use drag::ittc57;

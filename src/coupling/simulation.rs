@@ -184,6 +184,8 @@ impl Simulation {
             let params = FlowParams {
                 density: config.fluid_density,
                 core_radius: CORE_RADIUS_FRACTION * config.chord,
+                wake_summation: config.wake,
+                amalgamation: config.amalgamation,
                 ..FlowParams::default()
             };
             Some(Flow::new(params).map_err(|e| CouplingError::Setup(Box::new(e.into())))?)

@@ -153,4 +153,13 @@ impl Flow {
         self.previous = Some(history);
         self.steps += 1;
     }
+
+    /// Merges far-wake neighbours by the flow's [`super::Amalgamation`], if any,
+    /// about a body centred at `centre`. Returns the number of merges.
+    pub(crate) fn amalgamate(&mut self, centre: &Vector2<f64>) -> usize {
+        match self.params.amalgamation {
+            Some(a) => a.apply(centre, &mut self.vortices, &mut self.velocities),
+            None => 0,
+        }
+    }
 }

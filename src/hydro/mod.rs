@@ -77,6 +77,7 @@
 //! - Galls, S. F. & Rediniotis, O. K., AIAA J. 45(5) (2007), "Flow Solver".
 
 mod airfoil;
+mod amalgamation;
 mod error;
 mod flow;
 mod influence;
@@ -86,12 +87,15 @@ mod params;
 mod solution;
 mod solver;
 pub mod theory;
+pub mod treecode;
 mod wake;
 
 pub use airfoil::{AirfoilCase, AirfoilMotion, AirfoilSample};
+pub use amalgamation::Amalgamation;
 pub use error::HydroError;
 pub use flow::{Flow, PointVortex};
 pub use loads::{integrate_loads, Loads};
 pub use params::FlowParams;
 pub use solution::FlowSolution;
 pub use solver::{FlowSolver, MIN_PANELS};
+pub use treecode::{TreecodeParams, WakeSummation};

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::HydroError;
+use super::{Amalgamation, HydroError, WakeSummation};
 
 /// Fluid and wake-model parameters. Unknown fields are an error when loaded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -20,6 +20,12 @@ pub struct FlowParams {
     /// of the trailing edge over that step (default 1). When committed, its
     /// circulation becomes one vortex at its midpoint.
     pub shed_fraction: f64,
+    /// How the wake's self-induced velocity and its potential at the body are
+    /// summed (default: the treecode at its default parameters, see
+    /// [`super::treecode`]). States saved without this field load with the default.
+    pub wake_summation: WakeSummation,
+    /// Far-wake amalgamation (see [`Amalgamation`]); `None` keeps every shed vortex.
+    pub amalgamation: Option<Amalgamation>,
 }
 
 impl Default for FlowParams {
@@ -28,6 +34,8 @@ impl Default for FlowParams {
             density: 1000.0,
             core_radius: 0.02,
             shed_fraction: 1.0,
+            wake_summation: WakeSummation::default(),
+            amalgamation: None,
         }
     }
 }
@@ -58,6 +66,10 @@ impl FlowParams {
                 self.shed_fraction,
                 "must lie in (0, 1]",
             ));
+        }
+        self.wake_summation.validate()?;
+        if let Some(a) = &self.amalgamation {
+            a.validate()?;
         }
         Ok(())
     }

@@ -10,7 +10,8 @@ use super::influence::{
     cross, doublet_potential, linear_doublet_potential, source_potential, INV_2PI,
 };
 use super::lu::Lu;
-use super::{Flow, FlowParams, FlowSolution, HydroError};
+use super::treecode::{BlobTreecode, ChainTreecode, DoubletSegment, SourceExpansion};
+use super::{Flow, FlowParams, FlowSolution, HydroError, TreecodeParams, WakeSummation};
 use crate::geometry::BodyGeometry;
 
 /// Smallest panel count the solver accepts (the surface gradient needs three
@@ -40,6 +41,14 @@ pub struct FlowSolver {
     pub(crate) src_y: Vec<f64>,
     pub(crate) src_g: Vec<f64>,
     pub(crate) new_pos: Vec<Vector2<f64>>,
+    /// Treecodes of the wake's velocity, the body's sources and the wake's potential.
+    pub(crate) blobs: BlobTreecode,
+    pub(crate) body_sources: SourceExpansion,
+    chain: ChainTreecode,
+    /// The segments and parameters `chain` was built from (it is reused while they hold).
+    chain_input: Vec<DoubletSegment>,
+    chain_params: Option<TreecodeParams>,
+    segments: Vec<DoubletSegment>,
 }
 
 /// How the wake enters a solve.
@@ -377,17 +386,56 @@ impl FlowSolver {
         }
         let pos = &self.wake_pos;
         let mu = &self.wake_mu;
-        self.rhs
-            .par_iter_mut()
-            .zip(geom.control_points.par_iter())
-            .for_each(|(r, cp)| {
-                let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
-                for j in (1..m).rev() {
-                    w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
+        match flow.params().wake_summation {
+            WakeSummation::Direct => {
+                self.rhs
+                    .par_iter_mut()
+                    .zip(geom.control_points.par_iter())
+                    .for_each(|(r, cp)| {
+                        let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
+                        for j in (1..m).rev() {
+                            w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
+                        }
+                        *r -= w;
+                    });
+            }
+            WakeSummation::Treecode(tp) => {
+                self.segments.clear();
+                self.segments.push(DoubletSegment {
+                    a: shed,
+                    b: pos[m - 1],
+                    mu: mu[m - 1],
+                });
+                self.segments.extend((1..m).rev().map(|j| DoubletSegment {
+                    a: pos[j],
+                    b: pos[j - 1],
+                    mu: mu[j - 1],
+                }));
+                // The stage solves of one step share the wake: build once.
+                if self.chain_params != Some(tp) || !same_bits(&self.chain_input, &self.segments) {
+                    self.chain.build(&tp, &self.segments);
+                    std::mem::swap(&mut self.chain_input, &mut self.segments);
+                    self.chain_params = Some(tp);
                 }
-                *r -= w;
-            });
+                let chain = &self.chain;
+                self.rhs
+                    .par_iter_mut()
+                    .zip(geom.control_points.par_iter())
+                    .for_each(|(r, cp)| *r -= chain.potential(cp));
+            }
+        }
     }
+}
+
+/// Whether two segment lists are identical bit for bit.
+fn same_bits(a: &[DoubletSegment], b: &[DoubletSegment]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(s, t)| {
+            [s.a.x, s.a.y, s.b.x, s.b.y, s.mu]
+                .iter()
+                .zip([t.a.x, t.a.y, t.b.x, t.b.y, t.mu])
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        })
 }
 
 /// Velocity of node k for generalised velocities `qdot`.

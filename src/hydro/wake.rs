@@ -13,7 +13,10 @@
 //! The body solution at tₙ₊₁ was computed with the wake at x*, and uⁿ⁺¹(x*) is
 //! kept as the next step's uⁿ⁺¹; both differ from the exact Heun values by
 //! O(Δt²) in position, which keeps the scheme second order with one wake sum a
-//! step. The wake sum is direct, O(N_w²), parallel over target vortices.
+//! step. The wake sum is the treecode of [`super::treecode`] (the body's source
+//! panels by one multipole beyond twice the body's radius) or, with
+//! [`WakeSummation::Direct`], direct, O(N_w²); both parallel over target vortices.
+//! After the commit the far wake may be amalgamated ([`super::Amalgamation`]).
 //!
 //! ## Reference
 //! Krasny, R., "Desingularization of periodic vortex sheet roll-up",
@@ -24,7 +27,8 @@ use rayon::prelude::*;
 
 use super::flow::SurfaceHistory;
 use super::influence::{source_velocity, INV_2PI};
-use super::{Flow, FlowSolution, FlowSolver, HydroError, PointVortex};
+use super::treecode::blob_sum;
+use super::{Flow, FlowSolution, FlowSolver, HydroError, PointVortex, WakeSummation};
 use crate::geometry::BodyGeometry;
 
 impl FlowSolver {
@@ -99,20 +103,46 @@ impl FlowSolver {
             sg.push(g);
         }
 
-        let (sx, sy, sg) = (&self.src_x, &self.src_y, &self.src_g);
         let sigma = &sol.source_strength;
         self.target_vel.clear();
         self.target_vel.resize(m + 1, Vector2::zeros());
-        self.target_vel
-            .par_iter_mut()
-            .zip(self.targets.par_iter())
-            .for_each(|(u, x)| {
-                let mut v = vortex_sum(x, sx, sy, sg, delta2);
-                for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
-                    v += *s * source_velocity(&w[0], &w[1], x);
-                }
-                *u = v;
-            });
+        match flow.params().wake_summation {
+            WakeSummation::Direct => {
+                let (sx, sy, sg) = (&self.src_x, &self.src_y, &self.src_g);
+                self.target_vel
+                    .par_iter_mut()
+                    .zip(self.targets.par_iter())
+                    .for_each(|(u, x)| {
+                        let (a, b) = blob_sum(x, sx, sy, sg, delta2);
+                        let mut v = Vector2::new(a, b) * INV_2PI;
+                        for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
+                            v += *s * source_velocity(&w[0], &w[1], x);
+                        }
+                        *u = v;
+                    });
+            }
+            WakeSummation::Treecode(tp) => {
+                self.blobs
+                    .build(&tp, &self.src_x, &self.src_y, &self.src_g, delta2);
+                self.body_sources.build(&geom.nodes, sigma);
+                let (blobs, body) = (&self.blobs, &self.body_sources);
+                self.target_vel
+                    .par_iter_mut()
+                    .zip(self.targets.par_iter())
+                    .for_each(|(u, x)| {
+                        let mut v = blobs.velocity(x);
+                        match body.velocity(x, tp.theta) {
+                            Some(b) => v += b,
+                            None => {
+                                for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
+                                    v += *s * source_velocity(&w[0], &w[1], x);
+                                }
+                            }
+                        }
+                        *u = v;
+                    });
+            }
+        }
 
         // Corrector, then a check that nothing entered the body.
         self.new_pos.clear();
@@ -145,6 +175,7 @@ impl FlowSolver {
             gamma: sol.shed_gamma,
         };
         flow.commit(&self.new_pos, &self.target_vel, shed, history);
+        flow.amalgamate(&body_centre(geom));
         Ok(())
     }
 }
@@ -174,35 +205,14 @@ fn refill_history(
     }
 }
 
-/// Σ_k Γ_k ẑ × (x − x_k) / (2π(|x − x_k|² + δ²)), with four independent
-/// accumulators so the loop vectorises.
-#[inline]
-fn vortex_sum(x: &Vector2<f64>, sx: &[f64], sy: &[f64], sg: &[f64], delta2: f64) -> Vector2<f64> {
-    const L: usize = 4;
-    let (mut u, mut v) = ([0.0; L], [0.0; L]);
-    let n = sx.len() / L * L;
-    for ((px, py), g) in sx[..n]
-        .chunks_exact(L)
-        .zip(sy[..n].chunks_exact(L))
-        .zip(sg[..n].chunks_exact(L))
-    {
-        for l in 0..L {
-            let dx = x.x - px[l];
-            let dy = x.y - py[l];
-            let f = g[l] / (dx * dx + dy * dy + delta2);
-            u[l] -= dy * f;
-            v[l] += dx * f;
-        }
+/// Centre of the body's bounding box.
+fn body_centre(geom: &BodyGeometry) -> Vector2<f64> {
+    let (mut lo, mut hi) = (geom.nodes[0], geom.nodes[0]);
+    for p in &geom.nodes {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
     }
-    let (mut us, mut vs) = (u.iter().sum::<f64>(), v.iter().sum::<f64>());
-    for k in n..sx.len() {
-        let dx = x.x - sx[k];
-        let dy = x.y - sy[k];
-        let f = sg[k] / (dx * dx + dy * dy + delta2);
-        us -= dy * f;
-        vs += dx * f;
-    }
-    Vector2::new(us * INV_2PI, vs * INV_2PI)
+    0.5 * (lo + hi)
 }
 
 /// Index of the first point inside the body polygon (even–odd rule), if any.

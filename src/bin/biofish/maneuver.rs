@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use biofish::coupling::{CouplingScheme, DragModel, Outputs, SimConfig, Simulation, SpineCommand};
+use biofish::hydro::{Amalgamation, TreecodeParams, WakeSummation};
 use biofish::io::plot::{line_chart, Chart, Series};
 use biofish::io::TrajectoryWriter;
 use clap::ValueEnum;
@@ -35,6 +36,14 @@ pub enum Drag {
     Paper,
     /// ITTC-57 friction line × form factor 1.25 on the wetted surface.
     Ittc,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Wake {
+    /// The treecode at its default order, θ and leaf size.
+    Treecode,
+    /// The direct O(N_w²) sum, the reference.
+    Direct,
 }
 
 #[derive(clap::Args)]
@@ -84,6 +93,12 @@ pub struct Args {
     /// Skin-friction model [default: paper].
     #[arg(long, value_enum)]
     drag: Option<Drag>,
+    /// Wake summation [default: treecode].
+    #[arg(long, value_enum)]
+    wake: Option<Wake>,
+    /// Far-wake amalgamation at its default parameters [default: off].
+    #[arg(long)]
+    amalgamation: Option<bool>,
     /// A JSON (.json) or TOML (.toml) file of simulation parameters (the fields of
     /// SimConfig). Precedence: the maneuver's defaults, then the file, then the
     /// options given on the command line.
@@ -128,6 +143,16 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
             }
         }
         Some(Drag::Paper) => config.drag = DragModel::Paper,
+        None => {}
+    }
+    match args.wake {
+        Some(Wake::Treecode) => config.wake = WakeSummation::Treecode(TreecodeParams::default()),
+        Some(Wake::Direct) => config.wake = WakeSummation::Direct,
+        None => {}
+    }
+    match args.amalgamation {
+        Some(true) => config.amalgamation = Some(Amalgamation::default()),
+        Some(false) => config.amalgamation = None,
         None => {}
     }
     let duration = args.duration.unwrap_or(match args.kind {

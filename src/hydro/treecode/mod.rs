@@ -1,0 +1,108 @@
+//! Fast summation of the free wake: a deterministic 2-D treecode.
+//!
+//! Two sums dominate a step with a long wake: the velocity every wake vortex
+//! induces on every other (Krasny blobs, [`BlobTreecode`]: a Cartesian Taylor
+//! treecode of the regularised kernel itself) and the potential of the wake's
+//! doublet chain at the body's control points ([`ChainTreecode`]: complex
+//! multipoles of doublet segments). Both sort their sources into the same kind
+//! of bisection tree ([`tree`]) and evaluate every target by its own
+//! sequential traversal, so targets run in parallel with rayon and the result
+//! is the same, bit for bit, whatever the thread count. The direct sums stay as
+//! [`WakeSummation::Direct`] and as the tests' oracle.
+//!
+//! ## Reference
+//! Lindsay, K. & Krasny, R., J. Comput. Phys. 172 (2001) 879–907; Greengard, L. &
+//! Rokhlin, V., J. Comput. Phys. 73 (1987) 325–348.
+
+mod blob;
+mod chain;
+pub mod samples;
+mod sources;
+mod tree;
+
+use serde::{Deserialize, Serialize};
+
+pub(crate) use blob::blob_sum;
+pub use blob::{direct_velocities, BlobTreecode, MAX_ORDER};
+pub use chain::{ChainTreecode, DoubletSegment};
+pub use sources::SourceExpansion;
+
+use super::HydroError;
+
+/// Parameters of the treecode.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TreecodeParams {
+    /// Order p of the expansions (1 ..= [`MAX_ORDER`], default 12). The error
+    /// of one cluster's expansion falls as θ^(p+1); p = 12 with θ = 0.4 gives
+    /// ~1e-7 relative RMS on rolled-up wakes (docs/performance.md).
+    pub order: usize,
+    /// Multipole acceptance parameter θ: a cluster of radius r is expanded at
+    /// a target farther than r/θ from its centre (0 < θ < 1, default 0.4).
+    pub theta: f64,
+    /// Most sources in a leaf cluster (default 32).
+    pub leaf: usize,
+}
+
+impl Default for TreecodeParams {
+    fn default() -> Self {
+        Self {
+            order: 12,
+            theta: 0.4,
+            leaf: 32,
+        }
+    }
+}
+
+impl TreecodeParams {
+    /// Checks every field; the error names the field and its limit.
+    pub fn validate(&self) -> Result<(), HydroError> {
+        if !(1..=MAX_ORDER).contains(&self.order) {
+            return Err(HydroError::invalid(
+                "treecode.order",
+                self.order,
+                format!("must lie in 1..={MAX_ORDER}"),
+            ));
+        }
+        if !(self.theta > 0.0 && self.theta < 1.0) {
+            return Err(HydroError::invalid(
+                "treecode.theta",
+                self.theta,
+                "must lie in (0, 1)",
+            ));
+        }
+        if self.leaf == 0 {
+            return Err(HydroError::invalid(
+                "treecode.leaf",
+                self.leaf,
+                "must be >= 1",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// How the wake's velocities and its potential at the body are summed.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "method")]
+pub enum WakeSummation {
+    /// Every pair directly, O(N_w²) a step: the reference.
+    Direct,
+    /// The treecode, O(N_w log N_w) a step.
+    Treecode(TreecodeParams),
+}
+
+impl Default for WakeSummation {
+    fn default() -> Self {
+        Self::Treecode(TreecodeParams::default())
+    }
+}
+
+impl WakeSummation {
+    pub fn validate(&self) -> Result<(), HydroError> {
+        match self {
+            Self::Direct => Ok(()),
+            Self::Treecode(p) => p.validate(),
+        }
+    }
+}

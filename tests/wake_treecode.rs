@@ -1,0 +1,174 @@
+//! The wake treecode reproduces the direct Krasny-blob sum to 1e-6 relative RMS,
+//! its error falls with the order as θ^(p+1), and its result does not depend on
+//! the thread count.
+
+use biofish::hydro::treecode::samples::{karman_street, random_cloud, relative_rms, VortexSet};
+use biofish::hydro::treecode::{
+    direct_velocities, BlobTreecode, ChainTreecode, DoubletSegment, TreecodeParams,
+};
+use nalgebra::Vector2;
+use std::f64::consts::PI;
+
+/// Default core radius of the simulations (2 % of a 1 m chord).
+const DELTA: f64 = 0.02;
+
+/// Treecode and direct velocities at the sources themselves.
+fn compare(params: &TreecodeParams, wake: &VortexSet) -> f64 {
+    let (x, y, g) = (&wake.x, &wake.y, &wake.gamma);
+    let targets = wake.points();
+    let mut direct = vec![Vector2::zeros(); targets.len()];
+    direct_velocities(x, y, g, DELTA * DELTA, &targets, &mut direct);
+    let mut tree = BlobTreecode::new();
+    tree.build(params, x, y, g, DELTA * DELTA);
+    let mut fast = vec![Vector2::zeros(); targets.len()];
+    tree.velocities(&targets, &mut fast);
+    relative_rms(&fast, &direct)
+}
+
+#[test]
+fn treecode_matches_the_direct_sum_on_rolled_up_wakes() {
+    let params = TreecodeParams::default();
+    for n in [1_000, 5_000, 20_000] {
+        let e = compare(&params, &karman_street(n));
+        println!("Kármán wake, {n} vortices: relative RMS error {e:.2e}");
+        assert!(e < 1e-6, "{n} vortices: {e}");
+    }
+}
+
+#[test]
+fn treecode_matches_the_direct_sum_on_random_clouds() {
+    let params = TreecodeParams::default();
+    for (n, seed) in [(1_000, 1), (10_000, 2)] {
+        let e = compare(&params, &random_cloud(n, seed));
+        println!("random cloud, {n} vortices: relative RMS error {e:.2e}");
+        assert!(e < 1e-6, "{n} vortices: {e}");
+    }
+}
+
+/// A cluster's truncation error is bounded by θ^(p+1) times its direct sum
+/// (up to a constant), so two orders more must gain at least θ² = 1/4 on the
+/// bound; the measured error follows it within a factor of a few.
+#[test]
+fn treecode_error_falls_with_the_order_as_theta_to_the_p_plus_one() {
+    let wake = karman_street(4_000);
+    let theta = 0.5;
+    let mut errors = Vec::new();
+    for order in [2, 4, 6, 8, 10, 12] {
+        let params = TreecodeParams {
+            order,
+            theta,
+            ..TreecodeParams::default()
+        };
+        let e = compare(&params, &wake);
+        println!(
+            "p = {order}: {e:.2e} (θ^(p+1) = {:.2e})",
+            theta.powi(order as i32 + 1)
+        );
+        errors.push((order, e));
+    }
+    for w in errors.windows(2) {
+        let ((p0, e0), (p1, e1)) = (w[0], w[1]);
+        assert!(e1 < 0.5 * e0, "p {p0} → {p1}: {e0} → {e1}");
+    }
+    for (p, e) in &errors {
+        assert!(*e < theta.powi(*p as i32 + 1), "p = {p}: {e}");
+    }
+}
+
+#[test]
+fn treecode_velocities_are_bit_identical_for_one_and_two_threads() {
+    let w = karman_street(6_000);
+    let (x, y, g) = (&w.x, &w.y, &w.gamma);
+    let targets = w.points();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut tree = BlobTreecode::new();
+            tree.build(&TreecodeParams::default(), x, y, g, DELTA * DELTA);
+            let mut u = vec![Vector2::zeros(); targets.len()];
+            tree.velocities(&targets, &mut u);
+            u
+        })
+    };
+    let (one, two) = (run(1), run(2));
+    assert!(one
+        .iter()
+        .zip(&two)
+        .all(|(a, b)| a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits()));
+}
+
+/// Degenerate inputs: no sources, and many vortices at one point (the tree
+/// stops splitting; the blob kernel is finite there).
+#[test]
+fn treecode_handles_empty_and_coincident_sources() {
+    let mut tree = BlobTreecode::new();
+    tree.build(&TreecodeParams::default(), &[], &[], &[], DELTA * DELTA);
+    assert_eq!(tree.velocity(&Vector2::new(1.0, 2.0)), Vector2::zeros());
+    let n = 500;
+    let (x, y, g) = (vec![0.3; n], vec![-0.2; n], vec![0.001; n]);
+    tree.build(&TreecodeParams::default(), &x, &y, &g, DELTA * DELTA);
+    let t = Vector2::new(0.31, -0.2);
+    let u = tree.velocity(&t);
+    // n coincident blobs: Γ_total r / (2π(r² + δ²)) in y at r = 0.01.
+    let expect = 0.5 * 0.01 / (2.0 * PI * (1e-4 + DELTA * DELTA));
+    assert!(
+        (u.y - expect).abs() < 1e-12 * expect && u.x.abs() < 1e-14,
+        "{u}"
+    );
+}
+
+/// The wake's doublet chain: the treecode potential against the direct sum of
+/// the panels' subtended angles, at targets on a body ahead of the wake and
+/// among the vortices.
+#[test]
+fn chain_potential_matches_the_direct_sum() {
+    let w = karman_street(8_000);
+    let (x, y, g) = (&w.x, &w.y, &w.gamma);
+    // Chain from the newest (x = 0) to the oldest, each panel carrying the
+    // cumulative circulation beyond it.
+    let n = x.len();
+    let mut segments = Vec::new();
+    let mut mu = g.iter().sum::<f64>();
+    for j in 0..n - 1 {
+        mu -= g[j];
+        segments.push(DoubletSegment {
+            a: Vector2::new(x[j], y[j]),
+            b: Vector2::new(x[j + 1], y[j + 1]),
+            mu: mu + g[j],
+        });
+    }
+    let body: Vec<Vector2<f64>> = (0..40)
+        .map(|k| {
+            let t = 2.0 * PI * k as f64 / 40.0;
+            Vector2::new(-0.55 + 0.5 * t.cos(), 0.06 * t.sin())
+        })
+        .chain((0..200).map(|k| Vector2::new(x[k * 37], y[k * 37] + 0.005)))
+        .collect();
+    let direct: Vec<f64> = body
+        .iter()
+        .map(|p| {
+            segments
+                .iter()
+                .map(|s| {
+                    let (ra, rb) = (p - s.a, p - s.b);
+                    let angle = (ra.x * rb.y - ra.y * rb.x).atan2(ra.dot(&rb));
+                    s.mu * angle / (2.0 * PI)
+                })
+                .sum()
+        })
+        .collect();
+    let mut tree = ChainTreecode::new();
+    tree.build(&TreecodeParams::default(), &segments);
+    let e: f64 = body
+        .iter()
+        .zip(&direct)
+        .map(|(p, d)| (tree.potential(p) - d).powi(2))
+        .sum();
+    let r: f64 = direct.iter().map(|d| d * d).sum();
+    let e = (e / r).sqrt();
+    println!("chain potential: relative RMS error {e:.2e}");
+    assert!(e < 1e-8, "{e}");
+}
