@@ -50,7 +50,12 @@ fn tradeoff() {
     for theta in [0.3, 0.4, 0.5, 0.6] {
         for order in [6, 8, 10, 12, 14, 16] {
             for leaf in [32] {
-                let params = TreecodeParams { order, theta, leaf };
+                let params = TreecodeParams {
+                    order,
+                    theta,
+                    leaf,
+                    ..TreecodeParams::default()
+                };
                 let t = min_time(3, || {
                     tree.build(&params, &w.x, &w.y, &w.gamma, DELTA * DELTA);
                     tree.velocities(&targets, &mut fast);

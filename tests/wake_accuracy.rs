@@ -3,7 +3,16 @@
 //! thread counts.
 
 use biofish::coupling::{Deviation, Maneuver, Outputs, SimConfig};
-use biofish::hydro::WakeSummation;
+use biofish::hydro::{TreecodeParams, WakeSummation};
+
+/// The treecode at its defaults but for every wake size (by default wakes
+/// below 1000 vortices are summed directly).
+fn treecode() -> WakeSummation {
+    WakeSummation::Treecode(TreecodeParams {
+        direct_below: 0,
+        ..TreecodeParams::default()
+    })
+}
 
 fn run(maneuver: Maneuver, wake: WakeSummation, duration: f64) -> Vec<Outputs> {
     let base = SimConfig {
@@ -21,7 +30,7 @@ fn run(maneuver: Maneuver, wake: WakeSummation, duration: f64) -> Vec<Outputs> {
 #[test]
 fn treecode_follows_the_direct_sum_in_a_fast_start() {
     let direct = run(Maneuver::FastStart, WakeSummation::Direct, 1.5);
-    let tree = run(Maneuver::FastStart, WakeSummation::default(), 1.5);
+    let tree = run(Maneuver::FastStart, treecode(), 1.5);
     let d = Deviation::between(&tree, &direct);
     println!("{d:?}");
     assert!(d.force < 3e-7 && d.moment < 6e-7, "{d:?}");
@@ -35,7 +44,7 @@ fn treecode_runs_are_bit_identical_for_one_and_two_threads() {
             .num_threads(threads)
             .build()
             .unwrap()
-            .install(|| run(Maneuver::Turn, WakeSummation::default(), 1.0))
+            .install(|| run(Maneuver::Turn, treecode(), 1.0))
     };
     let (one, two, again) = (run_in(1), run_in(2), run_in(2));
     let bits = |h: &[Outputs]| -> Vec<u64> {

@@ -387,19 +387,7 @@ impl FlowSolver {
         let pos = &self.wake_pos;
         let mu = &self.wake_mu;
         match flow.params().wake_summation {
-            WakeSummation::Direct => {
-                self.rhs
-                    .par_iter_mut()
-                    .zip(geom.control_points.par_iter())
-                    .for_each(|(r, cp)| {
-                        let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
-                        for j in (1..m).rev() {
-                            w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
-                        }
-                        *r -= w;
-                    });
-            }
-            WakeSummation::Treecode(tp) => {
+            WakeSummation::Treecode(tp) if m >= tp.direct_below => {
                 self.segments.clear();
                 self.segments.push(DoubletSegment {
                     a: shed,
@@ -422,6 +410,18 @@ impl FlowSolver {
                     .par_iter_mut()
                     .zip(geom.control_points.par_iter())
                     .for_each(|(r, cp)| *r -= chain.potential(cp));
+            }
+            _ => {
+                self.rhs
+                    .par_iter_mut()
+                    .zip(geom.control_points.par_iter())
+                    .for_each(|(r, cp)| {
+                        let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
+                        for j in (1..m).rev() {
+                            w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
+                        }
+                        *r -= w;
+                    });
             }
         }
     }

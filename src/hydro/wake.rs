@@ -106,43 +106,39 @@ impl FlowSolver {
         let sigma = &sol.source_strength;
         self.target_vel.clear();
         self.target_vel.resize(m + 1, Vector2::zeros());
-        match flow.params().wake_summation {
-            WakeSummation::Direct => {
-                let (sx, sy, sg) = (&self.src_x, &self.src_y, &self.src_g);
-                self.target_vel
-                    .par_iter_mut()
-                    .zip(self.targets.par_iter())
-                    .for_each(|(u, x)| {
-                        let (a, b) = blob_sum(x, sx, sy, sg, delta2);
-                        let mut v = Vector2::new(a, b) * INV_2PI;
-                        for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
-                            v += *s * source_velocity(&w[0], &w[1], x);
-                        }
-                        *u = v;
-                    });
-            }
-            WakeSummation::Treecode(tp) => {
+        // The treecode's θ when it pays (enough sources), else direct sums.
+        let tree = match flow.params().wake_summation {
+            WakeSummation::Treecode(tp) if self.src_x.len() >= tp.direct_below => {
                 self.blobs
                     .build(&tp, &self.src_x, &self.src_y, &self.src_g, delta2);
                 self.body_sources.build(&geom.nodes, sigma);
-                let (blobs, body) = (&self.blobs, &self.body_sources);
-                self.target_vel
-                    .par_iter_mut()
-                    .zip(self.targets.par_iter())
-                    .for_each(|(u, x)| {
-                        let mut v = blobs.velocity(x);
-                        match body.velocity(x, tp.theta) {
-                            Some(b) => v += b,
-                            None => {
-                                for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
-                                    v += *s * source_velocity(&w[0], &w[1], x);
-                                }
-                            }
-                        }
-                        *u = v;
-                    });
+                Some(tp.theta)
             }
-        }
+            _ => None,
+        };
+        let (sx, sy, sg) = (&self.src_x, &self.src_y, &self.src_g);
+        let (blobs, body) = (&self.blobs, &self.body_sources);
+        self.target_vel
+            .par_iter_mut()
+            .zip(self.targets.par_iter())
+            .for_each(|(u, x)| {
+                let mut v = match tree {
+                    Some(_) => blobs.velocity(x),
+                    None => {
+                        let (a, b) = blob_sum(x, sx, sy, sg, delta2);
+                        Vector2::new(a, b) * INV_2PI
+                    }
+                };
+                match tree.and_then(|theta| body.velocity(x, theta)) {
+                    Some(b) => v += b,
+                    None => {
+                        for (s, w) in sigma.iter().zip(geom.nodes.windows(2)) {
+                            v += *s * source_velocity(&w[0], &w[1], x);
+                        }
+                    }
+                }
+                *u = v;
+            });
 
         // Corrector, then a check that nothing entered the body.
         self.new_pos.clear();

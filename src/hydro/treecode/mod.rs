@@ -42,6 +42,10 @@ pub struct TreecodeParams {
     pub theta: f64,
     /// Most sources in a leaf cluster (default 32).
     pub leaf: usize,
+    /// Sums over fewer sources than this are direct, where the treecode's
+    /// build and expansions cost more than they save (default 1000, the
+    /// measured crossover of a panel step, docs/performance.md).
+    pub direct_below: usize,
 }
 
 impl Default for TreecodeParams {
@@ -50,6 +54,7 @@ impl Default for TreecodeParams {
             order: 12,
             theta: 0.4,
             leaf: 32,
+            direct_below: 1000,
         }
     }
 }
@@ -88,7 +93,8 @@ impl TreecodeParams {
 pub enum WakeSummation {
     /// Every pair directly, O(N_w²) a step: the reference.
     Direct,
-    /// The treecode, O(N_w log N_w) a step.
+    /// The treecode, O(N_w log N_w) a step (direct below
+    /// [`TreecodeParams::direct_below`] sources).
     Treecode(TreecodeParams),
 }
 
