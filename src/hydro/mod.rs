@@ -76,7 +76,6 @@
 //! - Basu, B. C. & Hancock, G. J., J. Fluid Mech. 87 (1978) 159–178.
 //! - Galls, S. F. & Rediniotis, O. K., AIAA J. 45(5) (2007), "Flow Solver".
 
-mod airfoil;
 mod amalgamation;
 mod error;
 mod flow;
@@ -86,11 +85,9 @@ mod lu;
 mod params;
 mod solution;
 mod solver;
-pub mod theory;
 pub mod treecode;
 mod wake;
 
-pub use airfoil::{AirfoilCase, AirfoilMotion, AirfoilSample};
 pub use amalgamation::Amalgamation;
 pub use error::HydroError;
 pub use flow::{Flow, PointVortex};
