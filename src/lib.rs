@@ -21,7 +21,7 @@
 //! - [`check`]: the one invalid-parameter error and its checks.
 
 #![forbid(unsafe_code)]
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 pub mod body;
 pub mod check;

@@ -1,6 +1,7 @@
 //! The fluid–structure time loop and the [`Simulation`] facade that the CLI,
 //! the Lua layer and the FMU drive.
 
+mod cases;
 mod command;
 mod config;
 mod drag;
@@ -13,6 +14,7 @@ mod stage;
 mod state;
 mod stepper;
 
+pub use cases::{Deviation, Maneuver};
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig};
 pub use drag::ittc57;

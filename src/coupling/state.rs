@@ -45,6 +45,8 @@ impl State {
             let params = FlowParams {
                 density: config.fluid_density,
                 core_radius: CORE_RADIUS_FRACTION * config.chord,
+                wake_summation: config.wake,
+                amalgamation: config.amalgamation,
                 ..FlowParams::default()
             };
             Some(Flow::new(params).map_err(|e| CouplingError::Setup(e.into()))?)

@@ -76,6 +76,7 @@
 //! - Basu, B. C. & Hancock, G. J., J. Fluid Mech. 87 (1978) 159–178.
 //! - Galls, S. F. & Rediniotis, O. K., AIAA J. 45(5) (2007), "Flow Solver".
 
+mod amalgamation;
 mod error;
 mod flow;
 mod influence;
@@ -84,11 +85,14 @@ mod lu;
 mod params;
 mod solution;
 mod solver;
+pub mod treecode;
 mod wake;
 
+pub use amalgamation::Amalgamation;
 pub use error::HydroError;
 pub use flow::{Flow, PointVortex};
 pub use loads::{integrate_loads, Loads};
 pub use params::FlowParams;
 pub use solution::FlowSolution;
 pub use solver::{FlowSolver, MIN_PANELS};
+pub use treecode::{TreecodeParams, WakeSummation};
