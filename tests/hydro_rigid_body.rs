@@ -67,7 +67,7 @@ fn a_body_that_is_not_a_rigid_motion_is_refused() {
     solver.solve(&flow, &moved, &qd, 0.01).unwrap();
     let refused =
         |geom: &BodyGeometry, solver: &mut FlowSolver| match solver.solve(&flow, geom, &qd, 0.01) {
-            Err(HydroError::InvalidParameter { name, .. }) => assert_eq!(name, "geom"),
+            Err(HydroError::Invalid(e)) => assert_eq!(e.name, "geom"),
             other => panic!("accepted: {other:?}"),
         };
     // A thicker section, a longer chord, and another panel count.

@@ -20,22 +20,34 @@ use serde::{Deserialize, Serialize};
 use super::ramp::QuinticSegment;
 use super::spine::{SpineShape, SpineState};
 use crate::body::BodyError;
+use crate::check;
 use crate::geometry::LinkChain;
 
-/// Navigation limit of the tail-root (and head) angle, degrees.
+/// Navigation limit of the tail-root (and head) angle, degrees: the seed's ±60°.
+/// The one definition of this limit: the Lua commands, the spine drive, the
+/// FMU's joint-angle inputs and the CLI all use it (or [`NAVIGATION_LIMIT`]).
 pub const NAVIGATION_LIMIT_DEG: f64 = 60.0;
+/// [`NAVIGATION_LIMIT_DEG`] in radians: π/3 correctly rounded (one ulp above
+/// `60f64.to_radians()`, so a value that passes in degrees passes here; the
+/// FMU declares it as the joint-angle inputs' range).
+pub const NAVIGATION_LIMIT: f64 = std::f64::consts::FRAC_PI_3;
 /// Fast-start limit of θmax, degrees.
 pub const FAST_START_LIMIT_DEG: f64 = 80.0;
+/// [`FAST_START_LIMIT_DEG`] in radians.
+pub const FAST_START_LIMIT: f64 = FAST_START_LIMIT_DEG.to_radians();
 
 /// An angle in time: `initial` until the first segment, then piecewise quintics.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AngleProfile {
+    /// The angle before the first segment, rad.
     pub initial: f64,
+    /// The ramps, in time order.
     pub segments: Vec<QuinticSegment>,
 }
 
 impl AngleProfile {
+    /// A profile holding `angle` for ever.
     pub fn constant(angle: f64) -> Self {
         Self {
             initial: angle,
@@ -77,8 +89,11 @@ impl AngleProfile {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpineSchedule {
+    /// The Eq. 1 bend between s1 and s2.
     pub shape: SpineShape,
+    /// θ_LE(t), the head angle.
     pub leading: AngleProfile,
+    /// θ_TE(t), the tail-root angle.
     pub trailing: AngleProfile,
 }
 
@@ -88,9 +103,7 @@ fn check_limit(
     limit_deg: f64,
     maneuver: &'static str,
 ) -> Result<(), BodyError> {
-    if !angle.is_finite() {
-        return Err(BodyError::field(name.to_string(), angle, "must be finite"));
-    }
+    check::finite(name, angle)?;
     if angle.abs() > limit_deg.to_radians() * (1.0 + 1e-12) {
         return Err(BodyError::JointLimit {
             name: name.into(),
@@ -103,23 +116,13 @@ fn check_limit(
 }
 
 fn check_duration(name: &str, value: f64) -> Result<(), BodyError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(BodyError::field(
-            name.to_string(),
-            value,
-            "must be finite and > 0",
-        ))
-    }
+    check::positive(name, value)?;
+    Ok(())
 }
 
 fn check_time(t: f64) -> Result<(), BodyError> {
-    if t.is_finite() {
-        Ok(())
-    } else {
-        Err(BodyError::field("t", t, "must be finite"))
-    }
+    check::finite("t", t)?;
+    Ok(())
 }
 
 impl SpineSchedule {
@@ -188,5 +191,17 @@ impl SpineSchedule {
         self.trailing.then(theta_max / 2.0, quarter);
         self.trailing.then(0.0, quarter);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_limits_in_radians_are_the_limits_in_degrees() {
+        assert!((NAVIGATION_LIMIT.to_degrees() - NAVIGATION_LIMIT_DEG).abs() < 1e-12);
+        assert!(NAVIGATION_LIMIT >= NAVIGATION_LIMIT_DEG.to_radians());
+        assert!((FAST_START_LIMIT.to_degrees() - FAST_START_LIMIT_DEG).abs() < 1e-12);
     }
 }

@@ -1,6 +1,7 @@
 //! The fluid–structure time loop and the [`Simulation`] facade that the CLI,
 //! the Lua layer and the FMU drive.
 
+mod cases;
 mod command;
 mod config;
 mod drag;
@@ -13,10 +14,11 @@ mod stage;
 mod state;
 mod stepper;
 
+pub use cases::{Deviation, Maneuver};
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig};
 pub use drag::ittc57;
-pub use error::CouplingError;
+pub use error::{CouplingError, SolverError};
 pub use outputs::Outputs;
 pub use simulation::Simulation;
 pub use snapshot::STATE_FORMAT_VERSION;

@@ -43,6 +43,7 @@ use super::state::State;
 use super::stepper::{self, Work};
 use super::{CouplingError, SimConfig, SpineCommand};
 use crate::body::Vehicle;
+use crate::check;
 use crate::geometry::{N_ACTUATED, N_BASE};
 use crate::hydro::Flow;
 
@@ -74,7 +75,7 @@ impl Simulation {
             config.tail_stiffness,
             config.tail_damping,
         )
-        .map_err(|e| CouplingError::Setup(Box::new(e.into())))?;
+        .map_err(|e| CouplingError::Setup(e.into()))?;
         let state = State::initial(&config, &vehicle)?;
         let mut sim = Self {
             vehicle,
@@ -87,6 +88,7 @@ impl Simulation {
         Ok(sim)
     }
 
+    /// The configuration the simulation was built from.
     pub fn config(&self) -> &SimConfig {
         &self.config
     }
@@ -157,13 +159,7 @@ impl Simulation {
     /// the time of the failure is in the message; the state may be part-way
     /// through the step, so restore a saved state to continue.
     pub fn step_by(&mut self, dt: f64) -> Result<(), CouplingError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(CouplingError::InvalidParameter {
-                name: "dt",
-                value: dt.to_string(),
-                limit: "must be finite and > 0".into(),
-            });
-        }
+        check::positive("dt", dt)?;
         stepper::advance(
             &self.config,
             &self.vehicle,

@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::spatial::{self, Force, Motion};
 use super::DynamicsError;
+use crate::check::InvalidParameter;
 
 /// Kind of a one-degree-of-freedom joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -38,6 +39,7 @@ pub struct RigidBody {
 }
 
 impl RigidBody {
+    /// A body without mass or inertia (a joint that only carries its child).
     pub const MASSLESS: RigidBody = RigidBody {
         mass: 0.0,
         com: Vector2::new(0.0, 0.0),
@@ -48,18 +50,22 @@ impl RigidBody {
 /// A joint and the body it carries.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Joint {
+    /// Revolute, or prismatic along the parent frame's x or y axis.
     pub kind: JointKind,
     /// Joint point in the parent body's frame, m.
     pub offset: Vector2<f64>,
+    /// The body the joint carries.
     pub body: RigidBody,
 }
 
 /// A planar serial chain. `Q[k]` is the coordinate of `joints[k]`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlanarModel {
+    /// The joints, root first; joint k's parent is joint k − 1.
     pub joints: Vec<Joint>,
     /// Position and orientation of the root frame (the parent of joint 0).
     pub root_origin: Vector2<f64>,
+    /// Orientation of the root frame, rad.
     pub root_angle: f64,
     /// Gravitational acceleration, m/s² (zero for a neutrally buoyant vehicle).
     pub gravity: Vector2<f64>,
@@ -109,11 +115,7 @@ impl PlanarModel {
     /// joint must move some mass (otherwise the mass matrix is singular).
     pub fn validate(&self) -> Result<(), DynamicsError> {
         if self.joints.is_empty() {
-            return Err(DynamicsError::InvalidParameter {
-                name: "joints",
-                value: "[]".into(),
-                limit: "at least one joint".into(),
-            });
+            return Err(InvalidParameter::new("joints", "[]", "at least one joint").into());
         }
         for (k, j) in self.joints.iter().enumerate() {
             let b = &j.body;
@@ -121,27 +123,30 @@ impl PlanarModel {
                 .iter()
                 .all(|v| v.is_finite());
             if !finite || b.mass < 0.0 || b.inertia < 0.0 {
-                return Err(DynamicsError::InvalidParameter {
-                    name: "joints.body",
-                    value: format!("joint {k}: {b:?}"),
-                    limit: "mass and inertia must be finite and >= 0".into(),
-                });
+                return Err(InvalidParameter::new(
+                    "joints.body",
+                    format_args!("joint {k}: {b:?}"),
+                    "mass and inertia must be finite and >= 0",
+                )
+                .into());
             }
         }
         let last = self.joints.last().expect("non-empty").body;
         if !(last.mass > 0.0 && last.inertia > 0.0) {
-            return Err(DynamicsError::InvalidParameter {
-                name: "joints.body",
-                value: format!("last body {last:?}"),
-                limit: "the outermost body needs mass > 0 and inertia > 0".into(),
-            });
+            return Err(InvalidParameter::new(
+                "joints.body",
+                format_args!("last body {last:?}"),
+                "the outermost body needs mass > 0 and inertia > 0",
+            )
+            .into());
         }
         if !(self.gravity.x.is_finite() && self.gravity.y.is_finite()) {
-            return Err(DynamicsError::InvalidParameter {
-                name: "gravity",
-                value: format!("{:?}", self.gravity),
-                limit: "must be finite".into(),
-            });
+            return Err(InvalidParameter::new(
+                "gravity",
+                format_args!("{:?}", self.gravity),
+                "must be finite",
+            )
+            .into());
         }
         Ok(())
     }
@@ -195,6 +200,7 @@ pub struct Workspace {
 }
 
 impl Workspace {
+    /// Buffers sized for `model`.
     pub fn new(model: &PlanarModel) -> Self {
         let n = model.n_coords();
         Self {

@@ -1,21 +1,28 @@
 use thiserror::Error;
 
+use crate::check::InvalidParameter;
+
 /// Errors building the body geometry.
 #[derive(Debug, Error)]
 pub enum GeometryError {
-    #[error("invalid parameter `{name}` = {value}: {limit}")]
-    InvalidParameter {
-        name: &'static str,
-        value: String,
-        limit: String,
-    },
+    /// A parameter outside its allowed range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParameter),
     /// The joint angles bend the body so far that its skin crosses itself.
     #[error(
         "joint angles `q` make the skin intersect itself ({detail}); \
          the bend must stay below the point where the skin folds or touches"
     )]
-    SelfIntersection { detail: String },
+    SelfIntersection {
+        /// Where the skin crosses.
+        detail: String,
+    },
     /// A section coordinate file that cannot be used, at `file` or `file:line`.
     #[error("section file {location}: {detail}")]
-    SectionFile { location: String, detail: String },
+    SectionFile {
+        /// The file, or `file:line`.
+        location: String,
+        /// What is wrong with it.
+        detail: String,
+    },
 }

@@ -5,6 +5,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::GeometryError;
+use crate::check::InvalidParameter;
 
 /// Straight panels between nodes ordered clockwise in the usual airfoil sense:
 /// from the trailing edge along the lower surface to the leading edge and back
@@ -12,12 +13,15 @@ use super::GeometryError;
 /// `nodes.len() == n_panels + 1`. Normals point out of the body into the fluid.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct BodyGeometry {
+    /// Panel end points, clockwise, the last equal to the first.
     pub nodes: Vec<Vector2<f64>>,
     /// Panel midpoints.
     pub control_points: Vec<Vector2<f64>>,
+    /// Outward unit normals, into the fluid.
     pub normals: Vec<Vector2<f64>>,
     /// Unit tangents, from node k to node k+1.
     pub tangents: Vec<Vector2<f64>>,
+    /// Panel lengths, m.
     pub lengths: Vec<f64>,
     /// `node_jacobian[k][j]` = ∂(node k)/∂Q_j.
     pub node_jacobian: Vec<Vec<Vector2<f64>>>,
@@ -38,10 +42,8 @@ impl BodyGeometry {
         link_of_panel: Vec<usize>,
     ) -> Result<Self, GeometryError> {
         let n = nodes.len().saturating_sub(1);
-        let invalid = |limit: String| GeometryError::InvalidParameter {
-            name: "nodes",
-            value: format!("{} nodes", nodes.len()),
-            limit,
+        let invalid = |limit: String| -> GeometryError {
+            InvalidParameter::new("nodes", format_args!("{} nodes", nodes.len()), limit).into()
         };
         if n < 3 {
             return Err(invalid("a closed loop needs at least 4 nodes".into()));
@@ -100,6 +102,7 @@ impl BodyGeometry {
         })
     }
 
+    /// Number of panels.
     pub fn n_panels(&self) -> usize {
         self.lengths.len()
     }

@@ -2,7 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::HydroError;
+use super::{Amalgamation, HydroError, WakeSummation};
+use crate::check::{self, InvalidParameter};
 
 /// Fluid and wake-model parameters. Unknown fields are an error when loaded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -20,6 +21,12 @@ pub struct FlowParams {
     /// of the trailing edge over that step (default 1). When committed, its
     /// circulation becomes one vortex at its midpoint.
     pub shed_fraction: f64,
+    /// How the wake's self-induced velocity and its potential at the body are
+    /// summed (default: the treecode at its default parameters, see
+    /// [`super::treecode`]). States saved without this field load with the default.
+    pub wake_summation: WakeSummation,
+    /// Far-wake amalgamation (see [`Amalgamation`]); `None` keeps every shed vortex.
+    pub amalgamation: Option<Amalgamation>,
 }
 
 impl Default for FlowParams {
@@ -28,6 +35,8 @@ impl Default for FlowParams {
             density: 1000.0,
             core_radius: 0.02,
             shed_fraction: 1.0,
+            wake_summation: WakeSummation::default(),
+            amalgamation: None,
         }
     }
 }
@@ -35,29 +44,22 @@ impl Default for FlowParams {
 impl FlowParams {
     /// Checks every field; the error names the field and its limit.
     pub fn validate(&self) -> Result<(), HydroError> {
-        if !(self.density.is_finite() && self.density > 0.0) {
-            return Err(HydroError::invalid(
-                "density",
-                self.density,
-                "must be finite and > 0",
-            ));
-        }
-        if !(self.core_radius.is_finite() && self.core_radius > 0.0) {
-            return Err(HydroError::invalid(
-                "core_radius",
-                self.core_radius,
-                "must be finite and > 0",
-            ));
-        }
+        check::positive("density", self.density)?;
+        check::positive("core_radius", self.core_radius)?;
         if !(self.shed_fraction.is_finite()
             && self.shed_fraction > 0.0
             && self.shed_fraction <= 1.0)
         {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "shed_fraction",
                 self.shed_fraction,
                 "must lie in (0, 1]",
-            ));
+            )
+            .into());
+        }
+        self.wake_summation.validate()?;
+        if let Some(a) = &self.amalgamation {
+            a.validate()?;
         }
         Ok(())
     }

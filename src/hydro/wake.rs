@@ -13,12 +13,17 @@
 //! The body solution at tₙ₊₁ was computed with the wake at x*, and uⁿ⁺¹(x*) is
 //! kept as the next step's uⁿ⁺¹; both differ from the exact Heun values by
 //! O(Δt²) in position, which keeps the scheme second order with one wake sum a
-//! step. The wake sum is direct, O(N_w²), parallel over target vortices.
+//! step.
 //!
 //! The wake's data live here too ([`WakeBuffers`], held by [`FlowSolver`]), and
-//! its two sums over the vortices are one function each, the place for a faster
-//! far field: [`induced_velocity`] (of a vortex set at targets) and
-//! [`wake_potential`] (of the free wake at the body's control points).
+//! its sums over the vortices: the velocity the vortices and the body's source
+//! panels induce at the wake (`WakeBuffers::velocities`) and the potential of
+//! the free wake at the body's control points (`WakeBuffers::subtract_potential`).
+//! With [`WakeSummation::Treecode`] (the default) they run through the treecodes
+//! of [`super::treecode`] once a sum has at least
+//! [`super::TreecodeParams::direct_below`] sources, else directly (O(N_w²) a
+//! step); both parallel over targets, each target's sum sequential. After the
+//! commit the far wake may be amalgamated ([`super::Amalgamation`]).
 //!
 //! ## Reference
 //! Krasny, R., "Desingularization of periodic vortex sheet roll-up",
@@ -29,7 +34,11 @@ use rayon::prelude::*;
 
 use super::flow::SurfaceHistory;
 use super::influence::{doublet_potential, source_velocity, INV_2PI};
-use super::{Flow, FlowSolution, FlowSolver, HydroError, PointVortex};
+use super::treecode::{blob_sum, BlobTreecode, ChainTreecode, DoubletSegment, SourceExpansion};
+use super::{
+    Flow, FlowSolution, FlowSolver, HydroError, PointVortex, TreecodeParams, WakeSummation,
+};
+use crate::check::InvalidParameter;
 use crate::geometry::BodyGeometry;
 
 /// Point vortices as parallel arrays of positions and circulations.
@@ -70,6 +79,15 @@ pub(crate) struct WakeBuffers {
     sources: VortexSet,
     /// Corrected wake positions.
     new_pos: Vec<Vector2<f64>>,
+    /// Treecodes of the vortices' velocity and of the body's sources.
+    blobs: BlobTreecode,
+    body_sources: SourceExpansion,
+    /// The treecode of the wake's potential, the segments and parameters it
+    /// was built from (the stage solves of a step share it), and scratch.
+    chain: ChainTreecode,
+    chain_input: Vec<DoubletSegment>,
+    chain_params: Option<TreecodeParams>,
+    segments: Vec<DoubletSegment>,
 }
 
 impl WakeBuffers {
@@ -102,8 +120,91 @@ impl WakeBuffers {
             acc += v.gamma;
             self.chain_mu.push(acc);
         }
-        wake_potential(shed, &self.predicted, &self.chain_mu, points, rhs);
+        let (pos, mu) = (&self.predicted, &self.chain_mu);
+        let m = pos.len();
+        match flow.params().wake_summation {
+            WakeSummation::Treecode(tp) if m >= tp.direct_below => {
+                self.segments.clear();
+                self.segments.push(DoubletSegment {
+                    a: shed,
+                    b: pos[m - 1],
+                    mu: mu[m - 1],
+                });
+                self.segments.extend((1..m).rev().map(|j| DoubletSegment {
+                    a: pos[j],
+                    b: pos[j - 1],
+                    mu: mu[j - 1],
+                }));
+                if self.chain_params != Some(tp) || !same_bits(&self.chain_input, &self.segments) {
+                    self.chain.build(&tp, &self.segments);
+                    std::mem::swap(&mut self.chain_input, &mut self.segments);
+                    self.chain_params = Some(tp);
+                }
+                let chain = &self.chain;
+                rhs.par_iter_mut()
+                    .zip(points.par_iter())
+                    .for_each(|(r, cp)| *r -= chain.potential(cp));
+            }
+            _ => wake_potential(shed, pos, mu, points, rhs),
+        }
     }
+
+    /// The velocity at the targets of the vortex sources (Krasny blobs with
+    /// δ² = `delta2`) and of the body's source panels (`sigma` on the panels
+    /// between `nodes`), into `target_vel`.
+    fn velocities(
+        &mut self,
+        summation: WakeSummation,
+        delta2: f64,
+        nodes: &[Vector2<f64>],
+        sigma: &[f64],
+    ) {
+        // The treecode's θ when it pays (enough sources), else direct sums.
+        let tree = match summation {
+            WakeSummation::Treecode(tp) if self.sources.x.len() >= tp.direct_below => {
+                let s = &self.sources;
+                self.blobs.build(&tp, &s.x, &s.y, &s.gamma, delta2);
+                self.body_sources.build(nodes, sigma);
+                Some(tp.theta)
+            }
+            _ => None,
+        };
+        let (s, blobs, body) = (&self.sources, &self.blobs, &self.body_sources);
+        self.target_vel.clear();
+        self.target_vel.resize(self.targets.len(), Vector2::zeros());
+        self.target_vel
+            .par_iter_mut()
+            .zip(self.targets.par_iter())
+            .for_each(|(u, x)| {
+                let mut v = match tree {
+                    Some(_) => blobs.velocity(x),
+                    None => {
+                        let (a, b) = blob_sum(x, &s.x, &s.y, &s.gamma, delta2);
+                        Vector2::new(a, b) * INV_2PI
+                    }
+                };
+                match tree.and_then(|theta| body.velocity(x, theta)) {
+                    Some(b) => v += b,
+                    None => {
+                        for (s, p) in sigma.iter().zip(nodes.windows(2)) {
+                            v += *s * source_velocity(&p[0], &p[1], x);
+                        }
+                    }
+                }
+                *u = v;
+            });
+    }
+}
+
+/// Whether two segment lists are identical bit for bit.
+fn same_bits(a: &[DoubletSegment], b: &[DoubletSegment]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(s, t)| {
+            [s.a.x, s.a.y, s.b.x, s.b.y, s.mu]
+                .iter()
+                .zip([t.a.x, t.a.y, t.b.x, t.b.y, t.mu])
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        })
 }
 
 /// Subtracts from `rhs[i]` the potential at `points[i]` of the free wake: a
@@ -133,23 +234,6 @@ pub(crate) fn wake_potential(
         });
 }
 
-/// The velocity `vortices` induce at each of `targets`, Krasny blobs with
-/// δ² = `delta2`, written into `out` (resized to the targets). Direct,
-/// O(N) per target, parallel over targets, each sum sequential (deterministic).
-pub(crate) fn induced_velocity(
-    vortices: &VortexSet,
-    delta2: f64,
-    targets: &[Vector2<f64>],
-    out: &mut Vec<Vector2<f64>>,
-) {
-    out.clear();
-    out.resize(targets.len(), Vector2::zeros());
-    let (sx, sy, sg) = (&vortices.x, &vortices.y, &vortices.gamma);
-    out.par_iter_mut()
-        .zip(targets.par_iter())
-        .for_each(|(u, x)| *u = vortex_sum(x, sx, sy, sg, delta2));
-}
-
 impl FlowSolver {
     /// Commits a solution: sheds the new vortex and convects the wake over `dt`.
     /// `geom` and `sol` must be the body and the solution of the last
@@ -163,21 +247,23 @@ impl FlowSolver {
         dt: f64,
     ) -> Result<(), HydroError> {
         if sol.steady {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "sol",
                 "a steady solution",
                 "only an unsteady solution can be committed",
-            ));
+            )
+            .into());
         }
         if dt != sol.dt {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "dt",
                 dt,
                 format!("must equal the dt of the solution ({})", sol.dt),
-            ));
+            )
+            .into());
         }
         if sol.n_wake != flow.n_wake() || sol.potential.len() != geom.n_panels() {
-            return Err(HydroError::invalid(
+            return Err(InvalidParameter::new(
                 "sol",
                 format!(
                     "{} wake vortices, {} panels",
@@ -189,7 +275,8 @@ impl FlowSolver {
                     flow.n_wake(),
                     geom.n_panels()
                 ),
-            ));
+            )
+            .into());
         }
         let delta2 = flow.params().core_radius.powi(2);
         let w = &mut self.wake;
@@ -218,18 +305,14 @@ impl FlowSolver {
             w.sources.push(p, g);
         }
 
-        // The vortices' velocity, then the body's source panels' on top.
-        induced_velocity(&w.sources, delta2, &w.targets, &mut w.target_vel);
+        // The vortices' velocity and the body's source panels'.
+        w.velocities(
+            flow.params().wake_summation,
+            delta2,
+            &geom.nodes,
+            &sol.source_strength,
+        );
         debug_assert_eq!(w.target_vel.len(), m + 1);
-        let sigma = &sol.source_strength;
-        w.target_vel
-            .par_iter_mut()
-            .zip(w.targets.par_iter())
-            .for_each(|(u, x)| {
-                for (s, p) in sigma.iter().zip(geom.nodes.windows(2)) {
-                    *u += *s * source_velocity(&p[0], &p[1], x);
-                }
-            });
 
         // Corrector, then a check that nothing entered the body.
         w.new_pos.clear();
@@ -261,6 +344,7 @@ impl FlowSolver {
             gamma: sol.shed_gamma,
         };
         flow.commit(&w.new_pos, &w.target_vel, shed, history);
+        flow.amalgamate(&body_centre(geom));
         Ok(())
     }
 }
@@ -290,35 +374,14 @@ fn refill_history(
     }
 }
 
-/// Σ_k Γ_k ẑ × (x − x_k) / (2π(|x − x_k|² + δ²)), with four independent
-/// accumulators so the loop vectorises.
-#[inline]
-fn vortex_sum(x: &Vector2<f64>, sx: &[f64], sy: &[f64], sg: &[f64], delta2: f64) -> Vector2<f64> {
-    const L: usize = 4;
-    let (mut u, mut v) = ([0.0; L], [0.0; L]);
-    let n = sx.len() / L * L;
-    for ((px, py), g) in sx[..n]
-        .chunks_exact(L)
-        .zip(sy[..n].chunks_exact(L))
-        .zip(sg[..n].chunks_exact(L))
-    {
-        for l in 0..L {
-            let dx = x.x - px[l];
-            let dy = x.y - py[l];
-            let f = g[l] / (dx * dx + dy * dy + delta2);
-            u[l] -= dy * f;
-            v[l] += dx * f;
-        }
+/// Centre of the body's bounding box.
+fn body_centre(geom: &BodyGeometry) -> Vector2<f64> {
+    let (mut lo, mut hi) = (geom.nodes[0], geom.nodes[0]);
+    for p in &geom.nodes {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
     }
-    let (mut us, mut vs) = (u.iter().sum::<f64>(), v.iter().sum::<f64>());
-    for k in n..sx.len() {
-        let dx = x.x - sx[k];
-        let dy = x.y - sy[k];
-        let f = sg[k] / (dx * dx + dy * dy + delta2);
-        us -= dy * f;
-        vs += dx * f;
-    }
-    Vector2::new(us * INV_2PI, vs * INV_2PI)
+    0.5 * (lo + hi)
 }
 
 /// Index of the first point inside the body polygon (even–odd rule), if any.

@@ -24,7 +24,8 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::rigid_foil::{FoilRun, Invalid, RigidFoil};
+use super::rigid_foil::{FoilRun, RigidFoil};
+use crate::check;
 use crate::geometry::BodyGeometry;
 use crate::hydro::{integrate_loads, HydroError};
 
@@ -48,6 +49,7 @@ pub enum AirfoilMotion {
 /// One case of a rigid foil in a canonical motion. SI units, angles in radians.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AirfoilCase {
+    /// The prescribed motion.
     pub motion: AirfoilMotion,
     /// The foil, the flow and the time step; its pitch amplitude is the
     /// motion's P (used by [`AirfoilMotion::Pitch`], the rise of
@@ -69,13 +71,21 @@ fn default_ramp_time() -> f64 {
 /// One output row.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct AirfoilSample {
+    /// Time, s.
     pub t: f64,
+    /// Lift coefficient.
     pub cl: f64,
+    /// Thrust coefficient (−drag).
     pub ct: f64,
+    /// Moment coefficient about the quarter chord, nose-up positive.
     pub cm: f64,
+    /// Power coefficient of the prescribed motion.
     pub cpow: f64,
+    /// Bound circulation, m²/s.
     pub gamma_bound: f64,
+    /// Wake circulation, m²/s.
     pub gamma_wake: f64,
+    /// Number of wake vortices.
     pub n_wake: usize,
     /// Pivot height, m.
     pub h: f64,
@@ -107,41 +117,31 @@ impl AirfoilCase {
         let foil = &self.foil;
         foil.flow.validate()?;
         let oscillating = matches!(self.motion, AirfoilMotion::Plunge | AirfoilMotion::Pitch);
-        let invalid = foil
-            .check(
-                &[],
-                &[
-                    ("alpha", self.alpha),
-                    ("plunge_amplitude", self.plunge_amplitude),
-                ],
-            )
-            .or_else(|| {
-                (oscillating
-                    && !(foil.reduced_frequency.is_finite() && foil.reduced_frequency > 0.0))
-                    .then(|| {
-                        Invalid::new(
-                            "reduced_frequency",
-                            foil.reduced_frequency,
-                            "must be finite and > 0 for plunge and pitch",
-                        )
-                    })
-            })
-            .or_else(|| {
-                (self.motion == AirfoilMotion::Ramp
-                    && !(self.ramp_time.is_finite() && self.ramp_time > 0.0))
-                    .then(|| {
-                        Invalid::new(
-                            "ramp_time",
-                            self.ramp_time,
-                            "must be finite and > 0 for a ramp",
-                        )
-                    })
-            })
-            .or_else(|| foil.check_steps());
-        match invalid {
-            Some(Invalid { name, value, limit }) => Err(HydroError::invalid(name, value, limit)),
-            None => Ok(()),
+        foil.check(
+            &[],
+            &[
+                ("alpha", self.alpha),
+                ("plunge_amplitude", self.plunge_amplitude),
+            ],
+        )?;
+        if oscillating {
+            check::ensure(
+                foil.reduced_frequency.is_finite() && foil.reduced_frequency > 0.0,
+                "reduced_frequency",
+                foil.reduced_frequency,
+                "must be finite and > 0 for plunge and pitch",
+            )?;
         }
+        if self.motion == AirfoilMotion::Ramp {
+            check::ensure(
+                self.ramp_time.is_finite() && self.ramp_time > 0.0,
+                "ramp_time",
+                self.ramp_time,
+                "must be finite and > 0 for a ramp",
+            )?;
+        }
+        foil.check_steps()?;
+        Ok(())
     }
 
     /// Rigid coordinates, velocities and accelerations at time t ≥ 0 (after the

@@ -8,12 +8,13 @@ use nalgebra::Vector2;
 use super::airfoil::{AirfoilCase, AirfoilMotion};
 use super::rigid_foil::RigidFoil;
 use crate::geometry::{NacaSection, RigidShape};
-use crate::hydro::{Flow, FlowParams, PointVortex};
+use crate::hydro::{Flow, FlowParams, PointVortex, WakeSummation};
 
 /// A reverse Kármán street of `n_wake` vortices trailing a foil whose trailing
 /// edge is at x = 1: spacing U·Δt (U = 1 m/s), alternating rows ±0.05 c every
-/// 200 vortices, as a plunging foil leaves behind; total circulation zero.
-pub fn street_wake(n_wake: usize, dt: f64) -> Flow {
+/// 200 vortices, as a plunging foil leaves behind; total circulation zero;
+/// the wake summed by `wake`.
+pub fn street_wake(n_wake: usize, dt: f64, wake: WakeSummation) -> Flow {
     let vortices = (0..n_wake)
         .map(|i| {
             let row = if (i / 200) % 2 == 0 { 1.0 } else { -1.0 };
@@ -23,7 +24,11 @@ pub fn street_wake(n_wake: usize, dt: f64) -> Flow {
             }
         })
         .collect();
-    Flow::with_wake(FlowParams::default(), vortices).expect("a finite wake")
+    let params = FlowParams {
+        wake_summation: wake,
+        ..FlowParams::default()
+    };
+    Flow::with_wake(params, vortices).expect("a finite wake")
 }
 
 /// The foil of [`street_wake`]: a NACA 0012 of unit chord, `panels` panels,
@@ -79,7 +84,7 @@ mod tests {
 
     #[test]
     fn street_wake_has_no_net_circulation() {
-        let flow = street_wake(800, 0.0025);
+        let flow = street_wake(800, 0.0025, WakeSummation::Direct);
         assert_eq!(flow.n_wake(), 800);
         assert!(flow.wake_circulation().abs() < 1e-12);
     }

@@ -58,9 +58,10 @@ use nalgebra::{Complex, Vector2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use super::rigid_foil::{FoilRun, Invalid, RigidFoil};
+use super::rigid_foil::{FoilRun, RigidFoil};
 use super::theory::theodorsen;
-use crate::coupling::{CouplingError, CouplingScheme};
+use crate::check;
+use crate::coupling::{CouplingError, CouplingScheme, SolverError};
 use crate::hydro::FlowSolution;
 
 /// Complex free-plunge amplitude per pitch amplitude, Y = y / (b α₀), of a
@@ -107,6 +108,7 @@ pub struct FreePlungeCase {
     pub mass: f64,
     /// Plunge velocity at t = 0 (positive up), m/s.
     pub initial_velocity: f64,
+    /// Fluid–structure coupling scheme.
     pub scheme: CouplingScheme,
     /// Flow solves per step (1: predictor only; 2: one trapezoidal correction).
     pub corrector_solves: usize,
@@ -134,11 +136,13 @@ impl Default for FreePlungeCase {
 /// One output row.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FreePlungeSample {
+    /// Time, s.
     pub t: f64,
     /// Pivot height, m (positive up).
     pub y: f64,
     /// Plunge velocity and acceleration, m/s, m/s².
     pub vy: f64,
+    /// Plunge acceleration, m/s².
     pub ay: f64,
     /// Nose-up incidence, rad.
     pub alpha: f64,
@@ -146,6 +150,7 @@ pub struct FreePlungeSample {
     pub cl: f64,
     /// Added mass M_a,yy per unit span, kg/m.
     pub added_mass: f64,
+    /// Bound circulation, m²/s.
     pub gamma_bound: f64,
 }
 
@@ -186,7 +191,7 @@ impl FreePlungeCase {
     pub fn validate(&self) -> Result<(), crate::Error> {
         let foil = &self.foil;
         foil.flow.validate()?;
-        let invalid = foil
+        let checked = foil
             .check(
                 &[
                     ("reduced_frequency", foil.reduced_frequency),
@@ -194,31 +199,24 @@ impl FreePlungeCase {
                 ],
                 &[("initial_velocity", self.initial_velocity)],
             )
-            .or_else(|| {
-                (foil.pitch_amplitude.abs() > 0.5).then(|| {
-                    Invalid::new(
-                        "pitch_amplitude",
-                        foil.pitch_amplitude,
-                        "at most 0.5 rad (an attached-flow model)",
-                    )
-                })
+            .and_then(|()| {
+                check::ensure(
+                    !(foil.pitch_amplitude.abs() > 0.5),
+                    "pitch_amplitude",
+                    foil.pitch_amplitude,
+                    "at most 0.5 rad (an attached-flow model)",
+                )
             })
-            .or_else(|| {
-                (!(1..=10).contains(&self.corrector_solves)).then(|| {
-                    Invalid::new(
-                        "corrector_solves",
-                        self.corrector_solves,
-                        "must lie in 1..=10",
-                    )
-                })
+            .and_then(|()| {
+                check::ensure(
+                    (1..=10).contains(&self.corrector_solves),
+                    "corrector_solves",
+                    self.corrector_solves,
+                    "must lie in 1..=10",
+                )
             })
-            .or_else(|| foil.check_steps());
-        match invalid {
-            Some(Invalid { name, value, limit }) => {
-                Err(CouplingError::InvalidParameter { name, value, limit }.into())
-            }
-            None => Ok(()),
-        }
+            .and_then(|()| foil.check_steps());
+        checked.map_err(|e| CouplingError::from(e).into())
     }
 
     /// Prescribed x and α_geo (coordinates 0 and 2) with their rates and
@@ -246,6 +244,7 @@ pub struct FreePlunge {
 }
 
 impl FreePlunge {
+    /// A run of `case`, checked, at t = 0.
     pub fn new(case: FreePlungeCase) -> Result<Self, crate::Error> {
         case.validate()?;
         let run = FoilRun::new(&case.foil)?;
@@ -259,6 +258,7 @@ impl FreePlunge {
         })
     }
 
+    /// The case being run.
     pub fn case(&self) -> &FreePlungeCase {
         &self.case
     }
@@ -337,12 +337,8 @@ impl FreePlunge {
     }
 }
 
-fn solver_error(t: f64, source: crate::Error) -> crate::Error {
-    CouplingError::Solver {
-        t,
-        source: Box::new(source),
-    }
-    .into()
+fn solver_error(t: f64, source: SolverError) -> crate::Error {
+    CouplingError::Solver { t, source }.into()
 }
 
 #[cfg(test)]

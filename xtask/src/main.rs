@@ -6,6 +6,8 @@
 //! - `cargo xtask docs`: regenerates the variable tables of `docs/fmu.md` and `README.md`,
 //!   the output table of `docs/outputs.md` and the `biofish.State` class of `lua/types/biofish.lua`.
 
+#![forbid(unsafe_code)]
+
 mod package;
 
 use std::path::{Path, PathBuf};

@@ -2,6 +2,8 @@
 //! files generated from the library's output schema:
 //! `biofish-fmu-describe model-description | markdown | html | outputs | lua-state`.
 
+#![forbid(unsafe_code)]
+
 use std::process::ExitCode;
 
 use biofish_fmu::{documentation, model_description};

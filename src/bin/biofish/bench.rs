@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use biofish::hydro::FlowSolver;
+use biofish::hydro::WakeSummation;
 use biofish::mission::{run_mission, RunOptions};
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 use biofish::validation::cost::{bench_foil, bench_motion, plunging_foil, street_wake};
@@ -107,8 +108,8 @@ fn mission_table(args: &Args) -> Result<(), Box<dyn std::error::Error + Send + S
     Ok(())
 }
 
-/// One solve + advance of the 40-panel foil against the wake size (direct
-/// wake sum), the minimum over repeats.
+/// One solve + advance of the 40-panel foil against the wake size, with the
+/// direct wake sum and with the default treecode, the minimum over repeats.
 fn wake_table(quick: bool) {
     let sizes: &[usize] = if quick {
         &[100, 1000]
@@ -121,10 +122,17 @@ fn wake_table(quick: bool) {
     let geom = shape.geometry(&q).expect("the bench foil");
     let mut solver = FlowSolver::new();
     println!("## One step against the wake size (40 panels)\n");
-    println!("| N_w | ms per step (wall, min) | ms per step (CPU, mean) |");
-    println!("|---|---|---|");
-    for &n in sizes {
-        let flow = street_wake(n, dt);
+    println!("| N_w | wake sum | ms per step (wall, min) | ms per step (CPU, mean) |");
+    println!("|---|---|---|---|");
+    let methods = [
+        ("direct", WakeSummation::Direct),
+        ("treecode", WakeSummation::default()),
+    ];
+    for (&n, (method, wake)) in sizes
+        .iter()
+        .flat_map(|n| methods.iter().map(move |m| (n, m)))
+    {
+        let flow = street_wake(n, dt, *wake);
         // The minimum wall time of the repeats, and the mean time on a CPU
         // over at least 0.2 s of them (the kernel counts it in ticks).
         let (mut wall, mut repeats) = (Duration::MAX, 0);
@@ -144,7 +152,7 @@ fn wake_table(quick: bool) {
             }
         };
         let cpu = cpu.map_or("—".into(), |c| format!("{:.3}", c * 1e3 / repeats as f64));
-        println!("| {n} | {:.3} | {cpu} |", ms(wall));
+        println!("| {n} | {method} | {:.3} | {cpu} |", ms(wall));
     }
     println!();
 }
