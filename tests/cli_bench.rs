@@ -2,14 +2,9 @@
 //! asserted: speed is measured by the command, not tested), and bad options
 //! are refused with an error naming them.
 
-use std::process::Command;
+mod cli_support;
 
-fn biofish(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_biofish"))
-        .args(args)
-        .output()
-        .expect("biofish runs")
-}
+use cli_support::biofish;
 
 #[test]
 fn quick_bench_prints_the_three_tables() {

@@ -1,14 +1,9 @@
 //! `biofish airfoil` writes the documented CSV, conserves circulation in it,
 //! and rejects bad options with an error naming them.
 
-use std::process::Command;
+mod cli_support;
 
-fn biofish(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_biofish"))
-        .args(args)
-        .output()
-        .expect("biofish runs")
-}
+use cli_support::biofish;
 
 #[test]
 fn impulsive_run_writes_the_documented_columns() {

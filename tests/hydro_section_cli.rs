@@ -2,14 +2,9 @@
 //! (the shipped von Mises), runs a pitch ramp, and rejects bad files with an
 //! error naming the file and the line.
 
-use std::process::Command;
+mod cli_support;
 
-fn biofish(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_biofish"))
-        .args(args)
-        .output()
-        .expect("biofish runs")
-}
+use cli_support::biofish;
 
 const VON_MISES: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
