@@ -256,15 +256,9 @@ const fn indexed(
     sinks: Sinks,
 ) -> OutputSpec {
     OutputSpec {
-        name,
-        unit,
-        description,
-        kind: Kind::Real,
         len,
         symbol: Some(symbol),
-        get,
-        group: Group::Vehicle,
-        sinks,
+        ..scalar(name, unit, description, Kind::Real, get, sinks)
     }
 }
 
