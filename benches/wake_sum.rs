@@ -1,16 +1,30 @@
-//! The wake's self-induced velocity (all targets) against the wake size N_w:
-//! the direct Krasny-blob sum and the treecode (build + evaluation) at the
-//! default order, θ and leaf size, on a rolled-up Kármán street; and the doublet
-//! chain's potential at 40 body points (build + evaluation).
+//! The wake's sums against the wake size N_w, on a rolled-up Kármán street:
+//! the direct Krasny-blob sum (lane kernel) and the treecode (build +
+//! evaluation) at the default order, θ and leaf size, for all targets; the
+//! doublet chain's potential at 40 body points (direct lane kernel, and the
+//! treecode's build + evaluation); and the 40 body source panels' velocity at
+//! every vortex (direct lane kernel). Divide a direct time by the number of
+//! pairs for the cost of one kernel evaluation.
 
+use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, SourcePanels, LANES};
 use biofish::hydro::treecode::samples::karman_street;
 use biofish::hydro::treecode::{
     direct_velocities, BlobTreecode, ChainTreecode, DoubletSegment, TreecodeParams,
 };
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector2;
 
 const DELTA2: f64 = 0.02 * 0.02;
+
+/// 40 points on an ellipse ahead of the street: the body.
+fn body() -> Vec<Vector2<f64>> {
+    (0..=40)
+        .map(|k| {
+            let t = std::f64::consts::TAU * k as f64 / 40.0;
+            Vector2::new(-0.55 + 0.5 * t.cos(), 0.06 * t.sin())
+        })
+        .collect()
+}
 
 fn velocities(c: &mut Criterion) {
     let mut group = c.benchmark_group("wake_velocity");
@@ -21,10 +35,12 @@ fn velocities(c: &mut Criterion) {
         let targets = w.points();
         let mut out = vec![Vector2::zeros(); n];
         if n <= 8_000 {
+            group.throughput(Throughput::Elements((n * n) as u64));
             group.bench_with_input(BenchmarkId::new("direct", n), &n, |b, _| {
                 b.iter(|| direct_velocities(&w.x, &w.y, &w.gamma, DELTA2, &targets, &mut out))
             });
         }
+        group.throughput(Throughput::Elements(n as u64));
         let mut tree = BlobTreecode::new();
         group.bench_with_input(BenchmarkId::new("treecode", n), &n, |b, _| {
             b.iter(|| {
@@ -40,31 +56,66 @@ fn chain(c: &mut Criterion) {
     let mut group = c.benchmark_group("wake_potential_40_points");
     group.sample_size(20);
     let params = TreecodeParams::default();
-    let body: Vec<Vector2<f64>> = (0..40)
-        .map(|k| {
-            let t = std::f64::consts::TAU * k as f64 / 40.0;
-            Vector2::new(-0.55 + 0.5 * t.cos(), 0.06 * t.sin())
-        })
-        .collect();
+    let points = &body()[..40];
     for n in [1_000, 8_000, 20_000] {
         let w = karman_street(n);
+        let mu: Vec<f64> = (0..n).map(|j| w.gamma[..=j].iter().sum()).collect();
         let segments: Vec<DoubletSegment> = (0..n - 1)
             .map(|j| DoubletSegment {
                 a: Vector2::new(w.x[j], w.y[j]),
                 b: Vector2::new(w.x[j + 1], w.y[j + 1]),
-                mu: w.gamma[..=j].iter().sum(),
+                mu: mu[j],
             })
             .collect();
+        group.throughput(Throughput::Elements((40 * n) as u64));
+        group.bench_with_input(BenchmarkId::new("direct", n), &n, |b, _| {
+            let (px, py): (Vec<f64>, Vec<f64>) = points.iter().map(|p| (p.x, p.y)).unzip();
+            b.iter(|| {
+                let mut total = 0.0;
+                for_lanes(&px, &py, |_, bx, by| {
+                    total += chain_sum4(bx, by, (0.0, 0.0), &w.x, &w.y, &mu)
+                        .iter()
+                        .sum::<f64>()
+                });
+                total
+            })
+        });
         let mut tree = ChainTreecode::new();
         group.bench_with_input(BenchmarkId::new("treecode", n), &n, |b, _| {
             b.iter(|| {
                 tree.build(&params, &segments);
-                body.iter().map(|p| tree.potential(p)).sum::<f64>()
+                points.iter().map(|p| tree.potential(p)).sum::<f64>()
             })
         });
     }
     group.finish();
 }
 
-criterion_group!(benches, velocities, chain);
+fn body_sources(c: &mut Criterion) {
+    let mut group = c.benchmark_group("body_sources_at_wake");
+    group.sample_size(20);
+    let nodes = body();
+    let sigma: Vec<f64> = (0..40).map(|k| (0.3 * k as f64).sin()).collect();
+    let mut panels = SourcePanels::default();
+    panels.load(&nodes, &sigma);
+    for n in [1_000, 8_000] {
+        let w = karman_street(n);
+        group.throughput(Throughput::Elements((40 * n) as u64));
+        group.bench_with_input(BenchmarkId::new("direct", n), &n, |b, _| {
+            b.iter(|| {
+                let mut total = [0.0; LANES];
+                for_lanes(&w.x, &w.y, |_, bx, by| {
+                    let (u, _) = panels.velocity4(bx, by);
+                    for l in 0..LANES {
+                        total[l] += u[l];
+                    }
+                });
+                total
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, velocities, chain, body_sources);
 criterion_main!(benches);

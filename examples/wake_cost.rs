@@ -100,33 +100,39 @@ fn step_time(n: usize, wake: WakeSummation) -> f64 {
 
 fn scaling(out: PathBuf) {
     let sizes = [100, 200, 500, 1_000, 2_000, 5_000, 10_000, 20_000];
+    let forced = WakeSummation::Treecode(TreecodeParams {
+        direct_below: 0,
+        ..TreecodeParams::default()
+    });
     let mut rows = Vec::new();
-    println!("| N_w | direct, ms | treecode, ms | ratio | treecode / (N_w log₂ N_w), ns |");
-    println!("|---|---|---|---|---|");
+    println!("| N_w | direct, ms | treecode at every size, ms | default, ms | direct / default | default / (N_w log₂ N_w), ns |");
+    println!("|---|---|---|---|---|---|");
     for n in sizes {
         let d = step_time(n, WakeSummation::Direct);
-        let t = step_time(n, WakeSummation::default());
-        let per = 1e9 * t / (n as f64 * (n as f64).log2());
+        let t = step_time(n, forced);
+        let f = step_time(n, WakeSummation::default());
+        let per = 1e9 * f / (n as f64 * (n as f64).log2());
         println!(
-            "| {n} | {:.3} | {:.3} | {:.1} | {per:.1} |",
+            "| {n} | {:.3} | {:.3} | {:.3} | {:.1} | {per:.1} |",
             1e3 * d,
             1e3 * t,
-            d / t
+            1e3 * f,
+            d / f
         );
-        rows.push((n, d, t));
+        rows.push([n as f64, d, t, f]);
     }
     std::fs::create_dir_all(&out).unwrap();
-    let mut csv = String::from("n_wake,direct_s,treecode_s\n");
-    for (n, d, t) in &rows {
-        csv += &format!("{n},{d},{t}\n");
+    let mut csv = String::from("n_wake,direct_s,treecode_s,default_s\n");
+    for r in &rows {
+        csv += &format!("{},{},{},{}\n", r[0], r[1], r[2], r[3]);
     }
     std::fs::write(out.join("wake_scaling.csv"), csv).unwrap();
-    let log = |v: &[(usize, f64, f64)], pick: fn(&(usize, f64, f64)) -> f64| -> Vec<(f64, f64)> {
-        v.iter()
-            .map(|r| ((r.0 as f64).log10(), (1e3 * pick(r)).log10()))
+    let log = |k: usize| -> Vec<(f64, f64)> {
+        rows.iter()
+            .map(|r| (r[0].log10(), (1e3 * r[k]).log10()))
             .collect()
     };
-    let (direct, tree) = (log(&rows, |r| r.1), log(&rows, |r| r.2));
+    let (direct, tree, default) = (log(1), log(2), log(3));
     line_chart(
         &out.join("wake_scaling.svg"),
         &Chart {
@@ -141,8 +147,12 @@ fn scaling(out: PathBuf) {
                 points: &direct,
             },
             Series {
-                name: "treecode",
+                name: "treecode at every size",
                 points: &tree,
+            },
+            Series {
+                name: "default (direct below direct_below)",
+                points: &default,
             },
         ],
     )

@@ -1,12 +1,13 @@
-//! A coupled run with the wake treecode follows the direct full-wake run (force
-//! and moment histories, final pose) and is bit-identical between runs and
-//! thread counts.
+//! A coupled run with the wake treecode, and one with the default wake
+//! settings (fast sums and far-wake amalgamation), follow the direct full-wake
+//! run (force and moment histories, final pose) and are bit-identical between
+//! runs and thread counts.
 
 use biofish::coupling::{Deviation, Maneuver, Outputs, SimConfig};
-use biofish::hydro::{TreecodeParams, WakeSummation};
+use biofish::hydro::{Amalgamation, TreecodeParams, WakeSummation};
 
 /// The treecode at its defaults but for every wake size (by default wakes
-/// below 1000 vortices are summed directly).
+/// below `direct_below` sources are summed directly).
 fn treecode() -> WakeSummation {
     WakeSummation::Treecode(TreecodeParams {
         direct_below: 0,
@@ -14,9 +15,15 @@ fn treecode() -> WakeSummation {
     })
 }
 
-fn run(maneuver: Maneuver, wake: WakeSummation, duration: f64) -> Vec<Outputs> {
+fn run(
+    maneuver: Maneuver,
+    wake: WakeSummation,
+    amalgamation: Option<Amalgamation>,
+    duration: f64,
+) -> Vec<Outputs> {
     let base = SimConfig {
         wake,
+        amalgamation,
         ..SimConfig::default()
     };
     maneuver.run(base, duration).unwrap()
@@ -27,14 +34,29 @@ fn run(maneuver: Maneuver, wake: WakeSummation, duration: f64) -> Vec<Outputs> {
 /// relative RMS, pose 1e-10 m and 2e-10 rad, i.e. the treecode's ~1e-7 velocity
 /// error barely reaches the body; the tolerances leave a factor of ~100. The
 /// full 10 s, 12 s and 4 s cases are in docs/performance.md.
+///
+/// The default settings, with the far wake amalgamated (600 → ~380 vortices
+/// here), measured 3e-5 (force) and 1.1e-5 (moment) and 1 µm; asserted with a
+/// factor of ~10 (the issue allows 1 % and 1 cm).
 #[test]
 fn treecode_follows_the_direct_sum_in_a_fast_start() {
-    let direct = run(Maneuver::FastStart, WakeSummation::Direct, 1.5);
-    let tree = run(Maneuver::FastStart, treecode(), 1.5);
+    let direct = run(Maneuver::FastStart, WakeSummation::Direct, None, 1.5);
+    let tree = run(Maneuver::FastStart, treecode(), None, 1.5);
     let d = Deviation::between(&tree, &direct);
-    println!("{d:?}");
+    println!("treecode: {d:?}");
     assert!(d.force < 3e-7 && d.moment < 6e-7, "{d:?}");
     assert!(d.position < 1e-8 && d.heading < 2e-8, "{d:?}");
+    let default = SimConfig::default();
+    let fast = run(Maneuver::FastStart, default.wake, default.amalgamation, 1.5);
+    let d = Deviation::between(&fast, &direct);
+    println!(
+        "default settings ({} vortices of {}): {d:?}",
+        fast.last().unwrap().n_wake,
+        direct.last().unwrap().n_wake
+    );
+    assert!(fast.last().unwrap().n_wake < direct.last().unwrap().n_wake);
+    assert!(d.force < 3e-4 && d.moment < 1.2e-4, "{d:?}");
+    assert!(d.position < 1e-5 && d.heading < 1e-5, "{d:?}");
 }
 
 #[test]
@@ -44,7 +66,10 @@ fn treecode_runs_are_bit_identical_for_one_and_two_threads() {
             .num_threads(threads)
             .build()
             .unwrap()
-            .install(|| run(Maneuver::Turn, treecode(), 1.0))
+            .install(|| {
+                let a = Some(Amalgamation::default());
+                run(Maneuver::Turn, treecode(), a, 1.0)
+            })
     };
     let (one, two, again) = (run_in(1), run_in(2), run_in(2));
     let bits = |h: &[Outputs]| -> Vec<u64> {

@@ -22,7 +22,25 @@ fn flow_params_without_wake_settings_take_the_defaults() {
 fn config_files_choose_the_wake_summation_and_amalgamation() {
     let c: SimConfig = toml::from_str("[wake]\nmethod = \"direct\"\n").unwrap();
     assert_eq!(c.wake, WakeSummation::Direct);
+    assert_eq!(c.amalgamation, Some(Amalgamation::default()));
+    let c: SimConfig = toml::from_str("amalgamation = false\n").unwrap();
     assert_eq!(c.amalgamation, None);
+    let c: SimConfig = toml::from_str("amalgamation = true\n").unwrap();
+    assert_eq!(c.amalgamation, Some(Amalgamation::default()));
+    for off in [
+        SimConfig {
+            amalgamation: None,
+            ..SimConfig::default()
+        },
+        SimConfig::default(),
+    ] {
+        let back: SimConfig = toml::from_str(&toml::to_string(&off).unwrap()).unwrap();
+        assert_eq!(back, off);
+        let back: SimConfig = serde_json::from_str(&serde_json::to_string(&off).unwrap()).unwrap();
+        assert_eq!(back, off);
+    }
+    let e = toml::from_str::<SimConfig>("[amalgamation]\nradius = 3\n").unwrap_err();
+    assert!(e.to_string().contains("radius"), "{e}");
     let c: SimConfig =
         toml::from_str("[wake]\nmethod = \"treecode\"\norder = 8\n[amalgamation]\nratio = 0.05\n")
             .unwrap();

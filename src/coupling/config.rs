@@ -90,8 +90,11 @@ pub struct SimConfig {
     /// How the wake is summed: the treecode (default) or `direct`, the O(N_w²)
     /// reference (see `hydro::treecode` and docs/performance.md).
     pub wake: WakeSummation,
-    /// Far-wake amalgamation, distances in m (see `hydro::Amalgamation`);
-    /// `None` keeps every shed vortex.
+    /// Far-wake amalgamation, distances in m (see `hydro::Amalgamation`; on
+    /// by default, docs/performance.md gives what it costs in accuracy);
+    /// `None` keeps every shed vortex. In a file: `amalgamation = false`,
+    /// `true` or a table of its fields.
+    #[serde(with = "crate::hydro::amalgamation_setting")]
     pub amalgamation: Option<Amalgamation>,
 }
 
@@ -117,7 +120,7 @@ impl Default for SimConfig {
             servo_frequency: 40.0,
             integrator: Integrator::default(),
             wake: WakeSummation::default(),
-            amalgamation: None,
+            amalgamation: Some(Amalgamation::default()),
         }
     }
 }

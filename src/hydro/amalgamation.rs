@@ -21,6 +21,10 @@
 //! A wake of length L then holds about ln(L / min_distance) / ratio vortices
 //! beyond `min_distance` instead of growing by one a step.
 //!
+//! The defaults (1 m, 0.05) keep the 20 s default mission near 300 vortices
+//! instead of 8 000 and cost under 0.1 % RMS in force and moment and under
+//! 1 mm in the final pose on the reference maneuvers (docs/performance.md).
+//!
 //! Compare BEM-2D (Willis & Moored), which lumps the wake older than four
 //! cycles into one element at the |Γ|-weighted centroid: that keeps the total
 //! circulation but not the first moment of a mixed-sign wake.
@@ -35,18 +39,19 @@ use super::{HydroError, PointVortex};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Amalgamation {
-    /// Distance from the body's centre within which no vortex merges, m (default 2).
+    /// Distance from the body's centre within which no vortex merges, m
+    /// (default 1: about half a body length behind the tail of the 1 m vehicle).
     pub min_distance: f64,
     /// Largest separation of a merging pair, as a fraction of its distance
-    /// from the body's centre (default 0.02).
+    /// from the body's centre (default 0.05).
     pub ratio: f64,
 }
 
 impl Default for Amalgamation {
     fn default() -> Self {
         Self {
-            min_distance: 2.0,
-            ratio: 0.02,
+            min_distance: 1.0,
+            ratio: 0.05,
         }
     }
 }
@@ -125,5 +130,56 @@ impl Amalgamation {
         vortices.truncate(w);
         velocities.truncate(w);
         merged
+    }
+}
+
+/// Serde form of an optional [`Amalgamation`] in a configuration: `false`
+/// (off), `true` (on at the defaults) or a table of its fields (on). A missing
+/// or null entry is off here; the configuration's own default decides when
+/// the key is absent. Use with `#[serde(with = "…::amalgamation_setting")]`.
+pub mod setting {
+    use serde::de::{self, MapAccess, Visitor};
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    use super::Amalgamation;
+
+    /// `false` for `None`, the table of fields for `Some`.
+    pub fn serialize<S: Serializer>(
+        value: &Option<Amalgamation>,
+        serializer: S,
+    ) -> Result<S::Ok, S::Error> {
+        match value {
+            Some(a) => a.serialize(serializer),
+            None => serializer.serialize_bool(false),
+        }
+    }
+
+    /// A bool, a table of fields or null.
+    pub fn deserialize<'de, D: Deserializer<'de>>(
+        deserializer: D,
+    ) -> Result<Option<Amalgamation>, D::Error> {
+        struct Setting;
+        impl<'de> Visitor<'de> for Setting {
+            type Value = Option<Amalgamation>;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("true, false or a table of amalgamation parameters")
+            }
+            fn visit_bool<E: de::Error>(self, on: bool) -> Result<Self::Value, E> {
+                Ok(on.then(Amalgamation::default))
+            }
+            fn visit_unit<E: de::Error>(self) -> Result<Self::Value, E> {
+                Ok(None)
+            }
+            fn visit_none<E: de::Error>(self) -> Result<Self::Value, E> {
+                Ok(None)
+            }
+            fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+                d.deserialize_any(Setting)
+            }
+            fn visit_map<M: MapAccess<'de>>(self, map: M) -> Result<Self::Value, M::Error> {
+                Amalgamation::deserialize(de::value::MapAccessDeserializer::new(map)).map(Some)
+            }
+        }
+        deserializer.deserialize_any(Setting)
     }
 }

@@ -35,8 +35,9 @@ pub(crate) fn subtended_angle(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f6
     cross(&ra, &rb).atan2(ra.dot(&rb))
 }
 
-/// Potential at `x` of a unit doublet panel `a → b` (normal on its left).
-#[inline]
+/// Potential at `x` of a unit doublet panel `a → b` (normal on its left). The
+/// wake sums use the lane kernels of `treecode::kernels`; this is their oracle.
+#[cfg(test)]
 pub(crate) fn doublet_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
     INV_2PI * subtended_angle(a, b, x)
 }
@@ -92,8 +93,9 @@ pub(crate) fn panel_potentials(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f
     (INV_2PI * beta, source)
 }
 
-/// Velocity at `x` induced by a unit source panel `a → b`.
-#[inline]
+/// Velocity at `x` induced by a unit source panel `a → b` (the wake sums use
+/// the lane kernel `treecode::kernels::SourcePanels`; this is its oracle).
+#[cfg(test)]
 pub(crate) fn source_velocity(
     a: &Vector2<f64>,
     b: &Vector2<f64>,

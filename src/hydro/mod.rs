@@ -88,7 +88,7 @@ mod solver;
 pub mod treecode;
 mod wake;
 
-pub use amalgamation::Amalgamation;
+pub use amalgamation::{setting as amalgamation_setting, Amalgamation};
 pub use error::HydroError;
 pub use flow::{Flow, PointVortex};
 pub use loads::{integrate_loads, Loads};

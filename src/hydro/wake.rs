@@ -33,8 +33,9 @@ use nalgebra::Vector2;
 use rayon::prelude::*;
 
 use super::flow::SurfaceHistory;
-use super::influence::{doublet_potential, source_velocity, INV_2PI};
-use super::treecode::{blob_sum, BlobTreecode, ChainTreecode, DoubletSegment, SourceExpansion};
+use super::influence::INV_2PI;
+use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, SourcePanels, LANES};
+use super::treecode::{BlobTreecode, ChainTreecode, DoubletSegment, SourceExpansion};
 use super::{
     Flow, FlowSolution, FlowSolver, HydroError, PointVortex, TreecodeParams, WakeSummation,
 };
@@ -73,6 +74,9 @@ pub(crate) struct WakeBuffers {
     chain_mu: Vec<f64>,
     /// Where the wake sum is evaluated: the predicted wake and the newborn vortex.
     targets: Vec<Vector2<f64>>,
+    /// The targets as structure-of-arrays, for the lane kernels.
+    tx: Vec<f64>,
+    ty: Vec<f64>,
     /// Fluid velocity at the targets.
     target_vel: Vec<Vector2<f64>>,
     /// The vortices that induce it: wake, newborn vortex, body node vortices.
@@ -82,6 +86,11 @@ pub(crate) struct WakeBuffers {
     /// Treecodes of the vortices' velocity and of the body's sources.
     blobs: BlobTreecode,
     body_sources: SourceExpansion,
+    /// The body's source panels for the direct sums.
+    panels: SourcePanels,
+    /// The wake's predicted positions as structure-of-arrays (the chain's nodes).
+    px: Vec<f64>,
+    py: Vec<f64>,
     /// The treecode of the wake's potential, the segments and parameters it
     /// was built from (the stage solves of a step share it), and scratch.
     chain: ChainTreecode,
@@ -145,7 +154,13 @@ impl WakeBuffers {
                     .zip(points.par_iter())
                     .for_each(|(r, cp)| *r -= chain.potential(cp));
             }
-            _ => wake_potential(shed, pos, mu, points, rhs),
+            _ => {
+                self.px.clear();
+                self.py.clear();
+                self.px.extend(pos.iter().map(|p| p.x));
+                self.py.extend(pos.iter().map(|p| p.y));
+                wake_potential(shed, &self.px, &self.py, mu, points, rhs)
+            }
         }
     }
 
@@ -159,39 +174,63 @@ impl WakeBuffers {
         nodes: &[Vector2<f64>],
         sigma: &[f64],
     ) {
-        // The treecode's θ when it pays (enough sources), else direct sums.
-        let tree = match summation {
-            WakeSummation::Treecode(tp) if self.sources.x.len() >= tp.direct_below => {
-                let s = &self.sources;
-                self.blobs.build(&tp, &s.x, &s.y, &s.gamma, delta2);
+        // The blob treecode when it pays (enough sources), else the direct
+        // sum; the body's one multipole at every target far enough from it
+        // (its order-24 expansion costs less than 40 panels at any wake size).
+        let (tree, body_theta) = match summation {
+            WakeSummation::Treecode(tp) => {
                 self.body_sources.build(nodes, sigma);
-                Some(tp.theta)
+                let big = self.sources.x.len() >= tp.direct_below;
+                if big {
+                    let s = &self.sources;
+                    self.blobs.build(&tp, &s.x, &s.y, &s.gamma, delta2);
+                }
+                (big, Some(tp.theta))
             }
-            _ => None,
+            WakeSummation::Direct => (false, None),
         };
-        let (s, blobs, body) = (&self.sources, &self.blobs, &self.body_sources);
+        self.panels.load(nodes, sigma);
+        self.tx.clear();
+        self.ty.clear();
+        self.tx.extend(self.targets.iter().map(|p| p.x));
+        self.ty.extend(self.targets.iter().map(|p| p.y));
+        let (s, blobs, body, panels) =
+            (&self.sources, &self.blobs, &self.body_sources, &self.panels);
         self.target_vel.clear();
         self.target_vel.resize(self.targets.len(), Vector2::zeros());
+        // Parallel over blocks of targets; within a block, lanes of targets.
+        const BLOCK: usize = 16 * LANES;
         self.target_vel
-            .par_iter_mut()
-            .zip(self.targets.par_iter())
-            .for_each(|(u, x)| {
-                let mut v = match tree {
-                    Some(_) => blobs.velocity(x),
-                    None => {
-                        let (a, b) = blob_sum(x, &s.x, &s.y, &s.gamma, delta2);
-                        Vector2::new(a, b) * INV_2PI
-                    }
-                };
-                match tree.and_then(|theta| body.velocity(x, theta)) {
-                    Some(b) => v += b,
-                    None => {
-                        for (s, p) in sigma.iter().zip(nodes.windows(2)) {
-                            v += *s * source_velocity(&p[0], &p[1], x);
+            .par_chunks_mut(BLOCK)
+            .zip(self.tx.par_chunks(BLOCK))
+            .zip(self.ty.par_chunks(BLOCK))
+            .for_each(|((out, tx), ty)| {
+                for_lanes(tx, ty, |i, bx, by| {
+                    let m = (tx.len() - i).min(LANES);
+                    let (mut u, mut v) = if tree {
+                        blobs.velocity4(bx, by)
+                    } else {
+                        blob_sum4(bx, by, &s.x, &s.y, &s.gamma, delta2)
+                    };
+                    let far: [Option<Vector2<f64>>; LANES] = std::array::from_fn(|l| {
+                        body_theta
+                            .and_then(|theta| body.velocity(&Vector2::new(bx[l], by[l]), theta))
+                    });
+                    if far[..m].iter().any(Option::is_none) {
+                        let (a, b) = panels.velocity4(bx, by);
+                        for l in 0..LANES {
+                            u[l] += a[l];
+                            v[l] += b[l];
                         }
                     }
-                }
-                *u = v;
+                    for l in 0..m {
+                        let w = Vector2::new(u[l], v[l]) * INV_2PI;
+                        out[i + l] = match far[l] {
+                            Some(b) if far[..m].iter().all(Option::is_some) => w + b,
+                            _ => w,
+                        };
+                    }
+                });
             });
     }
 }
@@ -209,28 +248,33 @@ fn same_bits(a: &[DoubletSegment], b: &[DoubletSegment]) -> bool {
 
 /// Subtracts from `rhs[i]` the potential at `points[i]` of the free wake: a
 /// chain of constant doublet panels `shed` → `pos[m−1]` → … → `pos[0]` (newest
-/// vortex last), panel j carrying `mu[j]`, the circulation of the vortices it
-/// leads to and all older ones. It is the same field as the point vortices with
-/// their branch cuts along the chain. Direct, O(m) per point, parallel over points.
+/// vortex last, positions (`px`, `py`)), panel j carrying `mu[j]`, the
+/// circulation of the vortices it leads to and all older ones. It is the same
+/// field as the point vortices with their branch cuts along the chain. Direct,
+/// O(m) per point, in lanes of points, parallel over lane batches.
 pub(crate) fn wake_potential(
     shed: Vector2<f64>,
-    pos: &[Vector2<f64>],
+    px: &[f64],
+    py: &[f64],
     mu: &[f64],
     points: &[Vector2<f64>],
     rhs: &mut [f64],
 ) {
-    let m = pos.len();
-    if m == 0 {
+    if px.is_empty() {
         return;
     }
-    rhs.par_iter_mut()
-        .zip(points.par_iter())
+    rhs.par_chunks_mut(LANES)
+        .zip(points.par_chunks(LANES))
         .for_each(|(r, cp)| {
-            let mut w = mu[m - 1] * doublet_potential(&shed, &pos[m - 1], cp);
-            for j in (1..m).rev() {
-                w += mu[j - 1] * doublet_potential(&pos[j], &pos[j - 1], cp);
+            let (mut bx, mut by) = ([cp[0].x; LANES], [cp[0].y; LANES]);
+            for (l, p) in cp.iter().enumerate() {
+                bx[l] = p.x;
+                by[l] = p.y;
             }
-            *r -= w;
+            let w = chain_sum4(&bx, &by, (shed.x, shed.y), px, py, mu);
+            for (r, w) in r.iter_mut().zip(w) {
+                *r -= INV_2PI * w;
+            }
         });
 }
 

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use biofish::hydro::FlowSolver;
-use biofish::hydro::WakeSummation;
+use biofish::hydro::{TreecodeParams, WakeSummation};
 use biofish::mission::{run_mission, RunOptions};
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 use biofish::validation::cost::{bench_foil, bench_motion, plunging_foil, street_wake};
@@ -34,6 +34,11 @@ pub struct Args {
     /// Skip the default mission (the longest table).
     #[arg(long)]
     pub no_mission: bool,
+    /// Also run the default mission with the direct wake sums and no
+    /// amalgamation (the reference; many minutes at the seed's Δt), and print
+    /// the ratio.
+    #[arg(long)]
+    pub compare_direct: bool,
 }
 
 pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
@@ -58,58 +63,86 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// The default mission at `args.dt`, wall time against simulated time.
+/// The default mission at `args.dt`, wall time against simulated time: with
+/// the default wake settings and, with `--compare-direct`, the direct sums
+/// without amalgamation.
 fn mission_table(args: &Args) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let duration = args.duration.unwrap_or(if args.quick { 0.1 } else { 20.0 });
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration {duration}: must be finite and > 0").into());
     }
-    let (mut mission, mut pilot) = Pilot::load_with(
+    let (mission, _) = Pilot::load_with(
         MissionSource::default_mission(),
         vec![ModuleRoot::Shipped],
         Default::default(),
     )?;
-    mission.duration = duration;
-    mission.config.dt = args.dt;
-    let out_dir = std::env::temp_dir().join(format!("biofish-bench-{}", std::process::id()));
-    let options = RunOptions {
-        out_dir: out_dir.clone(),
-        plots: false,
-    };
-    let start = Instant::now();
-    let cpu_start = thread_cpu();
-    let report = run_mission(&mission, &mut pilot, &options, &mut ());
-    let cpu = cpu_since(cpu_start);
-    let wall = start.elapsed().as_secs_f64();
-    // The run's files are of no interest here.
-    let _ = std::fs::remove_dir_all(&out_dir);
-    let report = report?;
-    let s = &report.summary;
     println!("## Default mission ({} panels)\n", mission.config.panels);
     println!(
-        "| dt (s) | simulated (s) | steps | wall (s) | faster than real time | CPU (s) | on CPU time |"
+        "| wake | dt (s) | simulated (s) | steps | final x, y (m) | wall (s) | faster than real time | CPU (s) | on CPU time |"
     );
-    println!("|---|---|---|---|---|---|---|");
-    let steps = (s.duration / args.dt).round();
-    let (cpu, cpu_ratio) = match cpu {
-        Some(c) => (format!("{c:.2}"), format!("{:.2}×", s.duration / c)),
-        None => ("—".into(), "—".into()),
-    };
-    println!(
-        "| {} | {:.2} | {steps} | {wall:.2} | {:.2}× | {cpu} | {cpu_ratio} |",
-        args.dt,
-        s.duration,
-        s.duration / wall
-    );
-    if let Some(e) = &s.simulation_error {
-        println!("\nthe simulation stopped early: {e}");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    let mut runs = vec![("default", None)];
+    if args.compare_direct {
+        runs.push(("direct, no amalgamation", Some(WakeSummation::Direct)));
+    }
+    let mut walls = Vec::new();
+    for (label, wake) in runs {
+        let (mut mission, mut pilot) = Pilot::load_with(
+            MissionSource::default_mission(),
+            vec![ModuleRoot::Shipped],
+            Default::default(),
+        )?;
+        mission.duration = duration;
+        mission.config.dt = args.dt;
+        if let Some(w) = wake {
+            mission.config.wake = w;
+            mission.config.amalgamation = None;
+        }
+        let out_dir = std::env::temp_dir().join(format!("biofish-bench-{}", std::process::id()));
+        let options = RunOptions {
+            out_dir: out_dir.clone(),
+            plots: false,
+        };
+        let start = Instant::now();
+        let cpu_start = thread_cpu();
+        let report = run_mission(&mission, &mut pilot, &options, &mut ());
+        let cpu = cpu_since(cpu_start);
+        let wall = start.elapsed().as_secs_f64();
+        // The run's files are of no interest here.
+        let _ = std::fs::remove_dir_all(&out_dir);
+        let report = report?;
+        let s = &report.summary;
+        let steps = (s.duration / args.dt).round();
+        let (cpu, cpu_ratio) = match cpu {
+            Some(c) => (format!("{c:.2}"), format!("{:.2}×", s.duration / c)),
+            None => ("—".into(), "—".into()),
+        };
+        println!(
+            "| {label} | {} | {:.2} | {steps} | {:.4}, {:.4} | {wall:.2} | {:.2}× | {cpu} | {cpu_ratio} |",
+            args.dt,
+            s.duration,
+            s.final_x,
+            s.final_y,
+            s.duration / wall
+        );
+        if let Some(e) = &s.simulation_error {
+            println!("\nthe simulation stopped early: {e}");
+        }
+        walls.push(wall);
+    }
+    if let [fast, direct] = walls[..] {
+        println!(
+            "\nthe direct run took {:.1}× the default's wall time",
+            direct / fast
+        );
     }
     println!();
     Ok(())
 }
 
-/// One solve + advance of the 40-panel foil against the wake size, with the
-/// direct wake sum and with the default treecode, the minimum over repeats.
+/// One solve + advance of the 40-panel foil against the wake size: the direct
+/// sums, the treecode at every size and the default (the treecode above
+/// `direct_below` sources, the body's multipole always), the minimum over repeats.
 fn wake_table(quick: bool) {
     let sizes: &[usize] = if quick {
         &[100, 1000]
@@ -126,7 +159,14 @@ fn wake_table(quick: bool) {
     println!("|---|---|---|---|");
     let methods = [
         ("direct", WakeSummation::Direct),
-        ("treecode", WakeSummation::default()),
+        (
+            "treecode at every size",
+            WakeSummation::Treecode(TreecodeParams {
+                direct_below: 0,
+                ..TreecodeParams::default()
+            }),
+        ),
+        ("default", WakeSummation::default()),
     ];
     for (&n, (method, wake)) in sizes
         .iter()

@@ -97,7 +97,7 @@ pub struct Args {
     /// Wake summation [default: treecode].
     #[arg(long, value_enum)]
     wake: Option<Wake>,
-    /// Far-wake amalgamation at its default parameters [default: off].
+    /// Far-wake amalgamation at its default parameters [default: true].
     #[arg(long)]
     amalgamation: Option<bool>,
     /// A JSON (.json) or TOML (.toml) file of simulation parameters (the fields of

@@ -36,7 +36,8 @@
 use nalgebra::Vector2;
 use rayon::prelude::*;
 
-use super::tree::Tree;
+use super::kernels::{blob_sum4, for_lanes, LANES};
+use super::tree::{Node, Tree, Visit};
 use super::TreecodeParams;
 use crate::hydro::influence::INV_2PI;
 
@@ -123,58 +124,114 @@ impl BlobTreecode {
 
     /// Velocity at `x` induced by the sources of the last build.
     pub fn velocity(&self, x: &Vector2<f64>) -> Vector2<f64> {
-        let nodes = &self.tree.nodes;
-        if nodes.is_empty() {
-            return Vector2::zeros();
-        }
         let p = self.params.order;
         let w = (p + 1) * (p + 1);
         let n_terms = (p + 1) * (p + 2) / 2;
         let theta2 = self.params.theta * self.params.theta;
         let (mut u, mut v) = (0.0, 0.0);
-        let mut stack = [0usize; 128];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let node = &nodes[stack[top]];
-            let r = x - node.centre;
-            let r2 = r.norm_squared();
-            let accepted = node.radius * node.radius < theta2 * r2;
-            if accepted && node.len() > n_terms {
-                let id = stack[top];
-                let (du, dv) = taylor(p, &r, self.delta2, &self.moments[id * w..(id + 1) * w]);
-                u += du;
-                v += dv;
-            } else if accepted || node.is_leaf() {
-                let (du, dv) = blob_sum(
+        let accept =
+            |node: &Node| node.radius * node.radius < theta2 * (x - node.centre).norm_squared();
+        self.tree.traverse(n_terms, accept, |id, node, visit| {
+            let (du, dv) = match visit {
+                Visit::Far => taylor(
+                    p,
+                    &(x - node.centre),
+                    self.delta2,
+                    &self.moments[id * w..(id + 1) * w],
+                ),
+                Visit::Near => blob_sum(
                     x,
                     &self.sx[node.start..node.end],
                     &self.sy[node.start..node.end],
                     &self.sg[node.start..node.end],
                     self.delta2,
-                );
-                u += du;
-                v += dv;
-            } else {
-                stack[top] = node.second;
-                stack[top + 1] = node.first;
-                top += 2;
-            }
-        }
+                ),
+            };
+            u += du;
+            v += dv;
+        });
         Vector2::new(u * INV_2PI, v * INV_2PI)
     }
 
-    /// Velocities at every target, in parallel over targets (each target's sum
-    /// is sequential, so the result does not depend on the thread count).
+    /// Velocities (times 2π) at four targets that share one traversal: a
+    /// cluster is expanded only if it is accepted for all four, and a leaf or
+    /// small cluster is summed directly for all four in SIMD lanes. A target's
+    /// value depends on the batch it is evaluated in (which clusters are
+    /// expanded for it), never on the thread count.
+    pub fn velocity4(&self, tx: &[f64; LANES], ty: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
+        let p = self.params.order;
+        let w = (p + 1) * (p + 1);
+        let n_terms = (p + 1) * (p + 2) / 2;
+        let theta2 = self.params.theta * self.params.theta;
+        let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);
+        let accept = |node: &Node| {
+            let rr2 = node.radius * node.radius;
+            (0..LANES).all(|l| {
+                let (dx, dy) = (tx[l] - node.centre.x, ty[l] - node.centre.y);
+                rr2 < theta2 * (dx * dx + dy * dy)
+            })
+        };
+        self.tree
+            .traverse(n_terms, accept, |id, node, visit| match visit {
+                Visit::Far => {
+                    let m = &self.moments[id * w..(id + 1) * w];
+                    for l in 0..LANES {
+                        let r = Vector2::new(tx[l], ty[l]) - node.centre;
+                        let (du, dv) = taylor(p, &r, self.delta2, m);
+                        u[l] += du;
+                        v[l] += dv;
+                    }
+                }
+                Visit::Near => {
+                    let (du, dv) = blob_sum4(
+                        tx,
+                        ty,
+                        &self.sx[node.start..node.end],
+                        &self.sy[node.start..node.end],
+                        &self.sg[node.start..node.end],
+                        self.delta2,
+                    );
+                    for l in 0..LANES {
+                        u[l] += du[l];
+                        v[l] += dv[l];
+                    }
+                }
+            });
+        (u, v)
+    }
+
+    /// Velocities at every target, in lane batches of consecutive targets
+    /// ([`BlobTreecode::velocity4`]), in parallel over blocks of batches (the
+    /// result does not depend on the thread count).
     pub fn velocities(&self, targets: &[Vector2<f64>], out: &mut [Vector2<f64>]) {
-        out.par_iter_mut()
-            .zip(targets.par_iter())
-            .for_each(|(u, x)| *u = self.velocity(x));
+        lane_map(targets, out, |bx, by| self.velocity4(bx, by));
     }
 }
 
+/// Applies a lane kernel (velocity times 2π at four targets) to every target,
+/// in parallel over blocks of lane batches.
+fn lane_map(
+    targets: &[Vector2<f64>],
+    out: &mut [Vector2<f64>],
+    f: impl Fn(&[f64; LANES], &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) + Sync,
+) {
+    out.par_chunks_mut(16 * LANES)
+        .zip(targets.par_chunks(16 * LANES))
+        .for_each(|(o, t)| {
+            let tx: Vec<f64> = t.iter().map(|p| p.x).collect();
+            let ty: Vec<f64> = t.iter().map(|p| p.y).collect();
+            for_lanes(&tx, &ty, |i, bx, by| {
+                let (u, v) = f(bx, by);
+                let m = (t.len() - i).min(LANES);
+                for l in 0..m {
+                    o[i + l] = Vector2::new(u[l] * INV_2PI, v[l] * INV_2PI);
+                }
+            });
+        });
+}
+
 /// The direct sum Σ_k Γ_k ẑ × (x − x_k) / (2π(|x − x_k|² + δ²)), the oracle of
-/// the treecode, in parallel over targets.
+/// the treecode, in lanes of targets, parallel over blocks of lanes.
 pub fn direct_velocities(
     x: &[f64],
     y: &[f64],
@@ -183,49 +240,24 @@ pub fn direct_velocities(
     targets: &[Vector2<f64>],
     out: &mut [Vector2<f64>],
 ) {
-    out.par_iter_mut()
-        .zip(targets.par_iter())
-        .for_each(|(u, t)| {
-            let (a, b) = blob_sum(t, x, y, gamma, delta2);
-            *u = Vector2::new(a * INV_2PI, b * INV_2PI);
-        });
+    lane_map(targets, out, |bx, by| {
+        blob_sum4(bx, by, x, y, gamma, delta2)
+    });
 }
 
-/// Σ_k Γ_k (−(y − y_k), x − x_k) / (|x − x_k|² + δ²) (without the 1/2π), with
-/// four independent accumulators so the loop vectorises.
+/// Σ_k Γ_k (−(y − y_k), x − x_k) / (|x − x_k|² + δ²) (without the 1/2π) at one
+/// target.
 #[inline]
-pub(crate) fn blob_sum(
-    x: &Vector2<f64>,
-    sx: &[f64],
-    sy: &[f64],
-    sg: &[f64],
-    delta2: f64,
-) -> (f64, f64) {
-    const L: usize = 4;
-    let (mut u, mut v) = ([0.0; L], [0.0; L]);
-    let n = sx.len() / L * L;
-    for ((px, py), g) in sx[..n]
-        .chunks_exact(L)
-        .zip(sy[..n].chunks_exact(L))
-        .zip(sg[..n].chunks_exact(L))
-    {
-        for l in 0..L {
-            let dx = x.x - px[l];
-            let dy = x.y - py[l];
-            let f = g[l] / (dx * dx + dy * dy + delta2);
-            u[l] -= dy * f;
-            v[l] += dx * f;
-        }
+fn blob_sum(x: &Vector2<f64>, sx: &[f64], sy: &[f64], sg: &[f64], delta2: f64) -> (f64, f64) {
+    let (mut u, mut v) = (0.0, 0.0);
+    for ((px, py), g) in sx.iter().zip(sy).zip(sg) {
+        let dx = x.x - px;
+        let dy = x.y - py;
+        let f = g / (dx * dx + dy * dy + delta2);
+        u -= dy * f;
+        v += dx * f;
     }
-    let (mut us, mut vs) = (u.iter().sum::<f64>(), v.iter().sum::<f64>());
-    for k in n..sx.len() {
-        let dx = x.x - sx[k];
-        let dy = x.y - sy[k];
-        let f = sg[k] / (dx * dx + dy * dy + delta2);
-        us -= dy * f;
-        vs += dx * f;
-    }
-    (us, vs)
+    (u, v)
 }
 
 /// M_k = Σ_j Γ_j h_j^k, h_j = c − y_j, for k₁ + k₂ ≤ p.

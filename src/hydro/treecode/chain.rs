@@ -25,9 +25,10 @@
 
 use nalgebra::{Complex, Vector2};
 
-use super::tree::Tree;
+use super::kernels::fast_atan2;
+use super::tree::{Node, Tree, Visit};
 use super::TreecodeParams;
-use crate::hydro::influence::{doublet_potential, INV_2PI};
+use crate::hydro::influence::{cross, INV_2PI};
 
 /// The chain's acceptance parameter as a fraction of [`TreecodeParams::theta`].
 pub const CHAIN_THETA_FACTOR: f64 = 0.5;
@@ -105,10 +106,6 @@ impl ChainTreecode {
 
     /// Potential at `x` of the segments of the last build.
     pub fn potential(&self, x: &Vector2<f64>) -> f64 {
-        let nodes = &self.tree.nodes;
-        if nodes.is_empty() {
-            return 0.0;
-        }
         let p = self.params.order.max(1);
         // Half the velocity treecode's θ: a solve has few targets, so the
         // cost is in the build and the tighter criterion is nearly free.
@@ -116,33 +113,27 @@ impl ChainTreecode {
         let theta2 = theta * theta;
         let z = Complex::new(x.x, x.y);
         let (mut far, mut near) = (0.0, 0.0);
-        let mut stack = [0usize; 128];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let id = stack[top];
-            let node = &nodes[id];
-            let r2 = (x - node.centre).norm_squared();
-            let accepted = node.radius * node.radius < theta2 * r2;
-            if accepted && node.len() > p {
-                let w = z - Complex::new(node.centre.x, node.centre.y);
-                let iw = w.inv();
-                let mut acc = Complex::new(0.0, 0.0);
-                for cn in self.coeffs[id * p..(id + 1) * p].iter().rev() {
-                    acc = (acc + cn) * iw;
+        let accept =
+            |node: &Node| node.radius * node.radius < theta2 * (x - node.centre).norm_squared();
+        self.tree
+            .traverse(p, accept, |id, node, visit| match visit {
+                Visit::Far => {
+                    let w = z - Complex::new(node.centre.x, node.centre.y);
+                    let iw = w.inv();
+                    let mut acc = Complex::new(0.0, 0.0);
+                    for cn in self.coeffs[id * p..(id + 1) * p].iter().rev() {
+                        acc = (acc + cn) * iw;
+                    }
+                    far += acc.im;
                 }
-                far += acc.im;
-            } else if accepted || node.is_leaf() {
-                for s in &self.segments[node.start..node.end] {
-                    near += s.mu * doublet_potential(&s.a, &s.b, x);
+                Visit::Near => {
+                    for s in &self.segments[node.start..node.end] {
+                        let (ra, rb) = (x - s.a, x - s.b);
+                        near += s.mu * fast_atan2(cross(&ra, &rb), ra.dot(&rb));
+                    }
                 }
-            } else {
-                stack[top] = node.second;
-                stack[top + 1] = node.first;
-                top += 2;
-            }
-        }
-        near + far * INV_2PI
+            });
+        (near + far) * INV_2PI
     }
 }
 

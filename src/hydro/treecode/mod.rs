@@ -16,6 +16,7 @@
 
 mod blob;
 mod chain;
+pub mod kernels;
 pub mod samples;
 mod sources;
 mod tree;
@@ -23,7 +24,6 @@ mod tree;
 use crate::check;
 use serde::{Deserialize, Serialize};
 
-pub(crate) use blob::blob_sum;
 pub use blob::{direct_velocities, BlobTreecode, MAX_ORDER};
 pub use chain::{ChainTreecode, DoubletSegment};
 pub use sources::SourceExpansion;
@@ -44,8 +44,9 @@ pub struct TreecodeParams {
     /// Most sources in a leaf cluster (default 32).
     pub leaf: usize,
     /// Sums over fewer sources than this are direct, where the treecode's
-    /// build and expansions cost more than they save (default 1000, the
-    /// measured crossover of a panel step, docs/performance.md).
+    /// build and expansions cost more than they save against the lane
+    /// kernels (default 4000, the measured crossover of a panel step,
+    /// docs/performance.md).
     pub direct_below: usize,
 }
 
@@ -55,7 +56,7 @@ impl Default for TreecodeParams {
             order: 12,
             theta: 0.4,
             leaf: 32,
-            direct_below: 1000,
+            direct_below: 4000,
         }
     }
 }

@@ -33,6 +33,14 @@ impl Node {
     }
 }
 
+/// How a traversal uses a cluster.
+pub(crate) enum Visit {
+    /// Through its expansion (accepted, and larger than the expansion).
+    Far,
+    /// Source by source (an accepted small cluster, or a leaf).
+    Near,
+}
+
 /// The tree: nodes (root first) and the permutation of the points.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Tree {
@@ -100,5 +108,36 @@ impl Tree {
         self.nodes[id].first = first;
         self.nodes[id].second = second;
         id
+    }
+
+    /// Depth-first traversal from the root (first child first): a cluster
+    /// `accept`ed with more than `small` points is visited [`Visit::Far`], an
+    /// accepted smaller one or a leaf [`Visit::Near`], any other is opened.
+    pub fn traverse(
+        &self,
+        small: usize,
+        accept: impl Fn(&Node) -> bool,
+        mut visit: impl FnMut(usize, &Node, Visit),
+    ) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let mut stack = [0usize; 128];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let id = stack[top];
+            let node = &self.nodes[id];
+            let accepted = accept(node);
+            if accepted && node.len() > small {
+                visit(id, node, Visit::Far);
+            } else if accepted || node.is_leaf() {
+                visit(id, node, Visit::Near);
+            } else {
+                stack[top] = node.second;
+                stack[top + 1] = node.first;
+                top += 2;
+            }
+        }
     }
 }

@@ -1,0 +1,399 @@
+//! Vectorisable direct kernels of the wake sums.
+//!
+//! Every kernel keeps its data as structure-of-arrays and runs its targets in
+//! lanes of [`LANES`]: one source is loaded once and broadcast against four
+//! targets, with no branch in the loop body, so LLVM turns each lane loop into
+//! packed SIMD (two SSE2 registers on the baseline x86-64 target, one AVX
+//! register with `-C target-cpu=native`). A target's sum is still sequential
+//! over the sources, in source order, and lanes never mix: the value a target
+//! receives does not depend on which other targets share its lanes, so results
+//! are bit-identical whatever the thread count or the batching.
+//!
+//! The transcendental functions are replaced by branch-free polynomial forms
+//! (`atan2` by an octant reduction and a degree-11 polynomial in q², `ln` by the
+//! exponent and a degree-7 polynomial of atanh); their error bounds are stated
+//! on [`fast_atan2`] and [`fast_ln`] and checked against `std` in the tests.
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+/// Targets evaluated together, one per SIMD lane.
+pub const LANES: usize = 4;
+
+/// tan(π/8): above it the octant-reduced argument q is shifted by π/4.
+const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
+
+/// atan(√t)/√t on t ∈ [0, tan²(π/8)], Chebyshev-economised to degree 11
+/// (mpmath `chebyfit`, 50 digits; truncation error 1.3e-18), highest first.
+const ATAN_POLY: [f64; 12] = [
+    -0.017_805_397_205_419_446,
+    0.037_965_257_453_865_93,
+    -0.050_351_024_566_015_52,
+    0.058_468_782_973_308_72,
+    -0.066_629_518_136_291_91,
+    0.076_920_453_309_022_25,
+    -0.090_908_968_090_640_27,
+    0.111_111_107_449_196_58,
+    -0.142_857_142_792_502_45,
+    0.199_999_999_999_408_93,
+    -0.333_333_333_333_331_2,
+    1.0,
+];
+
+/// atanh(√u)/√u on u ∈ [0, ((√2 − 1)/(√2 + 1))²], degree 7 (truncation
+/// error 1.2e-18), highest first.
+const ATANH_POLY: [f64; 8] = [
+    0.074_048_551_803_276_38,
+    0.076_562_640_741_820_95,
+    0.090_918_158_401_146_64,
+    0.111_110_985_283_630_24,
+    0.142_857_143_803_208_4,
+    0.199_999_999_996_511_7,
+    0.333_333_333_333_338_26,
+    1.0,
+];
+
+const LN2_HI: f64 = 0.693_147_180_559_945_3;
+const LN2_LO: f64 = 2.319_046_813_846_299_6e-17;
+
+#[inline(always)]
+fn horner<const N: usize>(c: &[f64; N], t: f64) -> f64 {
+    let mut acc = c[0];
+    for k in &c[1..] {
+        acc = acc * t + k;
+    }
+    acc
+}
+
+#[inline(always)]
+fn select(c: bool, a: f64, b: f64) -> f64 {
+    if c {
+        a
+    } else {
+        b
+    }
+}
+
+/// atan2(y, x) in [−π, π] without a branch or a library call: the octant
+/// reduction q = min/max (shifted to (min − max)/(min + max) above tan(π/8), one
+/// division either way) and a polynomial in q². For finite arguments its
+/// absolute error is below 2e-15 (a few units in the last place of π; checked
+/// against `f64::atan2` in the tests); atan2(±0, ±0) gives ±0, where `std`
+/// gives ±π for x = −0.
+#[inline(always)]
+pub fn fast_atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay > ax;
+    let lo = select(swap, ax, ay);
+    let hi = select(swap, ay, ax);
+    let shift = lo > TAN_PI_8 * hi;
+    let num = select(shift, lo - hi, lo);
+    let den = select(shift, lo + hi, hi);
+    let q = num / select(den > 0.0, den, 1.0);
+    let a = q * horner(&ATAN_POLY, q * q) + select(shift, FRAC_PI_4, 0.0);
+    let a = select(swap, FRAC_PI_2 - a, a);
+    let a = select(x < 0.0, PI - a, a);
+    a.copysign(y)
+}
+
+/// ln x for a positive normal x without a library call: x = m 2ᵉ with
+/// m ∈ [√½, √2), ln m = 2 atanh((m − 1)/(m + 1)) by a polynomial. Its error is
+/// below 2 ulp of the result plus 1e-17 |e| (checked against `f64::ln` in the
+/// tests). Zero, subnormal, negative and non-finite x give garbage: the callers
+/// clamp to `f64::MIN_POSITIVE`.
+#[inline(always)]
+pub fn fast_ln(x: f64) -> f64 {
+    let bits = x.to_bits();
+    // The biased exponent as a float: 2⁵² + e_b read back and offset.
+    let e =
+        f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - (4_503_599_627_370_496.0 + 1023.0);
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    let big = m > std::f64::consts::SQRT_2;
+    let m = select(big, 0.5 * m, m);
+    let e = select(big, e + 1.0, e);
+    let s = (m - 1.0) / (m + 1.0);
+    let t = 2.0 * s * horner(&ATANH_POLY, s * s);
+    e * LN2_HI + (e * LN2_LO + t)
+}
+
+/// Σ_k Γ_k (−(y − y_k), x − x_k) / (|x − x_k|² + δ²) at four targets (without
+/// the 1/2π). Each lane's sum runs over the sources in order.
+#[inline]
+pub fn blob_sum4(
+    tx: &[f64; LANES],
+    ty: &[f64; LANES],
+    sx: &[f64],
+    sy: &[f64],
+    sg: &[f64],
+    delta2: f64,
+) -> ([f64; LANES], [f64; LANES]) {
+    let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);
+    for ((px, py), g) in sx.iter().zip(sy).zip(sg) {
+        for l in 0..LANES {
+            let dx = tx[l] - px;
+            let dy = ty[l] - py;
+            let f = g / (dx * dx + dy * dy + delta2);
+            u[l] -= dy * f;
+            v[l] += dx * f;
+        }
+    }
+    (u, v)
+}
+
+/// Calls `f` with every target of (`x`, `y`) in lane batches: the batch's
+/// first index and its coordinates (a short last batch is padded with copies
+/// of its first target, whose lanes the caller ignores).
+#[inline]
+pub fn for_lanes(x: &[f64], y: &[f64], mut f: impl FnMut(usize, &[f64; LANES], &[f64; LANES])) {
+    let n = x.len();
+    let mut i = 0;
+    while i < n {
+        let m = (n - i).min(LANES);
+        let (mut bx, mut by) = ([x[i]; LANES], [y[i]; LANES]);
+        bx[..m].copy_from_slice(&x[i..i + m]);
+        by[..m].copy_from_slice(&y[i..i + m]);
+        f(i, &bx, &by);
+        i += m;
+    }
+}
+
+/// The body's source panels as structure-of-arrays: nodes, and per panel its
+/// strength σ, unit tangent and the node coefficients of the logarithmic part.
+#[derive(Clone, Debug, Default)]
+pub struct SourcePanels {
+    nx: Vec<f64>,
+    ny: Vec<f64>,
+    /// Per node: ½ Σ ±σ t of the panels meeting there (the ln r² coefficient).
+    cx: Vec<f64>,
+    cy: Vec<f64>,
+    /// Per panel: σ n (the subtended-angle coefficient).
+    bx: Vec<f64>,
+    by: Vec<f64>,
+}
+
+impl SourcePanels {
+    /// Loads the panels `nodes[k] → nodes[k+1]` with strengths `sigma[k]`.
+    pub fn load(&mut self, nodes: &[nalgebra::Vector2<f64>], sigma: &[f64]) {
+        let n = sigma.len();
+        debug_assert_eq!(nodes.len(), n + 1);
+        self.nx.clear();
+        self.ny.clear();
+        self.nx.extend(nodes.iter().map(|p| p.x));
+        self.ny.extend(nodes.iter().map(|p| p.y));
+        self.cx.clear();
+        self.cy.clear();
+        self.cx.resize(n + 1, 0.0);
+        self.cy.resize(n + 1, 0.0);
+        self.bx.clear();
+        self.by.clear();
+        for (k, (s, w)) in sigma.iter().zip(nodes.windows(2)).enumerate() {
+            let d = w[1] - w[0];
+            let t = d / d.norm();
+            // Panel k: ½ σ ln(r_k²/r_{k+1}²) t + σ β n.
+            self.cx[k] += 0.5 * s * t.x;
+            self.cy[k] += 0.5 * s * t.y;
+            self.cx[k + 1] -= 0.5 * s * t.x;
+            self.cy[k + 1] -= 0.5 * s * t.y;
+            self.bx.push(-s * t.y);
+            self.by.push(s * t.x);
+        }
+    }
+
+    /// The velocity (times 2π) the panels induce at four targets.
+    #[inline]
+    pub fn velocity4(&self, tx: &[f64; LANES], ty: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
+        let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);
+        let (mut ax, mut ay) = ([0.0; LANES], [0.0; LANES]);
+        for l in 0..LANES {
+            ax[l] = tx[l] - self.nx[0];
+            ay[l] = ty[l] - self.ny[0];
+            let ln = fast_ln((ax[l] * ax[l] + ay[l] * ay[l]).max(f64::MIN_POSITIVE));
+            u[l] += self.cx[0] * ln;
+            v[l] += self.cy[0] * ln;
+        }
+        for k in 0..self.bx.len() {
+            let (nx, ny) = (self.nx[k + 1], self.ny[k + 1]);
+            let (cx, cy, bx, by) = (self.cx[k + 1], self.cy[k + 1], self.bx[k], self.by[k]);
+            for l in 0..LANES {
+                let rx = tx[l] - nx;
+                let ry = ty[l] - ny;
+                let ln = fast_ln((rx * rx + ry * ry).max(f64::MIN_POSITIVE));
+                let beta = fast_atan2(ax[l] * ry - ay[l] * rx, ax[l] * rx + ay[l] * ry);
+                u[l] += cx * ln + bx * beta;
+                v[l] += cy * ln + by * beta;
+                ax[l] = rx;
+                ay[l] = ry;
+            }
+        }
+        (u, v)
+    }
+}
+
+/// Σ_j μ_j β_j at four points (without the 1/2π): the doublet chain
+/// `shed → p[m−1] → … → p[0]`, panel j ≥ 1 from p[j] to p[j−1] carrying
+/// `mu[j−1]` and the first panel (shed → p[m−1]) `mu[m−1]`; β_j is the angle
+/// the panel subtends at the point. Each node's offset is computed once and
+/// shared by its two panels.
+#[inline]
+pub fn chain_sum4(
+    tx: &[f64; LANES],
+    ty: &[f64; LANES],
+    shed: (f64, f64),
+    px: &[f64],
+    py: &[f64],
+    mu: &[f64],
+) -> [f64; LANES] {
+    let m = px.len();
+    let mut w = [0.0; LANES];
+    if m == 0 {
+        return w;
+    }
+    let (mut ax, mut ay) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        ax[l] = tx[l] - shed.0;
+        ay[l] = ty[l] - shed.1;
+    }
+    // Panel a → b, strength g: β = atan2(ra × rb, ra · rb).
+    let mut panel = |bx: f64, by: f64, g: f64, ax: &mut [f64; LANES], ay: &mut [f64; LANES]| {
+        for l in 0..LANES {
+            let rx = tx[l] - bx;
+            let ry = ty[l] - by;
+            w[l] += g * fast_atan2(ax[l] * ry - ay[l] * rx, ax[l] * rx + ay[l] * ry);
+            ax[l] = rx;
+            ay[l] = ry;
+        }
+    };
+    panel(px[m - 1], py[m - 1], mu[m - 1], &mut ax, &mut ay);
+    for j in (1..m).rev() {
+        panel(px[j - 1], py[j - 1], mu[j - 1], &mut ax, &mut ay);
+    }
+    w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A deterministic sequence in [0, 1).
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn fast_atan2_is_within_2e_15_of_std() {
+        let mut s = 7;
+        let mut worst: f64 = 0.0;
+        for i in 0..2_000_000 {
+            // Magnitudes over 40 decades, every quadrant, and the octant edges.
+            let r = 10f64.powf(40.0 * lcg(&mut s) - 20.0);
+            let a = if i % 10 == 0 {
+                (i / 10 % 16) as f64 * std::f64::consts::FRAC_PI_8
+            } else {
+                2.0 * PI * lcg(&mut s)
+            };
+            let (y, x) = (r * a.sin(), r * a.cos());
+            worst = worst.max((fast_atan2(y, x) - y.atan2(x)).abs());
+        }
+        for (y, x) in [
+            (0.0, 1.0),
+            (1.0, 0.0),
+            (0.0, -1.0),
+            (-1.0, 0.0),
+            (1.0, 1.0),
+            (0.0, 0.0),
+        ] {
+            worst = worst.max((fast_atan2(y, x) - f64::atan2(y, x)).abs());
+        }
+        assert!(worst < 2e-15, "{worst:e}");
+        // The ±π side of the cut follows the sign of y, as in std.
+        assert_eq!(fast_atan2(-0.0, -1.0), -PI);
+        assert_eq!(fast_atan2(0.0, -1.0), PI);
+    }
+
+    #[test]
+    fn source_panels_match_the_panel_formula() {
+        use crate::hydro::influence::source_velocity;
+        use nalgebra::Vector2;
+        // A closed 40-panel ellipse with varying strengths, targets near and far.
+        let nodes: Vec<Vector2<f64>> = (0..=40)
+            .map(|k| {
+                let t = 2.0 * PI * k as f64 / 40.0;
+                Vector2::new(0.5 * t.cos(), 0.06 * t.sin())
+            })
+            .collect();
+        let sigma: Vec<f64> = (0..40).map(|k| (0.3 * k as f64).sin()).collect();
+        let mut panels = SourcePanels::default();
+        panels.load(&nodes, &sigma);
+        let mut s = 3;
+        let mut worst: f64 = 0.0;
+        for _ in 0..200 {
+            let tx: [f64; LANES] = std::array::from_fn(|_| 4.0 * lcg(&mut s) - 2.0);
+            let ty: [f64; LANES] = std::array::from_fn(|_| 0.1 + lcg(&mut s));
+            let (u, v) = panels.velocity4(&tx, &ty);
+            for l in 0..LANES {
+                let x = Vector2::new(tx[l], ty[l]);
+                let e: Vector2<f64> = sigma
+                    .iter()
+                    .zip(nodes.windows(2))
+                    .map(|(s, p)| *s * source_velocity(&p[0], &p[1], &x))
+                    .sum();
+                let f = Vector2::new(u[l], v[l]) / (2.0 * PI);
+                worst = worst.max((f - e).norm());
+            }
+        }
+        assert!(worst < 1e-14, "{worst:e}");
+    }
+
+    #[test]
+    fn chain_sum_matches_the_doublet_panels() {
+        use crate::hydro::influence::doublet_potential;
+        use nalgebra::Vector2;
+        let mut s = 5;
+        let m = 301;
+        let px: Vec<f64> = (0..m).map(|j| 0.01 * j as f64).collect();
+        let py: Vec<f64> = (0..m).map(|j| 0.05 * (0.1 * j as f64).sin()).collect();
+        let mu: Vec<f64> = (0..m).map(|j| 0.01 * (0.07 * j as f64).cos()).collect();
+        let shed = (-0.003, 0.001);
+        let p = |j: usize| Vector2::new(px[j], py[j]);
+        for _ in 0..50 {
+            let tx: [f64; LANES] = std::array::from_fn(|_| 4.0 * lcg(&mut s) - 1.0);
+            let ty: [f64; LANES] = std::array::from_fn(|_| 0.4 * lcg(&mut s) - 0.2);
+            let w = chain_sum4(&tx, &ty, shed, &px, &py, &mu);
+            for l in 0..LANES {
+                let x = Vector2::new(tx[l], ty[l]);
+                let mut e =
+                    mu[m - 1] * doublet_potential(&Vector2::new(shed.0, shed.1), &p(m - 1), &x);
+                for j in (1..m).rev() {
+                    e += mu[j - 1] * doublet_potential(&p(j), &p(j - 1), &x);
+                }
+                let scale: f64 = mu.iter().map(|v| v.abs()).sum();
+                assert!(
+                    (w[l] / (2.0 * PI) - e).abs() < 1e-15 * scale,
+                    "{} {e}",
+                    w[l]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn fast_ln_is_within_2_ulp_of_std() {
+        let mut s = 11;
+        let mut worst: f64 = 0.0;
+        for i in 0..2_000_000 {
+            let x = if i % 3 == 0 {
+                // Near 1, where the result is small and cancellation would show.
+                1.0 + 1e-3 * (lcg(&mut s) - 0.5)
+            } else {
+                10f64.powf(600.0 * lcg(&mut s) - 300.0)
+            };
+            let (f, e) = (fast_ln(x), x.ln());
+            worst = worst.max((f - e).abs() / (f64::EPSILON * e.abs()).max(f64::MIN_POSITIVE));
+        }
+        assert!(worst <= 2.0, "{worst} ulp");
+        assert_eq!(fast_ln(1.0), 0.0);
+        assert!((fast_ln(f64::MIN_POSITIVE) - f64::MIN_POSITIVE.ln()).abs() < 1e-13);
+    }
+}
