@@ -55,6 +55,23 @@ const ATANH_POLY: [f64; 8] = [
 const LN2_HI: f64 = 0.693_147_180_559_945_3;
 const LN2_LO: f64 = 2.319_046_813_846_299_6e-17;
 
+/// Estrin's scheme for the degree-11 polynomial `c` (highest first) at t:
+/// dependency depth 5 instead of Horner's 11, so the multiply–add latency
+/// does not bound the lanes.
+#[inline(always)]
+fn estrin12(c: &[f64; 12], t: f64) -> f64 {
+    let t2 = t * t;
+    let t4 = t2 * t2;
+    let t8 = t4 * t4;
+    let p = |k: usize| c[11 - k] + c[10 - k] * t;
+    let q0 = p(0) + p(2) * t2;
+    let q1 = p(4) + p(6) * t2;
+    let q2 = p(8) + p(10) * t2;
+    (q0 + q1 * t4) + q2 * t8
+}
+
+/// Horner's scheme for the polynomial `c` (highest first) at t (the short
+/// polynomial of `fast_ln`, where it rounds better than Estrin's).
 #[inline(always)]
 fn horner<const N: usize>(c: &[f64; N], t: f64) -> f64 {
     let mut acc = c[0];
@@ -89,7 +106,7 @@ pub fn fast_atan2(y: f64, x: f64) -> f64 {
     let num = select(shift, lo - hi, lo);
     let den = select(shift, lo + hi, hi);
     let q = num / select(den > 0.0, den, 1.0);
-    let a = q * horner(&ATAN_POLY, q * q) + select(shift, FRAC_PI_4, 0.0);
+    let a = q * estrin12(&ATAN_POLY, q * q) + select(shift, FRAC_PI_4, 0.0);
     let a = select(swap, FRAC_PI_2 - a, a);
     let a = select(x < 0.0, PI - a, a);
     a.copysign(y)
