@@ -32,6 +32,24 @@ fn quick_bench_prints_the_three_tables() {
     assert!(text.contains("\n| 60 | "), "{text}");
 }
 
+/// `--compare-direct` adds the default mission with the direct sums and the
+/// full wake, and the ratio of the two wall times.
+#[test]
+fn compare_direct_adds_the_reference_mission() {
+    let out = biofish(&["bench", "--quick", "--compare-direct"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    assert!(
+        text.contains("\n| default | 0.0025 | 0.10 | 40 |"),
+        "{text}"
+    );
+    assert!(
+        text.contains("\n| direct, no amalgamation | 0.0025 | 0.10 | 40 |"),
+        "{text}"
+    );
+    assert!(text.contains("the direct run took"), "{text}");
+}
+
 #[test]
 fn bad_options_are_named() {
     for (args, name) in [
