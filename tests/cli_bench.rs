@@ -29,7 +29,8 @@ fn quick_bench_prints_the_three_tables() {
         text.contains("\n| 100 | ") && text.contains("\n| 1000 | "),
         "{text}"
     );
-    assert!(text.contains("\n| 60 | "), "{text}");
+    assert!(text.contains("\n| full | 60 | "), "{text}");
+    assert!(text.contains("\n| amalgamated | 60 | "), "{text}");
 }
 
 /// `--compare-direct` adds the default mission with the direct sums and the

@@ -8,7 +8,7 @@ use nalgebra::Vector2;
 use super::airfoil::{AirfoilCase, AirfoilMotion};
 use super::rigid_foil::RigidFoil;
 use crate::geometry::{NacaSection, RigidShape};
-use crate::hydro::{Flow, FlowParams, PointVortex, WakeSummation};
+use crate::hydro::{Amalgamation, Flow, FlowParams, PointVortex, WakeSummation};
 
 /// A reverse Kármán street of `n_wake` vortices trailing a foil whose trailing
 /// edge is at x = 1: spacing U·Δt (U = 1 m/s), alternating rows ±0.05 c every
@@ -49,8 +49,20 @@ pub fn bench_motion(t: f64) -> ([f64; 3], [f64; 3]) {
 
 /// The rigid-foil comparison case: a 40-panel NACA 0012 of unit chord at
 /// 1 m/s plunging with amplitude 0.1 c at k = 0.5, 100 steps a cycle, for
-/// `steps` steps.
+/// `steps` steps, the full wake kept (as the NumPy code keeps it).
 pub fn plunging_foil(steps: usize) -> AirfoilCase {
+    plunging_foil_with(steps, None)
+}
+
+/// [`plunging_foil`] with the far wake amalgamated as the vehicle does by
+/// default ([`Amalgamation::default`]: nothing merges within 1 m = 1 chord of
+/// the foil's centre, a merging pair is closer than 5 % of its distance).
+pub fn plunging_foil_amalgamated(steps: usize) -> AirfoilCase {
+    plunging_foil_with(steps, Some(Amalgamation::default()))
+}
+
+/// [`plunging_foil`] with the far-wake amalgamation `amalgamation`.
+pub fn plunging_foil_with(steps: usize, amalgamation: Option<Amalgamation>) -> AirfoilCase {
     let k: f64 = 0.5;
     let period = std::f64::consts::PI / k; // 2π/ω with ω = 2kU/c
     let dt = period / 100.0;
@@ -61,6 +73,10 @@ pub fn plunging_foil(steps: usize) -> AirfoilCase {
             dt,
             duration: steps as f64 * dt,
             reduced_frequency: k,
+            flow: FlowParams {
+                amalgamation,
+                ..FlowParams::default()
+            },
             ..RigidFoil::default()
         },
         alpha: 0.0,

@@ -11,7 +11,9 @@ use biofish::hydro::FlowSolver;
 use biofish::hydro::{TreecodeParams, WakeSummation};
 use biofish::mission::{run_mission, RunOptions};
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
-use biofish::validation::cost::{bench_foil, bench_motion, plunging_foil, street_wake};
+use biofish::validation::cost::{
+    bench_foil, bench_motion, plunging_foil, plunging_foil_amalgamated, street_wake,
+};
 
 /// The NumPy Basu–Hancock code (mjfairch/ubem2d_python) on the rigid-foil
 /// case, 1 600 steps, as measured in one run beside biofish (issue 10).
@@ -197,40 +199,53 @@ fn wake_table(quick: bool) {
     println!();
 }
 
-/// The rigid plunging foil: total wall time, the cost of a step early and
-/// late, and the ratio to the NumPy code's measured time.
+/// The rigid plunging foil with the full wake (like for like with the NumPy
+/// code, which sums it all) and with the far wake amalgamated (the vehicle's
+/// default settings): total wall and CPU time, the cost of a step early and
+/// late, the wake at the end, and the ratio to the NumPy code's measured time.
 fn rigid_foil_table(quick: bool) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let steps = if quick { 60 } else { 1600 };
-    let case = plunging_foil(steps);
-    let mut marks = Vec::with_capacity(steps + 1);
-    let start = Instant::now();
-    let cpu_start = thread_cpu();
-    marks.push(start);
-    case.run(|_, _| marks.push(Instant::now()))?;
-    let cpu = cpu_since(cpu_start);
-    let wall = start.elapsed().as_secs_f64();
-    let step_ms = |k: usize| {
-        // The mean of the ten steps ending at step k.
-        let k = k.min(steps);
-        let from = k.saturating_sub(10);
-        ms(marks[k] - marks[from]) / (k - from) as f64
-    };
     println!(
         "## Rigid foil (NACA 0012, 40 panels, plunge h = 0.1 c, k = 0.5, 100 steps a cycle)\n"
     );
-    println!("| steps | wall (s) | CPU (s) | ms per step at 50 | ms per step at the end | NumPy code, 1600 steps (s) | ratio (wall) |");
-    println!("|---|---|---|---|---|---|---|");
-    let ratio = if steps == 1600 {
-        format!("{:.0}×", NUMPY_RIGID_FOIL_S / wall)
-    } else {
-        "—".into()
-    };
-    let cpu = cpu.map_or("—".into(), |c| format!("{c:.3}"));
-    println!(
-        "| {steps} | {wall:.3} | {cpu} | {:.3} | {:.3} | {NUMPY_RIGID_FOIL_S} | {ratio} |",
-        step_ms(50),
-        step_ms(steps)
-    );
+    println!("| wake | steps | vortices at the end | wall (s) | CPU (s) | ms per step at 50 | ms per step at the end | NumPy code, 1600 steps (s) | ratio (wall) | ratio (CPU) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (label, case) in [
+        ("full", plunging_foil(steps)),
+        ("amalgamated", plunging_foil_amalgamated(steps)),
+    ] {
+        let mut marks = Vec::with_capacity(steps + 1);
+        let start = Instant::now();
+        let cpu_start = thread_cpu();
+        marks.push(start);
+        let samples = case.run(|_, _| marks.push(Instant::now()))?;
+        let cpu = cpu_since(cpu_start);
+        let wall = start.elapsed().as_secs_f64();
+        let step_ms = |k: usize| {
+            // The mean of the ten steps ending at step k.
+            let k = k.min(steps);
+            let from = k.saturating_sub(10);
+            ms(marks[k] - marks[from]) / (k - from) as f64
+        };
+        let n_wake = samples.last().map_or(0, |s| s.n_wake);
+        let ratio = |t: f64| {
+            if steps == 1600 {
+                format!("{:.0}×", NUMPY_RIGID_FOIL_S / t)
+            } else {
+                "—".into()
+            }
+        };
+        let (cpu, cpu_ratio) = match cpu {
+            Some(c) => (format!("{c:.3}"), ratio(c)),
+            None => ("—".into(), "—".into()),
+        };
+        println!(
+            "| {label} | {steps} | {n_wake} | {wall:.3} | {cpu} | {:.3} | {:.3} | {NUMPY_RIGID_FOIL_S} | {} | {cpu_ratio} |",
+            step_ms(50),
+            step_ms(steps),
+            ratio(wall)
+        );
+    }
     println!();
     Ok(())
 }

@@ -1,0 +1,61 @@
+//! The rigid-foil comparison case (`validation::cost::plunging_foil`: NACA 0012,
+//! 40 panels, h = 0.1 c, k = 0.5, 100 steps a cycle, 1 600 steps) with the far
+//! wake amalgamated at the vehicle's defaults against the full wake: the lift
+//! and thrust histories within 1 % RMS (issue 10's bound) and the mean thrust.
+
+use biofish::validation::cost::{plunging_foil, plunging_foil_amalgamated};
+use biofish::validation::AirfoilSample;
+
+/// RMS of a − b over the RMS of b.
+fn relative_rms(a: &[f64], b: &[f64]) -> f64 {
+    let d: f64 = a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum();
+    let r: f64 = b.iter().map(|y| y * y).sum();
+    (d / r).sqrt()
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+#[test]
+fn amalgamated_wake_keeps_lift_and_thrust_within_one_percent() {
+    let steps = 1600;
+    let full = plunging_foil(steps).run(|_, _| {}).unwrap();
+    let amal = plunging_foil_amalgamated(steps).run(|_, _| {}).unwrap();
+    assert_eq!(full.len(), steps);
+    assert_eq!(amal.len(), steps);
+    let col =
+        |s: &[AirfoilSample], f: fn(&AirfoilSample) -> f64| s.iter().map(f).collect::<Vec<f64>>();
+    let (cl_f, cl_a) = (col(&full, |s| s.cl), col(&amal, |s| s.cl));
+    let (ct_f, ct_a) = (col(&full, |s| s.ct), col(&amal, |s| s.ct));
+    // The last 10 cycles: past the start-up, where the mean thrust is periodic.
+    let tail = steps - 1000;
+    let (mct_f, mct_a) = (mean(&ct_f[tail..]), mean(&ct_a[tail..]));
+    let rms_cl = relative_rms(&cl_a, &cl_f);
+    let rms_ct = relative_rms(&ct_a, &ct_f);
+    let n_full = full.last().unwrap().n_wake;
+    let n_amal = amal.last().unwrap().n_wake;
+    println!(
+        "wake {n_full} → {n_amal} vortices; relative RMS C_L {rms_cl:.2e}, C_T {rms_ct:.2e}; \
+         mean C_T over the last 10 cycles {mct_f:.6} (full) {mct_a:.6} (amalgamated)"
+    );
+    // The full wake keeps one vortex a step; amalgamation keeps a few hundred
+    // at most (ln(100 m / 1 m) / 0.05 ≈ 90 beyond a chord plus the near wake).
+    assert_eq!(n_full, steps);
+    assert!(n_amal < 300, "{n_amal} vortices");
+    // Issue 10's bound on the cost of amalgamation is 1 % RMS; measured
+    // 1.7e-4 (C_L) and 1.2e-4 (C_T), so 0.1 % holds with a margin of 6 and
+    // still catches a merge rule that starts to matter.
+    assert!(rms_cl < 1e-3, "C_L relative RMS {rms_cl}");
+    assert!(rms_ct < 1e-3, "C_T relative RMS {rms_ct}");
+    // The mean thrust, a small difference of large forces: measured 1e-4
+    // relative, asserted within 0.2 %.
+    assert!(
+        (mct_a - mct_f).abs() < 2e-3 * mct_f.abs(),
+        "mean C_T {mct_a} against {mct_f}"
+    );
+    // The merges conserve the total circulation: Kelvin's theorem holds in both.
+    for s in [full.last().unwrap(), amal.last().unwrap()] {
+        assert!((s.gamma_bound + s.gamma_wake).abs() < 1e-10, "{s:?}");
+    }
+}
