@@ -31,6 +31,10 @@ fn quick_bench_prints_the_three_tables() {
     );
     assert!(text.contains("\n| full | 60 | "), "{text}");
     assert!(text.contains("\n| amalgamated | 60 | "), "{text}");
+    assert!(
+        text.contains("\n| amalgamated, ratio 0.1 | 60 | "),
+        "{text}"
+    );
 }
 
 /// `--compare-direct` adds the default mission with the direct sums and the

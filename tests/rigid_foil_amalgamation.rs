@@ -3,7 +3,9 @@
 //! wake amalgamated at the vehicle's defaults against the full wake: the lift
 //! and thrust histories within 1 % RMS (issue 10's bound) and the mean thrust.
 
-use biofish::validation::cost::{plunging_foil, plunging_foil_amalgamated};
+use biofish::validation::cost::{
+    plunging_foil, plunging_foil_amalgamated, plunging_foil_with, COARSE_FOIL_AMALGAMATION,
+};
 use biofish::validation::AirfoilSample;
 
 /// RMS of a − b over the RMS of b.
@@ -54,8 +56,29 @@ fn amalgamated_wake_keeps_lift_and_thrust_within_one_percent() {
         (mct_a - mct_f).abs() < 2e-3 * mct_f.abs(),
         "mean C_T {mct_a} against {mct_f}"
     );
+    // The bench's coarser setting (pairs up to 10 % of their distance apart):
+    // measured 8.4e-4 (C_L), 5.3e-4 (C_T) and 1e-4 in the mean thrust, under
+    // the issue's 1 %; asserted within 0.2 % (a margin of 2.4 on C_L, whose
+    // history the coarser far wake changes most).
+    let coarse = plunging_foil_with(steps, Some(COARSE_FOIL_AMALGAMATION))
+        .run(|_, _| {})
+        .unwrap();
+    let (cl_c, ct_c) = (col(&coarse, |s| s.cl), col(&coarse, |s| s.ct));
+    let (rms_cl_c, rms_ct_c) = (relative_rms(&cl_c, &cl_f), relative_rms(&ct_c, &ct_f));
+    let mct_c = mean(&ct_c[tail..]);
+    println!(
+        "coarse: {} vortices; relative RMS C_L {rms_cl_c:.2e}, C_T {rms_ct_c:.2e}; mean C_T {mct_c:.6}",
+        coarse.last().unwrap().n_wake
+    );
+    assert!(rms_cl_c < 2e-3, "C_L relative RMS {rms_cl_c}");
+    assert!(rms_ct_c < 2e-3, "C_T relative RMS {rms_ct_c}");
+    assert!(
+        (mct_c - mct_f).abs() < 2e-3 * mct_f.abs(),
+        "mean C_T {mct_c} against {mct_f}"
+    );
+    assert!(coarse.last().unwrap().n_wake < n_amal);
     // The merges conserve the total circulation: Kelvin's theorem holds in both.
-    for s in [full.last().unwrap(), amal.last().unwrap()] {
+    for s in [full.last(), amal.last(), coarse.last()].map(Option::unwrap) {
         assert!((s.gamma_bound + s.gamma_wake).abs() < 1e-10, "{s:?}");
     }
 }

@@ -61,6 +61,14 @@ pub fn plunging_foil_amalgamated(steps: usize) -> AirfoilCase {
     plunging_foil_with(steps, Some(Amalgamation::default()))
 }
 
+/// The coarser far wake of the bench's third rigid-foil row: the vehicle's
+/// 1 m (one chord) but pairs merging up to 10 % of their distance apart
+/// (docs/performance.md measures it: 8e-4 relative RMS in C_L).
+pub const COARSE_FOIL_AMALGAMATION: Amalgamation = Amalgamation {
+    min_distance: 1.0,
+    ratio: 0.1,
+};
+
 /// [`plunging_foil`] with the far-wake amalgamation `amalgamation`.
 pub fn plunging_foil_with(steps: usize, amalgamation: Option<Amalgamation>) -> AirfoilCase {
     let k: f64 = 0.5;

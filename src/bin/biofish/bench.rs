@@ -12,7 +12,8 @@ use biofish::hydro::{TreecodeParams, WakeSummation};
 use biofish::mission::{run_mission, RunOptions};
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 use biofish::validation::cost::{
-    bench_foil, bench_motion, plunging_foil, plunging_foil_amalgamated, street_wake,
+    bench_foil, bench_motion, plunging_foil, plunging_foil_amalgamated, plunging_foil_with,
+    street_wake, COARSE_FOIL_AMALGAMATION,
 };
 
 /// The NumPy Basu–Hancock code (mjfairch/ubem2d_python) on the rigid-foil
@@ -201,7 +202,7 @@ fn wake_table(quick: bool) {
 
 /// The rigid plunging foil with the full wake (like for like with the NumPy
 /// code, which sums it all) and with the far wake amalgamated (the vehicle's
-/// default settings): total wall and CPU time, the cost of a step early and
+/// default settings, and coarser, [`COARSE_FOIL_AMALGAMATION`]): total wall and CPU time, the cost of a step early and
 /// late, the wake at the end, and the ratio to the NumPy code's measured time.
 fn rigid_foil_table(quick: bool) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let steps = if quick { 60 } else { 1600 };
@@ -213,6 +214,10 @@ fn rigid_foil_table(quick: bool) -> Result<(), Box<dyn std::error::Error + Send 
     for (label, case) in [
         ("full", plunging_foil(steps)),
         ("amalgamated", plunging_foil_amalgamated(steps)),
+        (
+            "amalgamated, ratio 0.1",
+            plunging_foil_with(steps, Some(COARSE_FOIL_AMALGAMATION)),
+        ),
     ] {
         let mut marks = Vec::with_capacity(steps + 1);
         let start = Instant::now();
