@@ -30,6 +30,9 @@ pub enum Error {
     /// Results and configuration files.
     #[error("{0}")]
     Io(#[from] crate::io::IoError),
+    /// Training data and network training.
+    #[error("{0}")]
+    Training(#[from] crate::training::TrainingError),
 }
 
 /// Shorthand for results carrying [`Error`].

@@ -15,6 +15,7 @@
 //! - [`outputs`]: the output schema, one name per quantity for the CSVs, Lua and the FMU;
 //! - [`scripting`]: the embedded Lua;
 //! - [`mission`]: the closed guidance loop, results CSVs and standard plots;
+//! - [`training`]: the navigation and acceleration training grids and Levenberg–Marquardt;
 //! - [`io`]: results files and plots (no simulation types);
 //! - [`validation`]: the validation cases (rigid foils, thin-aerofoil theory,
 //!   the double pendulum) shared by tests, CLI and benchmarks;
@@ -35,6 +36,7 @@ pub mod io;
 pub mod mission;
 pub mod outputs;
 pub mod scripting;
+pub mod training;
 pub mod validation;
 
 pub use error::{Error, Result};

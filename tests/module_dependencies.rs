@@ -44,6 +44,19 @@ const ALLOWED: &[(&str, &[&str])] = &[
         ],
     ),
     (
+        "training",
+        &[
+            "check",
+            "control",
+            "coupling",
+            "io",
+            "mission",
+            "scripting",
+            "Result",
+            "Error",
+        ],
+    ),
+    (
         "validation",
         &[
             "check", "geometry", "hydro", "dynamics", "coupling", "Error",
@@ -63,6 +76,7 @@ const MODULES: &[&str] = &[
     "io",
     "scripting",
     "mission",
+    "training",
     "validation",
     "error",
     "Error",

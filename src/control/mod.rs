@@ -8,7 +8,7 @@ mod ramp;
 mod schedule;
 mod spine;
 
-pub use ann::{Activation, Layer, Mlp};
+pub use ann::{Activation, Layer, Mlp, MLP_FORMAT};
 pub use circle::fit_circle;
 pub use error::ControlError;
 pub use path::{PathTracker, Projection, Segment, Switching};

@@ -10,9 +10,14 @@ macro_rules! shipped {
 }
 
 shipped![
+    "ann/acceleration.json",
+    "ann/acceleration.training.json",
+    "ann/navigation.json",
+    "ann/navigation.training.json",
     "controllers/ann.lua",
     "data/acceleration_test.json",
     "data/navigation_test.json",
+    "guidance/ann_acceleration.lua",
     "guidance/ann_navigation.lua",
     "guidance/los.lua",
     "guidance/pure_pursuit.lua",
@@ -22,6 +27,13 @@ shipped![
     "missions/burst_coast.lua",
     "missions/default.lua",
     "missions/pure_pursuit.lua",
+    "missions/seed_acceleration_1.lua",
+    "missions/seed_acceleration_1_swim.lua",
+    "missions/seed_acceleration_2.lua",
+    "missions/seed_navigation_1.lua",
+    "missions/seed_navigation_1_slow.lua",
+    "missions/seed_navigation_2.lua",
+    "missions/seed_navigation_3.lua",
     "missions/square_los.lua",
     "path/switching.lua",
 ];

@@ -7,7 +7,9 @@ use clap::{Parser, Subcommand};
 mod airfoil;
 mod bench;
 mod maneuver;
+mod reproduce;
 mod run;
+mod train;
 mod validate;
 
 #[derive(Parser)]
@@ -34,6 +36,12 @@ enum Command {
     Maneuver(maneuver::Args),
     /// Run a Lua mission (the embedded default mission without a file).
     Run(run::Args),
+    /// The seed's grids, networks and cases end to end, with a markdown report.
+    Reproduce(reproduce::Args),
+    /// Simulate the seed's navigation or acceleration training grid (resumable).
+    TrainData(train::DataArgs),
+    /// Train the navigation (Eq. 40) or acceleration (Eq. 42) network on a data folder.
+    Train(train::TrainArgs),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +52,9 @@ fn main() -> ExitCode {
         Some(Command::Validate(case)) => validate::run(case),
         Some(Command::Maneuver(args)) => maneuver::run(args),
         Some(Command::Run(args)) => run::run(args),
+        Some(Command::Reproduce(args)) => reproduce::run(args),
+        Some(Command::TrainData(args)) => train::run_data(args),
+        Some(Command::Train(args)) => train::run_train(args),
         None => run::run_default(),
     };
     match result {

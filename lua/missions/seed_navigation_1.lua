@@ -1,0 +1,15 @@
+-- The seed's navigation case 1 (Galls & Rediniotis 2007, Fig. 14): the trained
+-- Eq. 40 law on a lane-change path, sampled every dT = dT4 = 0.5 s. Its twin
+-- seed_navigation_1_slow.lua samples every dT3 = 1.5 s on the same path for
+-- the same time. dt = 0.01 s, the step the shipped networks were trained at
+-- (docs/training.md); set dt = 0.0025 for the seed's step.
+return {
+  name = "seed_navigation_1",
+  dt = 0.01,
+  duration = 12.0,
+  sample_time = 0.5,
+  initial_speed = 1.14,
+  waypoints = { { 0, 0 }, { 5, 0 }, { 9, 3 }, { 13, 3 } },
+  switching = require("path.switching").along_track({ margin = 0.5 }),
+  guidance = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
+}

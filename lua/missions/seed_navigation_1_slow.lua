@@ -1,0 +1,14 @@
+-- The seed's navigation case 1 at the slow sampling, dT = dT3 = 1.5 s (Fig. 14):
+-- the same path, law and duration as seed_navigation_1.lua (dT = dT4 = 0.5 s).
+-- dt = 0.01 s, the step the shipped networks were trained at
+-- (docs/training.md); set dt = 0.0025 for the seed's step.
+return {
+  name = "seed_navigation_1_slow",
+  dt = 0.01,
+  duration = 12.0,
+  sample_time = 1.5,
+  initial_speed = 1.14,
+  waypoints = { { 0, 0 }, { 5, 0 }, { 9, 3 }, { 13, 3 } },
+  switching = require("path.switching").along_track({ margin = 0.5 }),
+  guidance = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
+}

@@ -1,0 +1,127 @@
+//! From a data folder's `samples.csv` to the data set of Eq. 40 or Eq. 42, and
+//! the record of a training written beside the network.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use super::lm::{train, Dataset, TrainReport, TrainSettings};
+use super::store::{read_manifest, read_samples, Manifest};
+use super::TrainingError;
+use crate::control::Mlp;
+
+/// Which network.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Law {
+    /// θ_TEroot,i+1 = f(θ_TEroot,i, K_root, Δȳ) (Eq. 40).
+    Navigation,
+    /// θmax = h(ΔV, V) (Eq. 42).
+    Acceleration,
+}
+
+impl Law {
+    /// `navigation` or `acceleration`, the data folder's kind.
+    pub fn kind(self) -> &'static str {
+        match self {
+            Law::Navigation => "navigation",
+            Law::Acceleration => "acceleration",
+        }
+    }
+
+    /// The samples.csv columns of the inputs and of the output, and the names
+    /// the network file gives them.
+    pub fn columns(
+        self,
+    ) -> (
+        &'static [&'static str],
+        &'static str,
+        &'static [&'static str],
+        &'static str,
+    ) {
+        match self {
+            Law::Navigation => (
+                &["theta_root", "k_root", "dy_bar_course"],
+                "theta_root_next",
+                &["theta_root", "k_root", "dy_bar"],
+                "theta_root_next",
+            ),
+            Law::Acceleration => (
+                &["delta_v", "speed"],
+                "theta_max",
+                &["delta_v", "speed"],
+                "theta_max",
+            ),
+        }
+    }
+}
+
+/// The data set of `law` from `dir/samples.csv` (navigation samples grouped by case).
+pub fn dataset(law: Law, dir: &Path) -> Result<Dataset, TrainingError> {
+    let manifest = read_manifest(dir)?;
+    if manifest.kind != law.kind() {
+        return Err(TrainingError::Data {
+            path: dir.join("manifest.json"),
+            message: format!("holds {} data, not {}", manifest.kind, law.kind()),
+        });
+    }
+    let path = dir.join("samples.csv");
+    let (header, rows) = read_samples(&path)?;
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| TrainingError::Data {
+                path: path.clone(),
+                message: format!("no column `{name}`"),
+            })
+    };
+    let (inputs, output, input_names, output_name) = law.columns();
+    let ins: Vec<usize> = inputs.iter().map(|c| col(c)).collect::<Result<_, _>>()?;
+    let out = col(output)?;
+    let case = col("case")?;
+    Ok(Dataset {
+        inputs: rows
+            .iter()
+            .map(|r| ins.iter().map(|&i| r[i]).collect())
+            .collect(),
+        targets: rows.iter().map(|r| vec![r[out]]).collect(),
+        groups: rows.iter().map(|r| r[case] as usize).collect(),
+        input_names: input_names.iter().map(|s| s.to_string()).collect(),
+        output_names: vec![output_name.to_string()],
+    })
+}
+
+/// What `biofish train` writes beside a network (`NAME.training.json`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainingRecord {
+    /// Which law.
+    pub law: Law,
+    /// The data folder's manifest (the simulation settings of the samples).
+    pub data: Manifest,
+    /// The training settings.
+    pub settings: TrainSettings,
+    /// The outcome, with the split of every sample.
+    pub report: TrainReport,
+}
+
+/// Trains `law` on the data in `dir`.
+pub fn train_law(
+    law: Law,
+    dir: &Path,
+    settings: &TrainSettings,
+) -> Result<(Mlp, TrainingRecord), TrainingError> {
+    let data = dataset(law, dir)?;
+    let (mut mlp, report) = train(&data, settings)?;
+    mlp.description = match law {
+        Law::Navigation => "navigation law, Galls & Rediniotis 2007 Eq. 40: theta_root_next = f(theta_root, K_root, dy_bar); rad, Eq. 38 and 36 (velocity axes)".into(),
+        Law::Acceleration => "acceleration law, Galls & Rediniotis 2007 Eq. 42: theta_max = h(dV, V); rad, m/s".into(),
+    };
+    let record = TrainingRecord {
+        law,
+        data: read_manifest(dir)?,
+        settings: settings.clone(),
+        report,
+    };
+    Ok((mlp, record))
+}

@@ -1,0 +1,39 @@
+//! Training the seed's networks: the navigation law θ_TEroot,i+1 = f(θ_TEroot,i,
+//! K_root, Δȳ) (Galls & Rediniotis 2007, Eq. 40) and the acceleration law
+//! θmax = h(ΔV, V) (Eq. 42), from grids of simulated cases.
+//!
+//! - [`NavigationGrid`], [`AccelerationGrid`]: the seed's training schedules
+//!   (its Figs. 10 and 12), each case one coupled simulation;
+//! - [`generate`]: runs a grid in parallel into a resumable folder (one file per
+//!   finished case, a manifest of the settings, `samples.csv`);
+//! - [`train`]: Levenberg–Marquardt with MATLAB `trainlm`'s μ schedule and early
+//!   stop, on a seeded train/validation/test split, giving a
+//!   [`crate::control::Mlp`] that `controllers.ann` reads.
+//!
+//! docs/training.md describes the choices (the grid, the sampling, the inverse
+//! use of the networks) and how the shipped networks were made.
+
+mod acceleration;
+mod dataset;
+mod error;
+mod history;
+mod lm;
+mod navigation;
+mod reproduce;
+mod store;
+
+pub use acceleration::{
+    AccelerationGrid, AccelerationRecord, AccelerationSettings, ACCELERATION_COLUMNS,
+};
+pub use dataset::{dataset, train_law, Law, TrainingRecord};
+pub use error::TrainingError;
+pub use history::{wrap, History};
+pub use lm::{set_error, split, train, Dataset, SetError, Split, TrainReport, TrainSettings};
+pub use navigation::{
+    NavigationGrid, NavigationRecord, NavigationSample, NavigationSettings, NAVIGATION_COLUMNS,
+};
+pub use reproduce::{reproduce, shipped_settings, ReproduceOptions, SEED_MISSIONS};
+pub use store::{
+    case_path, generate, read_case, read_manifest, read_samples, write_atomic, write_samples,
+    Experiment, Generated, Manifest, MANIFEST_FORMAT,
+};

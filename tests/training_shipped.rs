@@ -1,0 +1,104 @@
+//! The shipped networks (`lua/ann/`): each reproduces the errors its training
+//! record states on the committed samples (docs/reproduction/data/), retraining
+//! with the recorded settings gives it back bit for bit, and the navigation
+//! network steers a path it was not tuned on to its last waypoint.
+
+use std::path::{Path, PathBuf};
+
+use biofish::control::Mlp;
+use biofish::mission::{run_mission, RunOptions};
+use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
+use biofish::training::{dataset, set_error, train, Law, Split, TrainingRecord};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn shipped(law: Law) -> (Mlp, TrainingRecord) {
+    let dir = root().join("lua/ann");
+    let net = Mlp::load(&dir.join(format!("{}.json", law.kind()))).unwrap();
+    let text = std::fs::read_to_string(dir.join(format!("{}.training.json", law.kind()))).unwrap();
+    (net, serde_json::from_str(&text).unwrap())
+}
+
+fn data_dir(law: Law) -> PathBuf {
+    root().join("docs/reproduction/data").join(law.kind())
+}
+
+#[test]
+fn shipped_networks_reproduce_their_stored_errors() {
+    for law in [Law::Navigation, Law::Acceleration] {
+        let (net, record) = shipped(law);
+        let data = dataset(law, &data_dir(law)).unwrap();
+        assert_eq!(record.report.split.len(), data.inputs.len(), "{law:?}");
+        for (set, stored) in [
+            (Split::Train, record.report.train),
+            (Split::Validation, record.report.validation),
+            (Split::Test, record.report.test),
+        ] {
+            let e = set_error(&net, &data, &record.report.split, set);
+            assert_eq!(e.samples, stored.samples, "{law:?} {set:?}");
+            assert!(
+                (e.rms - stored.rms).abs() <= 1e-12 * stored.rms.max(1e-3),
+                "{law:?} {set:?}: {e:?} vs {stored:?}"
+            );
+            assert!(
+                (e.max_abs - stored.max_abs).abs() <= 1e-12,
+                "{law:?} {set:?}"
+            );
+        }
+        // The data are those the record names (same grid settings).
+        let manifest = biofish::training::read_manifest(&data_dir(law)).unwrap();
+        assert_eq!(manifest, record.data, "{law:?}");
+    }
+}
+
+#[test]
+fn retraining_with_the_recorded_settings_gives_the_shipped_acceleration_network() {
+    let (net, record) = shipped(Law::Acceleration);
+    let data = dataset(Law::Acceleration, &data_dir(Law::Acceleration)).unwrap();
+    let (mut again, report) = train(&data, &record.settings).unwrap();
+    again.description = net.description.clone();
+    assert_eq!(again, net);
+    assert_eq!(report, record.report);
+}
+
+fn fly(mission: &str, out: &Path) -> biofish::mission::MissionSummary {
+    let source = MissionSource::Text {
+        name: "test_mission.lua".into(),
+        text: mission.into(),
+    };
+    let roots = vec![ModuleRoot::Dir(root().join("lua"))];
+    let (mission, mut pilot) = Pilot::load_with(source, roots, Default::default()).unwrap();
+    let options = RunOptions {
+        out_dir: out.to_path_buf(),
+        plots: false,
+    };
+    run_mission(&mission, &mut pilot, &options, &mut ())
+        .unwrap()
+        .summary
+}
+
+#[test]
+fn the_shipped_navigation_network_steers_an_untuned_path_to_its_end() {
+    // A lane change to the right (the shipped case 1 changes lane to the left),
+    // at twice the training step to keep the test short.
+    let mission = r#"
+      return {
+        name = "untuned", dt = 0.02, duration = 13.0, sample_time = 0.5, initial_speed = 1.14,
+        waypoints = { { 0, 0 }, { 4, 0 }, { 7, -3 }, { 12, -3 } },
+        switching = require("path.switching").along_track({ margin = 0.5 }),
+        guidance = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
+      }"#;
+    let out = std::env::temp_dir().join(format!("biofish-untuned-{}", std::process::id()));
+    let s = fly(mission, &out);
+    assert!(
+        s.simulation_error.is_none() && s.script_fault.is_none(),
+        "{s:?}"
+    );
+    assert!(s.reached_final_waypoint, "{s:?}");
+    // Within a chord of the path all the way (the corner cut of a 45° turn
+    // with a 1 to 2 m look-ahead is well inside that).
+    assert!(s.max_cross_track_error < 1.0, "{s:?}");
+    std::fs::remove_dir_all(out).unwrap();
+}
