@@ -1,5 +1,5 @@
--- The seed's Eq. 40 navigation law, sampled every dT4 = 0.5 s. The shipped
--- network is a small untrained test network: replace it with trained weights.
+-- The seed's Eq. 40 navigation law with the trained network (lua/ann/), sampled
+-- every dT4 = 0.5 s.
 return {
   name = "ann_navigation",
   dt = 0.01, -- s; see default.lua for why
@@ -7,5 +7,5 @@ return {
   sample_time = 0.5,
   initial_speed = 1.14,
   waypoints = { { 0, 0 }, { 6, 0 }, { 6, 4 } },
-  guidance = require("guidance.ann_navigation").new({ network = "data/navigation_test.json" }),
+  guidance = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
 }

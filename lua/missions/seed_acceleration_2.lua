@@ -9,7 +9,7 @@ return {
   sample_time = 0.5,
   initial_speed = 1.14,
   initial_heading = math.pi,
-  waypoints = { { 0, 0 }, { -12, 0 }, { -12, 8 }, { 4, 8 } },
+  waypoints = { { 0, 0 }, { -12, 0 }, { -12, 8 }, { -4, 8 } },
   switching = require("path.switching").along_track({ margin = 0.5 }),
   guidance = require("guidance.ann_acceleration").new({
     network = "ann/acceleration.json",
