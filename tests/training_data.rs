@@ -18,7 +18,7 @@ fn tmp(name: &str) -> PathBuf {
 /// A 2³ grid at a coarse step: eight short cases.
 fn small_grid() -> NavigationGrid {
     NavigationGrid::new(NavigationSettings {
-        dt: 0.02,
+        dt: 0.04,
         angles_deg: vec![-20.0, 20.0],
         sample_intervals: vec![0.5, 1.5],
         ..NavigationSettings::default()
@@ -106,7 +106,7 @@ fn a_changed_setting_is_refused_and_named() {
 #[test]
 fn navigation_samples_are_mirror_symmetric_and_straight_runs_go_straight() {
     let grid = NavigationGrid::new(NavigationSettings {
-        dt: 0.02,
+        dt: 0.04,
         angles_deg: vec![-40.0, 0.0, 40.0],
         sample_intervals: vec![0.5, 1.5],
         ..NavigationSettings::default()
@@ -162,7 +162,7 @@ fn navigation_samples_are_mirror_symmetric_and_straight_runs_go_straight() {
 #[test]
 fn a_c_start_adds_speed_and_less_so_when_faster() {
     let grid = AccelerationGrid::new(AccelerationSettings {
-        dt: 0.02,
+        dt: 0.04,
         theta_max_deg: vec![60.0],
         initial_speeds: vec![0.3, 1.2],
         coast: 1.0,

@@ -252,67 +252,47 @@ fn case_figures(out: &Path, tag: &str, title: &str, runs: &[&Run]) -> crate::Res
         true,
         &s,
     )?;
-    let tail: Vec<Vec<(f64, f64)>> = runs
-        .iter()
-        .map(|r| r.series("t", "tail_root_angle", DEG))
-        .collect();
-    let s: Vec<Series> = runs
-        .iter()
-        .zip(&tail)
-        .map(|(r, p)| Series {
-            name: &r.name,
-            points: p,
-        })
-        .collect();
-    let b = chart(
-        out,
-        &format!("{tag}b_tail_root.svg"),
-        &format!("{title}: tail-root deflection"),
-        "t (s)",
-        "tail root (deg)",
-        false,
-        &s,
-    )?;
-    let torque: Vec<Vec<(f64, f64)>> = runs
-        .iter()
-        .map(|r| r.series("t", "joint_torque[6]", 1.0))
-        .collect();
-    let s: Vec<Series> = runs
-        .iter()
-        .zip(&torque)
-        .map(|(r, p)| Series {
-            name: &r.name,
-            points: p,
-        })
-        .collect();
-    let c = chart(
-        out,
-        &format!("{tag}c_torque6.svg"),
-        &format!("{title}: joint-6 torque"),
-        "t (s)",
-        "Q6 (N m)",
-        false,
-        &s,
-    )?;
-    let speed: Vec<Vec<(f64, f64)>> = runs.iter().map(|r| r.series("t", "speed", 1.0)).collect();
-    let s: Vec<Series> = runs
-        .iter()
-        .zip(&speed)
-        .map(|(r, p)| Series {
-            name: &r.name,
-            points: p,
-        })
-        .collect();
-    let d = chart(
-        out,
-        &format!("{tag}d_speed.svg"),
-        &format!("{title}: speed"),
-        "t (s)",
-        "V (m/s = c/s)",
-        false,
-        &s,
-    )?;
-    Ok(vec![a, b, c, d])
+    let mut figures = vec![a];
+    let panels = [
+        (
+            "b_tail_root",
+            "tail-root deflection",
+            "tail_root_angle",
+            "tail root (deg)",
+            DEG,
+        ),
+        (
+            "c_torque6",
+            "joint-6 torque",
+            "joint_torque[6]",
+            "Q6 (N m)",
+            1.0,
+        ),
+        ("d_speed", "speed", "speed", "V (m/s = c/s)", 1.0),
+    ];
+    for (suffix, what, column, y_label, scale) in panels {
+        let points: Vec<Vec<(f64, f64)>> =
+            runs.iter().map(|r| r.series("t", column, scale)).collect();
+        let s: Vec<Series> = runs
+            .iter()
+            .zip(&points)
+            .map(|(r, p)| Series {
+                name: &r.name,
+                points: p,
+            })
+            .collect();
+        let file = format!("{tag}{suffix}.svg");
+        figures.push(chart(
+            out,
+            &file,
+            &format!("{title}: {what}"),
+            "t (s)",
+            y_label,
+            false,
+            &s,
+        )?);
+    }
+    Ok(figures)
 }
 
 /// Least-squares line y = a x + b: (a, b, rms residual, correlation).
@@ -699,6 +679,10 @@ fn write_report(
             let _ = writeln!(md, "![{f}]({f})");
         }
     }
+    let _ = writeln!(
+        md,
+        "\n## The fast start: why ours is slower\n\nSee [fast_start.md](fast_start.md), the sensitivity study."
+    );
     let errors: Vec<String> = runs
         .iter()
         .filter_map(|r| r.error.as_ref().map(|e| format!("- `{}`: {e}", r.name)))
