@@ -574,7 +574,7 @@ fn write_report(
         "",
     );
     row(
-        "case 3: |cross-track| at the end",
+        "case 3: absolute cross-track at the end",
         "on y/c = 0",
         format!(
             "{:.2} m",
