@@ -4,6 +4,7 @@
 return {
   name = "seed_acceleration_1",
   dt = 0.01,
+  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
   duration = 6.0,
   sample_time = 0.25,
   initial_speed = 0.11,

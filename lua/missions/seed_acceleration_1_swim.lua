@@ -15,6 +15,7 @@ end
 return {
   name = "seed_acceleration_1_swim",
   dt = 0.01,
+  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
   duration = 20.0,
   sample_time = 0.25,
   initial_speed = 0.11,

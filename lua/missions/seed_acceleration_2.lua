@@ -5,6 +5,7 @@
 return {
   name = "seed_acceleration_2",
   dt = 0.01,
+  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
   duration = 20.0,
   sample_time = 0.5,
   initial_speed = 1.14,

@@ -6,6 +6,7 @@
 return {
   name = "seed_navigation_1",
   dt = 0.01,
+  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
   duration = 12.0,
   sample_time = 0.5,
   initial_speed = 1.14,

@@ -5,6 +5,7 @@
 return {
   name = "seed_navigation_1_slow",
   dt = 0.01,
+  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
   duration = 12.0,
   sample_time = 1.5,
   initial_speed = 1.14,

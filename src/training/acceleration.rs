@@ -74,12 +74,15 @@ impl AccelerationSettings {
             .map_err(|e| TrainingError::Train(e.to_string()))
     }
 
-    /// The simulation settings of a case starting at `speed`.
+    /// The simulation settings of a case starting at `speed`: the defaults, without amalgamation.
     pub fn config(&self, speed: f64) -> SimConfig {
         SimConfig {
             dt: self.dt,
             panels: self.panels,
             initial_speed: speed,
+            // The seed keeps every shed vortex: no far-wake amalgamation, so the
+            // grids do not change with that default.
+            amalgamation: None,
             ..SimConfig::default()
         }
     }

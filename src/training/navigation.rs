@@ -87,12 +87,15 @@ impl NavigationSettings {
             .map_err(|e| TrainingError::Train(e.to_string()))
     }
 
-    /// The simulation settings of every case.
+    /// The simulation settings of every case: the defaults, without amalgamation.
     pub fn config(&self) -> SimConfig {
         SimConfig {
             dt: self.dt,
             panels: self.panels,
             initial_speed: self.initial_speed,
+            // The seed keeps every shed vortex: no far-wake amalgamation, so the
+            // grids do not change with that default.
+            amalgamation: None,
             ..SimConfig::default()
         }
     }
