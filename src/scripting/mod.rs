@@ -4,8 +4,10 @@
 //! - [`Pilot`] loads a mission ([`Mission`]) and runs its guidance object in a
 //!   sandboxed Lua 5.4 state (`docs/lua.md`, "Sandbox, budgets and faults"):
 //!   no `io`, `os`, `load`, `loadfile`, `dofile`; `require` only from the
-//!   pilot's [`ModuleRoot`]s; a memory limit and an instruction budget per
-//!   call ([`Limits`]); a failing script is disabled and reported as
+//!   pilot's [`ModuleRoot`]s; a memory limit, an instruction budget and a
+//!   wall-clock watchdog per call ([`Limits`]); no `__gc` finalizers, budgeted
+//!   string patterns and library loops, `pcall` that cannot catch the budget
+//!   (`hardening`, `pattern`); a failing script is disabled and reported as
 //!   `file:line: message` while the vehicle continues on a safe command.
 //! - the guidance `state` table is generated from the output schema
 //!   ([`crate::outputs`]), and so is its LuaLS stub ([`state_stub`]);
@@ -20,9 +22,11 @@
 mod api;
 mod command;
 mod error;
+mod hardening;
 mod limits;
 mod mission;
 mod modules;
+mod pattern;
 mod pilot;
 mod sandbox;
 pub mod shipped;

@@ -19,6 +19,7 @@ use mlua::{AnyUserData, Function, Lua, Table, Value};
 
 use super::api::{self, LogBuffer, LogEntry, LuaPath};
 use super::command::{self, fallback_command};
+use super::hardening;
 use super::limits::{self, Budget, Limits};
 use super::mission::{self, Mission};
 use super::modules::{self, ModuleRoot, Roots};
@@ -128,6 +129,7 @@ impl Pilot {
         };
         let lua = sandbox::new_state(limits.memory)?;
         let budget = limits::install(&lua);
+        hardening::install(&lua, &budget, limits.memory)?;
         lua.set_app_data(Roots(roots));
         modules::register(&lua)?;
         api::register_all(&lua)?;
@@ -139,7 +141,7 @@ impl Pilot {
             .set_name(format!("@{name}"))
             .into_function()
             .map_err(|e| ScriptError::Load(describe(&e)))?;
-        budget.start(limits.instructions_load);
+        budget.start(limits.instructions_load, limits.wall_clock_load);
         let defined_at = format!("{name}:1");
         let returned = protected_call(
             &lua,
@@ -228,7 +230,10 @@ impl Pilot {
         let result = state_table(&self.lua, &sample, self.sample_time, &self.path)
             .map_err(|e| format!("{}: {}", guidance.defined_at, describe(&e)))
             .and_then(|state| {
-                self.budget.start(self.limits.instructions_per_call);
+                self.budget.start(
+                    self.limits.instructions_per_call,
+                    self.limits.wall_clock_per_call,
+                );
                 protected_call(
                     &self.lua,
                     &self.budget,
@@ -379,6 +384,12 @@ fn check_limits(limits: &Limits) -> Result<(), ScriptError> {
             format!("must be >= {min_instructions}"),
         )?;
     }
+    for (name, value) in [
+        ("wall_clock_per_call", limits.wall_clock_per_call),
+        ("wall_clock_load", limits.wall_clock_load),
+    ] {
+        check::ensure(!value.is_zero(), name, format!("{value:?}"), "must be > 0")?;
+    }
     if limits.memory < 1 << 20 {
         return Err(InvalidParameter::new("memory", limits.memory, "must be >= 1 MiB").into());
     }
@@ -424,12 +435,31 @@ fn protected_call(
             limits.memory >> 20
         )
     };
+    // A budget exhausted inside code that swallowed the error still ends the call.
+    if budget.exhausted() {
+        let text = match &result {
+            Ok((false, Value::String(s))) if has_position(&s.to_string_lossy()) => {
+                s.to_string_lossy()
+            }
+            _ => format!(
+                "{}: {}",
+                budget
+                    .last_position()
+                    .unwrap_or_else(|| defined_at.to_string()),
+                budget.message()
+            ),
+        };
+        return Err(text);
+    }
     match result {
         Ok((true, value)) => Ok(value),
         Ok((false, Value::String(s))) => {
             let text = s.to_string_lossy();
             if text == MEMORY_MESSAGE || text == "error in error handling" {
                 Err(memory_hit(budget.last_position()))
+            } else if let Some(at) = text.strip_suffix(&format!(": {MEMORY_MESSAGE}")) {
+                // A memory error raised through a Rust function, located by the handler.
+                Err(memory_hit(Some(at.to_string())))
             } else {
                 Err(text)
             }
