@@ -117,11 +117,6 @@ pub enum FmuError {
     /// The simulation was not built before a step.
     #[error("the simulation was not initialized")]
     NotInitialized,
-    /// FMU states cannot be taken or restored while a Lua mission runs.
-    #[error(
-        "FMU states are not available while mission_script drives the vehicle (the Lua state cannot be saved)"
-    )]
-    StatesUnavailable,
     /// The solution blew up within a communication step; the step is discarded.
     #[error(
         "the simulation diverged in the step from t = {t} ({source}); last successful time {last_successful_time}"

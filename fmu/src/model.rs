@@ -7,6 +7,7 @@
 //! vector that a fresh instance of the same FMU can read).
 
 use biofish::coupling::Simulation;
+use biofish::scripting::PilotState;
 use serde::{Deserialize, Serialize};
 
 use crate::error::FmuError;
@@ -57,18 +58,37 @@ impl Default for Model {
 /// Leading bytes of a serialized FMU state.
 pub const MAGIC: &[u8; 4] = b"BFMU";
 /// Version of the serialized FMU-state layout; bump it when [`Model`] changes.
-pub const FMU_STATE_VERSION: u32 = 1;
+pub const FMU_STATE_VERSION: u32 = 2;
+
+/// Reads a `u64` length and that many bytes.
+fn block<'a>(rest: &'a [u8], what: &str) -> Result<(&'a [u8], &'a [u8]), FmuError> {
+    let (len, rest) = rest
+        .split_first_chunk::<8>()
+        .ok_or_else(|| FmuError::FmuState(format!("truncated {what}")))?;
+    let len = usize::try_from(u64::from_le_bytes(*len))
+        .ok()
+        .filter(|&n| n <= rest.len())
+        .ok_or_else(|| FmuError::FmuState(format!("truncated {what}")))?;
+    Ok(rest.split_at(len))
+}
 
 impl Model {
-    /// Versioned, pointer-free bytes:
-    /// `MAGIC | version u32 | fields length u64 | fields (JSON) | 0 or 1 | Simulation::save_state`.
-    pub fn serialize(&self) -> Result<Vec<u8>, FmuError> {
+    /// Versioned, pointer-free bytes: `MAGIC | version u32 | fields length u64 |
+    /// fields (JSON) | mission length u64 | mission (JSON of the pilot's
+    /// state, empty without a mission) | 0 or 1 | Simulation::save_state`.
+    pub fn serialize(&self, pilot: Option<&PilotState>) -> Result<Vec<u8>, FmuError> {
         let fields = serde_json::to_vec(self).map_err(|e| FmuError::FmuState(e.to_string()))?;
-        let mut bytes = Vec::with_capacity(fields.len() + 64);
+        let mission = match pilot {
+            Some(p) => serde_json::to_vec(p).map_err(|e| FmuError::FmuState(e.to_string()))?,
+            None => Vec::new(),
+        };
+        let mut bytes = Vec::with_capacity(fields.len() + mission.len() + 64);
         bytes.extend_from_slice(MAGIC);
         bytes.extend_from_slice(&FMU_STATE_VERSION.to_le_bytes());
-        bytes.extend_from_slice(&(fields.len() as u64).to_le_bytes());
-        bytes.extend_from_slice(&fields);
+        for part in [&fields, &mission] {
+            bytes.extend_from_slice(&(part.len() as u64).to_le_bytes());
+            bytes.extend_from_slice(part);
+        }
         match &self.sim {
             Some(sim) => {
                 bytes.push(1);
@@ -80,7 +100,7 @@ impl Model {
     }
 
     /// Reads bytes written by [`serialize`](Self::serialize).
-    pub fn deserialize(bytes: &[u8]) -> Result<Model, FmuError> {
+    pub fn deserialize(bytes: &[u8]) -> Result<(Model, Option<PilotState>), FmuError> {
         let rest = bytes.strip_prefix(MAGIC).ok_or_else(|| {
             FmuError::FmuState("not a BioFish FMU state (bad magic bytes)".into())
         })?;
@@ -93,16 +113,18 @@ impl Model {
                 "format version {version}, this FMU reads {FMU_STATE_VERSION}"
             )));
         }
-        let (len, rest) = rest
-            .split_first_chunk::<8>()
-            .ok_or_else(|| FmuError::FmuState("truncated header".into()))?;
-        let len = usize::try_from(u64::from_le_bytes(*len))
-            .ok()
-            .filter(|&n| n < rest.len())
-            .ok_or_else(|| FmuError::FmuState("truncated fields".into()))?;
-        let (fields, rest) = rest.split_at(len);
+        let (fields, rest) = block(rest, "fields")?;
+        let (mission, rest) = block(rest, "mission state")?;
         let mut model: Model =
             serde_json::from_slice(fields).map_err(|e| FmuError::FmuState(e.to_string()))?;
+        let pilot = if mission.is_empty() {
+            None
+        } else {
+            Some(
+                serde_json::from_slice(mission)
+                    .map_err(|e| FmuError::FmuState(format!("mission state: {e}")))?,
+            )
+        };
         model.sim = match rest.split_first() {
             Some((0, [])) => None,
             Some((1, sim)) => {
@@ -110,7 +132,7 @@ impl Model {
             }
             _ => return Err(FmuError::FmuState("bad simulation marker".into())),
         };
-        Ok(model)
+        Ok((model, pilot))
     }
 }
 
@@ -140,7 +162,8 @@ mod tests {
     #[test]
     fn serialized_state_round_trips_and_continues_identically() {
         let mut a = stepped();
-        let mut b = Model::deserialize(&a.serialize().unwrap()).unwrap();
+        let (mut b, pilot) = Model::deserialize(&a.serialize(None).unwrap()).unwrap();
+        assert!(pilot.is_none());
         assert_eq!(b.state, State::StepComplete);
         assert_eq!(b.inputs, a.inputs);
         let (sa, sb) = (a.sim.as_mut().unwrap(), b.sim.as_mut().unwrap());
@@ -151,7 +174,7 @@ mod tests {
 
     #[test]
     fn corrupt_states_are_errors() {
-        let bytes = stepped().serialize().unwrap();
+        let bytes = stepped().serialize(None).unwrap();
         assert!(Model::deserialize(&bytes[..3])
             .unwrap_err()
             .to_string()

@@ -137,3 +137,66 @@ fn serialized_state_continues_identically_in_a_second_instance() {
         assert_eq!(bits(&xa), bits(&xb), "step {k}");
     }
 }
+
+/// An instance flying the shipped square mission (`mission_script`).
+fn start_mission(import: &Fmi2Import, name: &str) -> InstanceCS {
+    let mut inst = import.instantiate_cs(name, false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.set_real(&[vr(import, "dt")], &[0.01]).unwrap();
+    let script = std::ffi::CString::new("lua/missions/square_los.lua").unwrap();
+    inst.set_string(&[vr(import, "mission_script")], &[script])
+        .unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst
+}
+
+/// Steps a mission instance (its joint inputs are ignored) and returns the
+/// outputs' bit patterns and the waypoint index.
+fn mission_step(inst: &mut InstanceCS, import: &Fmi2Import, r: &Refs, t: f64, h: f64) -> Vec<u64> {
+    inst.do_step(t, h, true).unwrap();
+    let mut out = vec![0.0; r.outputs.len() + 1];
+    let mut refs = r.outputs.clone();
+    refs.push(vr(import, "cross_track_error"));
+    inst.get_real(&refs, &mut out).unwrap();
+    let mut wp = [0];
+    inst.get_integer(&[vr(import, "waypoint_index")], &mut wp)
+        .unwrap();
+    let mut bits: Vec<u64> = out.iter().map(|x| x.to_bits()).collect();
+    bits.push(wp[0] as u64);
+    bits
+}
+
+#[test]
+fn a_mission_rolls_back_and_continues_in_a_second_instance_bit_identically() {
+    let path = packaged_fmu();
+    let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
+    let r = refs(&import);
+    let mut a = start_mission(&import, "mission-a");
+    let h = 0.1;
+    for k in 0..12 {
+        mission_step(&mut a, &import, &r, k as f64 * h, h);
+    }
+    // Get and roll back in place: guidance calls between get and set are undone.
+    let state = a.get_fmu_state().unwrap();
+    let first: Vec<Vec<u64>> = (12..24)
+        .map(|k| mission_step(&mut a, &import, &r, k as f64 * h, h))
+        .collect();
+    a.set_fmu_state(&state).ok().unwrap();
+    let again: Vec<Vec<u64>> = (12..24)
+        .map(|k| mission_step(&mut a, &import, &r, k as f64 * h, h))
+        .collect();
+    assert_eq!(first, again);
+    // The guidance steered: the tail root moved over the rolled-back stretch.
+    let root = r.outputs.len() - 1;
+    assert!(first.iter().any(|o| o[root] != first[0][root]));
+    // Serialized into an instance that has no mission parameter of its own.
+    let bytes = a.serialize_fmu_state(&state).unwrap();
+    let mut b = import.instantiate_cs("mission-b", false, false).unwrap();
+    let copy = b.deserialize_fmu_state(&bytes).unwrap();
+    b.set_fmu_state(&copy).ok().unwrap();
+    let from_b: Vec<Vec<u64>> = (12..24)
+        .map(|k| mission_step(&mut b, &import, &r, k as f64 * h, h))
+        .collect();
+    assert_eq!(first, from_b);
+}

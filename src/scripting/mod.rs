@@ -40,7 +40,7 @@ pub use error::ScriptError;
 pub use limits::{Limits, HOOK_INTERVAL};
 pub use mission::{Mission, MAX_DURATION};
 pub use modules::ModuleRoot;
-pub use pilot::{MissionSource, Pilot};
+pub use pilot::{MissionSource, Pilot, PilotState};
 pub use sandbox::RANDOM_SEED;
 pub use state::{state_stub, CONTEXT, STUB_BEGIN, STUB_END};
 

@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use mlua::{AnyUserData, Function, Lua, Table, Value};
+use serde::{Deserialize, Serialize};
 
 use super::api::{self, LogBuffer, LogEntry, LuaPath};
 use super::command::{self, fallback_command};
@@ -64,6 +65,98 @@ const HANDLER_HEADROOM: usize = 1 << 20;
 /// Slack on "a sample is due" for time accumulated step by step, s.
 const SAMPLE_TOLERANCE: f64 = 1e-9;
 
+/// What a pilot was shown that changed its Lua state or its path: replayed,
+/// in order, into a freshly loaded pilot to rebuild it ([`Pilot::restore`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+enum Event {
+    /// The path advanced its active waypoint at this position, m.
+    Switch([f64; 2]),
+    /// A guidance call on these outputs and this progress.
+    Call {
+        outputs: Box<Outputs>,
+        progress: SavedProgress,
+    },
+}
+
+/// [`Progress`] with serde.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct SavedProgress {
+    cross_track_error: f64,
+    along_track: f64,
+    waypoint_index: usize,
+    finished: bool,
+    script_ok: bool,
+}
+
+impl From<Progress> for SavedProgress {
+    fn from(p: Progress) -> Self {
+        Self {
+            cross_track_error: p.cross_track_error,
+            along_track: p.along_track,
+            waypoint_index: p.waypoint_index,
+            finished: p.finished,
+            script_ok: p.script_ok,
+        }
+    }
+}
+
+impl From<SavedProgress> for Progress {
+    fn from(p: SavedProgress) -> Self {
+        Self {
+            cross_track_error: p.cross_track_error,
+            along_track: p.along_track,
+            waypoint_index: p.waypoint_index,
+            finished: p.finished,
+            script_ok: p.script_ok,
+        }
+    }
+}
+
+/// A pilot's state without its Lua state: the events that built it and the
+/// host-side fields. [`Pilot::restore`] rebuilds the Lua state by replaying
+/// the events into a fresh load of the same mission; guidance being
+/// deterministic given what it was shown, the restored pilot continues bit
+/// for bit as the saved one would. One event per guidance call (and per
+/// waypoint switch), so the state grows with the calls made; taking one is
+/// O(1) (the events are shared until the next call).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PilotState {
+    #[serde(with = "shared_events")]
+    events: Arc<Vec<Event>>,
+    next_sample: u64,
+    fault: Option<String>,
+    fallback_pending: bool,
+    cross_track: f64,
+    along_track: f64,
+    waypoint_index: usize,
+    finished: bool,
+}
+
+/// serde for the shared event list (serde's `rc` feature is off).
+mod shared_events {
+    use super::Event;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+    use std::sync::Arc;
+
+    pub fn serialize<S: Serializer>(events: &Arc<Vec<Event>>, s: S) -> Result<S::Ok, S::Error> {
+        events.as_slice().serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Arc<Vec<Event>>, D::Error> {
+        Vec::<Event>::deserialize(d).map(Arc::new)
+    }
+}
+
+impl PilotState {
+    /// Guidance calls recorded.
+    pub fn calls(&self) -> usize {
+        self.events
+            .iter()
+            .filter(|e| matches!(e, Event::Call { .. }))
+            .count()
+    }
+}
+
 struct Guidance {
     object: Table,
     update: Function,
@@ -88,6 +181,8 @@ pub struct Pilot {
     along_track: f64,
     waypoint_index: usize,
     finished: bool,
+    /// Everything replayed by [`Pilot::restore`], in order.
+    events: Arc<Vec<Event>>,
 }
 
 impl Pilot {
@@ -196,6 +291,7 @@ impl Pilot {
             along_track: 0.0,
             waypoint_index: mission.path.waypoint_index(),
             finished: false,
+            events: Arc::new(Vec::new()),
         };
         Ok((mission, pilot))
     }
@@ -222,12 +318,35 @@ impl Pilot {
             return None;
         }
         self.next_sample = current + 1;
+        let progress = self.progress();
+        Arc::make_mut(&mut self.events).push(Event::Call {
+            outputs: Box::new(outputs.clone()),
+            progress: progress.into(),
+        });
+        let result = self.call_guidance(guidance, outputs, progress);
+        match result {
+            Ok(cmd) => cmd,
+            Err(message) => {
+                self.disable(message);
+                self.fallback_pending = false;
+                Some(fallback_command())
+            }
+        }
+    }
+
+    /// Runs guidance's `update` on `outputs` and turns its result into a command.
+    fn call_guidance(
+        &self,
+        guidance: &Guidance,
+        outputs: &Outputs,
+        progress: Progress,
+    ) -> Result<Option<SpineCommand>, String> {
+        let t = outputs.t;
         if let Some(mut log) = self.lua.app_data_mut::<LogBuffer>() {
             log.t = t;
         }
-        let progress = self.progress();
         let sample = Sample::new(outputs, Some(&progress));
-        let result = state_table(&self.lua, &sample, self.sample_time, &self.path)
+        state_table(&self.lua, &sample, self.sample_time, &self.path)
             .map_err(|e| format!("{}: {}", guidance.defined_at, describe(&e)))
             .and_then(|state| {
                 self.budget.start(
@@ -250,15 +369,76 @@ impl Pilot {
                 command::from_lua(&self.lua, value, self.sample_time).map_err(|m| {
                     format!("{}: guidance update at t = {t} s: {m}", guidance.defined_at)
                 })
-            });
-        match result {
-            Ok(cmd) => cmd,
-            Err(message) => {
-                self.disable(message);
-                self.fallback_pending = false;
-                Some(fallback_command())
+            })
+    }
+
+    /// The pilot's state for a later [`restore`](Self::restore).
+    pub fn save(&self) -> PilotState {
+        PilotState {
+            events: Arc::clone(&self.events),
+            next_sample: self.next_sample,
+            fault: self.fault.clone(),
+            fallback_pending: self.fallback_pending,
+            cross_track: self.cross_track,
+            along_track: self.along_track,
+            waypoint_index: self.waypoint_index,
+            finished: self.finished,
+        }
+    }
+
+    /// Puts a freshly loaded pilot of the same mission into the `saved` state:
+    /// the waypoint switches and guidance calls are replayed in order (their
+    /// commands and messages dropped; they were delivered when first made),
+    /// then the host-side fields are set. An error if this pilot has already
+    /// run, or if the replay does not end where the saved pilot was (the
+    /// mission files changed, or the script is not deterministic).
+    pub fn restore(&mut self, saved: &PilotState) -> Result<(), ScriptError> {
+        if !self.events.is_empty() || self.fault.is_some() {
+            return Err(ScriptError::Lua(
+                "a pilot can be restored only right after it was loaded".into(),
+            ));
+        }
+        for event in saved.events.iter() {
+            match event {
+                Event::Switch(p) => {
+                    if let Ok(mut path) = self.path.borrow_mut::<LuaPath>() {
+                        path.tracker.update(*p);
+                    }
+                }
+                Event::Call { outputs, progress } => {
+                    if let Some(guidance) = self.guidance.as_ref() {
+                        if self
+                            .call_guidance(guidance, outputs, (*progress).into())
+                            .is_err()
+                        {
+                            self.guidance = None;
+                        }
+                    }
+                }
             }
         }
+        let faulted_now = self.guidance.is_none();
+        if faulted_now != saved.fault.is_some() {
+            return Err(ScriptError::Lua(format!(
+                "restoring the mission state: the replayed script {} where the saved one {}",
+                if faulted_now { "failed" } else { "ran" },
+                if faulted_now { "ran" } else { "failed" },
+            )));
+        }
+        if saved.fault.is_some() {
+            self.guidance = None;
+            let _ = self.lua.gc_collect();
+        }
+        self.take_log();
+        self.events = Arc::clone(&saved.events);
+        self.next_sample = saved.next_sample;
+        self.fault = saved.fault.clone();
+        self.fallback_pending = saved.fallback_pending;
+        self.cross_track = saved.cross_track;
+        self.along_track = saved.along_track;
+        self.waypoint_index = saved.waypoint_index;
+        self.finished = saved.finished;
+        Ok(())
     }
 
     /// Disables the script with `message` (for a command the host rejected);
@@ -351,7 +531,9 @@ impl Pilot {
             return;
         };
         let p = [outputs.x, outputs.y];
-        path.tracker.update(p);
+        if path.tracker.update(p) {
+            Arc::make_mut(&mut self.events).push(Event::Switch(p));
+        }
         let proj = path.tracker.project(p);
         self.cross_track = proj.cross_track;
         self.along_track = proj.along_track;

@@ -2,7 +2,9 @@
 under fmpy; a script that fails is disabled with file:line, the step returns
 fmi2Warning and the vehicle keeps going."""
 
+import ctypes
 import math
+import struct
 
 import numpy as np
 import pytest
@@ -86,10 +88,73 @@ def test_a_syntax_error_fails_initialization_with_file_and_line(slaves, vr, tmp_
     assert "broken.lua:" in s.log.text(), s.log.text()
 
 
-def test_fmu_states_are_refused_while_a_script_drives(slaves, vr):
+def mission_outputs(slave, vr):
+    """The mission and vehicle outputs, reals as bit patterns."""
+    reals = ["x", "y", "theta", "speed", "tail_root_angle", "cross_track_error", "along_track_distance"]
+    reals = [n for n in reals if n in vr]
+    return (tuple(struct.pack("<d", v) for v in slave.getReal([vr[n] for n in reals]))
+            + tuple(slave.getInteger([vr["waypoint_index"]])))
+
+
+def fly(slave, vr, t0, t1, h=0.1):
+    """Steps from t0 to t1; returns the statuses and the outputs after each step."""
+    record, statuses = [], []
+    for k in range(round((t1 - t0) / h)):
+        statuses.append(raw(slave, "fmi2DoStep", slave.component, t0 + k * h, h, 1))
+        record.append(mission_outputs(slave, vr))
+    return statuses, record
+
+
+def test_a_mission_rolls_back_bit_identically(slaves, vr):
     s = slaves.new(logging_on=True)
     assert start_with_script(s, vr, "lua/missions/square_los.lua") == OK
-    import ctypes
-    state = ctypes.c_void_p()
-    assert raw(s, "fmi2GetFMUstate", s.component, ctypes.byref(state)) == ERROR
-    assert "mission_script" in s.log.text()
+    fly(s, vr, 0.0, 1.0)
+    state = s.getFMUstate()
+    _, first = fly(s, vr, 1.0, 3.0)
+    assert len(set(r[4] for r in first)) > 1, "guidance should move the tail root"
+    s.setFMUstate(state)
+    _, again = fly(s, vr, 1.0, 3.0)
+    assert again == first
+    # Updating the state in place, then rolling back to it.
+    assert raw(s, "fmi2GetFMUstate", s.component, ctypes.byref(state)) == OK
+    _, tail = fly(s, vr, 3.0, 3.5)
+    s.setFMUstate(state)
+    assert fly(s, vr, 3.0, 3.5)[1] == tail
+    s.freeFMUstate(state)
+
+
+def test_a_serialized_mission_continues_in_a_fresh_instance(slaves, vr):
+    s = slaves.new("original")
+    assert start_with_script(s, vr, "lua/missions/square_los.lua") == OK
+    fly(s, vr, 0.0, 1.5)
+    state = s.getFMUstate()
+    data = s.serializeFMUstate(state)
+    s.freeFMUstate(state)
+    _, expected = fly(s, vr, 1.5, 3.0)
+    fresh = slaves.new("fresh")
+    restored = fresh.deSerializeFMUstate(data)
+    fresh.setFMUstate(restored)
+    fresh.freeFMUstate(restored)
+    assert fly(fresh, vr, 1.5, 3.0)[1] == expected
+
+
+def test_rolling_back_over_a_script_fault_replays_it(slaves, vr, tmp_path):
+    path = tmp_path / "failing.lua"
+    path.write_text(FAILING)
+    s = slaves.new(logging_on=True)
+    assert start_with_script(s, vr, str(path)) == OK
+    fly(s, vr, 0.0, 0.3)
+    before = s.getFMUstate()
+    statuses, first = fly(s, vr, 0.3, 1.0)
+    assert statuses.count(WARNING) == 1
+    after = s.getFMUstate()
+    _, later = fly(s, vr, 1.0, 1.5)
+    # Back to before the fault: it happens again, at the same step.
+    s.setFMUstate(before)
+    assert fly(s, vr, 0.3, 1.0) == (statuses, first)
+    # Back to after the fault: the script stays disabled, no new warning.
+    s.setFMUstate(after)
+    statuses, again = fly(s, vr, 1.0, 1.5)
+    assert WARNING not in statuses and again == later
+    s.freeFMUstate(before)
+    s.freeFMUstate(after)

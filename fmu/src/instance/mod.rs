@@ -10,15 +10,17 @@ use std::path::PathBuf;
 
 use biofish::check;
 use biofish::coupling::Simulation;
-use biofish::scripting::Pilot;
+use biofish::scripting::{Pilot, PilotState};
 
 use crate::logger::Logger;
 use crate::model::Model;
 use crate::state::{Function, State};
 use crate::{mission, model_description, uri, FmuError, Status};
 
-/// An FMU state handed out by `fmi2GetFMUstate`: a full copy of the [`Model`].
-pub struct Snapshot(pub Model);
+/// An FMU state handed out by `fmi2GetFMUstate`: a full copy of the [`Model`]
+/// and, with a mission, the pilot's state (its Lua state is rebuilt by replay
+/// on restore, see docs/fmu.md).
+pub struct Snapshot(pub Model, pub Option<PilotState>);
 
 /// A Co-Simulation slave.
 pub struct Instance {
@@ -26,8 +28,9 @@ pub struct Instance {
     logger: Logger,
     resources: Option<PathBuf>,
     model: Model,
-    /// The Lua mission driving the spine, when `mission_script` is set. Its Lua
-    /// state cannot be saved, so FMU states are refused while it runs.
+    /// The Lua mission driving the spine, when `mission_script` is set. FMU
+    /// states keep its [`PilotState`]; restoring one reloads the mission and
+    /// replays it.
     pilot: Option<Pilot>,
     /// Storage behind the pointers returned by the last `fmi2GetString`.
     strings: Vec<CString>,
@@ -254,35 +257,56 @@ impl Instance {
         self.model.terminate_requested
     }
 
-    /// `fmi2GetFMUstate`: refused while a mission script runs (its Lua state
-    /// cannot be saved).
+    /// `fmi2GetFMUstate`: the model and the mission's state.
     pub fn snapshot(&mut self) -> Result<Snapshot, Status> {
-        if self.pilot.is_some() {
-            return Err(self.fail_with("fmi2GetFMUstate", FmuError::StatesUnavailable));
-        }
-        Ok(Snapshot(self.model.clone()))
+        Ok(Snapshot(
+            self.model.clone(),
+            self.pilot.as_ref().map(Pilot::save),
+        ))
     }
 
+    /// `fmi2SetFMUstate`. With a mission, the mission file is loaded afresh
+    /// and the saved guidance calls are replayed into it.
     pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
-        if self.pilot.is_some() {
-            return self.fail_with("fmi2SetFMUstate", FmuError::StatesUnavailable);
-        }
+        const F: &str = "fmi2SetFMUstate";
+        let pilot = match &snapshot.1 {
+            None => None,
+            Some(saved) => {
+                let params = &snapshot.0.params;
+                let rebuilt = mission::load(
+                    &params.mission_script,
+                    self.resources.as_deref(),
+                    params.config.dt,
+                )
+                .and_then(|mut pilot| {
+                    pilot.restore(saved).map_err(|e| FmuError::Mission {
+                        script: params.mission_script.clone(),
+                        message: e.to_string(),
+                    })?;
+                    Ok(pilot)
+                });
+                match rebuilt {
+                    Ok(pilot) => Some(pilot),
+                    Err(e) => return self.fail_with(F, e),
+                }
+            }
+        };
         self.model = snapshot.0.clone();
-        self.logger
-            .event(&format!("fmi2SetFMUstate: t = {}", self.model.time));
+        self.pilot = pilot;
+        self.logger.event(&format!("{F}: t = {}", self.model.time));
         Status::Ok
     }
 
     pub fn serialize(&mut self, snapshot: &Snapshot) -> Result<Vec<u8>, Status> {
         snapshot
             .0
-            .serialize()
+            .serialize(snapshot.1.as_ref())
             .map_err(|e| self.fail_with("fmi2SerializeFMUstate", e))
     }
 
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<Snapshot, Status> {
         Model::deserialize(bytes)
-            .map(Snapshot)
+            .map(|(model, pilot)| Snapshot(model, pilot))
             .map_err(|e| self.fail_with("fmi2DeSerializeFMUstate", e))
     }
 }
