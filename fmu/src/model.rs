@@ -60,6 +60,14 @@ pub const MAGIC: &[u8; 4] = b"BFMU";
 /// Version of the serialized FMU-state layout; bump it when [`Model`] changes.
 pub const FMU_STATE_VERSION: u32 = 2;
 
+/// FNV-1a, 64 bits: the checksum that ends a serialized state, so that a
+/// corrupted byte anywhere is refused rather than read as another value.
+fn checksum(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
 /// Reads a `u64` length and that many bytes.
 fn block<'a>(rest: &'a [u8], what: &str) -> Result<(&'a [u8], &'a [u8]), FmuError> {
     let (len, rest) = rest
@@ -75,7 +83,8 @@ fn block<'a>(rest: &'a [u8], what: &str) -> Result<(&'a [u8], &'a [u8]), FmuErro
 impl Model {
     /// Versioned, pointer-free bytes: `MAGIC | version u32 | fields length u64 |
     /// fields (JSON) | mission length u64 | mission (JSON of the pilot's
-    /// state, empty without a mission) | 0 or 1 | Simulation::save_state`.
+    /// state, empty without a mission) | 0 or 1 | Simulation::save_state |
+    /// FNV-1a-64 checksum of everything before it`.
     pub fn serialize(&self, pilot: Option<&PilotState>) -> Result<Vec<u8>, FmuError> {
         let fields = serde_json::to_vec(self).map_err(|e| FmuError::FmuState(e.to_string()))?;
         let mission = match pilot {
@@ -96,6 +105,8 @@ impl Model {
             }
             None => bytes.push(0),
         }
+        let sum = checksum(&bytes);
+        bytes.extend_from_slice(&sum.to_le_bytes());
         Ok(bytes)
     }
 
@@ -112,6 +123,14 @@ impl Model {
             return Err(FmuError::FmuState(format!(
                 "format version {version}, this FMU reads {FMU_STATE_VERSION}"
             )));
+        }
+        let (rest, sum) = rest
+            .split_last_chunk::<8>()
+            .ok_or_else(|| FmuError::FmuState("truncated state".into()))?;
+        if checksum(&bytes[..bytes.len() - 8]) != u64::from_le_bytes(*sum) {
+            return Err(FmuError::FmuState(
+                "checksum mismatch: the state is truncated or corrupted".into(),
+            ));
         }
         let (fields, rest) = block(rest, "fields")?;
         let (mission, rest) = block(rest, "mission state")?;
@@ -188,5 +207,55 @@ mod tests {
             .to_string()
             .contains("version 99"));
         assert!(Model::deserialize(&[]).is_err());
+    }
+
+    /// Deterministic xorshift for the seeded fuzzer.
+    fn next(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
+    #[test]
+    fn every_truncated_or_corrupted_state_is_refused() {
+        let (_, mut pilot) = biofish::scripting::Pilot::load_default().unwrap();
+        let mut model = stepped();
+        pilot.update(model.sim.as_ref().unwrap().outputs());
+        let bytes = model.serialize(Some(&pilot.save())).unwrap();
+        let (back, saved) = Model::deserialize(&bytes).unwrap();
+        assert_eq!(saved.unwrap().calls(), 1);
+        assert_eq!(back.inputs, model.inputs);
+        model.sim = None;
+        let short = model.serialize(None).unwrap();
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut refused = 0;
+        for case in 0..3000 {
+            let source = if case % 2 == 0 { &bytes } else { &short };
+            let mut b = source.clone();
+            match next(&mut seed) % 4 {
+                // Truncated anywhere.
+                0 => b.truncate((next(&mut seed) % b.len() as u64) as usize),
+                // One byte changed.
+                1 => {
+                    let i = (next(&mut seed) % b.len() as u64) as usize;
+                    b[i] ^= 1 + (next(&mut seed) % 255) as u8;
+                }
+                // A burst of random bytes.
+                2 => {
+                    let i = (next(&mut seed) % b.len() as u64) as usize;
+                    for k in i..(i + 16).min(b.len()) {
+                        b[k] = next(&mut seed) as u8;
+                    }
+                }
+                // Bytes appended.
+                _ => b.extend((0..1 + next(&mut seed) % 32).map(|_| next(&mut seed) as u8)),
+            }
+            if b != *source {
+                assert!(Model::deserialize(&b).is_err(), "case {case} accepted");
+                refused += 1;
+            }
+        }
+        assert!(refused > 2900, "{refused}");
     }
 }

@@ -74,42 +74,20 @@ enum Event {
     /// A guidance call on these outputs and this progress.
     Call {
         outputs: Box<Outputs>,
-        progress: SavedProgress,
+        #[serde(with = "ProgressDef")]
+        progress: Progress,
     },
 }
 
-/// [`Progress`] with serde.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-struct SavedProgress {
+/// serde for [`Progress`] (which the output schema owns).
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "Progress")]
+struct ProgressDef {
     cross_track_error: f64,
     along_track: f64,
     waypoint_index: usize,
     finished: bool,
     script_ok: bool,
-}
-
-impl From<Progress> for SavedProgress {
-    fn from(p: Progress) -> Self {
-        Self {
-            cross_track_error: p.cross_track_error,
-            along_track: p.along_track,
-            waypoint_index: p.waypoint_index,
-            finished: p.finished,
-            script_ok: p.script_ok,
-        }
-    }
-}
-
-impl From<SavedProgress> for Progress {
-    fn from(p: SavedProgress) -> Self {
-        Self {
-            cross_track_error: p.cross_track_error,
-            along_track: p.along_track,
-            waypoint_index: p.waypoint_index,
-            finished: p.finished,
-            script_ok: p.script_ok,
-        }
-    }
 }
 
 /// A pilot's state without its Lua state: the events that built it and the
@@ -321,7 +299,7 @@ impl Pilot {
         let progress = self.progress();
         Arc::make_mut(&mut self.events).push(Event::Call {
             outputs: Box::new(outputs.clone()),
-            progress: progress.into(),
+            progress,
         });
         let result = self.call_guidance(guidance, outputs, progress);
         match result {
