@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{504f3d7d-18cd-c186-5b5c-2984bf148999}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{0809b8b9-ebd6-3b07-da10-8a5da1b719ea}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -257,6 +257,15 @@
     </ScalarVariable>
     <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure; only the default (linearly implicit midpoint) is stable with the stiff default tail" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Integrator" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_model_code" valueReference="59" description="drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="coupling_code" valueReference="60" description="coupling as an Integer (for libcosim): 1 = added_mass_implicit, 2 = explicit" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="integrator_code" valueReference="61" description="integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

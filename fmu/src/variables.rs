@@ -287,6 +287,11 @@ static PARAMETERS: &[Variable] = &[
     var("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", RealParameter(|p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v)),
     var("mission_script", "", "Lua mission script under resources/ (\"\" for none)", StringParameter(|p| &p.mission_script, |p, v| p.mission_script = v.to_owned())),
     var("integrator", "", "Time integrator of the structure; only the default (linearly implicit midpoint) is stable with the stiff default tail", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
+    // The three enumerations again as Integers, for importers that ignore
+    // Enumeration variables (libcosim): the same parameter, the same values.
+    var("drag_model_code", "", "drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57", IntegerParameter(|p| p.drag_model, |p, v| p.drag_model = v)),
+    var("coupling_code", "", "coupling as an Integer (for libcosim): 1 = added_mass_implicit, 2 = explicit", IntegerParameter(|p| p.coupling, |p, v| p.coupling = v)),
+    var("integrator_code", "", "integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint", IntegerParameter(|p| p.integrator, |p, v| p.integrator = v)),
 ];
 
 /// The variable of a value reference.
@@ -375,11 +380,41 @@ mod tests {
             ("energy", 37),
             ("mass", 38),
             ("integrator", 58),
+            ("drag_model_code", 59),
+            ("coupling_code", 60),
+            ("integrator_code", 61),
         ] {
             assert_eq!(vr_of(name), Some(vr), "{name}");
         }
         assert_eq!(by_vr(33).map(Variable::ty), Some(Type::Integer));
         assert_eq!(by_vr(36).map(Variable::ty), Some(Type::Real));
+    }
+
+    #[test]
+    fn each_enumeration_has_an_integer_twin_listing_its_items() {
+        for (enumeration, code) in [
+            ("drag_model", "drag_model_code"),
+            ("coupling", "coupling_code"),
+            ("integrator", "integrator_code"),
+        ] {
+            let e = by_vr(vr_of(enumeration).unwrap()).unwrap();
+            let c = by_vr(vr_of(code).unwrap()).unwrap();
+            let Access::EnumParameter(t, get_e, _) = e.access else {
+                panic!("{enumeration} is not an enumeration")
+            };
+            let Access::IntegerParameter(get_c, set_c) = c.access else {
+                panic!("{code} is not an Integer")
+            };
+            for (i, (item, _)) in t.items.iter().enumerate() {
+                assert!(
+                    c.description.contains(&format!("{} = {item}", i + 1)),
+                    "{code}"
+                );
+                let mut p = Parameters::default();
+                set_c(&mut p, i as i32 + 1);
+                assert_eq!((get_e(&p), get_c(&p)), (i as i32 + 1, i as i32 + 1));
+            }
+        }
     }
 
     #[test]
