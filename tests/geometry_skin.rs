@@ -2,6 +2,7 @@
 
 use biofish::geometry::{
     build_skin, BodyGeometry, GeometryError, LinkChain, NacaSection, SkinParams, MIN_SKIN_PANELS,
+    N_BASE,
 };
 use nalgebra::Vector2;
 use std::f64::consts::PI;
@@ -309,21 +310,32 @@ fn base_coordinates_move_the_skin_rigidly() {
     assert_eq!(g.link_of_panel, g2.link_of_panel);
 }
 
+/// The nodes with `Q[j]` moved by `dq`.
+fn nodes_with(
+    chain: &LinkChain,
+    q: &[f64],
+    p: &SkinParams,
+    j: usize,
+    dq: f64,
+) -> Vec<Vector2<f64>> {
+    let mut qq = q.to_vec();
+    qq[j] += dq;
+    build_skin(chain, &qq, p).unwrap().nodes
+}
+
 #[test]
 fn jacobian_matches_finite_differences_of_the_nodes() {
     let chain = chain();
     let p = params(40);
     let q = travelling_wave(&chain, 0.6);
     let g = build_skin(&chain, &q, &p).unwrap();
-    // An independent step (1e-4, 10× the internal one) and a 4th-order stencil:
-    // truncation ≈ h⁴|p⁽⁵⁾|/30 ≈ 1e-17, round-off ≈ ε/h ≈ 2e-12; the internal
-    // central difference is accurate to ≈ 1e-10, hence the 1e-8 bound.
+    // A 4th-order stencil at h = 1e-4: truncation ≈ h⁴|p⁽⁵⁾|/30 ≈ 1e-17,
+    // round-off ≈ (18/12) ε |p| / h ≈ 3e-12 per component (measured 7e-12).
+    // The Jacobian is analytic, so the stencil's round-off is the whole
+    // difference; the 3e-11 bound fails for the central difference at
+    // h = 1e-5 that the joint columns once were (4.2e-11).
     let h = 1e-4;
-    let nodes_at = |j: usize, dq: f64| {
-        let mut qq = q.clone();
-        qq[j] += dq;
-        build_skin(&chain, &qq, &p).unwrap().nodes
-    };
+    let nodes_at = |j: usize, dq: f64| nodes_with(&chain, &q, &p, j, dq);
     let mut worst: f64 = 0.0;
     for j in 0..chain.n_coords() {
         let (p2, p1, m1, m2) = (
@@ -338,7 +350,7 @@ fn jacobian_matches_finite_differences_of_the_nodes() {
         }
     }
     println!("largest Jacobian error: {worst:.3e}");
-    assert!(worst < 1e-8, "{worst}");
+    assert!(worst < 3e-11, "{worst}");
     // The control-point Jacobian is the mean of its nodes'.
     let qdot: Vec<f64> = (0..chain.n_coords())
         .map(|j| 0.1 * j as f64 - 0.5)
@@ -348,6 +360,43 @@ fn jacobian_matches_finite_differences_of_the_nodes() {
         .map(|j| (g.node_jacobian[7][j] + g.node_jacobian[8][j]) * (0.5 * qdot[j]))
         .sum();
     assert!((v - va).norm() < 1e-14);
+}
+
+/// The joint columns are the exact derivative of the shape: the error of a
+/// central difference against them falls as h² (truncation h²|p‴|/6, four
+/// times smaller per halving) down to its round-off. A Jacobian off by δ
+/// would leave a floor of δ instead; an approximation of order h² at a fixed
+/// step (the old central difference) a floor of its own truncation.
+#[test]
+fn joint_columns_are_the_exact_derivative_of_the_shape() {
+    let chain = chain();
+    let p = params(40);
+    let q = travelling_wave(&chain, 0.23);
+    let g = build_skin(&chain, &q, &p).unwrap();
+    let error = |h: f64| -> f64 {
+        let mut worst: f64 = 0.0;
+        for j in N_BASE + 1..chain.n_coords() {
+            let (plus, minus) = (
+                nodes_with(&chain, &q, &p, j, h),
+                nodes_with(&chain, &q, &p, j, -h),
+            );
+            for k in 0..=g.n_panels() {
+                let fd = (plus[k] - minus[k]) / (2.0 * h);
+                worst = worst.max((g.node_jacobian[k][j] - fd).norm());
+            }
+        }
+        worst
+    };
+    let errors: Vec<f64> = [8e-3, 4e-3, 2e-3, 1e-3].into_iter().map(error).collect();
+    println!("central difference against the joint columns, h = 8, 4, 2, 1 mrad: {errors:?}");
+    // Pure h² truncation gives 4; the h⁴ term shifts it by a few per cent at
+    // these steps, round-off (≈ ε/h ≈ 2e-13) by far less.
+    for w in errors.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!((3.9..4.1).contains(&ratio), "{errors:?}");
+    }
+    // And at h = 1e-5 the two agree to the difference's own error budget.
+    assert!(error(1e-5) < 1e-10);
 }
 
 /// Node k is the same surface point from step to step: its displacement over a

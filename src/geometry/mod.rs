@@ -17,4 +17,4 @@ pub use naca::NacaSection;
 pub use panels::BodyGeometry;
 pub use rigid::{RigidShape, MIN_RIGID_PANELS};
 pub use section_file::{CoordinateSection, MAX_TE_GAP, MIN_SECTION_POINTS};
-pub use skin::{build_skin, SkinBuilder, SkinParams, JOINT_FD_STEP, MAX_PANELS, MIN_SKIN_PANELS};
+pub use skin::{build_skin, SkinBuilder, SkinParams, MAX_PANELS, MIN_SKIN_PANELS};

@@ -31,11 +31,14 @@
 //!    the same material-like point of the skin at every step, and every stage is
 //!    a smooth function of `Q`: no search, no branch switch.
 //!
-//! The Jacobian `∂node_k/∂Q_j` is analytic for the base coordinates (unit
+//! The Jacobian `∂node_k/∂Q_j` is analytic: for the base coordinates (unit
 //! vectors for `x0, y0`; `ẑ × (p − nose)` for `θ`: the construction is
-//! rigid-motion equivariant) and for joint 1 (which enters only through
-//! `θ + q1`, so its column is θ's), and a central finite difference, step
-//! [`JOINT_FD_STEP`], for joints 2…n (accurate to ≈ 1e-10 m/rad).
+//! rigid-motion equivariant), for joint 1 (which enters only through
+//! `θ + q1`, so its column is θ's) and, by forward-mode differentiation of
+//! steps 1–4 (the spline fits and evaluations included, with the side
+//! splines' moving knots), for joints 2…n. One build costs one shape
+//! evaluation and one tangent sweep over the stations for all joints at once,
+//! instead of two shape evaluations per joint for a central difference.
 //!
 //! Validity: the skin must not fold (at every station `y_t |κ| < 1`, κ the camber
 //! curvature; beyond it the thickness normals cross on the inside of the bend)
@@ -51,7 +54,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::intersect::first_crossing;
-use super::spline::{End, Spline};
+use super::spline::{End, EndTangent, Spline, Tangent};
 use super::{BodyGeometry, GeometryError, LinkChain, NacaSection, N_BASE};
 use crate::check::{self, InvalidParameter};
 
@@ -68,10 +71,6 @@ pub const MAX_PANELS: usize = 2000;
 /// Fewest skin stations per side (LE and TE included); the count is
 /// `max(MIN_STATIONS, N) + 1` so stations stay denser than panel nodes.
 const MIN_STATIONS: usize = 96;
-/// Central-difference step for the joint columns of the Jacobian, rad. Near the
-/// optimum `(3ε)^(1/3) ≈ 1e-5` for an O(1) lever: truncation `h² |p‴| / 6` and
-/// round-off `ε |p| / h` are both ≈ 2e-11 m per metre of chord.
-pub const JOINT_FD_STEP: f64 = 1e-5;
 
 /// Section and panel count of the skin.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -155,8 +154,8 @@ pub struct SkinBuilder {
     nodes: Vec<Vector2<f64>>,
     /// Largest `y_t |κ|` over the stations of the last shape evaluation.
     max_fold: (f64, f64),
-    q_work: Vec<f64>,
-    nodes_plus: Vec<Vector2<f64>>,
+    /// Forward-mode buffers of the joint columns of the Jacobian.
+    tan: SkinTangents,
 }
 
 impl SkinBuilder {
@@ -182,8 +181,7 @@ impl SkinBuilder {
             node_frac: cosine_fractions(params.panels / 2),
             nodes: vec![Vector2::zeros(); params.panels + 1],
             max_fold: (0.0, 0.0),
-            q_work: Vec::with_capacity(chain.n_coords()),
-            nodes_plus: vec![Vector2::zeros(); params.panels + 1],
+            tan: SkinTangents::default(),
         })
     }
 
@@ -338,8 +336,11 @@ impl SkinBuilder {
             .collect()
     }
 
-    /// `∂node_k/∂Q_j`: analytic for the base, central differences for the
-    /// joints. Leaves `self.nodes` holding the shape at `q`.
+    /// `∂node_k/∂Q_j`, analytic. The base columns follow from the
+    /// construction's rigid-motion equivariance and joint 1's from θ's; the
+    /// columns of joints 2…n are the forward-mode derivative of
+    /// [`SkinBuilder::shape`] (see [`Self::joint_tangents`]). Call after
+    /// `shape(q)`.
     fn jacobian(&mut self, q: &[f64]) -> Vec<Vec<Vector2<f64>>> {
         let nc = q.len();
         let nose = Vector2::new(q[0], q[1]);
@@ -352,33 +353,194 @@ impl SkinBuilder {
                 row[1] = Vector2::y();
                 let r = p - nose;
                 row[2] = Vector2::new(-r.y, r.x);
+                // θ and q1 enter the shape only through their sum θ + q1 (the
+                // head link's inertial angle), so the q1 column is θ's, exactly.
+                row[N_BASE] = row[2];
                 row
             })
             .collect();
-        let h = JOINT_FD_STEP;
-        self.q_work.clear();
-        self.q_work.extend_from_slice(q);
-        // θ and q1 enter the shape only through their sum θ + q1 (the head
-        // link's inertial angle), so the q1 column is the θ column, exactly.
-        for row in &mut jac {
-            row[N_BASE] = row[2];
-        }
-        for j in N_BASE + 1..nc {
-            let mut qw = std::mem::take(&mut self.q_work);
-            qw[j] = q[j] + h;
-            self.shape(&qw);
-            std::mem::swap(&mut self.nodes, &mut self.nodes_plus);
-            qw[j] = q[j] - h;
-            self.shape(&qw);
-            for (row, (pp, pm)) in jac.iter_mut().zip(self.nodes_plus.iter().zip(&self.nodes)) {
-                row[j] = (pp - pm) / (2.0 * h);
+        let dirs = nc - N_BASE - 1;
+        if dirs > 0 {
+            self.joint_tangents();
+            for (k, row) in jac.iter_mut().enumerate() {
+                row[N_BASE + 1..].copy_from_slice(&self.tan.nodes[k * dirs..(k + 1) * dirs]);
             }
-            qw[j] = q[j];
-            self.q_work = qw;
         }
-        self.shape(q);
         jac
     }
+
+    /// The node tangents along joints 2…n (direction `j` is joint `j + 2`,
+    /// `Q[N_BASE + 1 + j]`) into `self.tan.nodes`, node-major, by
+    /// differentiating each step of [`SkinBuilder::shape`] at its last `q`:
+    ///
+    /// - joint point `p_k` turns about joint `i` when `q_i` changes:
+    ///   `∂p_k = ẑ × (p_k − p_i)` for `k > i`, 0 otherwise; the head link's
+    ///   direction (the camber's start slope) is fixed and the last link's
+    ///   turns, `∂d_end = ẑ × d_end`;
+    /// - the camber spline's knots are fixed, so its tangent is the spline fit
+    ///   of those data tangents ([`Spline::fit_tangent`]), evaluated at the
+    ///   fixed stations `s = ξ L`;
+    /// - station `c ± y_t n` moves by `∂c ± y_t ∂n`, with
+    ///   `∂t̂ = (∂c′ − t̂ (t̂·∂c′)) / |c′|` and `n = ẑ × t̂`;
+    /// - each side's knots (cumulative chord lengths) move by `û · ∂(p_i − p_{i−1})`,
+    ///   its spline by the fit's derivative, and node `f σ_end` by the
+    ///   evaluation's derivative with the moving knots and abscissa.
+    ///
+    /// Every step is linear in the tangents with coefficients from the shape,
+    /// so the mirror symmetry of the construction carries over exactly.
+    fn joint_tangents(&mut self) {
+        let n_links = self.chain.n_links();
+        let dirs = n_links - 1;
+        let tan = &mut self.tan;
+        let joints = &self.camber.p;
+        // Joint points and the camber's end slopes.
+        tan.joints.clear();
+        tan.joints.resize((n_links + 1) * dirs, Vector2::zeros());
+        for k in 0..=n_links {
+            for j in 0..dirs {
+                let i = j + 1;
+                if k > i {
+                    let r = joints[k] - joints[i];
+                    tan.joints[k * dirs + j] = Vector2::new(-r.y, r.x);
+                }
+            }
+        }
+        let last = joints[n_links] - joints[n_links - 1];
+        let last_dir = last / last.norm();
+        tan.start.clear();
+        tan.start.resize(dirs, Vector2::zeros());
+        tan.end.clear();
+        tan.end.resize(dirs, Vector2::new(-last_dir.y, last_dir.x));
+        let camber_tangent = Tangent {
+            dirs,
+            t: None,
+            p: &tan.joints,
+        };
+        self.camber.fit_tangent(
+            &camber_tangent,
+            EndTangent::Clamped(&tan.start),
+            EndTangent::Clamped(&tan.end),
+            &mut tan.camber_m,
+        );
+
+        // Stations.
+        let m = self.xi.len();
+        let length = self.camber.t_end();
+        for side in &mut tan.stations {
+            side.clear();
+            side.resize(m * dirs, Vector2::zeros());
+        }
+        tan.dc.resize(dirs, Vector2::zeros());
+        tan.dn.resize(dirs, Vector2::zeros());
+        tan.le_normal.clear();
+        for (i, (&xi, &half)) in self.xi.iter().zip(&self.half).enumerate() {
+            let s = if i + 1 == m { length } else { xi * length };
+            let (_, dc, _) = self.camber.eval(s);
+            let speed = dc.norm();
+            let t = dc / speed;
+            let range = i * dirs..(i + 1) * dirs;
+            let [lower, upper] = &mut tan.stations;
+            self.camber.eval_tangent(
+                s,
+                None,
+                &camber_tangent,
+                &tan.camber_m,
+                &mut lower[range.clone()],
+                &mut tan.dc,
+            );
+            let yt = half * length;
+            for j in 0..dirs {
+                let ddc = tan.dc[j];
+                let dt = (ddc - t * t.dot(&ddc)) / speed;
+                let dn = Vector2::new(-dt.y, dt.x);
+                tan.dn[j] = dn;
+                let dcj = lower[i * dirs + j];
+                lower[i * dirs + j] = dcj - dn * yt;
+                upper[i * dirs + j] = dcj + dn * yt;
+            }
+            if i == 0 {
+                tan.le_normal.extend_from_slice(&tan.dn);
+            }
+        }
+
+        // Side knots, side splines and the nodes on them.
+        let half_n = self.params.panels / 2;
+        tan.nodes.clear();
+        tan.nodes
+            .resize((self.params.panels + 1) * dirs, Vector2::zeros());
+        tan.le_tangent.clear();
+        tan.le_tangent.extend(tan.le_normal.iter().map(|v| -v));
+        for (which, side) in self.sides.iter_mut().enumerate() {
+            let dp = &tan.stations[which];
+            let knots = &mut tan.knots;
+            knots.clear();
+            knots.resize(m * dirs, 0.0);
+            for i in 1..m {
+                let u = side.p[i] - side.p[i - 1];
+                let u = u / u.norm();
+                for j in 0..dirs {
+                    knots[i * dirs + j] = knots[(i - 1) * dirs + j]
+                        + u.dot(&(dp[i * dirs + j] - dp[(i - 1) * dirs + j]));
+                }
+            }
+            let side_tangent = Tangent {
+                dirs,
+                t: Some(knots),
+                p: dp,
+            };
+            let le = if which == 0 {
+                &tan.le_tangent
+            } else {
+                &tan.le_normal
+            };
+            side.fit_tangent(
+                &side_tangent,
+                EndTangent::Clamped(le),
+                EndTangent::Natural,
+                &mut tan.side_m,
+            );
+            let s_end = side.t_end();
+            let d_end = &knots[(m - 1) * dirs..];
+            for (j, &f) in self.node_frac.iter().enumerate() {
+                let k = if which == 0 { half_n - j } else { half_n + j };
+                let out = &mut tan.nodes[k * dirs..(k + 1) * dirs];
+                if j == half_n {
+                    out.copy_from_slice(&dp[(m - 1) * dirs..]);
+                    continue;
+                }
+                tan.dx.clear();
+                tan.dx.extend(d_end.iter().map(|d| f * d));
+                side.eval_tangent(
+                    f * s_end,
+                    Some(&tan.dx),
+                    &side_tangent,
+                    &tan.side_m,
+                    out,
+                    &mut tan.dc,
+                );
+            }
+        }
+    }
+}
+
+/// Buffers of the forward-mode skin derivative ([`SkinBuilder::joint_tangents`]),
+/// point-major with one entry per joint direction.
+#[derive(Clone, Debug, Default)]
+struct SkinTangents {
+    joints: Vec<Vector2<f64>>,
+    start: Vec<Vector2<f64>>,
+    end: Vec<Vector2<f64>>,
+    camber_m: Vec<Vector2<f64>>,
+    /// Lower and upper stations.
+    stations: [Vec<Vector2<f64>>; 2],
+    knots: Vec<f64>,
+    side_m: Vec<Vector2<f64>>,
+    le_normal: Vec<Vector2<f64>>,
+    le_tangent: Vec<Vector2<f64>>,
+    dc: Vec<Vector2<f64>>,
+    dn: Vec<Vector2<f64>>,
+    dx: Vec<f64>,
+    nodes: Vec<Vector2<f64>>,
 }
 
 #[cfg(test)]

@@ -42,6 +42,34 @@ pub(crate) struct Spline {
     m: Vec<Vector2<f64>>,
     /// Thomas-algorithm scratch: modified super-diagonal.
     c: Vec<f64>,
+    /// The factorisation's sub-diagonal and pivots (kept for [`Spline::fit_tangent`]).
+    sub: Vec<f64>,
+    den: Vec<f64>,
+    /// [`Spline::fit_tangent`]'s scratch: ∂h and ∂slope of every interval.
+    dh: Vec<f64>,
+    ds: Vec<Vector2<f64>>,
+}
+
+/// Tangents of a spline's data along `dirs` directions, each array laid out
+/// point-major: entry `i * dirs + j` is the derivative of point `i`'s quantity
+/// along direction `j`.
+pub(crate) struct Tangent<'a> {
+    /// Number of directions.
+    pub dirs: usize,
+    /// ∂t_i (knots), `None` when the knots are fixed.
+    pub t: Option<&'a [f64]>,
+    /// ∂p_i (data).
+    pub p: &'a [Vector2<f64>],
+}
+
+/// Tangent of the end condition at one end: ∂(dp/dt) of a clamped end (one
+/// per direction), nothing for a natural one.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum EndTangent<'a> {
+    /// Derivatives of the prescribed first derivative.
+    Clamped(&'a [Vector2<f64>]),
+    /// Zero second derivative whatever the data.
+    Natural,
 }
 
 impl Spline {
@@ -54,6 +82,10 @@ impl Spline {
         self.m.resize(n, Vector2::zeros());
         self.c.clear();
         self.c.resize(n, 0.0);
+        self.sub.clear();
+        self.sub.resize(n, 0.0);
+        self.den.clear();
+        self.den.resize(n, 0.0);
         let t = &self.t;
         let p = &self.p;
         let h = |i: usize| t[i + 1] - t[i];
@@ -83,16 +115,165 @@ impl Spline {
         let (_, b0, c0, d0) = row(0);
         self.c[0] = c0 / b0;
         self.m[0] = d0 / b0;
+        self.den[0] = b0;
         for i in 1..n {
             let (a, b, c, d) = row(i);
             let denom = b - a * self.c[i - 1];
             self.c[i] = c / denom;
             self.m[i] = (d - self.m[i - 1] * a) / denom;
+            self.sub[i] = a;
+            self.den[i] = denom;
         }
         // Back substitution.
         for i in (0..n - 1).rev() {
             let next = self.m[i + 1];
             self.m[i] -= next * self.c[i];
+        }
+    }
+
+    /// Forward-mode derivative of [`Spline::fit`]: from the tangents of the
+    /// knots and data (`d`) and of the end conditions, the tangents of the knot
+    /// second derivatives, `dm[i * d.dirs + j] = ∂M_i` along direction `j`. Call
+    /// after `fit` with the same end conditions' kinds. Differentiating the
+    /// system `A(t) M = r(t, p)` gives `A ∂M = ∂r − ∂A M`, solved on `fit`'s
+    /// factorisation (the rows' derivatives follow the rows of `fit`).
+    pub fn fit_tangent(
+        &mut self,
+        d: &Tangent,
+        start: EndTangent,
+        end: EndTangent,
+        dm: &mut Vec<Vector2<f64>>,
+    ) {
+        let n = self.t.len();
+        let k = d.dirs;
+        debug_assert!(d.p.len() == n * k && d.t.map_or(true, |dt| dt.len() == n * k));
+        // ∂h_i and ∂slope_i of every interval, interval-major.
+        let (dh, ds) = (&mut self.dh, &mut self.ds);
+        dh.clear();
+        ds.clear();
+        for i in 0..n - 1 {
+            let h = self.t[i + 1] - self.t[i];
+            let slope = (self.p[i + 1] - self.p[i]) / h;
+            let (p0, p1) = (&d.p[i * k..(i + 1) * k], &d.p[(i + 1) * k..(i + 2) * k]);
+            match d.t {
+                Some(dt) => {
+                    let (t0, t1) = (&dt[i * k..(i + 1) * k], &dt[(i + 1) * k..(i + 2) * k]);
+                    for j in 0..k {
+                        let dhj = t1[j] - t0[j];
+                        dh.push(dhj);
+                        ds.push(((p1[j] - p0[j]) - slope * dhj) / h);
+                    }
+                }
+                None => {
+                    dh.resize(dh.len() + k, 0.0);
+                    ds.extend((0..k).map(|j| (p1[j] - p0[j]) / h));
+                }
+            }
+        }
+        let (dh, ds, m) = (&self.dh, &self.ds, &self.m);
+        dm.clear();
+        dm.resize(n * k, Vector2::zeros());
+        // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
+        match start {
+            EndTangent::Clamped(dd) => {
+                for j in 0..k {
+                    let r = (ds[j] - dd[j]) * 6.0 - (m[0] * 2.0 + m[1]) * dh[j];
+                    dm[j] = r / self.den[0];
+                }
+            }
+            EndTangent::Natural => {}
+        }
+        for i in 1..n - 1 {
+            let (mp, mi, mn) = (m[i - 1], m[i], m[i + 1]);
+            let (sub, den) = (self.sub[i], self.den[i]);
+            let (dha, dhc) = (&dh[(i - 1) * k..i * k], &dh[i * k..(i + 1) * k]);
+            let (dsa, dsc) = (&ds[(i - 1) * k..i * k], &ds[i * k..(i + 1) * k]);
+            let (done, rest) = dm.split_at_mut(i * k);
+            let (prev, row) = (&done[(i - 1) * k..], &mut rest[..k]);
+            for j in 0..k {
+                let (da, dc) = (dha[j], dhc[j]);
+                let r = (dsc[j] - dsa[j]) * 6.0 - (mp * da + mi * (2.0 * (da + dc)) + mn * dc);
+                row[j] = (r - prev[j] * sub) / den;
+            }
+        }
+        if let EndTangent::Clamped(dd) = end {
+            let i = n - 1;
+            for j in 0..k {
+                let r = (dd[j] - ds[(n - 2) * k + j]) * 6.0
+                    - (m[n - 2] + m[n - 1] * 2.0) * dh[(n - 2) * k + j];
+                dm[i * k + j] = (r - dm[(i - 1) * k + j] * self.sub[i]) / self.den[i];
+            }
+        } else {
+            // A natural end's row is M = 0 whatever the data: r = 0, sub = 0.
+        }
+        // Back substitution.
+        for i in (0..n - 1).rev() {
+            let c = self.c[i];
+            let (head, tail) = dm.split_at_mut((i + 1) * k);
+            for (v, next) in head[i * k..].iter_mut().zip(&tail[..k]) {
+                *v -= next * c;
+            }
+        }
+    }
+
+    /// Forward-mode derivative of [`Spline::eval`] at `x`: the tangents of the
+    /// value and of the first derivative, into `dv` and `dd1` (one per
+    /// direction), from the tangents `d` of the knots and data, `dm` of the
+    /// second derivatives ([`Spline::fit_tangent`]) and `dx` of `x` itself
+    /// (`None` when `x` is fixed). The interval is the one `eval` uses.
+    pub fn eval_tangent(
+        &self,
+        x: f64,
+        dx: Option<&[f64]>,
+        d: &Tangent,
+        dm: &[Vector2<f64>],
+        dv: &mut [Vector2<f64>],
+        dd1: &mut [Vector2<f64>],
+    ) {
+        let k = d.dirs;
+        let (i, h, a, b) = self.locate(x);
+        let (p0, p1) = (self.p[i], self.p[i + 1]);
+        let (m0, m1) = (self.m[i], self.m[i + 1]);
+        let (ca, cb) = (a * a * a - a, b * b * b - b);
+        let (sa, sb) = (3.0 * a * a - 1.0, 3.0 * b * b - 1.0);
+        let curve = m0 * ca + m1 * cb;
+        let bend = m1 * sb - m0 * sa;
+        if d.t.is_none() && dx.is_none() {
+            // Fixed knots and abscissa: only the data and M move.
+            let w = h * h / 6.0;
+            let (wa, wb) = (sa * h / 6.0, sb * h / 6.0);
+            for j in 0..k {
+                let (dp0, dp1) = (d.p[i * k + j], d.p[(i + 1) * k + j]);
+                let (dm0, dm1) = (dm[i * k + j], dm[(i + 1) * k + j]);
+                dv[j] = dp0 * a + dp1 * b + (dm0 * ca + dm1 * cb) * w;
+                dd1[j] = (dp1 - dp0) / h + dm1 * wb - dm0 * wa;
+            }
+            return;
+        }
+        let zeros = [0.0; 0];
+        let (dt0, dt1) = match d.t {
+            Some(dt) => (&dt[i * k..(i + 1) * k], &dt[(i + 1) * k..(i + 2) * k]),
+            None => (&zeros[..], &zeros[..]),
+        };
+        let at = |v: &[f64], j: usize| if v.is_empty() { 0.0 } else { v[j] };
+        let dx = dx.unwrap_or(&zeros);
+        for j in 0..k {
+            let (dt0, dt1) = (at(dt0, j), at(dt1, j));
+            let dh = dt1 - dt0;
+            let dxj = at(dx, j);
+            // a + b = 1, so ∂a = −∂b.
+            let db = (dxj - dt0 - b * dh) / h;
+            let da = -db;
+            let (dp0, dp1) = (d.p[i * k + j], d.p[(i + 1) * k + j]);
+            let (dm0, dm1) = (dm[i * k + j], dm[(i + 1) * k + j]);
+            dv[j] = dp0 * a
+                + dp1 * b
+                + (p1 - p0) * db
+                + (dm0 * ca + dm1 * cb + m0 * (sa * da) + m1 * (sb * db)) * (h * h / 6.0)
+                + curve * (h * dh / 3.0);
+            dd1[j] = (dp1 - dp0) / h - (p1 - p0) * (dh / (h * h))
+                + (dm1 * sb - dm0 * sa + m1 * (6.0 * b * db) - m0 * (6.0 * a * da)) * (h / 6.0)
+                + bend * (dh / 6.0);
         }
     }
 
@@ -102,15 +283,20 @@ impl Spline {
         self.t[1..n - 1].partition_point(|&ti| ti <= x)
     }
 
-    /// Value, first and second derivative at `x` (clamped to the knot range).
-    /// At a knot the value is the knot's datum exactly.
-    pub fn eval(&self, x: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+    /// The interval `i` holding `x`, its length `h` and the weights
+    /// `a = (t_{i+1} − x)/h`, `b = (x − t_i)/h` (`x` clamped to the interval).
+    fn locate(&self, x: f64) -> (usize, f64, f64, f64) {
         let i = self.interval(x);
         let (t0, t1) = (self.t[i], self.t[i + 1]);
         let h = t1 - t0;
         let x = x.clamp(t0, t1);
-        let a = (t1 - x) / h;
-        let b = (x - t0) / h;
+        (i, h, (t1 - x) / h, (x - t0) / h)
+    }
+
+    /// Value, first and second derivative at `x` (clamped to the knot range).
+    /// At a knot the value is the knot's datum exactly.
+    pub fn eval(&self, x: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+        let (i, h, a, b) = self.locate(x);
         let (p0, p1) = (self.p[i], self.p[i + 1]);
         let (m0, m1) = (self.m[i], self.m[i + 1]);
         let value = p0 * a + p1 * b + (m0 * (a * a * a - a) + m1 * (b * b * b - b)) * (h * h / 6.0);
@@ -170,6 +356,60 @@ mod tests {
         assert!(s.eval(s.t_end()).2.norm() < 1e-15);
         for (t, p) in s.t.iter().zip(&s.p) {
             assert_eq!(s.eval(*t).0, *p);
+        }
+    }
+
+    /// The tangents of a fit and an evaluation with moving knots, data, end
+    /// slope and abscissa match central differences of `fit` + `eval` to
+    /// their truncation error (h² × O(1) third derivatives ≈ 1e-10 at h = 1e-5,
+    /// round-off ε/h ≈ 2e-11).
+    #[test]
+    fn tangents_match_central_differences() {
+        // Two directions: s moves the data and end slope, u the knots and x.
+        let build = |s: f64, u: f64| {
+            let mut sp = Spline::default();
+            sp.t = (0..7)
+                .map(|i| i as f64 * 0.4 + u * (i as f64).sin())
+                .collect();
+            sp.p = (0..7)
+                .map(|i| {
+                    let x = i as f64;
+                    Vector2::new(x.cos() + s * x * x, (0.7 * x).sin() - s)
+                })
+                .collect();
+            sp.fit(End::Clamped(Vector2::new(1.0 + s, -0.5)), End::Natural);
+            sp
+        };
+        let x_at = |u: f64| 1.3 + 0.8 * u;
+        let base = build(0.0, 0.0);
+        let k = 2;
+        let mut dt = vec![0.0; 7 * k];
+        let mut dp = vec![Vector2::zeros(); 7 * k];
+        for i in 0..7 {
+            let x = i as f64;
+            dp[i * k] = Vector2::new(x * x, -1.0);
+            dt[i * k + 1] = x.sin();
+        }
+        let d = Tangent {
+            dirs: k,
+            t: Some(&dt),
+            p: &dp,
+        };
+        let mut fitted = base.clone();
+        let mut dm = Vec::new();
+        let d0 = [Vector2::new(1.0, 0.0), Vector2::zeros()];
+        fitted.fit_tangent(&d, EndTangent::Clamped(&d0), EndTangent::Natural, &mut dm);
+        let (mut dv, mut dd1) = ([Vector2::zeros(); 2], [Vector2::zeros(); 2]);
+        fitted.eval_tangent(x_at(0.0), Some(&[0.0, 0.8]), &d, &dm, &mut dv, &mut dd1);
+        let h = 1e-5;
+        for (j, (ds, du)) in [(h, 0.0), (0.0, h)].into_iter().enumerate() {
+            let (plus, minus) = (build(ds, du), build(-ds, -du));
+            let (vp, d1p, _) = plus.eval(x_at(du));
+            let (vm, d1m, _) = minus.eval(x_at(-du));
+            let fd_v = (vp - vm) / (2.0 * h);
+            let fd_d1 = (d1p - d1m) / (2.0 * h);
+            assert!((dv[j] - fd_v).norm() < 1e-8, "{j}: {} vs {fd_v}", dv[j]);
+            assert!((dd1[j] - fd_d1).norm() < 1e-8, "{j}: {} vs {fd_d1}", dd1[j]);
         }
     }
 }

@@ -34,6 +34,9 @@ pub struct Args {
     /// Skip the default mission (the longest table).
     #[arg(long)]
     pub no_mission: bool,
+    /// Only the default mission (for profiling its step).
+    #[arg(long, conflicts_with = "no_mission")]
+    pub mission_only: bool,
 }
 
 pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
@@ -50,6 +53,9 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         println!("biofish bench: {} thread(s)\n", args.threads);
         if !args.no_mission {
             mission_table(&args)?;
+        }
+        if args.mission_only {
+            return Ok(());
         }
         wake_table(args.quick);
         rigid_foil_table(args.quick)
