@@ -74,22 +74,59 @@ pub(crate) fn source_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f
 /// Potentials at `x` of a unit doublet panel and a unit source panel `a → b`,
 /// `(doublet, source)`: the two share the subtended angle, the one arctangent
 /// of an influence entry. Bit-identical to [`doublet_potential`] and
-/// [`source_potential`] one by one.
-#[inline]
+/// [`source_potential`] one by one. (The assembly uses [`PanelFrame`] itself.)
+#[cfg(test)]
 pub(crate) fn panel_potentials(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> (f64, f64) {
-    let beta = subtended_angle(a, b, x);
-    let d = b - a;
-    let l = d.norm();
-    let t = d / l;
-    let r = x - a;
-    let xi = r.dot(&t);
-    let eta = cross(&t, &r);
-    let r1s = r.norm_squared();
-    let r2s = (x - b).norm_squared();
-    let log_term = |u: f64, rs: f64| if rs > 0.0 { 0.5 * u * rs.ln() } else { 0.0 };
-    let beta_s = if eta == 0.0 { 0.0 } else { beta };
-    let source = INV_2PI * (log_term(l - xi, r2s) - log_term(-xi, r1s) - l + eta * beta_s);
-    (INV_2PI * beta, source)
+    let log = |rs: f64| (rs, if rs > 0.0 { rs.ln() } else { 0.0 });
+    PanelFrame::new(a, b).potentials(
+        a,
+        b,
+        x,
+        log((x - a).norm_squared()),
+        log((x - b).norm_squared()),
+    )
+}
+
+/// A panel's length and unit tangent, kept while a matrix is assembled.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PanelFrame {
+    l: f64,
+    t: Vector2<f64>,
+}
+
+impl PanelFrame {
+    #[inline]
+    pub(crate) fn new(a: &Vector2<f64>, b: &Vector2<f64>) -> Self {
+        let d = b - a;
+        let l = d.norm();
+        Self { l, t: d / l }
+    }
+
+    /// [`panel_potentials`] of this panel `a → b` at `x`, given
+    /// `(|x − a|², ln |x − a|²)` and the same for `b` (the logarithm of a zero
+    /// distance is never used): an assembly shares them between the two
+    /// panels meeting at a node. The same operations as one by one, so the
+    /// same bits.
+    #[inline]
+    pub(crate) fn potentials(
+        &self,
+        a: &Vector2<f64>,
+        b: &Vector2<f64>,
+        x: &Vector2<f64>,
+        (r1s, ln_r1s): (f64, f64),
+        (r2s, ln_r2s): (f64, f64),
+    ) -> (f64, f64) {
+        let beta = subtended_angle(a, b, x);
+        let (l, t) = (self.l, self.t);
+        let r = x - a;
+        let xi = r.dot(&t);
+        let eta = cross(&t, &r);
+        let log_term = |u: f64, rs: f64, ln: f64| if rs > 0.0 { 0.5 * u * ln } else { 0.0 };
+        let beta_s = if eta == 0.0 { 0.0 } else { beta };
+        let source = INV_2PI
+            * (log_term(l - xi, r2s, ln_r2s) - log_term(-xi, r1s, ln_r1s) - l + eta * beta_s);
+        (INV_2PI * beta, source)
+    }
 }
 
 /// Velocity at `x` induced by a unit source panel `a → b`.

@@ -58,7 +58,9 @@ impl Lu {
         Ok(())
     }
 
-    /// Solves A x = b in place (after `factor`).
+    /// Solves A x = b in place (after `factor`): the reference
+    /// [`Lu::solve_block`] is checked against.
+    #[cfg(test)]
     pub(crate) fn solve(&self, b: &mut [f64]) {
         let n = self.n;
         for k in 0..n {
@@ -71,6 +73,56 @@ impl Lu {
         for i in (0..n).rev() {
             let s: f64 = (i + 1..n).map(|j| self.a[i * n + j] * b[j]).sum();
             b[i] = (b[i] - s) / self.a[i * n + i];
+        }
+    }
+}
+
+impl Lu {
+    /// Solves A X = B in place for the `cols` right-hand sides of `b`, an
+    /// n × cols row-major block (after `factor`), with `acc` as scratch. Each
+    /// column gets exactly the operations, in the same order, of
+    /// [`Lu::solve`] on it alone (so the same bits); the columns run in the
+    /// inner loop.
+    pub(crate) fn solve_block(&self, b: &mut [f64], cols: usize, acc: &mut Vec<f64>) {
+        let n = self.n;
+        debug_assert_eq!(b.len(), n * cols);
+        for k in 0..n {
+            let p = self.piv[k];
+            if p != k {
+                for c in 0..cols {
+                    b.swap(k * cols + c, p * cols + c);
+                }
+            }
+        }
+        // `Iterator::sum` of f64 starts from −0.0; so does `acc`.
+        for i in 0..n {
+            acc.clear();
+            acc.resize(cols, -0.0);
+            for j in 0..i {
+                let l = self.a[i * n + j];
+                let row = &b[j * cols..(j + 1) * cols];
+                for (s, v) in acc.iter_mut().zip(row) {
+                    *s += l * v;
+                }
+            }
+            for (v, s) in b[i * cols..(i + 1) * cols].iter_mut().zip(acc.iter()) {
+                *v -= s;
+            }
+        }
+        for i in (0..n).rev() {
+            acc.clear();
+            acc.resize(cols, -0.0);
+            for j in i + 1..n {
+                let u = self.a[i * n + j];
+                let row = &b[j * cols..(j + 1) * cols];
+                for (s, v) in acc.iter_mut().zip(row) {
+                    *s += u * v;
+                }
+            }
+            let d = self.a[i * n + i];
+            for (v, s) in b[i * cols..(i + 1) * cols].iter_mut().zip(acc.iter()) {
+                *v = (*v - s) / d;
+            }
         }
     }
 }
@@ -95,9 +147,16 @@ mod tests {
             .iter()
             .map(|r| r.iter().zip(&x).map(|(a, b)| a * b).sum())
             .collect();
+        let mut block: Vec<f64> = b.iter().flat_map(|v| [*v, 2.0 * v]).collect();
         lu.solve(&mut b);
         for (u, v) in b.iter().zip(&x) {
             assert!((u - v).abs() < 1e-14);
+        }
+        // The block solve gives each column the single solve's bits.
+        lu.solve_block(&mut block, 2, &mut Vec::new());
+        for (i, v) in b.iter().enumerate() {
+            assert_eq!(block[2 * i], *v);
+            assert_eq!(block[2 * i + 1].to_bits(), (2.0 * v).to_bits());
         }
     }
 }

@@ -5,7 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector2};
 
-use super::influence::{cross, linear_doublet_potential, panel_potentials, INV_2PI};
+use super::influence::{cross, linear_doublet_potential, PanelFrame, INV_2PI};
 use super::lu::Lu;
 use super::wake::WakeBuffers;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
@@ -27,7 +27,17 @@ pub struct FlowSolver {
     src: Vec<f64>,
     /// n_i · J_ij, N × nQ row-major.
     normal_jac: Vec<f64>,
-    col: Vec<f64>,
+    /// The right-hand sides of one solve, n × (nQ + 2) row-major: the
+    /// Kirchhoff problems, the flow's and the Kutta column's.
+    block: Vec<f64>,
+    /// Scratch of the block solve.
+    acc: Vec<f64>,
+    /// The added-mass sums, nQ × nQ row-major.
+    mass: Vec<f64>,
+    /// Each panel's length and tangent, and each node's |x − node|² and its
+    /// logarithm at the control point being assembled.
+    frames: Vec<PanelFrame>,
+    node_logs: Vec<(f64, f64)>,
     kutta: Vec<f64>,
     rhs: Vec<f64>,
     arc: Vec<f64>,
@@ -180,19 +190,24 @@ impl FlowSolver {
             .map(|k| (0..nq).map(|j| self.normal_jac[k * nq + j] * qdot[j]).sum())
             .collect();
 
-        // Kirchhoff potentials: D Φ_j = −S (n·J_j), no circulation, no wake.
-        let mut unit = DMatrix::zeros(n, nq);
-        for j in 0..nq {
-            self.col.clear();
-            for i in 0..n {
-                let s: f64 = (0..n)
-                    .map(|k| self.src[i * n + k] * self.normal_jac[k * nq + j])
-                    .sum();
-                self.col.push(-s);
+        // Kirchhoff potentials: D Φ_j = −S (n·J_j), no circulation, no wake;
+        // the right-hand sides −S (n·J) as one n × nq block (the columns in
+        // the inner loop), solved below with the flow's two.
+        let w = nq + 2;
+        self.block.clear();
+        self.block.resize(n * w, 0.0);
+        for i in 0..n {
+            let acc = &mut self.block[i * w..i * w + nq];
+            acc.fill(-0.0);
+            for k in 0..n {
+                let s_ik = self.src[i * n + k];
+                let nj = &self.normal_jac[k * nq..(k + 1) * nq];
+                for (a, v) in acc.iter_mut().zip(nj) {
+                    *a += s_ik * v;
+                }
             }
-            self.lu.solve(&mut self.col);
-            for i in 0..n {
-                unit[(i, j)] = self.col[i];
+            for a in acc.iter_mut() {
+                *a = -*a;
             }
         }
 
@@ -232,8 +247,20 @@ impl FlowSolver {
 
         // Sherman–Morrison on the one factorisation: (D + c eᵀ) μ = r with
         // eᵀμ = μ_upper − μ_lower = μ_N−1 − μ_0 (Morino's Kutta condition).
-        self.lu.solve(&mut self.rhs);
-        self.lu.solve(&mut self.kutta);
+        for i in 0..n {
+            self.block[i * w + nq] = self.rhs[i];
+            self.block[i * w + nq + 1] = self.kutta[i];
+        }
+        self.lu.solve_block(&mut self.block, w, &mut self.acc);
+        let mut unit = DMatrix::zeros(n, nq);
+        for i in 0..n {
+            let row = &self.block[i * w..(i + 1) * w];
+            for j in 0..nq {
+                unit[(i, j)] = row[j];
+            }
+            self.rhs[i] = row[nq];
+            self.kutta[i] = row[nq + 1];
+        }
         let e_y = self.rhs[n - 1] - self.rhs[0];
         let e_z = self.kutta[n - 1] - self.kutta[0];
         let denom = 1.0 + e_z;
@@ -295,15 +322,20 @@ impl FlowSolver {
             .collect();
 
         // Added mass M_jk = −ρ Σ_i φ_j,i (n·J_k)_i l_i, then symmetrised.
-        let mut m = DMatrix::zeros(nq, nq);
-        for jj in 0..nq {
-            for kk in 0..nq {
-                m[(jj, kk)] = -rho
-                    * (0..n)
-                        .map(|i| unit[(i, jj)] * self.normal_jac[i * nq + kk] * geom.lengths[i])
-                        .sum::<f64>();
+        // Summed over i in order for every entry, as one sum each would be.
+        self.mass.clear();
+        self.mass.resize(nq * nq, -0.0);
+        for i in 0..n {
+            let nj = &self.normal_jac[i * nq..(i + 1) * nq];
+            let li = geom.lengths[i];
+            for jj in 0..nq {
+                let u = unit[(i, jj)];
+                for (acc, v) in self.mass[jj * nq..(jj + 1) * nq].iter_mut().zip(nj) {
+                    *acc += u * v * li;
+                }
             }
         }
+        let m = DMatrix::from_fn(nq, nq, |jj, kk| -rho * self.mass[jj * nq + kk]);
         let norm = m.norm();
         let asym = if norm > 0.0 {
             (&m - m.transpose()).norm() / norm
@@ -355,12 +387,28 @@ impl FlowSolver {
         self.src.clear();
         self.src.resize(n * n, 0.0);
         let nodes = &geom.nodes;
+        // Panel frames, once per panel rather than once per entry.
+        self.frames.clear();
+        self.frames
+            .extend(nodes.windows(2).map(|w| PanelFrame::new(&w[0], &w[1])));
         for (i, cp) in geom.control_points.iter().enumerate() {
-            for k in 0..n {
-                let (a, b) = (&nodes[k], &nodes[k + 1]);
+            // |x − node_k|² and its logarithm, shared by the two panels
+            // meeting at node k: N + 1 logarithms a row instead of 2N.
+            self.node_logs.clear();
+            self.node_logs.extend(nodes.iter().map(|p| {
+                let rs = (cp - p).norm_squared();
+                (rs, if rs > 0.0 { rs.ln() } else { 0.0 })
+            }));
+            for (k, frame) in self.frames.iter().enumerate() {
                 // The control point sits just inside the body: the doublet's own
                 // panel contributes −1/2 there.
-                let (d, s) = panel_potentials(a, b, cp);
+                let (d, s) = frame.potentials(
+                    &nodes[k],
+                    &nodes[k + 1],
+                    cp,
+                    self.node_logs[k],
+                    self.node_logs[k + 1],
+                );
                 let d = if i == k { -0.5 } else { d };
                 self.lu.set(i, k, d);
                 self.src[i * n + k] = s;
