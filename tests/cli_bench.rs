@@ -1,6 +1,6 @@
-//! `biofish bench --quick` runs and prints its three tables (no timing is
-//! asserted: speed is measured by the command, not tested), and bad options
-//! are refused with an error naming them.
+//! `biofish bench --quick` runs and prints its three tables (`--mission-only`
+//! the first alone; no timing is asserted: speed is measured by the command,
+//! not tested), and bad options are refused with an error naming them.
 
 mod cli_support;
 
@@ -44,4 +44,17 @@ fn bad_options_are_named() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(name), "{args:?}: {err}");
     }
+}
+
+#[test]
+fn mission_only_prints_the_mission_table_alone() {
+    let out = biofish(&["bench", "--quick", "--mission-only"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    assert!(text.contains("| 0.0025 | 0.10 | 40 |"), "{text}");
+    assert!(!text.contains("## One step against"), "{text}");
+    assert!(!text.contains("## Rigid foil"), "{text}");
+    let both = biofish(&["bench", "--quick", "--mission-only", "--no-mission"]);
+    assert!(!both.status.success());
+    assert!(String::from_utf8_lossy(&both.stderr).contains("--no-mission"));
 }
