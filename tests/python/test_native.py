@@ -2,7 +2,8 @@
 fmi2Functions.h links and runs, and a state serialized into a second instance
 continues bit for bit), it exports the FMI 2.0 API and nothing else, and
 instances and FMU states do not leak memory
-(valgrind: 1000 instantiate/free cycles and a run with state get/set/serialize, no
+(valgrind: 1000 instantiate/free cycles and a run with state get/set/serialize, without
+and with a mission script, no
 definitely or indirectly lost block; the "possibly lost" blocks are the thread pool's
 thread-local storage, which lives as long as the process)."""
 
@@ -37,6 +38,7 @@ def program(unzipdir, md, vr, tmp_path_factory):
     bindir = pathlib.Path(unzipdir, "binaries", "linux64")
     exe = tmp_path_factory.mktemp("abi") / "abi_check"
     defines = [f"-DVR_DT={vr['dt']}", f"-DVR_X={vr['x']}", f"-DVR_WAKE={vr['wake_vortices']}",
+               f"-DVR_MISSION={vr['mission_script']}",
                f"-DVR_JOINT1={vr['joint_angle[1]']}",
                "-DVR_OUTPUTS=" + ",".join(str(v.valueReference) for v in md.modelVariables
                                           if v.causality == "output" and v.type == "Real")]
@@ -102,3 +104,10 @@ def test_thousand_instantiate_free_cycles_do_not_leak(program, args):
 
 def test_run_with_state_get_set_serialize_does_not_leak(program, args):
     valgrind(program, *args, "run", "2")
+
+
+def test_run_with_a_mission_and_its_states_does_not_leak(program, args):
+    # The states carry the pilot's replay log; every restore rebuilds a Lua state.
+    out = valgrind(program, *args, "run", "1.5", "lua/missions/square_los.lua")
+    # states serialized at steps 0 and 25 of 30, both compared
+    assert "restored states compared = 2" in out.stdout, out.stdout

@@ -9,9 +9,12 @@
  *                                          every serialized state is restored into a
  *                                          second instance, which must then step to
  *                                          the same outputs as the first, bit for bit
+ *   abi_check GUID RESOURCE_URI run T MISSION  the same with mission_script = MISSION
+ *                                          (a path in the resources), so that states
+ *                                          carry and replay the pilot
  *
  * Value references come from the model description, as -DVR_DT=… -DVR_X=…
- * -DVR_WAKE=… -DVR_JOINT1=… (joint_angle[1…6] are consecutive) and
+ * -DVR_WAKE=… -DVR_MISSION=… -DVR_JOINT1=… (joint_angle[1…6] are consecutive) and
  * -DVR_OUTPUTS=a,b,… (every Real output).
  */
 #include <stdio.h>
@@ -127,7 +130,7 @@ static int same_outputs(fmi2Component c, fmi2Component d, double t) {
     return 0;
 }
 
-static int run(const char *guid, const char *resources, double t_end) {
+static int run(const char *guid, const char *resources, double t_end, const char *mission) {
     fmi2Component c = p_instantiate("run", fmi2CoSimulation, guid, resources, &callbacks,
                                     fmi2False, fmi2False);
     fmi2Component d = p_instantiate("copy", fmi2CoSimulation, guid, resources, &callbacks,
@@ -143,6 +146,10 @@ static int run(const char *guid, const char *resources, double t_end) {
     CHECK(p_debug(c, fmi2False, 0, NULL));
     CHECK(p_setup(c, fmi2False, 0.0, 0.0, fmi2True, t_end));
     CHECK(p_set_real(c, &dt_ref, 1, &dt));
+    if (mission) {
+        const fmi2ValueReference mission_ref = VR_MISSION;
+        CHECK(p_set_string(c, &mission_ref, 1, &mission));
+    }
     CHECK(p_enter(c));
     CHECK(p_exit(c));
     fmi2FMUstate state = NULL;
@@ -200,8 +207,8 @@ static int run(const char *guid, const char *resources, double t_end) {
 }
 
 int main(int argc, char **argv) {
-    if (argc != 5) {
-        fprintf(stderr, "usage: %s GUID RESOURCE_URI cycles N | run T\n", argv[0]);
+    if (argc != 5 && argc != 6) {
+        fprintf(stderr, "usage: %s GUID RESOURCE_URI cycles N | run T [MISSION]\n", argv[0]);
         return 2;
     }
     /* Referenced so that the linker must resolve every symbol. */
@@ -214,6 +221,6 @@ int main(int argc, char **argv) {
         if (!all[i]) return 3;
     }
     if (strcmp(argv[3], "cycles") == 0) return cycles(argv[1], argv[2], atol(argv[4]));
-    if (strcmp(argv[3], "run") == 0) return run(argv[1], argv[2], atof(argv[4]));
+    if (strcmp(argv[3], "run") == 0) return run(argv[1], argv[2], atof(argv[4]), argc == 6 ? argv[5] : NULL);
     return 2;
 }
