@@ -18,7 +18,7 @@
 //! it states, as the FMI standard requires of a caller; the hostile part is in
 //! the values, the call order, the foreign and corrupted states.
 
-use std::ffi::{c_char, c_void, CString};
+use std::ffi::{c_char, CString};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -177,13 +177,7 @@ impl Env {
 
     fn instantiate(&mut self, rng: &mut Rng, name: &str) -> Option<Slot> {
         let log = Box::<Log>::default();
-        let callbacks = c::Callbacks {
-            logger: Some(c::record),
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: &*log as *const Log as *mut c_void,
-        };
+        let callbacks = log.callbacks();
         let name = CString::new(name).expect("a name without NUL");
         let bad_guid = c"{not-this-fmu}";
         let (ty, guid, resources, functions, name_ptr) = match rng.below(12) {

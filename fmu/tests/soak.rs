@@ -9,7 +9,7 @@
 //! `BIOFISH_SOAK_INSTANCES` (100) and `BIOFISH_SOAK_ROUNDS` (steps of each live
 //! instance, 200) scale it; docs/reliability.md quotes a run.
 
-use std::ffi::{c_void, CString};
+use std::ffi::CString;
 use std::time::Instant;
 
 use biofish_fmu::variables::vr_of;
@@ -50,13 +50,7 @@ struct Fmu {
 
 fn instantiate(guid: &CString, name: &str) -> Fmu {
     let log = Box::<Log>::default();
-    let callbacks = c::Callbacks {
-        logger: Some(c::record),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: &*log as *const Log as *mut c_void,
-    };
+    let callbacks = log.callbacks();
     let name = CString::new(name).expect("a name without NUL");
     let comp = call!(fmi2Instantiate(
         name.as_ptr(),

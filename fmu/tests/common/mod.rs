@@ -12,6 +12,19 @@ pub struct Log {
     pub entries: RefCell<Vec<(i32, String)>>,
 }
 
+impl Log {
+    /// Callbacks that log into this `Log`, which must outlive the instance.
+    pub fn callbacks(&self) -> c::Callbacks {
+        c::Callbacks {
+            logger: Some(c::record),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: self as *const Log as *mut std::ffi::c_void,
+        }
+    }
+}
+
 pub mod c {
     //! The importer side of the C ABI (fmi2Functions.h), linked from this crate's
     //! rlib. The logger is declared without the trailing `...`: the FMU passes no
