@@ -1,9 +1,9 @@
 -- The default mission (`biofish` with no arguments): line-of-sight guidance
 -- round three sides of a rectangle, 20 s of simulated time at the seed's
 -- starting speed of 1.14 m/s (about 23 m). It runs at Δt = 0.01 s (2000 steps,
--- well under a minute): at this speed the path agrees with the seed's 2.5 ms
--- to millimetres, and the direct wake sum costs O(steps²). Set dt = 0.0025 to
--- run at the seed's step (about ten minutes).
+-- seconds): at this speed the path agrees with the seed's 2.5 ms to
+-- millimetres. Set dt = 0.0025 to run at the seed's step (8000 steps, about a
+-- minute of CPU: docs/performance.md).
 return {
   name = "default",
   duration = 20.0,
