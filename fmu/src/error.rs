@@ -114,6 +114,21 @@ pub enum FmuError {
         /// The stop time of `fmi2SetupExperiment`.
         stop: f64,
     },
+    /// The step would take more internal steps than one call may
+    /// ([`crate::stepping::MAX_SUBSTEPS`]).
+    #[error(
+        "communicationStepSize = {h} s needs {steps:.3e} internal steps of dt = {dt} s, more than the {max:.0e} one call may take: split it into shorter communication steps"
+    )]
+    StepTooLong {
+        /// The requested communication step.
+        h: f64,
+        /// The internal time step.
+        dt: f64,
+        /// The internal steps it would take.
+        steps: f64,
+        /// The most one call may take.
+        max: f64,
+    },
     /// The simulation was not built before a step.
     #[error("the simulation was not initialized")]
     NotInitialized,

@@ -16,6 +16,12 @@
 /// Relative size, against Δt, of a remainder that is absorbed rather than stepped.
 pub const ABSORB: f64 = 1e-6;
 
+/// The most internal steps one communication step may take. A longer step is
+/// refused rather than run for days (10⁷ steps of the default Δt = 0.01 s are
+/// 28 hours of simulated time), or forever once t/Δt passes 2⁵² and t + Δt
+/// rounds to t; the importer can split it into shorter communication steps.
+pub const MAX_SUBSTEPS: f64 = 1e7;
+
 /// The length of the next internal step when `remaining` seconds are left to
 /// the communication point, or `None` when the step is done.
 pub fn next_substep(remaining: f64, dt: f64) -> Option<f64> {

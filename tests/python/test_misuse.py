@@ -56,6 +56,17 @@ def test_non_positive_or_non_finite_step_size_is_an_error(slaves, vr, h):
     assert s.getRealStatus(LAST_SUCCESSFUL_TIME) == 0.05
 
 
+@pytest.mark.parametrize("h", [1e300, 1.0e6])
+def test_a_step_of_more_internal_steps_than_a_call_may_take_is_refused_at_once(slaves, vr, h):
+    # 1e6 s at dt = 0.01 s is 1e8 internal steps: refused, not run for days.
+    s = slaves.new()
+    start(s, vr, {"dt": 0.01})
+    assert raw(s, "fmi2DoStep", s.component, 0.0, h, 1) == ERROR
+    assert "split it into shorter communication steps" in s.log.text()
+    s.doStep(0.0, 0.05)  # the instance is unchanged and still steps
+    assert s.getRealStatus(LAST_SUCCESSFUL_TIME) == 0.05
+
+
 def test_step_beyond_stop_time_is_an_error(slaves, vr):
     s = slaves.new()
     s.setupExperiment(startTime=0.0, stopTime=0.1)

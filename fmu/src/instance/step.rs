@@ -7,7 +7,7 @@ use biofish::outputs::Sample;
 
 use super::Instance;
 use crate::state::State;
-use crate::stepping::{next_substep, ABSORB};
+use crate::stepping::{next_substep, ABSORB, MAX_SUBSTEPS};
 use crate::variables::{self, Type};
 use crate::{FmuError, Status};
 
@@ -21,6 +21,10 @@ impl Instance {
             return self.fail_with(F, e.into());
         }
         let dt = self.model.params.config.dt;
+        if h / dt > MAX_SUBSTEPS {
+            let (steps, max) = (h / dt, MAX_SUBSTEPS);
+            return self.fail_with(F, FmuError::StepTooLong { h, dt, steps, max });
+        }
         let now = self.model.time;
         let tolerance = (1e-12 * now.abs().max(1.0)).max(ABSORB * dt);
         if !t.is_finite() || (t - now).abs() > tolerance {
