@@ -152,15 +152,9 @@ pub struct Pilot {
     guidance: Option<Guidance>,
     path: AnyUserData,
     sample_time: f64,
-    next_sample: u64,
-    fault: Option<String>,
-    fallback_pending: bool,
-    cross_track: f64,
-    along_track: f64,
-    waypoint_index: usize,
-    finished: bool,
-    /// Everything replayed by [`Pilot::restore`], in order.
-    events: Arc<Vec<Event>>,
+    /// The host-side state, with everything replayed by [`Pilot::restore`]:
+    /// what [`Pilot::save`] returns.
+    record: PilotState,
 }
 
 impl Pilot {
@@ -262,14 +256,16 @@ impl Pilot {
             }),
             path,
             sample_time: mission.sample_time,
-            next_sample: 0,
-            fault: None,
-            fallback_pending: false,
-            cross_track: 0.0,
-            along_track: 0.0,
-            waypoint_index: mission.path.waypoint_index(),
-            finished: false,
-            events: Arc::new(Vec::new()),
+            record: PilotState {
+                events: Arc::new(Vec::new()),
+                next_sample: 0,
+                fault: None,
+                fallback_pending: false,
+                cross_track: 0.0,
+                along_track: 0.0,
+                waypoint_index: mission.path.waypoint_index(),
+                finished: false,
+            },
         };
         Ok((mission, pilot))
     }
@@ -279,8 +275,8 @@ impl Pilot {
     /// keep the current one. Call it after every step (and once at t = 0).
     pub fn update(&mut self, outputs: &Outputs) -> Option<SpineCommand> {
         self.track(outputs);
-        if self.fallback_pending {
-            self.fallback_pending = false;
+        if self.record.fallback_pending {
+            self.record.fallback_pending = false;
             return Some(fallback_command());
         }
         let guidance = self.guidance.as_ref()?;
@@ -289,15 +285,15 @@ impl Pilot {
         // Samples fall at k·sample_time; a host that restored an earlier state
         // (time went back) gets its schedule from there.
         let current = (slack / self.sample_time).floor().max(0.0) as u64;
-        if current + 1 < self.next_sample {
-            self.next_sample = current;
+        if current + 1 < self.record.next_sample {
+            self.record.next_sample = current;
         }
-        if slack < self.next_sample as f64 * self.sample_time {
+        if slack < self.record.next_sample as f64 * self.sample_time {
             return None;
         }
-        self.next_sample = current + 1;
+        self.record.next_sample = current + 1;
         let progress = self.progress();
-        Arc::make_mut(&mut self.events).push(Event::Call {
+        Arc::make_mut(&mut self.record.events).push(Event::Call {
             outputs: Box::new(outputs.clone()),
             progress,
         });
@@ -306,7 +302,7 @@ impl Pilot {
             Ok(cmd) => cmd,
             Err(message) => {
                 self.disable(message);
-                self.fallback_pending = false;
+                self.record.fallback_pending = false;
                 Some(fallback_command())
             }
         }
@@ -352,16 +348,7 @@ impl Pilot {
 
     /// The pilot's state for a later [`restore`](Self::restore).
     pub fn save(&self) -> PilotState {
-        PilotState {
-            events: Arc::clone(&self.events),
-            next_sample: self.next_sample,
-            fault: self.fault.clone(),
-            fallback_pending: self.fallback_pending,
-            cross_track: self.cross_track,
-            along_track: self.along_track,
-            waypoint_index: self.waypoint_index,
-            finished: self.finished,
-        }
+        self.record.clone()
     }
 
     /// Puts a freshly loaded pilot of the same mission into the `saved` state:
@@ -371,7 +358,7 @@ impl Pilot {
     /// run, or if the replay does not end where the saved pilot was (the
     /// mission files changed, or the script is not deterministic).
     pub fn restore(&mut self, saved: &PilotState) -> Result<(), ScriptError> {
-        if !self.events.is_empty() || self.fault.is_some() {
+        if !self.record.events.is_empty() || self.record.fault.is_some() {
             return Err(ScriptError::Lua(
                 "a pilot can be restored only right after it was loaded".into(),
             ));
@@ -408,30 +395,23 @@ impl Pilot {
             let _ = self.lua.gc_collect();
         }
         self.take_log();
-        self.events = Arc::clone(&saved.events);
-        self.next_sample = saved.next_sample;
-        self.fault = saved.fault.clone();
-        self.fallback_pending = saved.fallback_pending;
-        self.cross_track = saved.cross_track;
-        self.along_track = saved.along_track;
-        self.waypoint_index = saved.waypoint_index;
-        self.finished = saved.finished;
+        self.record = saved.clone();
         Ok(())
     }
 
     /// Disables the script with `message` (for a command the host rejected);
     /// the next [`update`](Self::update) returns the fallback command.
     pub fn disable(&mut self, message: impl Into<String>) {
-        if self.fault.is_some() {
+        if self.record.fault.is_some() {
             return;
         }
         let message = message.into();
         if let Some(mut log) = self.lua.app_data_mut::<LogBuffer>() {
             log.push(format!("script disabled: {message}"));
         }
-        self.fault = Some(message);
+        self.record.fault = Some(message);
         self.guidance = None;
-        self.fallback_pending = true;
+        self.record.fallback_pending = true;
         // Free what the script held; the state stays for reading the path.
         let _ = self.lua.gc_collect();
     }
@@ -452,38 +432,38 @@ impl Pilot {
     /// The mission outputs of the output schema.
     pub fn progress(&self) -> Progress {
         Progress {
-            cross_track_error: self.cross_track,
-            along_track: self.along_track,
-            waypoint_index: self.waypoint_index,
-            finished: self.finished,
-            script_ok: self.fault.is_none(),
+            cross_track_error: self.record.cross_track,
+            along_track: self.record.along_track,
+            waypoint_index: self.record.waypoint_index,
+            finished: self.record.finished,
+            script_ok: self.record.fault.is_none(),
         }
     }
 
     /// The `file:line: message` that disabled the script, if it was.
     pub fn fault(&self) -> Option<&str> {
-        self.fault.as_deref()
+        self.record.fault.as_deref()
     }
 
     /// Signed cross-track error of the vehicle's centre of mass against the
     /// active segment, m (positive left of the path).
     pub fn cross_track_error(&self) -> f64 {
-        self.cross_track
+        self.record.cross_track
     }
 
     /// Along-track distance on the active segment, m.
     pub fn along_track_distance(&self) -> f64 {
-        self.along_track
+        self.record.along_track
     }
 
     /// Index (0-based) of the waypoint being steered to.
     pub fn waypoint_index(&self) -> usize {
-        self.waypoint_index
+        self.record.waypoint_index
     }
 
     /// True once the last waypoint has been reached.
     pub fn reached_final_waypoint(&self) -> bool {
-        self.finished
+        self.record.finished
     }
 
     /// Messages logged by the script since the last call (and the fault note).
@@ -510,13 +490,13 @@ impl Pilot {
         };
         let p = [outputs.x, outputs.y];
         if path.tracker.update(p) {
-            Arc::make_mut(&mut self.events).push(Event::Switch(p));
+            Arc::make_mut(&mut self.record.events).push(Event::Switch(p));
         }
         let proj = path.tracker.project(p);
-        self.cross_track = proj.cross_track;
-        self.along_track = proj.along_track;
-        self.waypoint_index = path.tracker.waypoint_index();
-        self.finished = path.tracker.finished();
+        self.record.cross_track = proj.cross_track;
+        self.record.along_track = proj.along_track;
+        self.record.waypoint_index = path.tracker.waypoint_index();
+        self.record.finished = path.tracker.finished();
     }
 }
 
@@ -525,8 +505,8 @@ impl std::fmt::Debug for Pilot {
         f.debug_struct("Pilot")
             .field("sample_time", &self.sample_time)
             .field("limits", &self.limits)
-            .field("fault", &self.fault)
-            .field("waypoint_index", &self.waypoint_index)
+            .field("fault", &self.record.fault)
+            .field("waypoint_index", &self.record.waypoint_index)
             .finish_non_exhaustive()
     }
 }
