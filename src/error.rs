@@ -30,6 +30,12 @@ pub enum Error {
     /// Results and configuration files.
     #[error("{0}")]
     Io(#[from] crate::io::IoError),
+    /// Pictures of a run.
+    #[error("render: {0}")]
+    Render(#[from] crate::render::RenderError),
+    /// An option or parameter out of its range.
+    #[error("{0}")]
+    Invalid(#[from] crate::check::InvalidParameter),
     /// Training data and network training.
     #[error("{0}")]
     Training(#[from] crate::training::TrainingError),

@@ -35,6 +35,7 @@ pub mod hydro;
 pub mod io;
 pub mod mission;
 pub mod outputs;
+pub mod render;
 pub mod scripting;
 pub mod training;
 pub mod validation;

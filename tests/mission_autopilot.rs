@@ -55,6 +55,7 @@ fn a_mission_run_records_the_rejection_in_the_csv_and_the_summary() {
     let options = RunOptions {
         out_dir: dir.join("out"),
         plots: false,
+        snapshots: None,
     };
     let report = run_mission(&mission, &mut pilot, &options, &mut ()).unwrap();
     let fault = report.summary.script_fault.unwrap();

@@ -24,6 +24,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ),
     ("outputs", &["check", "coupling"]),
     ("io", &["check"]),
+    ("render", &["check", "io"]),
     (
         "scripting",
         &[
@@ -74,6 +75,7 @@ const MODULES: &[&str] = &[
     "coupling",
     "outputs",
     "io",
+    "render",
     "scripting",
     "mission",
     "training",

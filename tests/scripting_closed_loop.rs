@@ -22,6 +22,7 @@ fn run(tag: &str, mission: &str) -> (RunReport, Vec<Vec<f64>>) {
     let options = RunOptions {
         out_dir: dir.join("out"),
         plots: false,
+        snapshots: None,
     };
     let report = run_mission(&m, &mut pilot, &options, &mut ()).unwrap();
     assert!(pilot.fault().is_none(), "{:?}", pilot.fault());

@@ -22,6 +22,7 @@ fn run(dir: &Path, out: &str, plots: bool) -> biofish::mission::RunReport {
     let options = RunOptions {
         out_dir: dir.join(out),
         plots,
+        snapshots: None,
     };
     run_mission(&mission, &mut pilot, &options, &mut ()).unwrap()
 }

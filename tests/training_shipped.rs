@@ -73,6 +73,7 @@ fn fly(mission: &str, out: &Path) -> biofish::mission::MissionSummary {
     let options = RunOptions {
         out_dir: out.to_path_buf(),
         plots: false,
+        snapshots: None,
     };
     run_mission(&mission, &mut pilot, &options, &mut ())
         .unwrap()

@@ -70,6 +70,7 @@ fn cli_and_lua(file: &PathBuf) -> (BTreeMap<String, f64>, BTreeMap<String, Strin
     let options = RunOptions {
         out_dir,
         plots: false,
+        snapshots: None,
     };
     let report = run_mission(&mission, &mut pilot, &options, &mut logs).unwrap();
     assert!(report.summary.script_fault.is_none());

@@ -118,6 +118,22 @@ impl Simulation {
         self.state.flow.as_ref()
     }
 
+    /// The panel nodes of the body at the current time, in the inertial frame,
+    /// clockwise from the trailing edge, the last equal to the first.
+    pub fn body_outline(&self) -> &[nalgebra::Vector2<f64>] {
+        self.work.current().map_or(&[], |c| c.geom.nodes.as_slice())
+    }
+
+    /// Circulation of the body not yet in the free wake at the current time:
+    /// the bound circulation plus that of the vortex being shed, m²/s (0 in
+    /// vacuum). With the wake's it sums to `Outputs::gamma_total`.
+    pub fn body_circulation(&self) -> f64 {
+        self.work
+            .current()
+            .and_then(|c| c.sol.as_ref())
+            .map_or(0.0, |s| s.gamma_bound + s.shed_gamma)
+    }
+
     /// Applies a spine command from now on. Angles beyond the limits (±60° for
     /// navigation commands, ±80° for a C-start) are an error and change nothing.
     pub fn command(&mut self, cmd: SpineCommand) -> Result<(), CouplingError> {

@@ -77,6 +77,11 @@ impl Work {
         Ok(())
     }
 
+    /// The body and its flow at the current state, when solved.
+    pub fn current(&self) -> Option<&Current> {
+        self.0.as_ref().and_then(|b| b.current.as_ref())
+    }
+
     /// The buffers and, taken out of them, the flow about the current state.
     /// Call after [`Work::ensure_current`].
     pub fn take_current(&mut self) -> (&mut Buffers, Current) {

@@ -26,17 +26,134 @@ pub struct Chart<'a> {
     pub equal_axes: bool,
 }
 
+/// The project's colours, shared by every plot, the animation and the
+/// results page: one colour per kind of thing, whatever the picture.
+pub mod colours {
+    /// An sRGB colour.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Rgb(pub u8, pub u8, pub u8);
+
+    impl Rgb {
+        /// `#rrggbb`.
+        pub fn hex(self) -> String {
+            format!("#{:02x}{:02x}{:02x}", self.0, self.1, self.2)
+        }
+    }
+
+    /// The vehicle's path (centre of mass) and the first curve of a time plot.
+    pub const PATH: Rgb = Rgb(0x1f, 0x77, 0xb4);
+    /// Waypoints and the planned path.
+    pub const WAYPOINTS: Rgb = Rgb(0xff, 0x7f, 0x0e);
+    /// The body's outline.
+    pub const BODY: Rgb = Rgb(0x22, 0x22, 0x22);
+    /// The body's fill in the animation and on the page.
+    pub const BODY_FILL: Rgb = Rgb(0x8c, 0x8c, 0x8c);
+    /// Counter-clockwise (Γ > 0) wake vortices.
+    pub const VORTEX_POSITIVE: Rgb = Rgb(0xd6, 0x27, 0x28);
+    /// Clockwise (Γ < 0) wake vortices.
+    pub const VORTEX_NEGATIVE: Rgb = Rgb(0x21, 0x66, 0xac);
+    /// Further curves of a plot, after [`PATH`].
+    pub const CYCLE: [Rgb; 6] = [
+        PATH,
+        Rgb(0x2c, 0xa0, 0x2c),
+        Rgb(0x94, 0x67, 0xbd),
+        Rgb(0x8c, 0x56, 0x4b),
+        Rgb(0xe3, 0x77, 0xc2),
+        Rgb(0x17, 0xbe, 0xcf),
+    ];
+}
+
+use colours::Rgb;
+
+/// The colour of curve `i` named `name`: the project's colour for the things
+/// it names (waypoints, the centre of mass), else the cycle.
+pub fn series_colour(name: &str, i: usize) -> Rgb {
+    match name {
+        "waypoints" => colours::WAYPOINTS,
+        "centre of mass" => colours::PATH,
+        _ => colours::CYCLE[i % colours::CYCLE.len()],
+    }
+}
+
+/// Closed outlines drawn in one colour (the body at chosen times).
+pub struct Outlines<'a> {
+    /// Legend entry.
+    pub name: &'a str,
+    /// Each outline's points (closed: the last joined to the first).
+    pub shapes: &'a [Vec<(f64, f64)>],
+    /// Their colour.
+    pub colour: Rgb,
+    /// Labels drawn beside each outline's first point (e.g. its time); empty for none.
+    pub labels: &'a [String],
+}
+
 /// Draws `series` as lines into an SVG file at `path`. Non-finite points are skipped.
 pub fn line_chart(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), IoError> {
-    draw(path, chart, series).map_err(|e| IoError::Plot {
+    figure(path, chart, series, &[])
+}
+
+/// Draws `series` as lines and `outlines` as closed shapes into an SVG file
+/// at `path`, with the legend to the right of the plot (never over the data).
+pub fn figure(
+    path: &Path,
+    chart: &Chart,
+    series: &[Series],
+    outlines: &[Outlines],
+) -> Result<(), IoError> {
+    draw(path, chart, series, outlines).map_err(|e| IoError::Plot {
         path: path.to_path_buf(),
         message: e.to_string(),
     })
 }
 
-fn draw(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), Box<dyn std::error::Error>> {
+/// Size of the SVG figures, pixels.
+const SIZE: (u32, u32) = (900, 600);
+/// Margin, x-label and y-label areas and the caption, pixels.
+const MARGIN: u32 = 15;
+const X_LABEL_AREA: u32 = 45;
+const Y_LABEL_AREA: u32 = 70;
+const CAPTION: u32 = 40;
+/// Width of the legend strip right of the plot, pixels.
+const LEGEND: u32 = 190;
+
+/// Pixel size of the plotting area of a figure with (or without) a legend.
+fn plotting_area(legend: bool) -> (f64, f64) {
+    let w = SIZE.0 - 2 * MARGIN - Y_LABEL_AREA - if legend { LEGEND } else { 0 };
+    let h = SIZE.1 - CAPTION - 2 * MARGIN - X_LABEL_AREA;
+    (w as f64, h as f64)
+}
+
+/// Widens the narrower of the ranges so that one unit spans the same number
+/// of pixels on both axes of a `width` × `height` plotting area.
+pub fn equal_axes(
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    (width, height): (f64, f64),
+) -> ((f64, f64), (f64, f64)) {
+    let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    let scale = ((x1 - x0) / width).max((y1 - y0) / height);
+    let (hx, hy) = (0.5 * scale * width, 0.5 * scale * height);
+    ((cx - hx, cx + hx), (cy - hy, cy + hy))
+}
+
+fn plot_colour(c: Rgb) -> RGBColor {
+    RGBColor(c.0, c.1, c.2)
+}
+
+fn draw(
+    path: &Path,
+    chart: &Chart,
+    series: &[Series],
+    outlines: &[Outlines],
+) -> Result<(), Box<dyn std::error::Error>> {
     let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
-    let all = || series.iter().flat_map(|s| s.points.iter().filter(finite));
+    let all = || {
+        series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .chain(outlines.iter().flat_map(|o| o.shapes.iter().flatten()))
+            .filter(finite)
+    };
     let (mut x0, mut x1, mut y0, mut y1) = all().fold(
         (
             f64::INFINITY,
@@ -55,40 +172,72 @@ fn draw(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), Box<dyn std
     };
     (x0, x1) = pad(x0, x1);
     (y0, y1) = pad(y0, y1);
-    let (width, height) = (900u32, 600u32);
+    let legend = series.len() + outlines.len() > 1;
     if chart.equal_axes {
-        // Widen the narrower range so one metre spans the same pixels on both axes.
-        let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
-        let scale = ((x1 - x0) / width as f64).max((y1 - y0) / height as f64);
-        let (hx, hy) = (0.5 * scale * width as f64, 0.5 * scale * height as f64);
-        (x0, x1, y0, y1) = (cx - hx, cx + hx, cy - hy, cy + hy);
+        ((x0, x1), (y0, y1)) = equal_axes((x0, x1), (y0, y1), plotting_area(legend));
     }
-    let root = SVGBackend::new(path, (width, height)).into_drawing_area();
+    let root = SVGBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE)?;
-    let mut ctx = ChartBuilder::on(&root)
-        .caption(chart.title, ("sans-serif", 22))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
+    let (top, body) = root.split_vertically(CAPTION);
+    top.titled(chart.title, ("sans-serif", 22))?;
+    let (plot, strip) = if legend {
+        body.split_horizontally(SIZE.0 - LEGEND)
+    } else {
+        let w = SIZE.0;
+        body.split_horizontally(w)
+    };
+    let mut ctx = ChartBuilder::on(&plot)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
         .build_cartesian_2d(x0..x1, y0..y1)?;
     ctx.configure_mesh()
         .x_desc(chart.x_label)
         .y_desc(chart.y_label)
         .draw()?;
+    let mut entries: Vec<(String, RGBColor, bool)> = Vec::new();
+    for o in outlines {
+        let colour = plot_colour(o.colour);
+        for (k, shape) in o.shapes.iter().enumerate() {
+            let mut closed: Vec<(f64, f64)> =
+                shape.iter().copied().filter(|p| finite(&p)).collect();
+            if let Some(&first) = closed.first() {
+                closed.push(first);
+            }
+            ctx.draw_series(std::iter::once(PathElement::new(
+                closed.clone(),
+                colour.stroke_width(1),
+            )))?;
+            if let (Some(label), Some(&p)) = (o.labels.get(k), closed.first()) {
+                ctx.draw_series(std::iter::once(Text::new(
+                    label.clone(),
+                    p,
+                    ("sans-serif", 13).into_font().color(&colour),
+                )))?;
+            }
+        }
+        entries.push((o.name.to_owned(), colour, true));
+    }
     for (i, s) in series.iter().enumerate() {
-        let colour = Palette99::pick(i).to_rgba();
+        let colour = plot_colour(series_colour(s.name, i));
         ctx.draw_series(LineSeries::new(
             s.points.iter().copied().filter(|p| finite(&p)),
             colour.stroke_width(2),
-        ))?
-        .label(s.name)
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+        ))?;
+        entries.push((s.name.to_owned(), colour, false));
     }
-    if series.len() > 1 {
-        ctx.configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+    if legend {
+        // The legend in its own strip right of the plot: it covers no data.
+        for (k, (name, colour, outline)) in entries.iter().enumerate() {
+            let y = MARGIN as i32 + 10 + 24 * k as i32;
+            let style = colour.stroke_width(if *outline { 1 } else { 2 });
+            strip.draw(&PathElement::new(vec![(5, y), (30, y)], style))?;
+            strip.draw(&Text::new(
+                name.clone(),
+                (36, y - 7),
+                ("sans-serif", 15).into_font(),
+            ))?;
+        }
     }
     root.present()?;
     Ok(())

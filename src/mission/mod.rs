@@ -6,7 +6,8 @@
 //! - [`TrajectoryCsv`]: a results CSV of the output schema
 //!   ([`crate::outputs::Record`]), for maneuvers and missions;
 //! - [`standard_plots`]: trajectory, tail root, joint-6 torque, speed;
-//! - [`run_mission`]: the command line's mission run (CSV, `summary.json`, plots).
+//! - [`SnapshotRecorder`]: the body and wake at regular instants into a snapshot file;
+//! - [`run_mission`]: the command line's mission run (CSV, `summary.json`, plots, snapshots).
 //!
 //! Layering: `io` writes files and knows nothing of the simulation;
 //! `scripting` runs Lua and knows nothing of files; this module joins them.
@@ -15,8 +16,10 @@ mod autopilot;
 mod plots;
 mod record;
 mod run;
+mod snapshots;
 
 pub use autopilot::{fly, Exchange};
 pub use plots::{standard_plots, PLOT_FILES};
 pub use record::TrajectoryCsv;
 pub use run::{csv_columns, run_mission, MissionSummary, RunObserver, RunOptions, RunReport};
+pub use snapshots::{SnapshotRecorder, SNAPSHOT_FILE};

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 
 use serde::Serialize;
 
-use super::{fly, standard_plots, TrajectoryCsv};
+use super::{fly, standard_plots, SnapshotRecorder, TrajectoryCsv, SNAPSHOT_FILE};
 use crate::coupling::{Outputs, Simulation};
 use crate::io::write_json;
 use crate::outputs::Record;
@@ -28,6 +28,9 @@ pub struct RunOptions {
     pub out_dir: PathBuf,
     /// Write the SVG plots.
     pub plots: bool,
+    /// Record the body and wake every this many seconds into
+    /// `snapshots.jsonl` ([`super::SNAPSHOT_FILE`]); `None` records nothing.
+    pub snapshots: Option<f64>,
 }
 
 /// Hooks for the host: progress and script messages.
@@ -90,11 +93,13 @@ pub struct RunReport {
     pub summary_json: PathBuf,
     /// The SVG plots written.
     pub plots: Vec<PathBuf>,
+    /// The snapshot file, if snapshots were recorded.
+    pub snapshots: Option<PathBuf>,
 }
 
 /// Runs `mission` with its `pilot` and writes `trajectory.csv`, `summary.json`
 /// and (if asked) `trajectory.svg`, `tail_root.svg`, `torque6.svg`, `speed.svg`
-/// into `options.out_dir`. A script fault does not stop the run; it is in
+/// and `snapshots.jsonl` into `options.out_dir`. A script fault does not stop the run; it is in
 /// the summary and in [`Pilot::fault`]. A simulation error mid-run ends it
 /// early: the files are still written and the summary's `simulation_error`
 /// says why. Errors setting up the run or writing files are returned.
@@ -109,6 +114,17 @@ pub fn run_mission(
     let steps = (mission.duration / dt - 1e-9).ceil().max(1.0) as u64;
     let csv_path = options.out_dir.join("trajectory.csv");
     let mut csv = TrajectoryCsv::create(&csv_path, Record::Mission)?;
+    let mut recorder = match options.snapshots {
+        Some(every) => Some(SnapshotRecorder::create(
+            &options.out_dir.join(SNAPSHOT_FILE),
+            every,
+            &sim,
+            "run",
+            &mission.name,
+            mission.waypoints(),
+        )?),
+        None => None,
+    };
     observer.started(mission, steps);
     let mut history: Vec<Outputs> = Vec::new();
     let (mut max_e, mut sum_e2, mut rows) = (0.0f64, 0.0f64, 0u64);
@@ -124,6 +140,9 @@ pub fn run_mission(
         sum_e2 += e * e;
         rows += 1;
         csv.write(sim.outputs(), Some(&progress))?;
+        if let Some(r) = recorder.as_mut() {
+            r.record_if_due(&sim, Some(progress.waypoint_index))?;
+        }
         if options.plots {
             history.push(sim.outputs().clone());
         }
@@ -171,5 +190,6 @@ pub fn run_mission(
         csv: csv_path,
         summary_json,
         plots,
+        snapshots: recorder.map(|r| r.path().to_path_buf()),
     })
 }

@@ -195,6 +195,7 @@ fn run_case(name: &str, lua: &Path, dir: &Path, opts: &ReproduceOptions) -> crat
     let options = RunOptions {
         out_dir: dir.to_path_buf(),
         plots: false,
+        snapshots: None,
     };
     let report = run_mission(&mission, &mut pilot, &options, &mut ())?;
     let (header, rows) = read_samples(&report.csv)?;

@@ -111,6 +111,7 @@ fn mission_table(args: &Args) -> Result<(), Box<dyn std::error::Error + Send + S
         let options = RunOptions {
             out_dir: out_dir.clone(),
             plots: false,
+            snapshots: None,
         };
         let start = Instant::now();
         let cpu_start = thread_cpu();

@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 mod airfoil;
 mod bench;
 mod maneuver;
+mod render;
 mod reproduce;
 mod run;
 mod train;
@@ -36,6 +37,8 @@ enum Command {
     Maneuver(maneuver::Args),
     /// Run a Lua mission (the embedded default mission without a file).
     Run(run::Args),
+    /// Animation, profile and trajectory plots and the results page of a run recorded with --snapshots.
+    Render(render::Args),
     /// The seed's grids, networks and cases end to end, with a markdown report.
     Reproduce(reproduce::Args),
     /// Simulate the seed's navigation or acceleration training grid (resumable).
@@ -52,6 +55,7 @@ fn main() -> ExitCode {
         Some(Command::Validate(case)) => validate::run(case),
         Some(Command::Maneuver(args)) => maneuver::run(args),
         Some(Command::Run(args)) => run::run(args),
+        Some(Command::Render(args)) => render::run(args),
         Some(Command::Reproduce(args)) => reproduce::run(args),
         Some(Command::TrainData(args)) => train::run_data(args),
         Some(Command::Train(args)) => train::run_train(args),

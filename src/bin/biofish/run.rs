@@ -28,7 +28,20 @@ pub struct Args {
     /// Simulate this many seconds instead of the mission's `duration`.
     #[arg(long)]
     pub duration: Option<f64>,
+    /// Record the body and the wake every EVERY seconds of simulated time into
+    /// OUT/snapshots.jsonl (docs/outputs.md), at t = 0 and at the first step at or
+    /// after each multiple of EVERY.
+    #[arg(long, value_name = "EVERY")]
+    pub snapshots: Option<f64>,
+    /// With --snapshots: also render the pictures and the results page
+    /// OUT/index.html (`biofish render OUT`).
+    #[arg(long)]
+    pub render: bool,
 }
+
+/// Snapshot interval of the default run (`biofish` alone), s: 100 frames over
+/// the 20 s mission for its results page.
+pub const DEFAULT_SNAPSHOTS: f64 = 0.2;
 
 pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     let (source, roots) = match &args.mission {
@@ -57,9 +70,13 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         )?;
         mission.duration = duration;
     }
+    if args.render && args.snapshots.is_none() {
+        return Err("--render needs --snapshots EVERY".into());
+    }
     let options = RunOptions {
         out_dir: args.out.clone(),
         plots: !args.no_plots,
+        snapshots: args.snapshots,
     };
     let mut bar = Bar(None);
     let report = run_mission(&mission, &mut pilot, &options, &mut bar)?;
@@ -81,6 +98,12 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         },
         s.energy
     );
+    if args.render {
+        let page = biofish::render::render(&args.out, &biofish::render::RenderOptions::default())?;
+        if let Some(html) = page.files.last() {
+            println!("results page {}", html.display());
+        }
+    }
     println!("results in {}", args.out.display());
     let mut code = ExitCode::SUCCESS;
     if let Some(error) = &s.simulation_error {
@@ -104,6 +127,8 @@ pub fn run_default() -> Result<ExitCode, Box<dyn std::error::Error>> {
         lua: None,
         no_plots: false,
         duration: None,
+        snapshots: Some(DEFAULT_SNAPSHOTS),
+        render: true,
     })
 }
 
