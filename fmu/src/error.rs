@@ -174,6 +174,14 @@ pub enum FmuError {
     /// An FMU state could not be written or read back.
     #[error("serialized FMU state: {0}")]
     FmuState(String),
+    /// The snapshot file could not be written.
+    #[error("snapshot_file = \"{file}\": {message}")]
+    Snapshots {
+        /// The parameter's value.
+        file: String,
+        /// What went wrong.
+        message: String,
+    },
 }
 
 impl FmuError {

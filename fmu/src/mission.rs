@@ -15,7 +15,7 @@
 use std::path::{Path, PathBuf};
 
 use biofish::outputs::Progress;
-use biofish::scripting::{Limits, MissionSource, ModuleRoot, Pilot};
+use biofish::scripting::{Limits, Mission, MissionSource, ModuleRoot, Pilot};
 
 use crate::error::FmuError;
 
@@ -42,6 +42,15 @@ pub fn resolve(script: &str, resources: Option<&Path>) -> Result<PathBuf, FmuErr
 
 /// Loads the mission's pilot for an FMU stepping internally by `dt`.
 pub fn load(script: &str, resources: Option<&Path>, dt: f64) -> Result<Pilot, FmuError> {
+    load_mission(script, resources, dt).map(|(_, pilot)| pilot)
+}
+
+/// [`load`], with the mission (its waypoints for the snapshots).
+pub fn load_mission(
+    script: &str,
+    resources: Option<&Path>,
+    dt: f64,
+) -> Result<(Mission, Pilot), FmuError> {
     let file = resolve(script, resources)?;
     let mut roots = Vec::new();
     if let Some(dir) = resources {
@@ -66,7 +75,7 @@ pub fn load(script: &str, resources: Option<&Path>, dt: f64) -> Result<Pilot, Fm
             ),
         });
     }
-    Ok(pilot)
+    Ok((mission, pilot))
 }
 
 #[cfg(test)]

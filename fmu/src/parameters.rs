@@ -38,6 +38,13 @@ pub struct Parameters {
     pub integrator: i32,
     /// Lua mission script in the FMU's resources; "" for none.
     pub mission_script: String,
+    /// Interval of the body-and-wake snapshots, s; 0 records none.
+    #[serde(default)]
+    pub snapshot_interval: f64,
+    /// The snapshot file (relative paths from the process's working
+    /// directory); "" records none.
+    #[serde(default)]
+    pub snapshot_file: String,
 }
 
 /// The FMU's default internal step, s. Four times the library's (the seed's
@@ -75,6 +82,8 @@ impl Default for Parameters {
             coupling,
             integrator,
             mission_script: String::new(),
+            snapshot_interval: 0.0,
+            snapshot_file: String::new(),
         }
     }
 }
@@ -126,6 +135,12 @@ impl Parameters {
         // value is reported when it is set, not when the model is switched.
         check::at_least("drag_form_factor", self.drag_form_factor, 1.0)?;
         check::positive("drag_kinematic_viscosity", self.drag_kinematic_viscosity)?;
+        check::ensure(
+            self.snapshot_interval.is_finite() && self.snapshot_interval >= 0.0,
+            "snapshot_interval",
+            self.snapshot_interval,
+            "must be finite and >= 0 s (0: no snapshots)",
+        )?;
         config.validate()?;
         Ok(config)
     }
@@ -166,6 +181,19 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("`coupling` = 0"));
+    }
+
+    #[test]
+    fn a_negative_snapshot_interval_names_the_parameter() {
+        let p = Parameters {
+            snapshot_interval: -0.1,
+            ..Parameters::default()
+        };
+        assert!(p
+            .to_config()
+            .unwrap_err()
+            .to_string()
+            .contains("`snapshot_interval` = -0.1"));
     }
 
     #[test]

@@ -232,6 +232,7 @@ pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .cloned()
         .chain(outputs)
         .chain(PARAMETERS.iter().cloned())
+        .chain(SNAPSHOT_PARAMETERS.iter().cloned())
         .collect()
 });
 
@@ -292,6 +293,15 @@ static PARAMETERS: &[Variable] = &[
     var("drag_model_code", "", "drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57", IntegerParameter(|p| p.drag_model, |p, v| p.drag_model = v)),
     var("coupling_code", "", "coupling as an Integer (for libcosim): 1 = added_mass_implicit, 2 = explicit", IntegerParameter(|p| p.coupling, |p, v| p.coupling = v)),
     var("integrator_code", "", "integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint", IntegerParameter(|p| p.integrator, |p, v| p.integrator = v)),
+];
+
+/// The snapshot parameters (docs/fmu.md, "Snapshots"), appended after the
+/// others: value references 64 and 65 once the ambient current's 62 and 63
+/// are in.
+#[rustfmt::skip]
+static SNAPSHOT_PARAMETERS: &[Variable] = &[
+    var("snapshot_interval", "s", "Interval of the body-and-wake snapshots written to snapshot_file (0: none)", RealParameter(|p| p.snapshot_interval, |p, v| p.snapshot_interval = v)),
+    var("snapshot_file", "", "Snapshot file (JSON lines, docs/outputs.md), relative to the process's working directory (\"\": none)", StringParameter(|p| &p.snapshot_file, |p, v| p.snapshot_file = v.to_owned())),
 ];
 
 /// The variable of a value reference.
@@ -388,6 +398,14 @@ mod tests {
         }
         assert_eq!(by_vr(33).map(Variable::ty), Some(Type::Integer));
         assert_eq!(by_vr(36).map(Variable::ty), Some(Type::Real));
+    }
+
+    #[test]
+    fn the_snapshot_parameters_come_last() {
+        let n = VARIABLES.len() as u32;
+        assert_eq!(vr_of("snapshot_interval"), Some(n - 2));
+        assert_eq!(vr_of("snapshot_file"), Some(n - 1));
+        assert_eq!(by_vr(n - 1).map(Variable::ty), Some(Type::String));
     }
 
     #[test]

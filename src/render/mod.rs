@@ -31,6 +31,12 @@ const SNAPSHOT_FILE: &str = "snapshots.jsonl";
 /// Suffix of the snapshot file of a maneuver or airfoil run (`NAME.snapshots.jsonl`).
 pub const SNAPSHOT_SUFFIX: &str = ".snapshots.jsonl";
 
+/// The snapshot file of a maneuver or airfoil run writing `csv`: beside it,
+/// `NAME.snapshots.jsonl` for `NAME.csv`.
+pub fn snapshot_path_for(csv: &Path) -> PathBuf {
+    csv.with_extension(&SNAPSHOT_SUFFIX[1..])
+}
+
 /// Files `render` writes.
 pub const GIF_FILE: &str = "wake.gif";
 /// The profile plot.

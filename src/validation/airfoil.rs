@@ -27,7 +27,7 @@ use serde::{Deserialize, Serialize};
 use super::rigid_foil::{FoilRun, RigidFoil};
 use crate::check;
 use crate::geometry::BodyGeometry;
-use crate::hydro::{integrate_loads, HydroError};
+use crate::hydro::{integrate_loads, Flow, HydroError};
 
 /// The prescribed motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -180,7 +180,19 @@ impl AirfoilCase {
     /// Runs the case; `progress(step, steps)` is called after each step.
     pub fn run(
         &self,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<Vec<AirfoilSample>, crate::Error> {
+        self.run_observed(progress, None)
+    }
+
+    /// [`run`](Self::run), with `observe(sample, q, body, flow)` called after
+    /// each committed step (and once for the steady case, without a wake): the
+    /// foil's coordinates `q` (x, y of the pivot, m; its rotation, rad), its
+    /// panels and the flow with the vortex just shed.
+    pub fn run_observed(
+        &self,
         mut progress: impl FnMut(usize, usize),
+        mut observe: Option<&mut dyn FnMut(&AirfoilSample, &[f64; 3], &BodyGeometry, &Flow)>,
     ) -> Result<Vec<AirfoilSample>, crate::Error> {
         self.validate()?;
         let foil = &self.foil;
@@ -214,15 +226,11 @@ impl AirfoilCase {
             let sol = run.solve_steady(&geom, &qd)?;
             let g = sol.gamma_bound;
             progress(1, 1);
-            return Ok(vec![sample(
-                0.0,
-                &q,
-                &qd,
-                &sol.pressure_rest,
-                &geom,
-                (g, -g, 0),
-                &run,
-            )?]);
+            let s = sample(0.0, &q, &qd, &sol.pressure_rest, &geom, (g, -g, 0), &run)?;
+            if let Some(f) = observe.as_mut() {
+                f(&s, &q, &geom, run.flow());
+            }
+            return Ok(vec![s]);
         }
         let steps = foil.steps();
         let mut out = Vec::with_capacity(steps);
@@ -240,7 +248,11 @@ impl AirfoilCase {
             run.commit(&geom, &sol)?;
             let flow = run.flow();
             let wake = (g, flow.wake_circulation(), flow.n_wake());
-            out.push(sample(t, &q, &qd, &p, &geom, wake, &run)?);
+            let s = sample(t, &q, &qd, &p, &geom, wake, &run)?;
+            if let Some(f) = observe.as_mut() {
+                f(&s, &q, &geom, run.flow());
+            }
+            out.push(s);
             progress(step, steps);
         }
         Ok(out)

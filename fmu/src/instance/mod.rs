@@ -10,6 +10,7 @@ use std::path::PathBuf;
 
 use biofish::check;
 use biofish::coupling::Simulation;
+use biofish::mission::SnapshotRecorder;
 use biofish::scripting::{Pilot, PilotState};
 
 use crate::logger::Logger;
@@ -32,6 +33,10 @@ pub struct Instance {
     /// states keep its [`PilotState`]; restoring one reloads the mission and
     /// replays it.
     pilot: Option<Pilot>,
+    /// The snapshot file being written, when `snapshot_interval` and
+    /// `snapshot_file` are set (docs/fmu.md, "Snapshots"). Not part of FMU
+    /// states: after a restore it records on from the restored time.
+    recorder: Option<SnapshotRecorder>,
     /// Storage behind the pointers returned by the last `fmi2GetString`.
     strings: Vec<CString>,
 }
@@ -107,6 +112,7 @@ impl Instance {
             resources,
             model: Model::default(),
             pilot: None,
+            recorder: None,
             strings: Vec::new(),
         })
     }
@@ -189,21 +195,26 @@ impl Instance {
         if let Err(s) = self.ensure_sim("fmi2ExitInitializationMode") {
             return s;
         }
+        let mut waypoints = Vec::new();
         if !self.model.params.mission_script.is_empty() {
             let script = self.model.params.mission_script.clone();
-            match mission::load(
+            match mission::load_mission(
                 &script,
                 self.resources.as_deref(),
                 self.model.params.config.dt,
             ) {
-                Ok(pilot) => {
+                Ok((m, pilot)) => {
                     self.logger.event(&format!(
                         "fmi2ExitInitializationMode: mission_script = \"{script}\" drives the spine; the joint_angle inputs are ignored"
                     ));
+                    waypoints = m.waypoints().to_vec();
                     self.pilot = Some(pilot);
                 }
                 Err(e) => return self.fail_with("fmi2ExitInitializationMode", e),
             }
+        }
+        if let Err(e) = self.start_snapshots(&waypoints) {
+            return self.fail_with("fmi2ExitInitializationMode", e);
         }
         self.model.state = State::StepComplete;
         self.logger.event(&format!(
@@ -211,10 +222,63 @@ impl Instance {
             self.model.time
         ));
         // The mission's first guidance sample is at t = 0.
-        if self.fly() {
+        let faulted = self.fly();
+        if faulted | self.record_snapshot() {
             Status::Warning
         } else {
             Status::Ok
+        }
+    }
+
+    /// Creates the snapshot file when both snapshot parameters are set.
+    fn start_snapshots(&mut self, waypoints: &[[f64; 2]]) -> Result<(), FmuError> {
+        self.recorder = None;
+        let (every, file) = (
+            self.model.params.snapshot_interval,
+            self.model.params.snapshot_file.clone(),
+        );
+        let Some(sim) = self.model.sim.as_ref() else {
+            return Err(FmuError::NotInitialized);
+        };
+        if every == 0.0 || file.is_empty() {
+            return Ok(());
+        }
+        let recorder = SnapshotRecorder::create(
+            std::path::Path::new(&file),
+            every,
+            sim,
+            "fmu",
+            &self.name,
+            waypoints,
+        )
+        .map_err(|e| FmuError::Snapshots {
+            file: file.clone(),
+            message: e.to_string(),
+        })?;
+        self.logger.event(&format!(
+            "fmi2ExitInitializationMode: snapshots every {every} s to {file}"
+        ));
+        self.recorder = Some(recorder);
+        Ok(())
+    }
+
+    /// Writes a snapshot if one is due. A write error stops the snapshots and
+    /// is logged as a warning (the simulation goes on); returns true then.
+    pub(crate) fn record_snapshot(&mut self) -> bool {
+        let (Some(recorder), Some(sim)) = (self.recorder.as_mut(), self.model.sim.as_ref()) else {
+            return false;
+        };
+        let waypoint = self.pilot.as_ref().map(Pilot::waypoint_index);
+        match recorder.record_if_due(sim, waypoint) {
+            Ok(_) => false,
+            Err(e) => {
+                self.recorder = None;
+                self.logger.status(
+                    Status::Warning,
+                    &format!("snapshots stopped: {e}; the simulation continues"),
+                );
+                true
+            }
         }
     }
 
@@ -229,6 +293,7 @@ impl Instance {
     pub fn reset(&mut self) -> Status {
         self.model = Model::default();
         self.pilot = None;
+        self.recorder = None;
         self.logger.event("fmi2Reset");
         Status::Ok
     }
@@ -293,6 +358,9 @@ impl Instance {
         };
         self.model = snapshot.0.clone();
         self.pilot = pilot;
+        if let (Some(r), Some(sim)) = (self.recorder.as_mut(), self.model.sim.as_ref()) {
+            r.restart_at(sim.time());
+        }
         self.logger.event(&format!("{F}: t = {}", self.model.time));
         Status::Ok
     }

@@ -77,6 +77,7 @@ impl Instance {
                 return self.fail_with(F, e.into());
             }
             faulted |= self.fly();
+            faulted |= self.record_snapshot();
         }
         self.model.time = t + h;
         self.model.last_successful_time = t + h;

@@ -7,9 +7,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use biofish::check;
-use biofish::geometry::{CoordinateSection, NacaSection};
-use biofish::hydro::FlowParams;
-use biofish::validation::{AirfoilCase, AirfoilMotion, RigidFoil};
+use biofish::geometry::{BodyGeometry, CoordinateSection, NacaSection};
+use biofish::hydro::{Flow, FlowParams};
+use biofish::io::{SnapshotHeader, SnapshotSchedule, SnapshotWriter};
+use biofish::render::snapshot_path_for;
+use biofish::validation::{AirfoilCase, AirfoilMotion, AirfoilSample, RigidFoil};
 use clap::ValueEnum;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -96,6 +98,10 @@ pub struct Args {
     /// Output CSV file.
     #[arg(long)]
     csv: PathBuf,
+    /// Record the foil and its wake every EVERY seconds into NAME.snapshots.jsonl
+    /// beside the --csv NAME.csv (docs/outputs.md); `biofish render` draws it.
+    #[arg(long, value_name = "EVERY")]
+    snapshots: Option<f64>,
 }
 
 pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
@@ -151,12 +157,64 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
     });
     case.validate()?;
 
+    let mut recorder = match args.snapshots {
+        Some(every) => {
+            check::ensure(
+                every.is_finite() && every > 0.0,
+                "--snapshots",
+                every,
+                "must be finite and > 0 s",
+            )?;
+            let mut header = SnapshotHeader::new("airfoil", &args.naca, every, case.foil.dt);
+            header.chord = args.chord;
+            header.core_radius = args.core_radius * args.chord;
+            header.panels = args.panels;
+            let path = snapshot_path_for(&args.csv);
+            Some((
+                SnapshotWriter::create(&path, &header)?,
+                SnapshotSchedule::new(every, case.foil.dt),
+            ))
+        }
+        None => None,
+    };
+    let mut write_error = None;
+    let mut observe = |s: &AirfoilSample, q: &[f64; 3], geom: &BodyGeometry, flow: &Flow| {
+        let Some((writer, schedule)) = recorder.as_mut() else {
+            return;
+        };
+        if write_error.is_some() || !schedule.due(s.t) {
+            return;
+        }
+        let result = writer.write(
+            s.t,
+            *q,
+            s.gamma_bound,
+            None,
+            geom.nodes.iter().map(|p| (p.x, p.y)),
+            flow.vortices()
+                .iter()
+                .map(|v| (v.position.x, v.position.y, v.gamma)),
+        );
+        if let Err(e) = result {
+            write_error = Some(e);
+        }
+    };
     let bar = indicatif::ProgressBar::new(1);
-    let samples = case.run(|step, steps| {
-        bar.set_length(steps as u64);
-        bar.set_position(step as u64);
-    })?;
+    let samples = case.run_observed(
+        |step, steps| {
+            bar.set_length(steps as u64);
+            bar.set_position(step as u64);
+        },
+        if args.snapshots.is_some() {
+            Some(&mut observe)
+        } else {
+            None
+        },
+    )?;
     bar.finish_and_clear();
+    if let Some(e) = write_error {
+        return Err(e.into());
+    }
 
     let mut out = BufWriter::new(
         File::create(&args.csv)

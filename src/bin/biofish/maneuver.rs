@@ -6,8 +6,9 @@ use std::process::ExitCode;
 use biofish::check;
 use biofish::coupling::{CouplingScheme, DragModel, Outputs, SimConfig, Simulation, SpineCommand};
 use biofish::hydro::{Amalgamation, TreecodeParams, WakeSummation};
-use biofish::mission::{standard_plots, TrajectoryCsv};
+use biofish::mission::{standard_plots, SnapshotRecorder, TrajectoryCsv};
 use biofish::outputs::Record;
+use biofish::render::snapshot_path_for;
 use clap::ValueEnum;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -58,6 +59,12 @@ pub struct Args {
     /// Folder for the SVG plots (trajectory, tail root, joint-6 torque, speed).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Record the body and the wake every EVERY seconds of simulated time into
+    /// NAME.snapshots.jsonl beside the --csv NAME.csv (docs/outputs.md), at t = 0
+    /// and at the first step at or after each multiple of EVERY; `biofish render`
+    /// draws it.
+    #[arg(long, value_name = "EVERY")]
+    snapshots: Option<f64>,
     /// Simulated time, s [default: turn 12, cstart 4, swim 4, cruise 5].
     #[arg(long)]
     duration: Option<f64>,
@@ -176,6 +183,22 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         .map_err(|e| format!("--csv {}: {e}", args.csv.display()))?;
     let mut history = vec![sim.outputs().clone()];
     writer.write(sim.outputs(), None)?;
+    let name = format!("{:?}", args.kind).to_lowercase();
+    let mut recorder = match args.snapshots {
+        Some(every) => {
+            check::ensure(
+                every.is_finite() && every > 0.0,
+                "--snapshots",
+                every,
+                "must be finite and > 0 s",
+            )?;
+            let path = snapshot_path_for(&args.csv);
+            let mut r = SnapshotRecorder::create(&path, every, &sim, "maneuver", &name, &[])?;
+            r.record_if_due(&sim, None)?;
+            Some(r)
+        }
+        None => None,
+    };
     let steps = (duration / sim.dt()).round() as u64;
     let progress = progress_bar(steps);
     let mut failure = None;
@@ -191,6 +214,9 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
             break;
         }
         writer.write(sim.outputs(), None)?;
+        if let Some(r) = recorder.as_mut() {
+            r.record_if_due(&sim, None)?;
+        }
         history.push(sim.outputs().clone());
         progress.inc(1);
     }
