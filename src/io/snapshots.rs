@@ -382,9 +382,10 @@ impl SnapshotSchedule {
     }
 
     /// Schedules from `t` on again (after a state at `t` was restored): the
-    /// next snapshot at the first multiple of the interval at or after `t`.
+    /// next snapshot at the first multiple of the interval after `t` (one at
+    /// `t` itself was written before the state was saved).
     pub fn restart_at(&mut self, t: f64) {
-        self.next = ((t - self.tolerance) / self.every).ceil().max(0.0) * self.every;
+        self.next = (((t + self.tolerance) / self.every).floor() + 1.0) * self.every;
     }
 }
 
@@ -406,10 +407,10 @@ mod tests {
         // Shorter than a step: every step.
         let mut s = SnapshotSchedule::new(0.001, 0.01);
         assert!(s.due(0.0) && s.due(0.01) && s.due(0.02));
-        // Restarted at 0.5 after a rollback: due again at 0.5.
+        // Restarted at 0.5 after a rollback: due again at 0.75.
         let mut s = SnapshotSchedule::new(0.25, 0.01);
-        assert!(s.due(0.0) && !s.due(0.2) && s.due(0.75));
+        assert!(s.due(0.0) && !s.due(0.2) && s.due(0.75) && s.due(1.0));
         s.restart_at(0.5);
-        assert!(s.due(0.5) && !s.due(0.6));
+        assert!(!s.due(0.6) && s.due(0.75));
     }
 }

@@ -82,7 +82,7 @@ impl SnapshotRecorder {
     }
 
     /// After a state at time `t` was restored: the next snapshot is due at the
-    /// first multiple of the interval at or after `t`.
+    /// first multiple of the interval after `t`.
     pub fn restart_at(&mut self, t: f64) {
         self.schedule.restart_at(t);
     }
