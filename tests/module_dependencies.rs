@@ -52,6 +52,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "coupling",
             "io",
             "mission",
+            "render",
             "scripting",
             "Result",
             "Error",

@@ -180,6 +180,36 @@ fn train_into(
     Ok(record)
 }
 
+/// The case whose body profile is drawn (the seed's Fig. 17a), its snapshot
+/// interval and the times of the outlines: the fast start's +θmax at 0.75 s,
+/// −θmax at 1.25 s, θmax/2 and the end of the maneuver at 2.25 s.
+const PROFILE_CASE: &str = "seed_acceleration_1";
+const PROFILE_SNAPSHOTS: f64 = 0.05;
+const PROFILE_TIMES: [f64; 8] = [0.0, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25];
+
+/// Fig. 17a: the fast start's body outlines at [`PROFILE_TIMES`] over its
+/// path, `fig17a_profile.svg` (`biofish render --profile` of the case's run).
+fn profile_figure(out: &Path) -> crate::Result<String> {
+    let case = out.join("cases").join(PROFILE_CASE);
+    let options = crate::render::RenderOptions {
+        gif: false,
+        profile: true,
+        trajectory: false,
+        html: false,
+        profile_times: PROFILE_TIMES.to_vec(),
+        to: Some(2.5),
+        ..Default::default()
+    };
+    crate::render::render(&case, &options)?;
+    let file = "fig17a_profile.svg";
+    let from = case.join(crate::render::PROFILE_FILE);
+    std::fs::rename(&from, out.join(file)).map_err(|source| crate::io::IoError::File {
+        path: from.clone(),
+        source,
+    })?;
+    Ok(file.to_string())
+}
+
 fn run_case(name: &str, lua: &Path, dir: &Path, opts: &ReproduceOptions) -> crate::Result<Run> {
     let rel = format!("missions/{name}.lua");
     let text = shipped::file(&rel)
@@ -195,7 +225,7 @@ fn run_case(name: &str, lua: &Path, dir: &Path, opts: &ReproduceOptions) -> crat
     let options = RunOptions {
         out_dir: dir.to_path_buf(),
         plots: false,
-        snapshots: None,
+        snapshots: (name == PROFILE_CASE).then_some(PROFILE_SNAPSHOTS),
     };
     let report = run_mission(&mission, &mut pilot, &options, &mut ())?;
     let (header, rows) = read_samples(&report.csv)?;
@@ -639,7 +669,13 @@ fn write_report(
     let f14 = case_figures(out, "fig14", "Navigation case 1", &[fast, slow])?;
     let f15 = case_figures(out, "fig15", "Navigation case 2", &[c2])?;
     let f16 = case_figures(out, "fig16", "Navigation case 3", &[c3])?;
-    let f17 = case_figures(out, "fig17", "Acceleration case 1", &[cs, sw])?;
+    let mut f17 = vec![profile_figure(out)?];
+    f17.extend(case_figures(
+        out,
+        "fig17",
+        "Acceleration case 1",
+        &[cs, sw],
+    )?);
     let f18 = case_figures(out, "fig18", "Acceleration case 2", &[a2])?;
 
     let _ = writeln!(
