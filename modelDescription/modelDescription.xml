@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{0809b8b9-ebd6-3b07-da10-8a5da1b719ea}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{f21c2775-3f90-d852-7745-f31145bc29ff}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -266,6 +266,12 @@
     </ScalarVariable>
     <ScalarVariable name="integrator_code" valueReference="61" description="integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint" causality="parameter" variability="fixed" initial="exact">
       <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="current_u" valueReference="62" description="Ambient current, inertial x: uniform; a new value is reached linearly over the next internal step, then held" causality="input" variability="continuous">
+      <Real unit="m/s" min="-50" max="50" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="current_v" valueReference="63" description="Ambient current, inertial y (as current_u)" causality="input" variability="continuous">
+      <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

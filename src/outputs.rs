@@ -303,6 +303,8 @@ pub static OUTPUTS: &[OutputSpec] = &[
     mission(scalar("along_track", "m", "Mission: along-track distance on the active leg", Real, |s, _| s.progress().along_track, CSV_LUA)),
     mission(scalar("finished", "", "Mission: the last waypoint has been reached", Boolean, |s, _| flag(s.progress().finished), CSV_LUA)),
     mission(scalar("script_ok", "", "Mission: the script runs (0 once it has been disabled)", Boolean, |s, _| flag(s.progress().script_ok), CSV_ONLY)),
+    scalar("current_u", "m/s", "Ambient current, inertial x (an input of BioFish.fmu)", Real, |s, _| s.vehicle.current_u, CSV_LUA),
+    scalar("current_v", "m/s", "Ambient current, inertial y (an input of BioFish.fmu)", Real, |s, _| s.vehicle.current_v, CSV_LUA),
 ];
 
 /// Markers around the generated table in docs/outputs.md.

@@ -14,7 +14,7 @@ use biofish::check::InvalidParameter;
 use biofish::coupling::CouplingError;
 use thiserror::Error;
 
-use crate::variables::JOINT_ANGLE_LIMIT;
+use crate::variables::{CURRENT_LIMIT, JOINT_ANGLE_LIMIT};
 use crate::Status;
 
 /// An error of the FMU's safe layer, carrying what the importer's log needs:
@@ -89,6 +89,19 @@ pub enum FmuError {
         /// The rejected value, rad.
         value: f64,
         /// The input that stays in force, rad.
+        kept: f64,
+    },
+    /// An ambient-current input that is not finite or makes the current faster
+    /// than the limit; the previous input is kept.
+    #[error(
+        "`{name}` = {value} m/s rejected: must be finite, the current's speed at most {CURRENT_LIMIT} m/s; the previous input {kept} m/s is kept"
+    )]
+    CurrentRejected {
+        /// The input's name.
+        name: Cow<'static, str>,
+        /// The rejected value, m/s.
+        value: f64,
+        /// The input that stays in force, m/s.
         kept: f64,
     },
     /// A parameter value rejected by the FMU's own checks (enumerations, drag

@@ -23,6 +23,9 @@ pub struct Model {
     pub inputs: [f64; 6],
     /// The inputs changed since they were last handed to the simulation.
     pub command_pending: bool,
+    /// Ambient-current inputs (inertial x, y) as last accepted, m/s.
+    #[serde(default)]
+    pub current: [f64; 2],
     /// FMU time of simulation time 0, s (`fmi2SetupExperiment`'s startTime).
     pub start_time: f64,
     /// `fmi2SetupExperiment`'s stopTime, when defined: no step goes beyond it.
@@ -45,6 +48,7 @@ impl Default for Model {
             params: Parameters::default(),
             inputs: [0.0; 6],
             command_pending: true,
+            current: [0.0; 2],
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
@@ -58,7 +62,7 @@ impl Default for Model {
 /// Leading bytes of a serialized FMU state.
 pub const MAGIC: &[u8; 4] = b"BFMU";
 /// Version of the serialized FMU-state layout; bump it when [`Model`] changes.
-pub const FMU_STATE_VERSION: u32 = 2;
+pub const FMU_STATE_VERSION: u32 = 3;
 
 /// FNV-1a, 64 bits: the checksum that ends a serialized state, so that a
 /// corrupted byte anywhere is refused rather than read as another value.

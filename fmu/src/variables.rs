@@ -19,6 +19,9 @@ use crate::parameters::Parameters;
 /// [`biofish::control::NAVIGATION_LIMIT`].
 pub const JOINT_ANGLE_LIMIT: f64 = biofish::control::NAVIGATION_LIMIT;
 
+/// Largest ambient current accepted (its speed), m/s: [`biofish::coupling::MAX_SPEED`].
+pub const CURRENT_LIMIT: f64 = biofish::coupling::MAX_SPEED;
+
 /// An FMI enumeration type: items numbered from 1.
 pub struct EnumType {
     pub name: &'static str,
@@ -78,6 +81,8 @@ type StrSet = fn(&mut Parameters, &str);
 pub enum Access {
     /// Real input: setpoint of joint angle `q_(i+1)`.
     JointAngle(usize),
+    /// Real input: the ambient current, inertial x (0) or y (1).
+    Current(usize),
     /// Element `.1` (0-based) of an output of the schema.
     Output(&'static OutputSpec, usize),
     RealParameter(RealGet, RealSet),
@@ -119,7 +124,7 @@ pub struct Variable {
 impl Variable {
     pub fn ty(&self) -> Type {
         match self.access {
-            Access::JointAngle(_) | Access::RealParameter(..) => Type::Real,
+            Access::JointAngle(_) | Access::Current(_) | Access::RealParameter(..) => Type::Real,
             Access::Output(spec, _) if spec.kind == Kind::Real => Type::Real,
             Access::Output(..) | Access::IntegerParameter(..) => Type::Integer,
             Access::EnumParameter(..) => Type::Enumeration,
@@ -134,7 +139,7 @@ impl Variable {
 
     pub fn causality(&self) -> &'static str {
         match self.access {
-            Access::JointAngle(_) => "input",
+            Access::JointAngle(_) | Access::Current(_) => "input",
             Access::Output(..) => "output",
             _ => "parameter",
         }
@@ -150,7 +155,7 @@ impl Variable {
 
     pub fn variability(&self) -> &'static str {
         match self.access {
-            Access::JointAngle(_) => "continuous",
+            Access::JointAngle(_) | Access::Current(_) => "continuous",
             Access::Output(..) if self.ty() == Type::Real => "continuous",
             Access::Output(..) => "discrete",
             _ => "fixed",
@@ -161,6 +166,7 @@ impl Variable {
     pub fn range(&self) -> Option<(f64, f64)> {
         match self.access {
             Access::JointAngle(_) => Some((-JOINT_ANGLE_LIMIT, JOINT_ANGLE_LIMIT)),
+            Access::Current(_) => Some((-CURRENT_LIMIT, CURRENT_LIMIT)),
             _ => None,
         }
     }
@@ -168,7 +174,7 @@ impl Variable {
     /// The start value as written in modelDescription.xml (inputs and parameters).
     pub fn start(&self, defaults: &Parameters) -> Option<String> {
         match self.access {
-            Access::JointAngle(_) => Some(format_real(0.0)),
+            Access::JointAngle(_) | Access::Current(_) => Some(format_real(0.0)),
             Access::RealParameter(get, _) => Some(format_real(get(defaults))),
             Access::IntegerParameter(get, _) | Access::EnumParameter(_, get, _) => {
                 Some(get(defaults).to_string())
@@ -232,6 +238,7 @@ pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         .cloned()
         .chain(outputs)
         .chain(PARAMETERS.iter().cloned())
+        .chain(CURRENT_INPUTS.iter().cloned())
         .collect()
 });
 
@@ -261,6 +268,13 @@ static INPUTS: &[Variable] = &[
     var("joint_angle[4]", "rad", "Setpoint of relative joint angle q4", JointAngle(3)),
     var("joint_angle[5]", "rad", "Setpoint of relative joint angle q5", JointAngle(4)),
     var("joint_angle[6]", "rad", "Setpoint of relative joint angle q6", JointAngle(5)),
+];
+
+/// The ambient current, appended after the parameters: value references 62 and 63.
+#[rustfmt::skip]
+static CURRENT_INPUTS: &[Variable] = &[
+    var("current_u", "m/s", "Ambient current, inertial x: uniform; a new value is reached linearly over the next internal step, then held", Access::Current(0)),
+    var("current_v", "m/s", "Ambient current, inertial y (as current_u)", Access::Current(1)),
 ];
 
 /// The parameters, after the outputs.
@@ -383,6 +397,8 @@ mod tests {
             ("drag_model_code", 59),
             ("coupling_code", 60),
             ("integrator_code", 61),
+            ("current_u", 62),
+            ("current_v", 63),
         ] {
             assert_eq!(vr_of(name), Some(vr), "{name}");
         }

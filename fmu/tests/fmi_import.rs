@@ -200,3 +200,65 @@ fn a_mission_rolls_back_and_continues_in_a_second_instance_bit_identically() {
         .collect();
     assert_eq!(first, from_b);
 }
+
+#[test]
+fn current_inputs_move_the_vehicle_as_the_library_run_in_the_same_current() {
+    // The inputs current_u, current_v changed at every communication point
+    // (h = 5 internal steps) against a library Simulation given the same
+    // current by `set_current` at the same instants and stepped by the FMU's
+    // sub-steps: the same arithmetic, so the same bits.
+    use biofish::coupling::{SimConfig, Simulation, SpineCommand};
+    let import: Fmi2Import = fmi::import::from_path(packaged_fmu()).unwrap();
+    let r = refs(&import);
+    let current = [vr(&import, "current_u"), vr(&import, "current_v")];
+    let mut inst = import.instantiate_cs("current", false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.set_real(&[vr(&import, "dt")], &[0.01]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    // The current at the start: the vehicle starts at its speed through the water.
+    inst.set_real(&current, &[0.2, -0.1]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let mut sim = Simulation::new(SimConfig {
+        dt: 0.01,
+        current_u: 0.2,
+        current_v: -0.1,
+        ..SimConfig::default()
+    })
+    .unwrap();
+    let flow = |t: f64| [0.2 + 0.3 * (1.5 * t).sin(), -0.1 + 0.2 * t];
+    let (h, n) = (0.05, 30);
+    let mut still = start(&import, "still");
+    let mut apart: f64 = 0.0;
+    for k in 0..n {
+        let t = k as f64 * h;
+        let u = flow(t);
+        inst.set_real(&current, &u).unwrap();
+        let fmu = step(&mut inst, &r, t, h);
+        let reference = step(&mut still, &r, t, h);
+        sim.command(SpineCommand::JointAngles { angles: wave(t) })
+            .unwrap();
+        sim.set_current(u[0], u[1]).unwrap();
+        // The FMU's sub-steps: whole dt, the last one landing on t + h.
+        let target = t + h;
+        while let Some(dt) = biofish_fmu::stepping::next_substep(target - sim.time(), 0.01) {
+            sim.step_by(dt).unwrap();
+        }
+        let o = sim.outputs();
+        let lib = [
+            o.x,
+            o.y,
+            o.theta,
+            o.u,
+            o.v,
+            o.omega,
+            o.speed,
+            o.power,
+            o.tail_root,
+        ];
+        assert_eq!(fmu, lib, "t = {}", t + h);
+        apart = apart.max((fmu[0] - reference[0]).hypot(fmu[1] - reference[1]));
+    }
+    // And the current moved it: by ∫U dt ≈ 0.3 m sideways over 1.5 s.
+    println!("the current displaced the vehicle by up to {apart:.3} m");
+    assert!(apart > 0.2, "{apart}");
+}

@@ -90,6 +90,8 @@ function Network:n_outputs() end
 ---@field gamma_total number # Bound plus wake circulation (zero by Kelvin's theorem), m2/s
 ---@field along_track number # Mission: along-track distance on the active leg, m
 ---@field finished boolean # Mission: the last waypoint has been reached
+---@field current_u number # Ambient current, inertial x (an input of BioFish.fmu), m/s
+---@field current_v number # Ambient current, inertial y (an input of BioFish.fmu), m/s
 ---@field sample_time number # s between guidance calls
 ---@field segment biofish.Segment # the active segment
 ---@field path biofish.Path # the mission path (read only)

@@ -11,7 +11,7 @@ use crate::hydro::{Amalgamation, WakeSummation};
 /// Smallest and largest internal time step, s.
 pub const MIN_DT: f64 = 1e-5;
 pub const MAX_DT: f64 = 0.05;
-/// Largest initial speed, m/s.
+/// Largest initial speed, and largest ambient current, m/s.
 pub const MAX_SPEED: f64 = 50.0;
 
 /// How fluid loads and structure are coupled in time.
@@ -96,6 +96,12 @@ pub struct SimConfig {
     /// `true` or a table of its fields.
     #[serde(with = "crate::hydro::amalgamation_setting")]
     pub amalgamation: Option<Amalgamation>,
+    /// Uniform ambient current at the start, inertial x, m/s (default 0). It
+    /// stays steady unless changed by `Simulation::set_current`; the vehicle
+    /// starts at `initial_speed` through the water, i.e. with the current added.
+    pub current_u: f64,
+    /// Uniform ambient current at the start, inertial y, m/s (default 0).
+    pub current_v: f64,
 }
 
 impl Default for SimConfig {
@@ -121,6 +127,8 @@ impl Default for SimConfig {
             integrator: Integrator::default(),
             wake: WakeSummation::default(),
             amalgamation: Some(Amalgamation::default()),
+            current_u: 0.0,
+            current_v: 0.0,
         }
     }
 }
@@ -152,9 +160,12 @@ impl SimConfig {
             ("initial_heading", self.initial_heading),
             ("initial_x", self.initial_x),
             ("initial_y", self.initial_y),
+            ("current_u", self.current_u),
+            ("current_v", self.current_v),
         ] {
             check::finite(name, value)?;
         }
+        check_current(self.current_u, self.current_v)?;
         // Bounds that keep a run meaningful: at least 20 steps per convective time
         // of the default vehicle, at most 1e5 steps per simulated second.
         if !(MIN_DT..=MAX_DT).contains(&self.dt) {
@@ -194,6 +205,19 @@ impl SimConfig {
         }
         Ok(())
     }
+}
+
+/// A current is at most [`MAX_SPEED`] in magnitude.
+pub(crate) fn check_current(u: f64, v: f64) -> Result<(), CouplingError> {
+    let speed = u.hypot(v);
+    if speed > MAX_SPEED {
+        return Err(invalid(
+            "current",
+            speed,
+            &format!("its speed must be at most {MAX_SPEED} m/s"),
+        ));
+    }
+    Ok(())
 }
 
 fn invalid(name: &'static str, value: f64, limit: &str) -> CouplingError {

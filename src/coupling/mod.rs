@@ -16,7 +16,7 @@ mod stepper;
 
 pub use cases::{Deviation, Maneuver};
 pub use command::SpineCommand;
-pub use config::{CouplingScheme, DragModel, SimConfig};
+pub use config::{CouplingScheme, DragModel, SimConfig, MAX_SPEED};
 pub use drag::ittc57;
 pub use error::{CouplingError, SolverError};
 pub use outputs::Outputs;

@@ -57,6 +57,10 @@ pub struct Outputs {
     pub gamma_total: f64,
     /// Number of free vortices in the wake.
     pub n_wake: usize,
+    /// The uniform ambient current, inertial x, m/s.
+    pub current_u: f64,
+    /// The uniform ambient current, inertial y, m/s.
+    pub current_v: f64,
 }
 
 /// The outputs of `state`: pose and velocities, and the fluid loads, torques and
@@ -138,5 +142,7 @@ pub(super) fn compute(
         energy: state.energy,
         gamma_total,
         n_wake,
+        current_u: state.current.now.x,
+        current_v: state.current.now.y,
     })
 }

@@ -149,6 +149,25 @@ impl Simulation {
         self.refresh()
     }
 
+    /// Sets the uniform ambient current (inertial frame, m/s): it changes
+    /// linearly over the next step, from its value now to (`u`, `v`) at the
+    /// step's end, and then holds. Set it before every step to follow a
+    /// prescribed U(t) (piecewise linear through the step times). A value
+    /// that is not finite or faster than `MAX_SPEED` is an error and changes
+    /// nothing.
+    pub fn set_current(&mut self, u: f64, v: f64) -> Result<(), CouplingError> {
+        check::finite("current_u", u)?;
+        check::finite("current_v", v)?;
+        super::config::check_current(u, v)?;
+        self.state.current.next = nalgebra::Vector2::new(u, v);
+        Ok(())
+    }
+
+    /// The ambient current now, m/s (inertial frame).
+    pub fn current(&self) -> nalgebra::Vector2<f64> {
+        self.state.current.now
+    }
+
     /// Advances one internal step of `config.dt`.
     pub fn step(&mut self) -> Result<(), CouplingError> {
         self.step_by(self.config.dt)

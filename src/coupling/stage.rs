@@ -53,7 +53,14 @@ pub(super) fn accelerations(
             CouplingScheme::AddedMassImplicit => added_mass = Some(span * &sol.added_mass),
             CouplingScheme::Explicit => f_ext -= span * (&sol.added_mass * ctx.qdd_last),
         }
-        let speed = com_velocity(ctx.vehicle, buffers, stage.q, stage.qd, stage.t)?.norm();
+        // Friction acts on the motion through the water.
+        let com = com_velocity(ctx.vehicle, buffers, stage.q, stage.qd, stage.t)?;
+        let speed = (com - sol.current).norm();
+        let relative: Vec<Vector2<f64>> = sol
+            .surface_velocity
+            .iter()
+            .map(|v| v - sol.current)
+            .collect();
         friction = friction_load(
             &config.drag,
             config.fluid_density,
@@ -61,7 +68,7 @@ pub(super) fn accelerations(
             speed,
             &body.geom,
             &sol.fluid_velocity,
-            &sol.surface_velocity,
+            &relative,
         );
         if let Some((load, _)) = &friction {
             f_ext += span * load;

@@ -2,7 +2,7 @@
 //! `Q̇`, the wake, the spine drive), apart from the fixed description
 //! ([`SimConfig`], [`Vehicle`]) and the solvers' buffers.
 
-use nalgebra::DVector;
+use nalgebra::{DVector, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::drive::SpineDrive;
@@ -34,12 +34,37 @@ pub(crate) struct State {
     pub qdd_last: DVector<f64>,
     /// Actuator energy spent so far, J.
     pub energy: f64,
+    /// The ambient current (zero in states saved without it).
+    #[serde(default)]
+    pub current: AmbientCurrent,
+}
+
+/// The uniform ambient current (inertial frame, m/s) over the next step: `now`
+/// at the state's time, `next` at the end of the next step, linear in
+/// between; after the step it holds at `next` until changed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(crate) struct AmbientCurrent {
+    pub now: Vector2<f64>,
+    pub next: Vector2<f64>,
+}
+
+impl AmbientCurrent {
+    /// A current steady at `u`.
+    pub fn steady(u: Vector2<f64>) -> Self {
+        Self { now: u, next: u }
+    }
+
+    /// The current a fraction `f` ∈ [0, 1] of the way through the next step.
+    pub fn at(&self, f: f64) -> Vector2<f64> {
+        self.now + f * (self.next - self.now)
+    }
 }
 
 impl State {
-    /// A vehicle at rest in shape (spine straight), moving at `initial_speed` along
-    /// `initial_heading`, its leading edge at (`initial_x`, `initial_y`), in fluid
-    /// at rest (none if `fluid_density` is 0).
+    /// A vehicle at rest in shape (spine straight), moving at `initial_speed`
+    /// through the water along `initial_heading`, its leading edge at
+    /// (`initial_x`, `initial_y`), in fluid moving with the configured current
+    /// (none if `fluid_density` is 0).
     pub fn initial(config: &SimConfig, vehicle: &Vehicle) -> Result<Self, CouplingError> {
         let flow = if config.fluid_density > 0.0 {
             let params = FlowParams {
@@ -60,8 +85,10 @@ impl State {
         q[0] = config.initial_x;
         q[1] = config.initial_y;
         q[2] = config.initial_heading + HEADING_OFFSET;
-        qd[0] = config.initial_speed * c;
-        qd[1] = config.initial_speed * s;
+        // The initial speed is through the water: the current adds to it.
+        let current = Vector2::new(config.current_u, config.current_v);
+        qd[0] = config.initial_speed * c + current.x;
+        qd[1] = config.initial_speed * s + current.y;
         Ok(Self {
             flow,
             t: 0.0,
@@ -71,6 +98,7 @@ impl State {
             flow_dt: config.dt,
             qdd_last: DVector::zeros(n),
             energy: 0.0,
+            current: AmbientCurrent::steady(current),
         })
     }
 }

@@ -67,7 +67,13 @@ impl Work {
                 Some(flow) => Some(
                     buffers
                         .solver
-                        .solve(flow, &geom, state.qd.as_slice(), state.flow_dt)
+                        .solve_in_current(
+                            flow,
+                            &geom,
+                            state.qd.as_slice(),
+                            state.flow_dt,
+                            state.current.now,
+                        )
                         .map_err(|e| hydro_error(state.t, e))?,
                 ),
                 None => None,
@@ -130,6 +136,7 @@ pub(super) fn advance(
         qdd_last: &state.qdd_last,
     };
     let flow = state.flow.as_ref();
+    let ambient = state.current;
     let mut qdd_last = state.qdd_last.clone();
     let (mut q, mut qd) = config
         .integrator
@@ -145,7 +152,13 @@ pub(super) fn advance(
                         .map_err(|e| geometry_error(stage.t, e))?;
                     let sol = buffers
                         .solver
-                        .solve(flow, &geom, stage.qd.as_slice(), tau)
+                        .solve_in_current(
+                            flow,
+                            &geom,
+                            stage.qd.as_slice(),
+                            tau,
+                            ambient.at(tau / dt),
+                        )
                         .map_err(|e| hydro_error(stage.t, e))?;
                     solved = Current {
                         geom,
@@ -199,6 +212,7 @@ pub(super) fn advance(
     state.qdd_last = qdd_last;
     state.t = t + dt;
     state.flow_dt = dt;
+    state.current.now = state.current.next;
     Ok(())
 }
 

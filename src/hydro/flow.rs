@@ -27,6 +27,17 @@ pub(crate) struct SurfaceHistory {
     /// Circulatory part of the surface potential, φ − Σ_j Q̇_j φ_j.
     pub circulatory: Vec<f64>,
     pub gamma_bound: f64,
+    /// The ambient current at that step (zero in states saved without it).
+    #[serde(default = "zero_vector")]
+    pub current: Vector2<f64>,
+    /// The potential of the current's flow about the body at that step,
+    /// −U·(φ_X, φ_Y) (empty for zero: states saved without it).
+    #[serde(default)]
+    pub current_potential: Vec<f64>,
+}
+
+fn zero_vector() -> Vector2<f64> {
+    Vector2::zeros()
 }
 
 /// Everything carried from step to step: the free wake (oldest vortex first),

@@ -54,6 +54,29 @@
 //! **Wake**: shed vorticity becomes Krasny-blob point vortices convected by
 //! Heun's second-order method (see [`FlowSolver::advance`]).
 //!
+//! **Ambient current** ([`FlowSolver::solve_in_current`]): a uniform current
+//! U(t) in the inertial frame. φ is then the perturbation of the current, the
+//! fluid velocity U + ∇φ. The body sees the relative flow, σ = n·(v_s − U);
+//! the wake vortices, and the newborn one, move with U plus the induced
+//! velocity; the shed element lies along the trailing edge's path through the
+//! water. Kelvin's theorem is untouched (a uniform stream carries no
+//! vorticity). The surface potential splits as μ = Σ_j Q̇_j φ_j + φ_U + φ_c,
+//! φ_U = −U·(φ_X, φ_Y) the current's flow about the body (two more unit
+//! problems on the same factorisation), and unsteady Bernoulli in the frame
+//! of the water reads
+//!
+//! ```text
+//! p/ρ = −a·(x − x̄) − dφ/dt + (v_s − U)·∇φ − ½|∇φ|²,   a = dU/dt,
+//! ```
+//!
+//! the first term the ambient pressure that accelerates the water (gradient
+//! −ρa; zero at the mean control point x̄). dφ_U/dt is a backward difference
+//! like the rest of dφ/dt, a = (U − U_prev)/Δt the same one, so a step in the
+//! current gives the impulse (ρA + M_a) ΔU of its Froude–Krylov and
+//! added-mass force. In a steady current the solve is the still-water solve
+//! seen from a frame moving with the water (Galilean invariance), which
+//! `tests/hydro_current.rs` checks to round-off.
+//!
 //! # Why this formulation
 //! - The unknown is the surface potential, which the pressure (∂φ/∂t) and the
 //!   added mass both need: no integration of velocities along the surface, no

@@ -25,13 +25,15 @@ pub struct FlowSolution {
     pub gamma_bound: f64,
     /// Total perturbation potential φ at the control points.
     pub potential: Vec<f64>,
-    /// Circulatory part φ − Σ_j Q̇_j φ_j at the control points.
+    /// Circulatory part φ − Σ_j Q̇_j φ_j − φ_U at the control points (φ_U the
+    /// potential of the ambient current about the body, zero in still water).
     pub circulatory_potential: Vec<f64>,
     /// Source strengths σ = n·v_s (the normal velocity of the surface).
     pub source_strength: Vec<f64>,
     /// Velocity of each control point, v_s = Σ_j J_kj Q̇_j.
     pub surface_velocity: Vec<Vector2<f64>>,
-    /// Fluid velocity ∇φ at each control point (inertial frame).
+    /// Perturbation velocity ∇φ at each control point (inertial frame); the
+    /// fluid moves with `current` + ∇φ.
     pub fluid_velocity: Vec<Vector2<f64>>,
     /// Circulation of the vortex shed over this step (0 for a steady solution).
     pub shed_gamma: f64,
@@ -42,6 +44,11 @@ pub struct FlowSolution {
     /// ‖M − Mᵀ‖_F / ‖M‖_F of the added-mass matrix before symmetrisation: a
     /// measure of the discretisation error.
     pub added_mass_asymmetry: f64,
+    /// The uniform ambient current the flow was solved in, m/s (inertial
+    /// frame; zero in still water).
+    pub current: Vector2<f64>,
+    /// The current's potential about the body, −U·(φ_X, φ_Y), at the control points.
+    pub(crate) current_potential: Vec<f64>,
     pub(crate) density: f64,
     pub(crate) dt: f64,
     pub(crate) n_wake: usize,

@@ -60,6 +60,14 @@ enum WakeMode<'a> {
     },
 }
 
+/// The ambient current of a solve: its velocity now and its rate since the
+/// last committed step (m/s, m/s²; inertial frame).
+#[derive(Clone, Copy)]
+struct Ambient {
+    velocity: Vector2<f64>,
+    rate: Vector2<f64>,
+}
+
 impl FlowSolver {
     /// A solver with empty buffers; they are sized on the first solve.
     pub fn new() -> Self {
@@ -106,7 +114,32 @@ impl FlowSolver {
         qdot: &[f64],
         dt: f64,
     ) -> Result<FlowSolution, HydroError> {
+        self.solve_in_current(flow, geom, qdot, dt, Vector2::zeros())
+    }
+
+    /// [`FlowSolver::solve`] in a uniform ambient current: the fluid far from
+    /// the body moves with `current` (m/s, inertial frame) at the time of the
+    /// solve. The body sees the relative flow (σ = n·(v_s − U)), the element
+    /// shed over the step lies along the trailing edge's path through the
+    /// water, and the pressure holds the current's acceleration: with
+    /// a = (U − U_prev)/Δt, U_prev the current of the last committed step, the
+    /// ambient pressure gradient −ρa and the rate of the current's potential
+    /// about the body give the Froude–Krylov and added-mass force
+    /// (ρA + M_a) a on a body held still. On the first step the current is
+    /// taken to have been steady (no rate), its flow about the body
+    /// established. The potentials are the perturbation of the current: the
+    /// fluid velocity is U + ∇φ.
+    pub fn solve_in_current(
+        &mut self,
+        flow: &Flow,
+        geom: &BodyGeometry,
+        qdot: &[f64],
+        dt: f64,
+        current: Vector2<f64>,
+    ) -> Result<FlowSolution, HydroError> {
         check::positive("dt", dt)?;
+        check::finite("current.x", current.x)?;
+        check::finite("current.y", current.y)?;
         check_inputs(flow.params(), geom, qdot)?;
         if let Some(prev) = flow.previous() {
             if prev.unit_potentials.shape() != (geom.n_panels(), geom.n_coords()) {
@@ -127,17 +160,30 @@ impl FlowSolver {
             }
         }
         let te = geom.nodes[0];
-        let te_prev = match flow.previous() {
-            Some(p) => p.te,
-            None => te - dt * node_velocity(geom, 0, qdot),
+        // Where the water that touched the trailing edge at the last step is
+        // now: the trailing edge's path through the water.
+        let (te_prev, rate) = match flow.previous() {
+            Some(p) => (
+                p.te + 0.5 * dt * (p.current + current),
+                (current - p.current) / dt,
+            ),
+            None => (
+                te - dt * (node_velocity(geom, 0, qdot) - current),
+                Vector2::zeros(),
+            ),
         };
         let shed = shed_point(geom, te, te_prev, flow.params().shed_fraction);
         self.wake.predict(flow, dt);
+        let ambient = Ambient {
+            velocity: current,
+            rate,
+        };
         self.run(
             flow.params(),
             geom,
             qdot,
             WakeMode::Unsteady { flow, shed, dt },
+            ambient,
         )
     }
 
@@ -163,7 +209,17 @@ impl FlowSolver {
             .into());
         }
         self.wake.clear_prediction();
-        self.run(params, geom, qdot, WakeMode::Steady { dir: -v / v.norm() })
+        let still = Ambient {
+            velocity: Vector2::zeros(),
+            rate: Vector2::zeros(),
+        };
+        self.run(
+            params,
+            geom,
+            qdot,
+            WakeMode::Steady { dir: -v / v.norm() },
+            still,
+        )
     }
 
     fn run(
@@ -172,7 +228,9 @@ impl FlowSolver {
         geom: &BodyGeometry,
         qdot: &[f64],
         mode: WakeMode<'_>,
+        ambient: Ambient,
     ) -> Result<FlowSolution, HydroError> {
+        let current = ambient.velocity;
         let n = geom.n_panels();
         let nq = geom.n_coords();
         let rho = params.density;
@@ -186,14 +244,21 @@ impl FlowSolver {
                     .push(geom.normals[k].dot(&geom.jacobian[k][j]));
             }
         }
+        // σ = n·(v_s − U): the body sees the flow relative to the current.
         let sigma: Vec<f64> = (0..n)
-            .map(|k| (0..nq).map(|j| self.normal_jac[k * nq + j] * qdot[j]).sum())
+            .map(|k| {
+                (0..nq)
+                    .map(|j| self.normal_jac[k * nq + j] * qdot[j])
+                    .sum::<f64>()
+                    - geom.normals[k].dot(&current)
+            })
             .collect();
 
         // Kirchhoff potentials: D Φ_j = −S (n·J_j), no circulation, no wake;
         // the right-hand sides −S (n·J) as one n × nq block (the columns in
-        // the inner loop), solved below with the flow's two.
-        let w = nq + 2;
+        // the inner loop), solved below with the flow's two and the two
+        // translation potentials φ_X, φ_Y (D φ_X = −S n_x) the current needs.
+        let w = nq + 4;
         self.block.clear();
         self.block.resize(n * w, 0.0);
         for i in 0..n {
@@ -209,6 +274,14 @@ impl FlowSolver {
             for a in acc.iter_mut() {
                 *a = -*a;
             }
+            let (mut ax, mut ay) = (-0.0, -0.0);
+            for k in 0..n {
+                let s_ik = self.src[i * n + k];
+                ax += s_ik * geom.normals[k].x;
+                ay += s_ik * geom.normals[k].y;
+            }
+            self.block[i * w + nq + 2] = -ax;
+            self.block[i * w + nq + 3] = -ay;
         }
 
         // Right-hand side −S σ − (free-wake potential), and the Kutta column:
@@ -253,6 +326,8 @@ impl FlowSolver {
         }
         self.lu.solve_block(&mut self.block, w, &mut self.acc);
         let mut unit = DMatrix::zeros(n, nq);
+        // The current's potential about the body, φ_U = −U·(φ_X, φ_Y).
+        let mut current_potential = Vec::with_capacity(n);
         for i in 0..n {
             let row = &self.block[i * w..(i + 1) * w];
             for j in 0..nq {
@@ -260,6 +335,7 @@ impl FlowSolver {
             }
             self.rhs[i] = row[nq];
             self.kutta[i] = row[nq + 1];
+            current_potential.push(-(current.x * row[nq + 2] + current.y * row[nq + 3]));
         }
         let e_y = self.rhs[n - 1] - self.rhs[0];
         let e_z = self.kutta[n - 1] - self.kutta[0];
@@ -283,9 +359,12 @@ impl FlowSolver {
             WakeMode::Unsteady { flow, .. } => wake_doublet - flow.wake_circulation(),
         };
 
-        // Circulatory potential and the surface velocity of the fluid.
+        // Circulatory potential (neither the body's motion nor the current's)
+        // and the surface velocity of the fluid.
         let circ: Vec<f64> = (0..n)
-            .map(|i| mu[i] - (0..nq).map(|j| unit[(i, j)] * qdot[j]).sum::<f64>())
+            .map(|i| {
+                mu[i] - (0..nq).map(|j| unit[(i, j)] * qdot[j]).sum::<f64>() - current_potential[i]
+            })
             .collect();
         let fluid: Vec<Vector2<f64>> = (0..n)
             .map(|i| {
@@ -306,18 +385,31 @@ impl FlowSolver {
                         let geo: f64 = (0..nq)
                             .map(|j| qdot[j] * (unit[(i, j)] - prev.unit_potentials[(i, j)]))
                             .sum();
-                        (geo + circ[i] - prev.circulatory[i]) / dt
+                        let old = prev.current_potential.get(i).copied().unwrap_or(0.0);
+                        let cur = current_potential[i] - old;
+                        (geo + cur + circ[i] - prev.circulatory[i]) / dt
                     })
                     .collect(),
                 // From rest: the unit potentials had no history to change from,
-                // the circulatory potential rises from zero.
+                // the current's flow is established (steady so far), the
+                // circulatory potential rises from zero.
                 None => circ.iter().map(|c| c / dt).collect(),
             },
         };
+        // p/ρ = −a·(x − x̄) − dφ/dt + (v_s − U)·∇φ − ½|∇φ|²: the first term is
+        // the ambient pressure of an accelerating current (−ρa its gradient;
+        // its reference, p = 0, the mean control point x̄, so that it moves
+        // with the body as the still-water gauge p∞ = 0 does).
+        let centre = geom
+            .control_points
+            .iter()
+            .fold(Vector2::zeros(), |s, c| s + c)
+            / n as f64;
         let pressure_rest: Vec<f64> = (0..n)
             .map(|i| {
                 let g = fluid[i];
-                -rho * (dphi[i] - vs[i].dot(&g) + 0.5 * g.norm_squared())
+                let ambient_rate = ambient.rate.dot(&(geom.control_points[i] - centre));
+                -rho * (dphi[i] + ambient_rate - (vs[i] - current).dot(&g) + 0.5 * g.norm_squared())
             })
             .collect();
 
@@ -369,6 +461,8 @@ impl FlowSolver {
             shed_position: shed,
             wake_doublet,
             added_mass_asymmetry: asym,
+            current,
+            current_potential,
             density: rho,
             dt,
             n_wake,

@@ -357,6 +357,10 @@ impl FlowSolver {
             &sol.source_strength,
         );
         debug_assert_eq!(w.target_vel.len(), m + 1);
+        // The current carries the whole wake.
+        for u in &mut w.target_vel {
+            *u += sol.current;
+        }
 
         // Corrector, then a check that nothing entered the body.
         w.new_pos.clear();
@@ -407,6 +411,10 @@ fn refill_history(
             h.circulatory.clear();
             h.circulatory.extend_from_slice(&sol.circulatory_potential);
             h.gamma_bound = sol.gamma_bound;
+            h.current = sol.current;
+            h.current_potential.clear();
+            h.current_potential
+                .extend_from_slice(&sol.current_potential);
             h
         }
         _ => SurfaceHistory {
@@ -414,6 +422,8 @@ fn refill_history(
             unit_potentials: sol.unit_potentials.clone(),
             circulatory: sol.circulatory_potential.clone(),
             gamma_bound: sol.gamma_bound,
+            current: sol.current,
+            current_potential: sol.current_potential.clone(),
         },
     }
 }

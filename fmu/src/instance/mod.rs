@@ -236,11 +236,10 @@ impl Instance {
     /// Builds the simulation from the parameters if it does not exist yet.
     fn ensure_sim(&mut self, f: &str) -> Result<&Simulation, Status> {
         if self.model.sim.is_none() {
-            let sim = self
-                .model
-                .params
-                .to_config()
-                .and_then(|c| Simulation::new(c).map_err(FmuError::from));
+            let sim = self.model.params.to_config().and_then(|mut c| {
+                [c.current_u, c.current_v] = self.model.current;
+                Simulation::new(c).map_err(FmuError::from)
+            });
             match sim {
                 Ok(sim) => self.model.sim = Some(sim),
                 Err(e) => return Err(self.fail_with(f, e)),

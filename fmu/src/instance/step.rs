@@ -37,12 +37,16 @@ impl Instance {
         }
         let start = self.model.start_time;
         let inputs = self.model.inputs;
+        let current = self.model.current;
         let mut faulted = false;
         let target = t + h - start;
         loop {
             let Some(sim) = self.model.sim.as_mut() else {
                 return self.fail_with(F, FmuError::NotInitialized);
             };
+            if let Err(e) = sim.set_current(current[0], current[1]) {
+                return self.fail_with(F, e.into());
+            }
             if self.pilot.is_none() && self.model.command_pending {
                 if let Err(e) = sim.command(SpineCommand::JointAngles { angles: inputs }) {
                     return self.fail_with(F, e.into());

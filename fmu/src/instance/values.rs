@@ -10,7 +10,7 @@ use biofish::outputs::Sample;
 use crate::mission;
 use crate::parameters::Parameters;
 use crate::state::{Function, State};
-use crate::variables::{self, Access, Variable, JOINT_ANGLE_LIMIT};
+use crate::variables::{self, Access, Variable, CURRENT_LIMIT, JOINT_ANGLE_LIMIT};
 use crate::{FmuError, Status};
 
 impl Instance {
@@ -58,6 +58,7 @@ impl Instance {
         for (v, slot) in vars.iter().zip(values.iter_mut()) {
             *slot = match v.access {
                 Access::JointAngle(i) => self.model.inputs[i],
+                Access::Current(i) => self.model.current[i],
                 Access::Output(..) if v.ty() == variables::Type::Real => {
                     match self.read_output(v) {
                         Some(x) => x,
@@ -152,6 +153,7 @@ impl Instance {
             Err(s) => return s,
         };
         let mut inputs = self.model.inputs;
+        let mut current = self.model.current;
         let mut params = self.model.params.clone();
         for (v, &x) in vars.iter().zip(values) {
             if let Err(s) = self.check_settable(f, v) {
@@ -172,6 +174,22 @@ impl Instance {
                     }
                     inputs[i] = x;
                 }
+                Access::Current(i) => {
+                    let mut next = current;
+                    next[i] = x;
+                    if !(x.is_finite() && next[0].hypot(next[1]) <= CURRENT_LIMIT) {
+                        let kept = self.model.current[i];
+                        return self.fail_with(
+                            f.c_name(),
+                            FmuError::CurrentRejected {
+                                name: v.name.clone(),
+                                value: x,
+                                kept,
+                            },
+                        );
+                    }
+                    current = next;
+                }
                 Access::RealParameter(_, set) => {
                     if let Err(e) = check::finite(v.name.as_ref(), x) {
                         return self.fail_with(f.c_name(), FmuError::kept(e.into()));
@@ -185,6 +203,18 @@ impl Instance {
         if status == Status::Ok && inputs != self.model.inputs {
             self.model.inputs = inputs;
             self.model.command_pending = true;
+        }
+        if status == Status::Ok && current != self.model.current {
+            self.model.current = current;
+            // Before initialization ends the current is the initial one: the
+            // simulation is rebuilt with it (the vehicle starts at its speed
+            // through the water).
+            if matches!(
+                self.model.state,
+                State::Instantiated | State::InitializationMode
+            ) {
+                self.model.sim = None;
+            }
         }
         status
     }
