@@ -42,7 +42,9 @@ def fit_circle_kasa(x: NDArray[np.float64], y: NDArray[np.float64]) -> float:
     xc, yc = x - x.mean(), y - y.mean()
     a = np.column_stack([xc, yc, np.ones_like(xc)])
     b = -(xc * xc + yc * yc)
-    sol, *_ = np.linalg.lstsq(a, b, rcond=None)
+    sol, _, rank, _ = np.linalg.lstsq(a, b, rcond=None)
+    if rank < 3:  # collinear points: no circle
+        return math.nan
     cx, cy = -0.5 * sol[0], -0.5 * sol[1]
     r2 = cx * cx + cy * cy - sol[2]
     scale = float(np.max(np.hypot(xc, yc)))

@@ -72,7 +72,7 @@ def _host(fmu: bytes, sha: str) -> Any:
 
 def run_task(p: Mapping[str, Any], fmu: bytes, sha: str) -> dict[str, Any]:
     """The Dask task: runs one point on this worker's FMU host."""
-    row = _host(fmu, sha).run(p)
+    row: dict[str, Any] = _host(fmu, sha).run(p)
     row["worker_pid"] = os.getpid()
     return row
 

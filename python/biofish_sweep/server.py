@@ -19,19 +19,19 @@ import struct
 import subprocess
 import sys
 import time
-from typing import Any, BinaryIO, Mapping
+from typing import IO, Any, Mapping
 
 #: Extra time past a point's own limit before its host is killed, s.
 GRACE = 10.0
 
 
-def _send(f: BinaryIO, obj: Any) -> None:
+def _send(f: IO[bytes], obj: Any) -> None:
     data = pickle.dumps(obj)
     f.write(struct.pack("<Q", len(data)) + data)
     f.flush()
 
 
-def _read_exactly(f: BinaryIO, n: int) -> bytes:
+def _read_exactly(f: IO[bytes], n: int) -> bytes:
     buf = b""
     while len(buf) < n:
         chunk = f.read(n - len(buf))
@@ -41,7 +41,7 @@ def _read_exactly(f: BinaryIO, n: int) -> bytes:
     return buf
 
 
-def _recv(f: BinaryIO) -> Any:
+def _recv(f: IO[bytes]) -> Any:
     (n,) = struct.unpack("<Q", _read_exactly(f, 8))
     return pickle.loads(_read_exactly(f, n))
 

@@ -77,5 +77,6 @@ fn test() -> Result<(), String> {
     run(Command::new(python)
         .current_dir(root())
         .args(["-m", "pytest", "tests/python", "-ra"])
-        .env("BIOFISH_FMU", &fmu))
+        .env("BIOFISH_FMU", &fmu)
+        .env("BIOFISH_BIN", target_dir().join("release").join("biofish")))
 }
