@@ -111,6 +111,7 @@ class FmuRunner:
         params: dict[str, Any] = dict(payload["parameters"])
         row: dict[str, Any] = {"key": payload["key"], "status": "ok", "error": ""}
         started = time.perf_counter()
+        cpu = time.process_time()
         self.messages.clear()
         try:
             series = self._simulate(case, params, started + float(payload["timeout"]))
@@ -124,6 +125,7 @@ class FmuRunner:
             log = "; ".join(m for m in self.messages if m)
             row.update(status="error", error=f"{e}{': ' + log if log else ''}")
         row["seconds"] = time.perf_counter() - started
+        row["cpu_seconds"] = time.process_time() - cpu
         return row
 
     def _simulate(self, case: Mapping[str, Any], params: dict[str, Any], deadline: float) -> dict[str, np.ndarray[Any, Any]]:
