@@ -6,7 +6,8 @@ its parameters, initializes, and steps at the FMU's internal step ``dt`` (so the
 maneuver's setpoints change every internal step), recording every output the
 case keeps and the metrics need. A failed call (fmi2Discard for a diverged step,
 fmi2Error for a rejected parameter) ends the point with the FMU's own log
-messages as its error; a point that runs past its time limit ends with
+messages as its error (a step that returns fmi2Warning, e.g. a mission script
+the FMU disabled, goes on, its messages kept in the row's ``warnings``); a point that runs past its time limit ends with
 ``timeout``. Either way the instance is reset, or made anew when it cannot be.
 """
 
@@ -33,6 +34,9 @@ from .maneuvers import Maneuver
 
 #: The status column of a result row.
 STATUSES = ("ok", "error", "timeout")
+#: The FMU's log categories a point records: warnings go to the row's `warnings`,
+#: failures into its `error`.
+LOG_CATEGORIES = ("logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal")
 
 
 class PointTimeout(Exception):
@@ -58,7 +62,8 @@ class FmuRunner:
         self._new_instance()
 
     def _log(self, env: Any, name: Any, status: int, category: bytes, message: bytes) -> None:
-        self.messages.append(message.decode(errors="replace"))
+        if status >= 1:  # fmi2Warning and worse; the FMU's informational lines are dropped
+            self.messages.append(message.decode(errors="replace"))
 
     def _new_instance(self) -> None:
         if self.slave is not None:
@@ -69,8 +74,14 @@ class FmuRunner:
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName="sweep",
         )
-        self.slave.instantiate(callbacks=self.callbacks, loggingOn=False)
+        self.slave.instantiate(callbacks=self.callbacks, loggingOn=True)
+        self._log_categories()
         self.dirty = False
+
+    def _log_categories(self) -> None:
+        # Warnings (e.g. a mission script disabled) and failures, not the script's events.
+        assert self.slave is not None
+        self.slave.setDebugLogging(True, list(LOG_CATEGORIES))
 
     def close(self) -> None:
         """Frees the instance and removes the extracted FMU."""
@@ -84,6 +95,7 @@ class FmuRunner:
             try:
                 assert self.slave is not None
                 self.slave.reset()
+                self._log_categories()
             except Exception:
                 self._new_instance()
         self.dirty = True
@@ -109,7 +121,7 @@ class FmuRunner:
         """Runs one point (see `runner.payload`) and returns its result row."""
         case = payload["case"]
         params: dict[str, Any] = dict(payload["parameters"])
-        row: dict[str, Any] = {"key": payload["key"], "status": "ok", "error": ""}
+        row: dict[str, Any] = {"key": payload["key"], "status": "ok", "error": "", "warnings": ""}
         started = time.perf_counter()
         cpu = time.process_time()
         self.messages.clear()
@@ -119,6 +131,7 @@ class FmuRunner:
             for name in case["outputs"]:
                 row[f"series.{name}"] = series[name].tolist()
             row["series.t"] = series["t"].tolist()
+            row["warnings"] = "; ".join(m for m in self.messages if m)[:4000]
         except PointTimeout as e:
             row.update(status="timeout", error=str(e))
         except (FMICallException, ValueError, KeyError) as e:

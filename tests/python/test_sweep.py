@@ -169,3 +169,24 @@ def test_a_host_that_does_not_answer_is_killed_and_replaced(fmu_path):
         assert bits(r["series.speed"]) == bits(alone["series.speed"])
     finally:
         host.close()
+
+
+def test_a_mission_point_flies_and_a_disabled_script_is_a_warning(fmu_path, tmp_path):
+    # The shipped square mission steers the vehicle (inputs ignored); a hostile
+    # script in an endless, memory-copying loop is stopped by the FMU's sandbox and
+    # disabled (fmi2Warning): the point finishes, the warning is in the row.
+    hostile = ROOT / "tests" / "hostile" / "big_copies_loop.lua"
+    doc = {"grid": {"tail_damping": [2.6]}, "stop_time": 0.5, "timeout": 60.0,
+           "outputs": ["x", "waypoint_index"],
+           "metrics": {"x": {"kind": "final", "output": "x"}},
+           "case": [{"name": "square", "mission": {"script": "lua/missions/square_los.lua"}},
+                    {"name": "hostile", "mission": {"script": str(hostile)}}]}
+    report = run_sweep(parse(doc), fmu_path, tmp_path, workers=1, progress=False)
+    assert report.failed == 0
+    got = {r["case"]: pq.read_table(tmp_path / "points" / f"{k}.parquet").to_pylist()[0]
+           for k, r in rows(tmp_path).items()}
+    # 0.5 s from 1.14 m/s (inviscid, the spine nearly straight): 0.5-0.6 m travelled.
+    x = got["square"]["series.x"]
+    assert 0.5 < x[-1] - x[0] < 0.6, x
+    assert got["square"]["warnings"] == ""
+    assert "mission script disabled" in got["hostile"]["warnings"], got["hostile"]
