@@ -228,7 +228,14 @@ def parse(data: Mapping[str, Any], source: pathlib.Path | None = None) -> Sweep:
     if len({c.name for c in cases}) != len(cases):
         raise SpecError("case names must be unique")
     sweep_name = str(data.get("sweep", {}).get("name", source.stem if source else "sweep"))
-    return Sweep(name=sweep_name, cases=tuple(cases), samples=tuple(samples), source=source)
+    sweep = Sweep(name=sweep_name, cases=tuple(cases), samples=tuple(samples), source=source)
+    seen: dict[str, Point] = {}
+    for p in sweep.points():
+        if p.key in seen:
+            raise SpecError(f"case {p.case.name!r}: the points {dict(seen[p.key].values)} and "
+                            f"{dict(p.values)} are the same run (a value repeated in the grid?)")
+        seen[p.key] = p
+    return sweep
 
 
 def load(path: str | pathlib.Path) -> Sweep:

@@ -93,6 +93,7 @@ def test_circle_fits_recover_an_arc_and_cost_of_transport_its_definition():
     ({"grid": {"k": {"logspace": [0, 2, 3]}}, "stop_time": 1.0, "maneuver": {"name": "turn"}}, "must be > 0"),
     ({"grid": {"dt": [0.01]}, "stop_time": 1.0, "maneuver": {"name": "turn"},
       "metrics": {"m": {"kind": "speed"}}}, "metrics.m: kind must be one of"),
+    ({"grid": {"dt": [0.01, 0.01]}, "stop_time": 1.0, "maneuver": {"name": "turn"}}, "are the same run"),
 ])
 def test_a_bad_sweep_file_is_refused_with_the_key_named(doc, message):
     with pytest.raises(SpecError, match=message.replace("[", r"\[").replace("]", r"\]")):
