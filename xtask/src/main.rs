@@ -78,5 +78,5 @@ fn test() -> Result<(), String> {
         .current_dir(root())
         .args(["-m", "pytest", "tests/python", "-ra"])
         .env("BIOFISH_FMU", &fmu)
-        .env("BIOFISH_BIN", target_dir().join("release/biofish")))
+        .env("BIOFISH_BIN", target_dir().join("release").join("biofish")))
 }
