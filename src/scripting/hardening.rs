@@ -20,7 +20,7 @@ use std::sync::Arc;
 
 use mlua::{Function, Lua, MultiValue, Table, Value};
 
-use super::limits::Budget;
+use super::limits::{Budget, HOST_CALL};
 use super::pattern;
 use super::sandbox::located;
 
@@ -138,7 +138,9 @@ fn charge(
         .to_string();
     let charged = lua.create_function(move |lua, args: MultiValue| {
         let work = cost(lua, &args)?;
-        budget.charge(work).map_err(|m| located(lua, m))?;
+        budget
+            .charge(work.saturating_add(HOST_CALL))
+            .map_err(|m| located(lua, m))?;
         let raw: Function = lua.named_registry_value(&key)?;
         raw.call::<MultiValue>(args)
     })?;
@@ -179,6 +181,7 @@ fn guard_rep(lua: &Lua, string: &Table, budget: Arc<Budget>, memory: usize) -> m
                 _ => 0,
             })
         };
+        budget.charge(HOST_CALL).map_err(|m| located(lua, m))?;
         let n = integer(args.get(1)).unwrap_or(0) as i128;
         let bytes = n.max(0) * len(0)? + (n - 1).max(0) * len(2)?;
         if n > 0 && bytes == 0 {

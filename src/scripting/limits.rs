@@ -19,6 +19,14 @@ use std::time::{Duration, Instant};
 
 use mlua::{HookTriggers, Lua, VmState};
 
+/// Instructions charged for the host side of every guarded library call (the
+/// argument checks and the call through the registry cost about as much as
+/// that many VM instructions). Without it a loop of calls that do no work of
+/// their own, `string.rep("", n)` for instance, runs several times longer per
+/// budgeted instruction than plain Lua, and a loaded machine meets the
+/// wall-clock watchdog before the instruction budget.
+pub(crate) const HOST_CALL: i64 = 32;
+
 /// VM instructions between two checks of the budget.
 pub const HOOK_INTERVAL: u32 = 1000;
 

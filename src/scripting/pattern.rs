@@ -20,7 +20,7 @@ use std::sync::Arc;
 
 use mlua::{Lua, MultiValue, String as LuaString, Table, Value};
 
-use super::limits::Budget;
+use super::limits::{Budget, HOST_CALL};
 use super::sandbox::located;
 
 /// Most captures in one pattern (`LUA_MAXCAPTURES`).
@@ -435,7 +435,7 @@ impl Context {
     ) -> mlua::Result<T> {
         let mut m = Matcher::new(src, pat, &self.budget);
         let result = f(&mut m);
-        let charged = self.budget.charge(m.used);
+        let charged = self.budget.charge(m.used.saturating_add(HOST_CALL));
         match result {
             Ok(v) => charged.map(|()| v).map_err(|msg| located(lua, msg)),
             Err(MatchError::Fail(Fail::Pattern(msg))) => Err(located(lua, msg)),
