@@ -23,6 +23,7 @@ pub mod mission;
 pub mod model;
 pub mod model_description;
 pub mod parameters;
+pub mod pilot;
 pub mod state;
 mod status;
 pub mod stepping;

@@ -36,6 +36,9 @@ pub struct Model {
     pub last_successful_time: f64,
     /// Set when a step diverged: the slave asks the master to stop.
     pub terminate_requested: bool,
+    /// BioFishPilot.fmu's inputs, setpoints and spine commands (`None` in BioFish.fmu).
+    #[serde(default)]
+    pub guide: Option<crate::pilot::Guide>,
     /// The simulation (`None` until it is first needed, and after a reset).
     #[serde(skip)]
     pub sim: Option<Simulation>,
@@ -54,6 +57,7 @@ impl Default for Model {
             time: 0.0,
             last_successful_time: 0.0,
             terminate_requested: false,
+            guide: None,
             sim: None,
         }
     }

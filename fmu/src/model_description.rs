@@ -43,7 +43,11 @@ const BASE_UNITS: [&str; 4] = ["kg", "m", "s", "rad"];
 
 /// The GUID of this build's model description.
 pub fn guid() -> String {
-    let body = render("").unwrap_or_default();
+    fnv_guid(&render("").unwrap_or_default())
+}
+
+/// A GUID-shaped hash of a model description rendered without its GUID.
+pub(crate) fn fnv_guid(body: &str) -> String {
     let a = fnv1a64(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
     let b = fnv1a64(body.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(
@@ -88,37 +92,12 @@ fn render(guid: &str) -> io::Result<String> {
     let defaults = Parameters::default();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let tool = format!("biofish-fmu {}", env!("CARGO_PKG_VERSION"));
     let (start, stop, step) = DEFAULT_EXPERIMENT;
-    w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "2.0"),
-            ("modelName", "BioFish"),
-            ("guid", guid),
-            ("description", "Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls & Rediniotis, AIAA J. 45(5), 2007)"),
-            ("author", "biofish"),
-            ("version", env!("CARGO_PKG_VERSION")),
-            ("license", "MIT OR Apache-2.0"),
-            ("generationTool", tool.as_str()),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ])
-        .write_inner_content(|w| {
-            w.create_element("CoSimulation")
-                .with_attributes([
-                    ("modelIdentifier", MODEL_IDENTIFIER),
-                    ("needsExecutionTool", "false"),
-                    ("canHandleVariableCommunicationStepSize", "true"),
-                    ("canInterpolateInputs", "false"),
-                    ("maxOutputDerivativeOrder", "0"),
-                    ("canRunAsynchronuously", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", "true"),
-                    ("canSerializeFMUstate", "true"),
-                    ("providesDirectionalDerivative", "false"),
-                ])
-                .write_empty()?;
+    write_description(
+        &mut w,
+        ("BioFish", MODEL_IDENTIFIER, guid),
+        "Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls & Rediniotis, AIAA J. 45(5), 2007)",
+        |w| {
             write_units(w)?;
             write_types(w)?;
             w.create_element("LogCategories").write_inner_content(|w| {
@@ -143,14 +122,75 @@ fn render(guid: &str) -> io::Result<String> {
                 Ok(())
             })?;
             write_structure(w)
-        })?;
+        },
+    )?;
     let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
     text.push('\n');
     Ok(text)
 }
 
+/// The `fmiModelDescription` element and its `CoSimulation` capabilities, as
+/// both FMUs of the library declare them; `body` writes the elements after
+/// `CoSimulation`. `names` is (modelName, modelIdentifier, guid).
+pub(crate) fn write_description(
+    w: &mut Writer<Vec<u8>>,
+    (model_name, identifier, guid): (&str, &str, &str),
+    description: &str,
+    body: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>,
+) -> io::Result<()> {
+    let tool = format!("biofish-fmu {}", env!("CARGO_PKG_VERSION"));
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", model_name),
+            ("guid", guid),
+            ("description", description),
+            ("author", "biofish"),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("license", "MIT OR Apache-2.0"),
+            ("generationTool", tool.as_str()),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", identifier),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "false"),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
+            body(w)
+        })?;
+    Ok(())
+}
+
 fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let units = used_units()?;
+    write_unit_definitions(w, used_units()?)
+}
+
+/// The UnitDefinitions of the units `used` (a table's names, undefined ones skipped).
+pub(crate) fn write_units_named(w: &mut Writer<Vec<u8>>, used: &[&str]) -> io::Result<()> {
+    let units = UNITS
+        .iter()
+        .copied()
+        .filter(|(u, _)| used.contains(u))
+        .collect();
+    write_unit_definitions(w, units)
+}
+
+fn write_unit_definitions(
+    w: &mut Writer<Vec<u8>>,
+    units: Vec<(&'static str, [i32; 4])>,
+) -> io::Result<()> {
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
             for (name, exps) in units {
@@ -255,11 +295,17 @@ fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .filter(|(_, v)| v.is_output())
         .map(|(i, _)| (i + 1).to_string())
         .collect();
+    write_model_structure(w, &outputs)
+}
+
+/// ModelStructure: `outputs` (1-based indices into ModelVariables) are the
+/// outputs and the initial unknowns.
+pub(crate) fn write_model_structure(w: &mut Writer<Vec<u8>>, outputs: &[String]) -> io::Result<()> {
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
             for list in ["Outputs", "InitialUnknowns"] {
                 w.create_element(list).write_inner_content(|w| {
-                    for index in &outputs {
+                    for index in outputs {
                         w.create_element("Unknown")
                             .with_attribute(("index", index.as_str()))
                             .write_empty()?;

@@ -190,3 +190,55 @@ impl SpineDrive {
         Ok(())
     }
 }
+
+/// The joint-angle setpoints that spine commands prescribe over time, for a
+/// guidance loop outside the simulation (BioFishPilot.fmu): the drive the
+/// simulation runs, stepped along the pilot's own record of the joints. The
+/// joints are taken to be where the drive last put them (exact for schedules;
+/// a joint-angle command is taken as reached).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SpineSetpoints {
+    drive: SpineDrive,
+    chain: LinkChain,
+    servo_frequency: f64,
+    q: [f64; N_ACTUATED],
+    qd: [f64; N_ACTUATED],
+}
+
+impl SpineSetpoints {
+    /// A straight spine of `chain`, at rest.
+    pub fn new(chain: LinkChain, servo_frequency: f64) -> Self {
+        Self {
+            drive: SpineDrive::straight(),
+            chain,
+            servo_frequency,
+            q: [0.0; N_ACTUATED],
+            qd: [0.0; N_ACTUATED],
+        }
+    }
+
+    /// Applies `cmd` from time `t` on, as [`crate::coupling::Simulation::command`] does.
+    pub fn command(&mut self, cmd: &SpineCommand, t: f64) -> Result<(), CouplingError> {
+        let mut drive = self.drive.clone();
+        drive.command(cmd, t, &self.q, &self.qd, &self.chain, self.servo_frequency)?;
+        self.drive = drive;
+        Ok(())
+    }
+
+    /// The setpoints q1…q6 at `t`, rad; the joints are recorded there.
+    pub fn at(&mut self, t: f64) -> [f64; N_ACTUATED] {
+        match self.drive.eval(t, &self.q, &self.qd, self.servo_frequency) {
+            Prescribed::Kinematics((q, qd, _)) => {
+                self.q = q;
+                self.qd = qd;
+            }
+            Prescribed::Accelerations(_) => {
+                if let SpineDrive::Servo { setpoint } = &self.drive {
+                    self.q = *setpoint;
+                    self.qd = [0.0; N_ACTUATED];
+                }
+            }
+        }
+        self.q
+    }
+}

@@ -18,6 +18,7 @@ pub use cases::{Deviation, Maneuver};
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig, MAX_SPEED};
 pub use drag::ittc57;
+pub use drive::SpineSetpoints;
 pub use error::{CouplingError, SolverError};
 pub use outputs::Outputs;
 pub use simulation::Simulation;

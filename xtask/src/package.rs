@@ -156,7 +156,9 @@ fn add_tree(
     Ok(())
 }
 
-/// Builds the FMU and writes `target/fmu/BioFish.fmu`; returns its path.
+/// Builds the FMUs and writes `target/fmu/BioFish.fmu` and, beside it,
+/// `target/fmu/BioFishPilot.fmu` (the same shared library under the pilot's
+/// model identifier, with its own modelDescription.xml); returns BioFish.fmu's path.
 pub fn fmu() -> Result<PathBuf, String> {
     build()?;
     let xml = describe("model-description")?;
@@ -171,7 +173,29 @@ pub fn fmu() -> Result<PathBuf, String> {
     let out_dir = target_dir().join("fmu");
     fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     let path = out_dir.join("BioFish.fmu");
-    let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    archive(&path, &xml, &so, "BioFish", Some(&describe("html")?))?;
+    let pilot = describe("pilot-model-description")?;
+    archive(
+        &out_dir.join("BioFishPilot.fmu"),
+        &pilot,
+        &so,
+        "BioFishPilot",
+        None,
+    )?;
+    Ok(path)
+}
+
+/// Writes one FMU archive: its model description, the shared library as
+/// `binaries/linux64/{identifier}.so`, the `lua/` tree under `resources/` and
+/// the documentation page, if any.
+fn archive(
+    path: &Path,
+    xml: &str,
+    so: &Path,
+    identifier: &str,
+    html: Option<&str>,
+) -> Result<(), String> {
+    let file = fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = ZipWriter::new(file);
     // A fixed timestamp keeps the archive reproducible.
     let options = SimpleFileOptions::default()
@@ -186,11 +210,11 @@ pub fn fmu() -> Result<PathBuf, String> {
     zip.add_directory("binaries/linux64/", options)
         .map_err(zerr)?;
     zip.start_file(
-        "binaries/linux64/BioFish.so",
+        format!("binaries/linux64/{identifier}.so"),
         options.unix_permissions(0o755),
     )
     .map_err(zerr)?;
-    zip.write_all(&fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?)
+    zip.write_all(&fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?)
         .map_err(|e| e.to_string())?;
     zip.add_directory("resources/", options).map_err(zerr)?;
     let lua = root().join("lua");
@@ -198,11 +222,12 @@ pub fn fmu() -> Result<PathBuf, String> {
         zip.add_directory("resources/lua/", options).map_err(zerr)?;
         add_tree(&mut zip, &lua, "resources/lua/", options)?;
     }
-    zip.add_directory("documentation/", options).map_err(zerr)?;
-    zip.start_file("documentation/index.html", options)
-        .map_err(zerr)?;
-    zip.write_all(describe("html")?.as_bytes())
-        .map_err(|e| e.to_string())?;
+    if let Some(html) = html {
+        zip.add_directory("documentation/", options).map_err(zerr)?;
+        zip.start_file("documentation/index.html", options)
+            .map_err(zerr)?;
+        zip.write_all(html.as_bytes()).map_err(|e| e.to_string())?;
+    }
     zip.finish().map_err(zerr)?;
-    Ok(path)
+    Ok(())
 }

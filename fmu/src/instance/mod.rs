@@ -15,6 +15,7 @@ use biofish::scripting::{Pilot, PilotState};
 
 use crate::logger::Logger;
 use crate::model::Model;
+use crate::pilot::{Guide, Kind};
 use crate::state::{Function, State};
 use crate::{mission, model_description, uri, FmuError, Status};
 
@@ -26,6 +27,8 @@ pub struct Snapshot(pub Model, pub Option<PilotState>);
 /// A Co-Simulation slave.
 pub struct Instance {
     name: String,
+    /// The model this instance runs, chosen by the GUID at instantiation.
+    kind: Kind,
     logger: Logger,
     resources: Option<PathBuf>,
     model: Model,
@@ -72,18 +75,17 @@ impl Instance {
             );
             return None;
         }
-        let guid = model_description::guid();
-        if args.guid != Some(guid.as_str()) {
-            let got = args.guid.unwrap_or("(null)").to_owned();
-            refuse(
-                &mut logger,
-                FmuError::Guid {
-                    got,
-                    expected: guid,
-                },
-            );
-            return None;
-        }
+        let (fish, pilot) = (model_description::guid(), crate::pilot::guid());
+        let kind = match args.guid {
+            Some(g) if g == fish => Kind::Fish,
+            Some(g) if g == pilot => Kind::Pilot,
+            other => {
+                let got = other.unwrap_or("(null)").to_owned();
+                let expected = format!("{fish} (BioFish) or {pilot} (BioFishPilot)");
+                refuse(&mut logger, FmuError::Guid { got, expected });
+                return None;
+            }
+        };
         let resources = match args.resource_location {
             None | Some("") => None,
             Some(location) => match uri::resource_dir(location) {
@@ -108,13 +110,31 @@ impl Instance {
         logger.event(&format!("fmi2Instantiate: instance \"{name}\" created"));
         Some(Instance {
             name,
+            kind,
             logger,
             resources,
-            model: Model::default(),
+            model: Self::fresh_model(kind),
             pilot: None,
             recorder: None,
             strings: Vec::new(),
         })
+    }
+
+    /// A model at its start values.
+    fn fresh_model(kind: Kind) -> Model {
+        Model {
+            guide: (kind == Kind::Pilot).then(Guide::new),
+            ..Model::default()
+        }
+    }
+
+    /// The internal step the mission's sample time is checked against (the
+    /// pilot has none).
+    fn mission_dt(&self, params: &crate::parameters::Parameters) -> f64 {
+        match self.kind {
+            Kind::Fish => params.config.dt,
+            Kind::Pilot => 0.0,
+        }
     }
 
     pub fn name(&self) -> &str {
@@ -192,6 +212,9 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_exit_initialization_mode();
+        }
         if let Err(s) = self.ensure_sim("fmi2ExitInitializationMode") {
             return s;
         }
@@ -291,7 +314,7 @@ impl Instance {
 
     /// `fmi2Reset`: back to the state right after instantiation, every value at its start.
     pub fn reset(&mut self) -> Status {
-        self.model = Model::default();
+        self.model = Self::fresh_model(self.kind);
         self.pilot = None;
         self.recorder = None;
         self.logger.event("fmi2Reset");
@@ -340,7 +363,7 @@ impl Instance {
                 let rebuilt = mission::load(
                     &params.mission_script,
                     self.resources.as_deref(),
-                    params.config.dt,
+                    self.mission_dt(params),
                 )
                 .and_then(|mut pilot| {
                     pilot.restore(saved).map_err(|e| FmuError::Mission {
@@ -378,5 +401,6 @@ impl Instance {
     }
 }
 
+mod guide;
 mod step;
 mod values;

@@ -17,6 +17,9 @@ const F: &str = "fmi2DoStep";
 impl Instance {
     /// `fmi2DoStep`: advances from `t` to `t + h` (see [`crate::stepping`]).
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if self.kind == crate::pilot::Kind::Pilot {
+            return self.pilot_do_step(t, h);
+        }
         if let Err(e) = check::positive("communicationStepSize", h) {
             return self.fail_with(F, e.into());
         }

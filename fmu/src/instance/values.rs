@@ -9,6 +9,7 @@ use biofish::outputs::Sample;
 
 use crate::mission;
 use crate::parameters::Parameters;
+use crate::pilot::Kind;
 use crate::state::{Function, State};
 use crate::variables::{self, Access, Variable, CURRENT_LIMIT, JOINT_ANGLE_LIMIT};
 use crate::{FmuError, Status};
@@ -50,6 +51,9 @@ impl Instance {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_get_real(vrs, values);
+        }
         let f = Function::GetReal;
         let vars = match self.readable(f, vrs) {
             Ok(v) => v,
@@ -73,6 +77,9 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_get_integer(vrs, values);
+        }
         let f = Function::GetInteger;
         let vars = match self.readable(f, vrs) {
             Ok(v) => v,
@@ -97,11 +104,17 @@ impl Instance {
 
     /// `fmi2GetBoolean`: the table has no Boolean variable, so any reference is an error.
     pub fn get_boolean(&mut self, vrs: &[u32]) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_refuse(Function::GetBoolean, vrs);
+        }
         self.no_booleans(Function::GetBoolean, vrs)
     }
 
     /// `fmi2GetString`: the strings stay valid until the next call.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Status> {
+        if self.kind == Kind::Pilot {
+            return self.pilot_get_string(vrs);
+        }
         let f = Function::GetString;
         let vars = self.lookup(f, vrs)?;
         let mut strings = Vec::with_capacity(vars.len());
@@ -147,6 +160,9 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_set_real(vrs, values);
+        }
         let f = Function::SetReal;
         let vars = match self.lookup(f, vrs) {
             Ok(v) => v,
@@ -220,6 +236,9 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_refuse(Function::SetInteger, vrs);
+        }
         let f = Function::SetInteger;
         let vars = match self.lookup(f, vrs) {
             Ok(v) => v,
@@ -250,6 +269,9 @@ impl Instance {
 
     /// `fmi2SetBoolean`: as [`get_boolean`](Self::get_boolean).
     pub fn set_boolean(&mut self, vrs: &[u32]) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_refuse(Function::SetBoolean, vrs);
+        }
         self.no_booleans(Function::SetBoolean, vrs)
     }
 
@@ -264,6 +286,9 @@ impl Instance {
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
+        if self.kind == Kind::Pilot {
+            return self.pilot_set_string(vrs, values);
+        }
         let f = Function::SetString;
         let vars = match self.lookup(f, vrs) {
             Ok(v) => v,
