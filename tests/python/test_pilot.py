@@ -146,7 +146,8 @@ def reference_run(tmp_path):
 # a command decided at t reaches the fish as the setpoint held over
 # [t + h, t + 2h], a staircase of the exact ramp `biofish run` imposes; and
 # the fish follows setpoints with its servo (servo_frequency) where `biofish
-# run` prescribes the kinematics exactly, which is what remains at h = dt.
+# run` prescribes the kinematics exactly; at h = dt the servo lag and a one-dt
+# delay remain (not measured separately).
 MEASURED = {0.5: 0.833, 0.1: 0.180}
 
 
