@@ -28,6 +28,7 @@ fn fly(current: &str) -> biofish::mission::MissionSummary {
     let options = RunOptions {
         out_dir: out.clone(),
         plots: false,
+        snapshots: None,
     };
     let report = run_mission(&mission, &mut pilot, &options, &mut ()).unwrap();
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
