@@ -23,6 +23,7 @@ mod api;
 mod command;
 mod error;
 mod hardening;
+mod host;
 mod limits;
 mod mission;
 mod modules;
@@ -37,6 +38,7 @@ pub use command::{
     fallback_command, CSTART_LIMIT, DEFAULT_CSTART_DURATION, FALLBACK_RAMP_TIME, TAIL_ROOT_LIMIT,
 };
 pub use error::ScriptError;
+pub use host::Sandbox;
 pub use limits::{Limits, HOOK_INTERVAL};
 pub use mission::{Mission, MAX_DURATION};
 pub use modules::ModuleRoot;

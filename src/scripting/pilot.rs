@@ -511,7 +511,7 @@ impl std::fmt::Debug for Pilot {
     }
 }
 
-fn check_limits(limits: &Limits) -> Result<(), ScriptError> {
+pub(crate) fn check_limits(limits: &Limits) -> Result<(), ScriptError> {
     let min_instructions = 10 * limits::HOOK_INTERVAL as i64;
     for (name, value) in [
         ("instructions_per_call", limits.instructions_per_call),
@@ -538,7 +538,7 @@ fn check_limits(limits: &Limits) -> Result<(), ScriptError> {
 
 /// The message handler given to `xpcall`: runs where the error was raised and
 /// prefixes the `file:line` of the innermost Lua code when the message has none.
-fn error_handler(lua: &Lua, memory: usize) -> mlua::Result<Function> {
+pub(crate) fn error_handler(lua: &Lua, memory: usize) -> mlua::Result<Function> {
     lua.create_function(move |lua, message: Value| {
         let _ = lua.set_memory_limit(memory + HANDLER_HEADROOM);
         let text = match &message {
@@ -555,7 +555,7 @@ fn error_handler(lua: &Lua, memory: usize) -> mlua::Result<Function> {
 
 /// Calls `f(a, b)` through `xpcall` and turns a failure into `file:line: message`.
 #[allow(clippy::too_many_arguments)]
-fn protected_call(
+pub(crate) fn protected_call(
     lua: &Lua,
     budget: &Budget,
     limits: &Limits,

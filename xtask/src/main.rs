@@ -1,6 +1,7 @@
 //! Project tasks.
 //!
-//! - `cargo xtask fmu`: builds `biofish-fmu` in release and packages `target/fmu/BioFish.fmu`;
+//! - `cargo xtask fmu`: builds `biofish-fmu` in release and packages `target/fmu/BioFish.fmu`,
+//!   and compiles the C FMU of `examples/cosim/current_model/` into `target/fmu/CurrentModel.fmu`;
 //! - `cargo xtask test`: every test (the FMU, the Rust workspace in release, the Python importer tests);
 //! - `cargo xtask model-description`: regenerates `modelDescription/modelDescription.xml`;
 //! - `cargo xtask docs`: regenerates the variable tables of `docs/fmu.md` and `README.md`,
@@ -8,6 +9,7 @@
 
 #![forbid(unsafe_code)]
 
+mod c_fmu;
 mod package;
 
 use std::path::{Path, PathBuf};
@@ -16,7 +18,10 @@ use std::process::{Command, ExitCode};
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
-        "fmu" => package::fmu().map(|path| println!("wrote {}", path.display())),
+        "fmu" => package::fmu().and_then(|path| {
+            println!("wrote {}", path.display());
+            c_fmu::current_model().map(|path| println!("wrote {}", path.display()))
+        }),
         "test" => test(),
         "model-description" => package::write_model_description(),
         "docs" => package::write_docs(),
@@ -63,10 +68,21 @@ pub fn run(cmd: &mut Command) -> Result<(), String> {
 /// then the Python importer tests. Fails on the first failure.
 fn test() -> Result<(), String> {
     let fmu = package::fmu()?;
+    let current = c_fmu::current_model()?;
+    // The co-simulation master, beside `biofish` (whose `cosim` subcommand runs it).
+    run(Command::new(env!("CARGO")).current_dir(root()).args([
+        "build",
+        "--release",
+        "-p",
+        "biofish-cosim",
+        "-p",
+        "biofish",
+    ]))?;
     run(Command::new(env!("CARGO"))
         .current_dir(root())
         .args(["test", "--workspace", "--release"])
         .env("BIOFISH_FMU", &fmu)
+        .env("BIOFISH_CURRENT_FMU", &current)
         .env("BIOFISH_REQUIRE_FMU", "1"))?;
     let venv = root().join(".venv/bin/python");
     let python = if venv.exists() {
@@ -77,5 +93,6 @@ fn test() -> Result<(), String> {
     run(Command::new(python)
         .current_dir(root())
         .args(["-m", "pytest", "tests/python", "-ra"])
-        .env("BIOFISH_FMU", &fmu))
+        .env("BIOFISH_FMU", &fmu)
+        .env("BIOFISH_CURRENT_FMU", &current))
 }
