@@ -20,6 +20,9 @@ struct Cli {
     /// Write the system as an SSP 1.0 package instead of running it.
     #[arg(long, value_name = "SYSTEM.ssp")]
     export_ssp: Option<PathBuf>,
+    /// Override the system file's stop time, s.
+    #[arg(long, value_name = "T")]
+    stop: Option<f64>,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -28,7 +31,10 @@ struct Cli {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = (|| -> Result<(), biofish_cosim::CosimError> {
-        let loaded = biofish_cosim::load(&cli.system)?;
+        let mut loaded = biofish_cosim::load(&cli.system)?;
+        if let Some(stop) = cli.stop {
+            loaded.system.set_stop(stop)?;
+        }
         if let Some(ssp) = &cli.export_ssp {
             for warning in biofish_cosim::ssp::export(loaded, ssp)? {
                 eprintln!("warning: {warning}");

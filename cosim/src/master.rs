@@ -122,9 +122,9 @@ pub fn resolve(system: System) -> Result<Resolved, CosimError> {
                 &system,
                 key("from"),
                 format!(
-                    "{} is an {} of {}, not an output",
+                    "{} is {} of {}, not an output",
                     c.from.variable,
-                    from_var.causality_name(),
+                    from_var.causality_phrase(),
                     slaves[from].label()
                 ),
             ));
@@ -134,9 +134,9 @@ pub fn resolve(system: System) -> Result<Resolved, CosimError> {
                 &system,
                 key("to"),
                 format!(
-                    "{} is an {} of {}, not an input",
+                    "{} is {} of {}, not an input",
                     c.to.variable,
-                    to_var.causality_name(),
+                    to_var.causality_phrase(),
                     slaves[to].label()
                 ),
             ));
@@ -206,8 +206,8 @@ pub fn resolve(system: System) -> Result<Resolved, CosimError> {
                         &system,
                         key,
                         format!(
-                            "{name} is an {} of {}; `{field}` takes {}s",
-                            var.causality_name(),
+                            "{name} is {} of {}; `{field}` takes {}s",
+                            var.causality_phrase(),
                             slaves[i].label(),
                             if want == Causality::Input {
                                 "input"

@@ -44,6 +44,17 @@ impl Var {
         }
     }
 
+    /// The causality with its article: `an input`, `a parameter`.
+    pub fn causality_phrase(&self) -> String {
+        let name = self.causality_name();
+        let article = if name.starts_with(['a', 'e', 'i', 'o', 'u']) {
+            "an"
+        } else {
+            "a"
+        };
+        format!("{article} {name}")
+    }
+
     /// True for a variable a master may change while stepping: an input or a
     /// tunable parameter.
     pub fn settable_while_stepping(&self) -> bool {

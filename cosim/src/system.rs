@@ -130,6 +130,21 @@ pub struct System {
     pub plots: Plots,
 }
 
+impl System {
+    /// Changes the stop time (the command line's `--stop`).
+    pub fn set_stop(&mut self, stop: f64) -> Result<(), CosimError> {
+        if !(stop > self.start) || !stop.is_finite() {
+            return Err(CosimError::System {
+                file: self.file.clone(),
+                key: "stop (--stop)".into(),
+                message: format!("must be after start = {}, not {stop}", self.start),
+            });
+        }
+        self.stop = stop;
+        Ok(())
+    }
+}
+
 /// A system file evaluated in its sandbox: the description and the Lua
 /// state that holds its `on_step` callback.
 pub struct Loaded {

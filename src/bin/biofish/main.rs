@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 
 mod airfoil;
 mod bench;
+mod cosim;
 mod maneuver;
 mod reproduce;
 mod run;
@@ -29,6 +30,8 @@ enum Command {
     Airfoil(airfoil::Args),
     /// The cost tables of docs/performance.md (single thread by default).
     Bench(bench::Args),
+    /// Run a system of FMUs described in Lua (the `biofish-cosim` master, docs/cosim.md).
+    Cosim(cosim::Args),
     /// Multibody validation cases.
     #[command(subcommand)]
     Validate(validate::Case),
@@ -49,6 +52,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Airfoil(args)) => airfoil::run(args),
         Some(Command::Bench(args)) => bench::run(args),
+        Some(Command::Cosim(args)) => cosim::run(args),
         Some(Command::Validate(case)) => validate::run(case),
         Some(Command::Maneuver(args)) => maneuver::run(args),
         Some(Command::Run(args)) => run::run(args),
