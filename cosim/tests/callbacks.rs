@@ -46,27 +46,53 @@ fn a_callback_sets_inputs_and_tunable_parameters_and_records_derived_columns() {
 #[test]
 fn a_callback_cannot_change_a_fixed_parameter_and_its_errors_carry_the_line() {
     let d = tempfile::tempdir().unwrap();
-    let m = message(run(&system(r#"function(t, sys) sys:set("sea.battery_capacity", 1) end"#), d.path()));
+    let m = message(run(
+        &system(r#"function(t, sys) sys:set("sea.battery_capacity", 1) end"#),
+        d.path(),
+    ));
     assert!(
         m.starts_with("on_step at t = 0: system.lua:6: sea.battery_capacity is a fixed parameter of sea (CurrentModel.fmu): only inputs and tunable parameters change while stepping"),
         "{m}"
     );
-    let m = message(run(&system(r#"function(t, sys) sys:record("thrice", 1) end"#), d.path()));
-    assert!(m.contains("system.lua:6: \"thrice\" is not in `derived` (twice)"), "{m}");
-    let m = message(run(&system(r#"function(t, sys) return sys:get("sea.nothing") end"#), d.path()));
-    assert!(m.contains("system.lua:6: no variable \"nothing\" in sea (CurrentModel.fmu)"), "{m}");
-    let m = message(run(&system("function(t, sys) while true do end end"), d.path()));
-    assert!(m.contains("system.lua:6:") && m.contains("instruction budget"), "{m}");
+    let m = message(run(
+        &system(r#"function(t, sys) sys:record("thrice", 1) end"#),
+        d.path(),
+    ));
+    assert!(
+        m.contains("system.lua:6: \"thrice\" is not in `derived` (twice)"),
+        "{m}"
+    );
+    let m = message(run(
+        &system(r#"function(t, sys) return sys:get("sea.nothing") end"#),
+        d.path(),
+    ));
+    assert!(
+        m.contains("system.lua:6: no variable \"nothing\" in sea (CurrentModel.fmu)"),
+        "{m}"
+    );
+    let m = message(run(
+        &system("function(t, sys) while true do end end"),
+        d.path(),
+    ));
+    assert!(
+        m.contains("system.lua:6:") && m.contains("instruction budget"),
+        "{m}"
+    );
 }
 
 #[test]
 fn a_callback_stops_the_run() {
     let d = tempfile::tempdir().unwrap();
-    let outcome = run(&system(r#"function(t, sys) if t >= 0.5 then sys:stop("enough") end end"#), d.path()).unwrap();
+    let outcome = run(
+        &system(r#"function(t, sys) if t >= 0.5 then sys:stop("enough") end end"#),
+        d.path(),
+    )
+    .unwrap();
     assert_eq!(outcome.stopped.as_deref(), Some("enough"));
     assert_eq!(outcome.end_time, 0.5);
     assert_eq!(csv(d.path()).1.len(), 3);
     let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.path().join("summary.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(d.path().join("summary.json")).unwrap())
+            .unwrap();
     assert_eq!(summary["status"], "stopped");
 }

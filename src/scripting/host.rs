@@ -60,8 +60,8 @@ impl Sandbox {
         self.protected(&chunk, Value::Nil, Value::Nil, &format!("{name}:1"))
     }
 
-    /// Calls `f(a, b)` under the per-call budget; `defined_at` locates errors
-    /// that Lua reports without a position.
+    /// Calls `f(a, b)` under the per-call budget; an error Lua reports
+    /// without a position is located where `f` is defined.
     pub fn call(&self, f: &Function, a: Value, b: Value) -> Result<Value, String> {
         let info = f.info();
         let defined_at = format!(

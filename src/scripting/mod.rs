@@ -9,6 +9,8 @@
 //!   string patterns and library loops, `pcall` that cannot catch the budget
 //!   (`hardening`, `pattern`); a failing script is disabled and reported as
 //!   `file:line: message` while the vehicle continues on a safe command.
+//! - [`Sandbox`] is the same hardened state and budgets for a host program's
+//!   own scripts (the co-simulation master's system files, `cosim/`);
 //! - the guidance `state` table is generated from the output schema
 //!   ([`crate::outputs`]), and so is its LuaLS stub ([`state_stub`]);
 //! - the closed loop around a pilot (commands, rejection, fallback) and the
