@@ -24,6 +24,8 @@ return {
   connections = {
     { from = "fish.y", to = "sea.y" },
     { from = "fish.power", to = "sea.power" },
+    { from = "sea.current_u", to = "fish.current_u" },
+    { from = "sea.current_v", to = "fish.current_v" },
   },
   step = 0.05,
   stop = 20,

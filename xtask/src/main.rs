@@ -69,15 +69,8 @@ pub fn run(cmd: &mut Command) -> Result<(), String> {
 fn test() -> Result<(), String> {
     let fmu = package::fmu()?;
     let current = c_fmu::current_model()?;
-    // The co-simulation master, beside `biofish` (whose `cosim` subcommand runs it).
-    run(Command::new(env!("CARGO")).current_dir(root()).args([
-        "build",
-        "--release",
-        "-p",
-        "biofish-cosim",
-        "-p",
-        "biofish",
-    ]))?;
+    // `cargo test --workspace` also builds the binaries, `biofish-cosim`
+    // included, into target/release/ (the Python tests run it from there).
     run(Command::new(env!("CARGO"))
         .current_dir(root())
         .args(["test", "--workspace", "--release"])
