@@ -24,6 +24,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ),
     ("outputs", &["check", "coupling"]),
     ("io", &["check"]),
+    ("render", &["check", "io"]),
     (
         "scripting",
         &[
@@ -51,6 +52,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "coupling",
             "io",
             "mission",
+            "render",
             "scripting",
             "Result",
             "Error",
@@ -74,6 +76,7 @@ const MODULES: &[&str] = &[
     "coupling",
     "outputs",
     "io",
+    "render",
     "scripting",
     "mission",
     "training",

@@ -23,6 +23,9 @@ struct Cli {
     /// Override the system file's stop time, s.
     #[arg(long, value_name = "T")]
     stop: Option<f64>,
+    /// Snapshots of every BioFish.fmu instance every EVERY s, into OUT/<instance>.snapshots.jsonl.
+    #[arg(long, value_name = "EVERY")]
+    snapshots: Option<f64>,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -45,6 +48,7 @@ fn main() -> ExitCode {
         let opts = biofish_cosim::Options {
             out: cli.out.clone(),
             progress: !cli.quiet,
+            snapshots: cli.snapshots,
         };
         let outcome = biofish_cosim::run(loaded, &opts)?;
         println!(

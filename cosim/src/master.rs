@@ -62,6 +62,10 @@ pub struct Options {
     pub out: PathBuf,
     /// Show a progress bar (on a terminal).
     pub progress: bool,
+    /// Snapshot interval, s: sets `snapshot_interval` and `snapshot_file` =
+    /// `OUT/<instance>.snapshots.jsonl` (the convention of docs/fmu.md) on
+    /// every FMU that has both (BioFish.fmu).
+    pub snapshots: Option<f64>,
 }
 
 /// How a run ended.
@@ -502,6 +506,9 @@ pub fn run(loaded: Loaded, opts: &Options) -> Result<Outcome, CosimError> {
         on_step,
     } = loaded;
     let mut sys = resolve(system)?;
+    if let Some(every) = opts.snapshots {
+        snapshots(&mut sys, every, &opts.out)?;
+    }
     let columns = sys.columns();
     let mut recorder = Recorder::create(&opts.out, columns.clone())?;
     let mut outcome = Outcome {
@@ -556,6 +563,37 @@ pub fn run(loaded: Loaded, opts: &Options) -> Result<Outcome, CosimError> {
     result?;
     plots?;
     Ok(outcome)
+}
+
+/// Adds the snapshot parameters to every FMU that has them.
+fn snapshots(sys: &mut Resolved, every: f64, out: &std::path::Path) -> Result<(), CosimError> {
+    let bad = |message: String| CosimError::System {
+        file: sys.system.file.clone(),
+        key: "--snapshots".into(),
+        message,
+    };
+    if !(every > 0.0 && every.is_finite()) {
+        return Err(bad(format!("must be > 0, not {every}")));
+    }
+    let dir = std::path::absolute(out).map_err(|e| CosimError::output(out, e))?;
+    let mut any = false;
+    for (i, s) in sys.slaves.iter().enumerate() {
+        let (Some(interval), Some(file)) = (s.var("snapshot_interval"), s.var("snapshot_file"))
+        else {
+            continue;
+        };
+        let path = dir.join(format!("{}.snapshots.jsonl", s.name));
+        sys.parameters[i].push((interval.clone(), Value::Real(every)));
+        sys.parameters[i].push((file.clone(), Value::String(path.display().to_string())));
+        any = true;
+    }
+    if any {
+        Ok(())
+    } else {
+        Err(bad(
+            "no FMU of the system has the parameters snapshot_interval and snapshot_file".into(),
+        ))
+    }
 }
 
 /// The plots: the system's, else a trajectory of the first instance with

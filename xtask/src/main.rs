@@ -87,5 +87,6 @@ fn test() -> Result<(), String> {
         .current_dir(root())
         .args(["-m", "pytest", "tests/python", "-ra"])
         .env("BIOFISH_FMU", &fmu)
-        .env("BIOFISH_CURRENT_FMU", &current))
+        .env("BIOFISH_CURRENT_FMU", &current)
+        .env("BIOFISH_BIN", target_dir().join("release/biofish")))
 }

@@ -38,12 +38,18 @@ pub fn load(text: &str, dir: &Path) -> Result<biofish_cosim::system::Loaded, Cos
 
 /// Runs `text` with output into `dir`.
 pub fn run(text: &str, dir: &Path) -> Result<Outcome, CosimError> {
+    run_with(text, dir, None)
+}
+
+/// Runs `text` with output into `dir` and snapshots every `snapshots` s.
+pub fn run_with(text: &str, dir: &Path, snapshots: Option<f64>) -> Result<Outcome, CosimError> {
     let loaded = load(text, dir)?;
     biofish_cosim::run(
         loaded,
         &Options {
             out: dir.to_path_buf(),
             progress: false,
+            snapshots,
         },
     )
 }
