@@ -9,6 +9,8 @@
 //!   string patterns and library loops, `pcall` that cannot catch the budget
 //!   (`hardening`, `pattern`); a failing script is disabled and reported as
 //!   `file:line: message` while the vehicle continues on a safe command.
+//! - [`Sandbox`] is the same hardened state and budgets for a host program's
+//!   own scripts (the co-simulation master's system files, `cosim/`);
 //! - the guidance `state` table is generated from the output schema
 //!   ([`crate::outputs`]), and so is its LuaLS stub ([`state_stub`]);
 //! - the closed loop around a pilot (commands, rejection, fallback) and the
@@ -23,6 +25,7 @@ mod api;
 mod command;
 mod error;
 mod hardening;
+mod host;
 mod limits;
 mod mission;
 mod modules;
@@ -37,6 +40,7 @@ pub use command::{
     fallback_command, CSTART_LIMIT, DEFAULT_CSTART_DURATION, FALLBACK_RAMP_TIME, TAIL_ROOT_LIMIT,
 };
 pub use error::ScriptError;
+pub use host::Sandbox;
 pub use limits::{Limits, HOOK_INTERVAL};
 pub use mission::{Mission, MAX_DURATION};
 pub use modules::ModuleRoot;
