@@ -1,0 +1,43 @@
+-- The guidance as its own unit: BioFishPilot.fmu flies lua/missions/default.lua
+-- and sends joint-angle setpoints to BioFish.fmu, which sends its pose and
+-- velocities back, every 0.1 s (guidance still samples every 0.5 s, the
+-- mission's sample time). The same course as `biofish run
+-- lua/missions/default.lua`, up to the sample and hold at the communication
+-- points (docs/fmu.md, "BioFishPilot.fmu"). At a 0.5 s step the held
+-- setpoints jerk the spine hard enough that the wake enters the body at
+-- t = 19.5 s (fmi2Discard); at 0.1 s the 20 s course completes.
+local connections = {}
+for _, name in ipairs({ "x", "y", "theta", "u", "v", "omega", "speed", "tail_root_angle" }) do
+  connections[#connections + 1] = { from = "fish." .. name, to = "pilot." .. name }
+end
+for i = 1, 6 do
+  local q = "joint_angle[" .. i .. "]"
+  connections[#connections + 1] = { from = "pilot." .. q, to = "fish." .. q }
+end
+return {
+  name = "pilot",
+  fmus = {
+    {
+      name = "fish",
+      path = "../../target/fmu/BioFish.fmu",
+      parameters = { dt = 0.01, initial_speed = 1.14 },
+    },
+    {
+      name = "pilot",
+      path = "../../target/fmu/BioFishPilot.fmu",
+      parameters = { mission_script = "lua/missions/default.lua" },
+    },
+  },
+  connections = connections,
+  step = 0.1,
+  stop = 20,
+  algorithm = "jacobi",
+  record = {
+    "fish.x", "fish.y", "fish.theta", "fish.speed", "fish.tail_root_angle",
+    "pilot.cross_track_error", "pilot.waypoint_index",
+  },
+  plots = {
+    trajectory = { "fish.x", "fish.y" },
+    variables = { "fish.speed", "fish.tail_root_angle", "pilot.cross_track_error" },
+  },
+}
