@@ -53,6 +53,9 @@ pub struct Resolved {
     pub record: Vec<(usize, Var)>,
     /// Gauss–Seidel order (slave indices); file order for Jacobi.
     pub order: Vec<usize>,
+    /// Jacobi: the recorded values read at the end of the last step, before
+    /// its transfer (libcosim's observer sees the outputs cached then).
+    ended: Option<Vec<f64>>,
 }
 
 /// Options of a run.
@@ -317,6 +320,7 @@ pub fn resolve(system: System) -> Result<Resolved, CosimError> {
         starts,
         record,
         order,
+        ended: None,
     })
 }
 
@@ -342,29 +346,28 @@ impl Resolved {
         c
     }
 
-    /// Transfers the links out of slaves `from` (all if `None`).
+    /// Transfers the links out of slaves `from` (all if `None`): every output
+    /// is read before any input is set, so an output that depends directly on
+    /// an input (CurrentModel.fmu's current on the fish's `y`) is passed on as
+    /// it was at the end of the step, as libcosim passes its cached outputs,
+    /// whatever the order of the connections.
     fn transfer(&mut self, only_from: Option<usize>, t: f64) -> Result<(), CosimError> {
-        for k in 0..self.links.len() {
-            let l = &self.links[k];
+        let mut values = Vec::with_capacity(self.links.len());
+        for l in &self.links {
             if only_from.is_some_and(|f| f != l.from) {
                 continue;
             }
-            let (from, to, fv, tv, factor, offset) = (
-                l.from,
-                l.to,
-                l.from_var.clone(),
-                l.to_var.clone(),
-                l.factor,
-                l.offset,
-            );
-            let value = match self.slaves[from].get(&fv, t)? {
+            let value = match self.slaves[l.from].get(&l.from_var, t)? {
                 // libcosim's linear transformation: offset + factor * input.
-                Value::Real(x) if factor != 1.0 || offset != 0.0 => {
-                    Value::Real(offset + factor * x)
+                Value::Real(x) if l.factor != 1.0 || l.offset != 0.0 => {
+                    Value::Real(l.offset + l.factor * x)
                 }
                 v => v,
             };
-            self.slaves[to].set(&tv, &value, t)?;
+            values.push((l.to, l.to_var.clone(), value));
+        }
+        for (to, var, value) in values {
+            self.slaves[to].set(&var, &value, t)?;
         }
         Ok(())
     }
@@ -415,6 +418,7 @@ impl Resolved {
                 if discarded.is_some() {
                     return Ok(discarded);
                 }
+                self.ended = Some(self.read_record(t + h)?);
                 self.transfer(None, t + h)?;
             }
             Algorithm::GaussSeidel => {
@@ -486,8 +490,18 @@ impl Resolved {
         }
     }
 
-    /// Reads the recorded variables at `t`.
+    /// The recorded variables at `t`: under Jacobi as they were at the end of
+    /// the step, before the transfer (an output that depends directly on an
+    /// input shows the value that was passed on), else as they are now.
     fn sample(&mut self, t: f64) -> Result<Vec<f64>, CosimError> {
+        match self.ended.take() {
+            Some(values) => Ok(values),
+            None => self.read_record(t),
+        }
+    }
+
+    /// Reads the recorded variables now.
+    fn read_record(&mut self, t: f64) -> Result<Vec<f64>, CosimError> {
         let mut out = Vec::with_capacity(self.record.len());
         for k in 0..self.record.len() {
             let (i, var) = (self.record[k].0, self.record[k].1.clone());
@@ -646,12 +660,14 @@ fn stepping(
     let reached = std::cell::Cell::new(t0);
     let mut at_point = |sys: &mut Resolved, t_ns: i64| -> Result<Control, CosimError> {
         let t = seconds(t_ns);
+        // The row shows the system as the step left it, before the callback
+        // acts at `t` (its changes show from the next row on).
+        let mut row = sys.sample(t)?;
         let mut derived = vec![f64::NAN; derived_count];
         let control = match on_step {
             Some(f) => callback::call(sandbox, f, sys, t, &mut derived)?,
             None => Control::Continue,
         };
-        let mut row = sys.sample(t)?;
         row.extend(derived);
         recorder.row(t, &row)?;
         reached.set(t_ns);

@@ -37,7 +37,9 @@ fn a_callback_sets_inputs_and_tunable_parameters_and_records_derived_columns() {
         [0.0, 0.0, 0.0, 0.0],
         [0.25, 0.0, 0.0, 0.0],
         [0.5, 0.0, 0.0, 0.0],
-        [0.75, 1.0, 0.7, 2.0],
+        // The row at t shows the step's end, before the callback acts at t:
+        // the zone switched on at 0.75 shows from the row at 1.0.
+        [0.75, 1.0, 0.0, 2.0],
         [1.0, 2.0, 0.7, 4.0],
     ];
     assert_eq!(rows, expected);

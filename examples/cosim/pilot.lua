@@ -6,9 +6,21 @@
 -- points (docs/fmu.md, "BioFishPilot.fmu"). At a 0.5 s step the held
 -- setpoints jerk the spine hard enough that the wake enters the body at
 -- t = 19.5 s (fmi2Discard); at 0.1 s the 20 s course completes.
+-- CurrentModel.fmu is the sea, as in course.lua: a uniform current with a tide,
+-- a cross-current zone 2 m < y < 4 m, and a battery drawing the fish's power.
+-- Runs in `biofish cosim` and, exported with `--export-ssp`, in libcosim
+-- (tests/python/test_cosim_libcosim.py).
 local connections = {}
 for _, name in ipairs({ "x", "y", "theta", "u", "v", "omega", "speed", "tail_root_angle" }) do
   connections[#connections + 1] = { from = "fish." .. name, to = "pilot." .. name }
+end
+for _, c in ipairs({
+  { from = "fish.y", to = "sea.y" },
+  { from = "fish.power", to = "sea.power" },
+  { from = "sea.current_u", to = "fish.current_u" },
+  { from = "sea.current_v", to = "fish.current_v" },
+}) do
+  connections[#connections + 1] = c
 end
 for i = 1, 6 do
   local q = "joint_angle[" .. i .. "]"
@@ -27,6 +39,15 @@ return {
       path = "../../target/fmu/BioFishPilot.fmu",
       parameters = { mission_script = "lua/missions/default.lua" },
     },
+    {
+      name = "sea",
+      path = "../../target/fmu/CurrentModel.fmu",
+      parameters = {
+        uniform_u = 0.05, tide_amplitude = 0.05, tide_period = 20,
+        zone_y_min = 2, zone_y_max = 4, zone_v = -0.3,
+        battery_capacity = 2000,
+      },
+    },
   },
   connections = connections,
   step = 0.1,
@@ -35,9 +56,10 @@ return {
   record = {
     "fish.x", "fish.y", "fish.theta", "fish.speed", "fish.tail_root_angle",
     "pilot.cross_track_error", "pilot.waypoint_index",
+    "sea.current_u", "sea.current_v", "sea.state_of_charge",
   },
   plots = {
     trajectory = { "fish.x", "fish.y" },
-    variables = { "fish.speed", "fish.tail_root_angle", "pilot.cross_track_error" },
+    variables = { "fish.speed", "fish.tail_root_angle", "pilot.cross_track_error", "sea.current_v" },
   },
 }

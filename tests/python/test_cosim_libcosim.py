@@ -1,5 +1,6 @@
-"""The shipped example system (examples/cosim/course.lua: BioFish.fmu flying the
-square course, CurrentModel.fmu as sea and battery) gives the same outputs in
+"""The shipped example systems (examples/cosim/course.lua: BioFish.fmu flying the
+square course, CurrentModel.fmu as sea and battery; examples/cosim/pilot.lua: the
+same sea, BioFish.fmu steered by BioFishPilot.fmu) give the same outputs in
 `biofish cosim` and in libcosim, which runs the SSP package `biofish cosim
 --export-ssp` wrote: both masters use the same fixed step and Jacobi (libcosim's
 fixed-step algorithm: every FMU steps, then all connections are transferred), so
@@ -15,10 +16,11 @@ import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SYSTEM = ROOT / "examples" / "cosim" / "course.lua"
-STEP_NS = 50_000_000  # the system's step, 0.05 s
-STOP = 6.0  # s: the first leg and the turn towards the second waypoint
-INTEGERS = {"fish.waypoint_index", "fish.wake_vortices"}
+EXAMPLES = ROOT / "examples" / "cosim"
+# system file -> (its communication step in ns, which libcosim takes from the
+# caller; a stop time in s that covers the first leg and the first turn)
+SYSTEMS = {"course.lua": (50_000_000, 6.0), "pilot.lua": (100_000_000, 10.0)}
+INTEGERS = {"fish.waypoint_index", "fish.wake_vortices", "pilot.waypoint_index"}
 
 
 def master() -> pathlib.Path:
@@ -28,21 +30,21 @@ def master() -> pathlib.Path:
     return path
 
 
-def ours(tmp_path):
+def ours(tmp_path, system, stop):
     out = tmp_path / "out"
-    subprocess.run([master(), SYSTEM, "--stop", str(STOP), "--out", out, "--quiet"], check=True)
+    subprocess.run([master(), system, "--stop", str(stop), "--out", out, "--quiet"], check=True)
     with open(out / "results.csv") as f:
         rows = list(csv.reader(f))
     return rows[0][1:], np.array([[float(x) for x in r] for r in rows[1:]])
 
 
-def theirs(ssp, columns, steps):
+def theirs(ssp, columns, steps, step_ns):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
-    execution = CosimExecution.from_ssp_file(str(ssp), step_size=STEP_NS)
+    execution = CosimExecution.from_ssp_file(str(ssp), step_size=step_ns)
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     index = {s.name.decode(): s.index for s in execution.slave_infos()}
@@ -62,14 +64,15 @@ def theirs(ssp, columns, steps):
     return np.array(rows, dtype=float)
 
 
-def test_the_example_system_agrees_with_libcosim(tmp_path, fmu_path):
-    pytest.importorskip("libcosimpy", reason="libcosimpy is installed by .ci/run")
-    ssp = tmp_path / "course.ssp"
-    subprocess.run([master(), SYSTEM, "--stop", str(STOP), "--export-ssp", ssp], check=True)
-    columns, data = ours(tmp_path)
-    steps = round(STOP / (STEP_NS * 1e-9))
-    assert len(data) == steps + 1 and abs(data[-1, 0] - STOP) < 1e-12
-    reference = theirs(ssp, columns, steps)
+@pytest.mark.parametrize("name", sorted(SYSTEMS))
+def test_the_example_system_agrees_with_libcosim(tmp_path, fmu_path, name):
+    system, (step_ns, stop) = EXAMPLES / name, SYSTEMS[name]
+    ssp = tmp_path / "system.ssp"
+    subprocess.run([master(), system, "--stop", str(stop), "--export-ssp", ssp], check=True)
+    columns, data = ours(tmp_path, system, stop)
+    steps = round(stop / (step_ns * 1e-9))
+    assert len(data) == steps + 1 and abs(data[-1, 0] - stop) < 1e-12
+    reference = theirs(ssp, columns, steps, step_ns)
     # Row 0 is the initial point (libcosim initializes on its first step).
     mine = data[1:, 1:]
     diff = np.abs(mine - reference)
