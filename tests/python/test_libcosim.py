@@ -54,7 +54,6 @@ def libcosim_run(fmu_path, vr, integers=None):
 
 
 def test_libcosim_sets_every_integer_twin_and_each_takes_effect(fmu_path, vr):
-    pytest.importorskip("libcosimpy", reason="libcosimpy is installed by .ci/run")
     default, codes = libcosim_run(fmu_path, vr)
     assert codes == {"drag_model_code": 1, "coupling_code": 1, "integrator_code": 5}
     for code, enumeration, value in TWINS:

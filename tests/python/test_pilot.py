@@ -211,7 +211,6 @@ def test_a_bad_mission_script_is_refused_naming_the_file(pair, pilot_dir):
 
 
 def test_libcosim_loads_and_steps_the_pilot():
-    pytest.importorskip("libcosimpy", reason="libcosimpy is installed by .ci/run")
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
