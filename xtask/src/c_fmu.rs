@@ -2,13 +2,10 @@
 //! `examples/cosim/current_model/`, compiled with the system's C compiler.
 
 use std::fs;
-use std::io::Write;
 use std::path::PathBuf;
 use std::process::Command;
 
-use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, ZipWriter};
-
+use crate::package::start_archive;
 use crate::{root, run, target_dir};
 
 const SOURCE_DIR: &str = "examples/cosim/current_model";
@@ -36,25 +33,7 @@ pub fn current_model() -> Result<PathBuf, String> {
     let out_dir = target_dir().join("fmu");
     fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     let path = out_dir.join("CurrentModel.fmu");
-    let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut zip = ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default())
-        .unix_permissions(0o644);
-    let zerr = |e: zip::result::ZipError| e.to_string();
-    zip.start_file("modelDescription.xml", options)
-        .map_err(zerr)?;
-    zip.write_all(&xml).map_err(|e| e.to_string())?;
-    zip.add_directory("binaries/linux64/", options)
-        .map_err(zerr)?;
-    zip.start_file(
-        "binaries/linux64/CurrentModel.so",
-        options.unix_permissions(0o755),
-    )
-    .map_err(zerr)?;
-    zip.write_all(&fs::read(&so).map_err(|e| e.to_string())?)
-        .map_err(|e| e.to_string())?;
-    zip.finish().map_err(zerr)?;
+    let (zip, _) = start_archive(&path, &xml, &so, "CurrentModel")?;
+    zip.finish().map_err(|e| e.to_string())?;
     Ok(path)
 }

@@ -185,16 +185,15 @@ pub fn fmu() -> Result<PathBuf, String> {
     Ok(path)
 }
 
-/// Writes one FMU archive: its model description, the shared library as
-/// `binaries/linux64/{identifier}.so`, the `lua/` tree under `resources/` and
-/// the documentation page, if any.
-fn archive(
+/// Starts an FMU archive at `path`: its model description and the shared
+/// library `so` as `binaries/linux64/{identifier}.so`. The caller adds the
+/// rest and finishes it.
+pub fn start_archive(
     path: &Path,
-    xml: &str,
+    xml: &[u8],
     so: &Path,
     identifier: &str,
-    html: Option<&str>,
-) -> Result<(), String> {
+) -> Result<(ZipWriter<fs::File>, SimpleFileOptions), String> {
     let file = fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = ZipWriter::new(file);
     // A fixed timestamp keeps the archive reproducible.
@@ -205,7 +204,7 @@ fn archive(
     let zerr = |e: zip::result::ZipError| e.to_string();
     zip.start_file("modelDescription.xml", options)
         .map_err(zerr)?;
-    zip.write_all(xml.as_bytes()).map_err(|e| e.to_string())?;
+    zip.write_all(xml).map_err(|e| e.to_string())?;
     zip.add_directory("binaries/", options).map_err(zerr)?;
     zip.add_directory("binaries/linux64/", options)
         .map_err(zerr)?;
@@ -216,6 +215,21 @@ fn archive(
     .map_err(zerr)?;
     zip.write_all(&fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?)
         .map_err(|e| e.to_string())?;
+    Ok((zip, options))
+}
+
+/// Writes one FMU archive: its model description, the shared library as
+/// `binaries/linux64/{identifier}.so`, the `lua/` tree under `resources/` and
+/// the documentation page, if any.
+fn archive(
+    path: &Path,
+    xml: &str,
+    so: &Path,
+    identifier: &str,
+    html: Option<&str>,
+) -> Result<(), String> {
+    let (mut zip, options) = start_archive(path, xml.as_bytes(), so, identifier)?;
+    let zerr = |e: zip::result::ZipError| e.to_string();
     zip.add_directory("resources/", options).map_err(zerr)?;
     let lua = root().join("lua");
     if lua.is_dir() {
