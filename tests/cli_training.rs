@@ -57,10 +57,10 @@ fn train_data_refuses_a_folder_made_with_other_settings() {
 }
 
 #[test]
-fn train_rebuilds_the_shipped_navigation_network() {
+fn train_rebuilds_the_shipped_navigation_networks() {
     let dir = tmp("train");
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let net = dir.join("navigation.json");
+    let nets = dir.join("ann");
     let data = root.join("docs/reproduction/data/navigation");
     let out = biofish(&[
         "train",
@@ -68,7 +68,7 @@ fn train_rebuilds_the_shipped_navigation_network() {
         "--data",
         data.to_str().unwrap(),
         "--out",
-        net.to_str().unwrap(),
+        nets.to_str().unwrap(),
     ]);
     assert!(
         out.status.success(),
@@ -80,11 +80,19 @@ fn train_rebuilds_the_shipped_navigation_network() {
         stdout.contains("validation failures") && stdout.contains("test"),
         "{stdout}"
     );
-    // The same data and default settings give the shipped files byte for byte.
-    for f in ["navigation.json", "navigation.training.json"] {
-        let shipped = std::fs::read(root.join("lua/ann").join(f)).unwrap();
-        assert_eq!(std::fs::read(dir.join(f)).unwrap(), shipped, "{f}");
+    // The same data and default settings give the shipped files byte for byte:
+    // one network and one record per sampling interval.
+    for dt in ["0.5", "0.75", "1", "1.25", "1.5"] {
+        for f in [
+            format!("navigation_dt{dt}.json"),
+            format!("navigation_dt{dt}.training.json"),
+        ] {
+            let shipped = std::fs::read(root.join("lua/ann").join(&f)).unwrap();
+            assert_eq!(std::fs::read(nets.join(&f)).unwrap(), shipped, "{f}");
+        }
     }
+    assert_eq!(std::fs::read_dir(&nets).unwrap().count(), 10);
+    let net = dir.join("navigation.json");
     // Acceleration data are not navigation data.
     let acc = root.join("docs/reproduction/data/acceleration");
     let out = biofish(&[

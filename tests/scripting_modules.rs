@@ -169,6 +169,62 @@ fn ann_navigation_limits_the_tail_root_to_60_degrees() {
 }
 
 #[test]
+fn ann_navigation_loads_the_network_of_its_sample_time_in_its_axes() {
+    // Two linear networks: ΔT = 0.5 s returns Δȳ in body axes (its third input
+    // is named dy_bar_body), ΔT = 1.5 s returns −Δȳ in velocity axes.
+    let net = |sign: i32, dy: &str| {
+        format!(
+            r#"{{"format": "biofish-mlp-1", "inputs": ["theta_root", "k_root", "{dy}"],
+                "input_min": [-1, -1, -1], "input_max": [1, 1, 1], "output_min": [-1], "output_max": [1],
+                "layers": [{{"activation": "linear", "weights": [[0, 0, {sign}]], "biases": [0]}}]}}"#
+        )
+    };
+    let (body, velocity) = (net(1, "dy_bar_body"), net(-1, "dy_bar"));
+    let mission = |dt: f64| {
+        format!(
+            "return {{ duration = 5, sample_time = {dt}, waypoints = {{ {{0, 0}}, {{10, 0}} }},\n\
+             guidance = require('guidance.ann_navigation').new{{ networks = 'nets/nav' }} }}"
+        )
+    };
+    // At (2, 0.2), heading 0.3 rad, swimming along x (course 0) at 1 m/s.
+    let mut s = state(0.0, 2.0, 0.2, 0.0, 1.0);
+    (s.theta, s.u, s.v) = (0.3, 0.3f64.cos(), -(0.3f64.sin()));
+    let fly = |dt: f64| {
+        let dir = temp_dir(&format!("mod-ann-dt{dt}"));
+        let m = mission(dt);
+        write_files(
+            &dir,
+            &[
+                ("nets/nav_dt0.5.json", body.as_str()),
+                ("nets/nav_dt1.5.json", velocity.as_str()),
+                ("mission.lua", m.as_str()),
+            ],
+        );
+        let (_, mut pilot) = load(&dir, Limits::default()).unwrap();
+        let cmd = pilot.update(&s);
+        (cmd, pilot.fault().map(str::to_string))
+    };
+    // ΔT = 0.5 s: the target (2.5, 0) is (0.5, −0.2) away, laterally
+    // −0.5 sin 0.3 − 0.2 cos 0.3 in body axes; Δȳ = that / 0.5.
+    let (angle, _) = tail_root(fly(0.5).0);
+    let expected = (-0.5 * 0.3f64.sin() - 0.2 * 0.3f64.cos()) / 0.5;
+    assert!((angle - expected).abs() < 1e-12, "{angle} vs {expected}");
+    // ΔT = 1.5 s: the target (3.5, 0), laterally −0.2 in velocity axes.
+    let (angle, _) = tail_root(fly(1.5).0);
+    assert!((angle - 0.2 / 1.5).abs() < 1e-12, "{angle}");
+    // No network for 0.3 s: the script stops with the reason (and the tail
+    // is straightened).
+    let (cmd, fault) = fly(0.3);
+    assert_eq!(tail_root(cmd).0, 0.0);
+    let fault = fault.expect("a fault");
+    assert!(
+        fault.contains("no navigation network for sample_time = 0.3 s")
+            && fault.contains("nets/nav_dt0.3.json"),
+        "{fault}"
+    );
+}
+
+#[test]
 fn controllers_ann_evaluates_the_weights_file_in_rust() {
     let net = network("data/navigation_test.json");
     let (_, mut pilot) = load_mission(

@@ -7,5 +7,5 @@ return {
   sample_time = 0.5,
   initial_speed = 1.14,
   waypoints = { { 0, 0 }, { 6, 0 }, { 6, 4 } },
-  guidance = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
+  guidance = require("guidance.ann_navigation").new({ horizon = 2.0 }),
 }

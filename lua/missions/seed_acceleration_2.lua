@@ -18,6 +18,6 @@ return {
     start = 5.0,
     duration = 2.0,
     max_bursts = 1,
-    inner = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
+    inner = require("guidance.ann_navigation").new({ horizon = 2.0 }),
   }),
 }

@@ -12,5 +12,5 @@ return {
   initial_speed = 1.14,
   waypoints = { { 0, 0 }, { 5, 0 }, { 9, 3 }, { 13, 3 } },
   switching = require("path.switching").along_track({ margin = 0.5 }),
-  guidance = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
+  guidance = require("guidance.ann_navigation").new({ horizon = 2.0 }),
 }

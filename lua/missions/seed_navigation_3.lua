@@ -11,5 +11,5 @@ return {
   initial_heading = math.pi,
   waypoints = { { 0, 0 }, { -3.27, 0 }, { 8, 0 } },
   switching = require("path.switching").along_track({ margin = 0.0 }),
-  guidance = require("guidance.ann_navigation").new({ network = "ann/navigation.json", horizon = 2.0 }),
+  guidance = require("guidance.ann_navigation").new({ horizon = 2.0 }),
 }

@@ -55,6 +55,8 @@ function Network:eval(inputs) end
 function Network:n_inputs() end
 ---@return integer
 function Network:n_outputs() end
+---@return string[]  # the names of the inputs, in order (the file's `inputs`)
+function Network:input_names() end
 
 ---@class biofish.Switching
 ---@field kind "circle_of_acceptance"|"along_track"

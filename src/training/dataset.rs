@@ -6,6 +6,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::lm::{train, Dataset, TrainReport, TrainSettings};
+use super::navigation::{AxesTrial, NavigationNetwork};
 use super::store::{read_manifest, read_samples, Manifest};
 use super::TrainingError;
 use crate::control::Mlp;
@@ -58,6 +59,22 @@ impl Law {
 
 /// The data set of `law` from `dir/samples.csv` (navigation samples grouped by case).
 pub fn dataset(law: Law, dir: &Path) -> Result<Dataset, TrainingError> {
+    dataset_of(law, dir, None)
+}
+
+/// The navigation data set of `network`: the samples at its ΔT, with Δȳ in its axes.
+pub fn navigation_dataset(
+    dir: &Path,
+    network: NavigationNetwork,
+) -> Result<Dataset, TrainingError> {
+    dataset_of(Law::Navigation, dir, Some(network))
+}
+
+fn dataset_of(
+    law: Law,
+    dir: &Path,
+    network: Option<NavigationNetwork>,
+) -> Result<Dataset, TrainingError> {
     let manifest = read_manifest(dir)?;
     if manifest.kind != law.kind() {
         return Err(TrainingError::Data {
@@ -76,10 +93,30 @@ pub fn dataset(law: Law, dir: &Path) -> Result<Dataset, TrainingError> {
                 message: format!("no column `{name}`"),
             })
     };
-    let (inputs, output, input_names, output_name) = law.columns();
+    let (mut inputs, output, mut input_names, output_name) = law.columns();
+    let mut keep: Box<dyn Fn(&[f64]) -> bool> = Box::new(|_| true);
+    let dy;
+    if let Some(net) = network {
+        // Eq. 40's Δȳ in the network's axes, at its ΔT only.
+        let (column, name) = net.axes.dy_column();
+        dy = [
+            [inputs[0], inputs[1], column],
+            [input_names[0], input_names[1], name],
+        ];
+        (inputs, input_names) = (&dy[0], &dy[1]);
+        let interval = col("interval")?;
+        keep = Box::new(move |r| (r[interval] - net.interval).abs() < 1e-9);
+    }
     let ins: Vec<usize> = inputs.iter().map(|c| col(c)).collect::<Result<_, _>>()?;
     let out = col(output)?;
     let case = col("case")?;
+    let rows: Vec<&Vec<f64>> = rows.iter().filter(|r| keep(r)).collect();
+    if let (true, Some(net)) = (rows.is_empty(), network) {
+        return Err(TrainingError::Data {
+            path,
+            message: format!("no samples at interval {} s", net.interval),
+        });
+    }
     Ok(Dataset {
         inputs: rows
             .iter()
@@ -103,6 +140,12 @@ pub struct TrainingRecord {
     pub settings: TrainSettings,
     /// The outcome, with the split of every sample.
     pub report: TrainReport,
+    /// A navigation network's ΔT and Δȳ axes (none: every sample, velocity axes).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub navigation: Option<NavigationNetwork>,
+    /// The axes tried for it and their errors (the lowest validation rms ships).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub axes_trials: Vec<AxesTrial>,
 }
 
 /// Trains `law` on the data in `dir`.
@@ -122,6 +165,32 @@ pub fn train_law(
         data: read_manifest(dir)?,
         settings: settings.clone(),
         report,
+        navigation: None,
+        axes_trials: Vec::new(),
+    };
+    Ok((mlp, record))
+}
+
+/// Trains the navigation network for one ΔT and Δȳ axes on the data in `dir`.
+pub fn train_navigation(
+    dir: &Path,
+    network: NavigationNetwork,
+    settings: &TrainSettings,
+) -> Result<(Mlp, TrainingRecord), TrainingError> {
+    let data = navigation_dataset(dir, network)?;
+    let (mut mlp, report) = train(&data, settings)?;
+    mlp.description = format!(
+        "navigation law, Galls & Rediniotis 2007 Eq. 40, sampled every dT = {} s: theta_root_next = f(theta_root, K_root, dy_bar); rad, Eq. 38 and 36 ({} axes)",
+        network.interval,
+        network.axes.name()
+    );
+    let record = TrainingRecord {
+        law: Law::Navigation,
+        data: read_manifest(dir)?,
+        settings: settings.clone(),
+        report,
+        navigation: Some(network),
+        axes_trials: Vec::new(),
     };
     Ok((mlp, record))
 }

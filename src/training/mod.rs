@@ -25,12 +25,14 @@ mod store;
 pub use acceleration::{
     AccelerationGrid, AccelerationRecord, AccelerationSettings, ACCELERATION_COLUMNS,
 };
-pub use dataset::{dataset, train_law, Law, TrainingRecord};
+pub use dataset::{dataset, navigation_dataset, train_law, train_navigation, Law, TrainingRecord};
 pub use error::TrainingError;
 pub use history::{wrap, History};
 pub use lm::{set_error, split, train, Dataset, SetError, Split, TrainReport, TrainSettings};
 pub use navigation::{
-    NavigationGrid, NavigationRecord, NavigationSample, NavigationSettings, NAVIGATION_COLUMNS,
+    train_navigation_networks, train_navigation_networks_in, write_navigation_networks, Axes,
+    AxesTrial, NavigationGrid, NavigationNetwork, NavigationRecord, NavigationSample,
+    NavigationSettings, NAVIGATION_COLUMNS,
 };
 pub use reproduce::{reproduce, shipped_settings, ReproduceOptions, SEED_MISSIONS};
 pub use store::{

@@ -316,3 +316,156 @@ fn sample(
         dtheta: h.theta[n] - h.theta[i],
     })
 }
+
+/// The axes Δȳ of Eq. 36 is measured in: those of the velocity at t_i (the
+/// course) or of the body (its heading θ at t_i).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Axes {
+    /// x along the velocity (`dy_bar_course` in `samples.csv`, input `dy_bar`).
+    Velocity,
+    /// x along the body's heading (`dy_bar` in `samples.csv`, input `dy_bar_body`).
+    Body,
+}
+
+impl Axes {
+    /// `velocity` or `body`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Axes::Velocity => "velocity",
+            Axes::Body => "body",
+        }
+    }
+
+    /// The `samples.csv` column of Δȳ, and the name the network gives its input.
+    pub fn dy_column(self) -> (&'static str, &'static str) {
+        match self {
+            Axes::Velocity => ("dy_bar_course", "dy_bar"),
+            Axes::Body => ("dy_bar", "dy_bar_body"),
+        }
+    }
+}
+
+/// Which navigation network: Eq. 40 for one sampling interval ΔT, with Δȳ in
+/// `axes`. The law samples the path at a fixed ΔT, and the same (θ_i, K_root,
+/// Δȳ) needs a different θ_i+1 at another ΔT, so each ΔT has its own network
+/// (docs/training.md: one network for every ΔT cannot go below 10.7° rms).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NavigationNetwork {
+    /// ΔT, s: the samples trained on, and the `sample_time` the network serves.
+    pub interval: f64,
+    /// The axes of Δȳ.
+    pub axes: Axes,
+}
+
+impl NavigationNetwork {
+    /// The network's file name under `lua/ann/`, `navigation_dt{ΔT}.json`
+    /// (ΔT as Lua's `%g` writes it: 0.5, 0.75, 1, 1.25, 1.5), which
+    /// `guidance.ann_navigation` loads for its `sample_time`.
+    pub fn file_name(&self) -> String {
+        format!("navigation_dt{}.json", self.interval)
+    }
+
+    /// The file of its training record beside it.
+    pub fn record_name(&self) -> String {
+        format!("navigation_dt{}.training.json", self.interval)
+    }
+}
+
+/// One Δȳ axes tried for a navigation network, with its errors (the axes with
+/// the lower validation rms ships).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxesTrial {
+    /// The axes.
+    pub axes: Axes,
+    /// Errors on the training set.
+    pub train: super::SetError,
+    /// Errors on the validation set (the criterion).
+    pub validation: super::SetError,
+    /// Errors on the test set.
+    pub test: super::SetError,
+}
+
+/// The navigation networks of the data in `dir`, one per sampling interval of
+/// its grid: for each ΔT, Eq. 40 trained with Δȳ in velocity and in body axes
+/// (same split and settings), the lower validation rms kept (velocity on a
+/// tie); each record lists both trials. What `biofish train navigation` and
+/// `biofish reproduce` ship.
+pub fn train_navigation_networks(
+    dir: &std::path::Path,
+    settings: &super::TrainSettings,
+) -> Result<Vec<(crate::control::Mlp, super::TrainingRecord)>, TrainingError> {
+    train_navigation_networks_in(dir, settings, &[Axes::Velocity, Axes::Body])
+}
+
+/// [`train_navigation_networks`] with the Δȳ axes tried limited to `axes`.
+pub fn train_navigation_networks_in(
+    dir: &std::path::Path,
+    settings: &super::TrainSettings,
+    axes: &[Axes],
+) -> Result<Vec<(crate::control::Mlp, super::TrainingRecord)>, TrainingError> {
+    let manifest = super::read_manifest(dir)?;
+    if manifest.kind != NavigationGrid::KIND {
+        return Err(TrainingError::Data {
+            path: dir.join("manifest.json"),
+            message: format!("holds {} data, not navigation", manifest.kind),
+        });
+    }
+    let grid: NavigationSettings =
+        serde_json::from_value(manifest.settings).map_err(|e| TrainingError::Data {
+            path: dir.join("manifest.json"),
+            message: format!("not navigation settings: {e}"),
+        })?;
+    let mut out = Vec::new();
+    for &interval in &grid.sample_intervals {
+        let mut best: Option<(crate::control::Mlp, super::TrainingRecord)> = None;
+        let mut trials = Vec::new();
+        for &axes in axes {
+            let network = NavigationNetwork { interval, axes };
+            let (mlp, record) = super::train_navigation(dir, network, settings)?;
+            let r = &record.report;
+            trials.push(AxesTrial {
+                axes,
+                train: r.train,
+                validation: r.validation,
+                test: r.test,
+            });
+            if best
+                .as_ref()
+                .is_none_or(|b| r.validation.rms < b.1.report.validation.rms)
+            {
+                best = Some((mlp, record));
+            }
+        }
+        let (mlp, mut record) =
+            best.ok_or_else(|| TrainingError::Train("no Δȳ axes to try".into()))?;
+        record.axes_trials = trials;
+        out.push((mlp, record));
+    }
+    Ok(out)
+}
+
+/// Writes each network and its training record into `dir` under
+/// [`NavigationNetwork::file_name`] and [`NavigationNetwork::record_name`];
+/// returns the network files.
+pub fn write_navigation_networks(
+    dir: &std::path::Path,
+    networks: &[(crate::control::Mlp, super::TrainingRecord)],
+) -> Result<Vec<std::path::PathBuf>, TrainingError> {
+    std::fs::create_dir_all(dir).map_err(|e| super::error::file_error(dir, e))?;
+    let mut files = Vec::new();
+    for (mlp, record) in networks {
+        let network = record.navigation.ok_or_else(|| {
+            TrainingError::Train("a navigation record without its interval and axes".into())
+        })?;
+        let file = dir.join(network.file_name());
+        let text = serde_json::to_string_pretty(mlp).expect("a network serialises") + "\n";
+        super::write_atomic(&file, &text)?;
+        let rec = serde_json::to_string_pretty(record).expect("a record serialises") + "\n";
+        super::write_atomic(&dir.join(network.record_name()), &rec)?;
+        files.push(file);
+    }
+    Ok(files)
+}

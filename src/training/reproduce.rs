@@ -14,7 +14,9 @@ use std::path::{Path, PathBuf};
 
 use super::acceleration::{AccelerationGrid, AccelerationSettings};
 use super::dataset::{train_law, Law, TrainingRecord};
-use super::navigation::{NavigationGrid, NavigationSettings};
+use super::navigation::{
+    train_navigation_networks, write_navigation_networks, NavigationGrid, NavigationSettings,
+};
 use super::store::{generate, read_samples, write_atomic, Experiment};
 use super::TrainSettings;
 use crate::io::plot::{line_chart, Chart, Series};
@@ -126,12 +128,9 @@ pub fn reproduce(opts: &ReproduceOptions, progress: Progress) -> crate::Result<P
     ));
     generate(&acc, &acc_dir, opts.jobs, &|_, _| {})?;
     let lua = out.join("lua");
-    let nav_rec = train_into(
-        Law::Navigation,
-        &nav_dir,
-        &lua.join("ann/navigation.json"),
-        &shipped_settings(Law::Navigation),
-    )?;
+    let nav_nets = train_navigation_networks(&nav_dir, &shipped_settings(Law::Navigation))?;
+    write_navigation_networks(&lua.join("ann"), &nav_nets)?;
+    let nav_rec: Vec<TrainingRecord> = nav_nets.into_iter().map(|(_, r)| r).collect();
     let acc_rec = train_into(
         Law::Acceleration,
         &acc_dir,
@@ -148,8 +147,10 @@ pub fn reproduce(opts: &ReproduceOptions, progress: Progress) -> crate::Result<P
     Ok(report)
 }
 
-/// The training settings of the shipped networks: 10–10 tanh units for Eq. 40,
-/// 5–5 for Eq. 42 (32 samples), seed 1, five starts.
+/// The training settings of the shipped networks: 10–10 tanh units for Eq. 40
+/// (one network per sampling interval, the Δȳ axes with the lower validation
+/// error: [`train_navigation_networks`]), 5–5 for Eq. 42 (32 samples), seed 1,
+/// five starts.
 pub fn shipped_settings(law: Law) -> TrainSettings {
     TrainSettings {
         hidden: match law {
@@ -374,7 +375,7 @@ fn write_report(
     out: &Path,
     opts: &ReproduceOptions,
     (nav_dir, acc_dir): (&Path, &Path),
-    (nav_rec, acc_rec): (&TrainingRecord, &TrainingRecord),
+    (nav_rec, acc_rec): (&[TrainingRecord], &TrainingRecord),
     runs: &[Run],
 ) -> crate::Result<PathBuf> {
     let run = |name: &str| {
@@ -504,8 +505,21 @@ fn write_report(
     );
 
     // Training errors.
-    let nr = &nav_rec.report;
-    row("navigation network error", "< 3°", format!("rms {:.2}° / max {:.1}° (train), rms {:.2}° (validation), rms {:.2}° / max {:.1}° (test)", nr.train.rms * DEG, nr.train.max_abs * DEG, nr.validation.rms * DEG, nr.test.rms * DEG, nr.test.max_abs * DEG), "Eq. 40 inputs, every ΔT in one network");
+    for rec in nav_rec {
+        let (nr, net) = (&rec.report, rec.navigation);
+        row(
+            &format!(
+                "navigation network error, ΔT = {} s",
+                net.map_or(f64::NAN, |n| n.interval)
+            ),
+            "< 3° (training data)",
+            format!("rms {:.2}° / max {:.1}° (train), rms {:.2}° / max {:.1}° (validation), rms {:.2}° / max {:.1}° (test)", nr.train.rms * DEG, nr.train.max_abs * DEG, nr.validation.rms * DEG, nr.validation.max_abs * DEG, nr.test.rms * DEG, nr.test.max_abs * DEG),
+            &format!(
+                "Eq. 40 inputs, one network per ΔT, Δȳ in {} axes",
+                net.map_or("velocity", |n| n.axes.name())
+            ),
+        );
+    }
     let ar = &acc_rec.report;
     let range = 80.0 - 20.0;
     row("acceleration network error", "< 0.1 %", format!("rms {:.2}° = {:.2} % of the θmax range (train), {:.2} % (validation), {:.2} % (test); max {:.2} % (test)", ar.train.rms * DEG, 100.0 * ar.train.rms * DEG / range, 100.0 * ar.validation.rms * DEG / range, 100.0 * ar.test.rms * DEG / range, 100.0 * ar.test.max_abs * DEG / range), "% of 60°");
@@ -697,7 +711,15 @@ fn write_report(
         "![Fig. 11](fig11_pitch_vs_tail_root.svg)\n\n![Fig. 13](fig13_delta_v.svg)\n"
     );
     let _ = writeln!(md, "## Training\n\n| network | samples train / validation / test | epochs | stop |\n|---|---|---|---|");
-    for (name, r) in [("navigation (Eq. 40)", nr), ("acceleration (Eq. 42)", ar)] {
+    let mut networks: Vec<(String, &super::TrainReport)> = nav_rec
+        .iter()
+        .map(|rec| {
+            let dt = rec.navigation.map_or(f64::NAN, |n| n.interval);
+            (format!("navigation (Eq. 40), ΔT = {dt} s"), &rec.report)
+        })
+        .collect();
+    networks.push(("acceleration (Eq. 42)".into(), ar));
+    for (name, r) in networks {
         let _ = writeln!(
             md,
             "| {name} | {} / {} / {} | {} | {} |",

@@ -56,7 +56,9 @@ pub struct TrainArgs {
     #[arg(long)]
     data: PathBuf,
     /// The network file (biofish-mlp-1); NAME.training.json beside it gets the
-    /// settings, the split and the errors.
+    /// settings, the split and the errors. Navigation: a folder, which gets one
+    /// network per sampling interval ΔT of the data, `navigation_dt{ΔT}.json`,
+    /// each with its `.training.json`.
     #[arg(long)]
     out: PathBuf,
     /// Seed of the split and the initial weights.
@@ -68,6 +70,18 @@ pub struct TrainArgs {
     /// Independent starts; the lowest validation error wins.
     #[arg(long, default_value_t = 5)]
     restarts: usize,
+    /// Navigation: the axes of Δȳ to try, velocity or body [default: both,
+    /// the lower validation error kept for each ΔT].
+    #[arg(long, value_enum)]
+    axes: Option<AxesArg>,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum AxesArg {
+    /// Along the velocity at t_i.
+    Velocity,
+    /// Along the body's heading at t_i.
+    Body,
 }
 
 fn bar(total: usize, what: &str) -> ProgressBar {
@@ -156,7 +170,47 @@ pub fn run_train(args: TrainArgs) -> Result<ExitCode, Box<dyn std::error::Error>
         ..TrainSettings::default()
     };
     let law = args.kind.law();
+    if law == Law::Navigation {
+        let axes = match args.axes {
+            None => vec![training::Axes::Velocity, training::Axes::Body],
+            Some(AxesArg::Velocity) => vec![training::Axes::Velocity],
+            Some(AxesArg::Body) => vec![training::Axes::Body],
+        };
+        return train_navigation(&args.data, &args.out, &settings, &axes);
+    }
     let record = train_to(law, &args.data, &args.out, &settings)?;
+    print_errors(&record);
+    println!(
+        "wrote {} and {}",
+        args.out.display(),
+        record_path(&args.out).display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// One network per ΔT of the data into the folder `out` (docs/training.md).
+fn train_navigation(
+    data: &Path,
+    out: &Path,
+    settings: &TrainSettings,
+    axes: &[training::Axes],
+) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let networks = training::train_navigation_networks_in(data, settings, axes)?;
+    let files = training::write_navigation_networks(out, &networks)?;
+    for ((_, record), file) in networks.iter().zip(&files) {
+        let axes = record.navigation.map(|n| n.axes);
+        print!("{}: {axes:?} axes, ", file.display());
+        print_errors(record);
+    }
+    println!(
+        "wrote {} networks and their records into {}",
+        files.len(),
+        out.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_errors(record: &TrainingRecord) {
     let r = &record.report;
     let (scale, unit) = (180.0 / std::f64::consts::PI, "deg");
     println!(
@@ -173,10 +227,4 @@ pub fn run_train(args: TrainArgs) -> Result<ExitCode, Box<dyn std::error::Error>
         r.test.max_abs * scale,
         r.test.samples
     );
-    println!(
-        "wrote {} and {}",
-        args.out.display(),
-        record_path(&args.out).display()
-    );
-    Ok(ExitCode::SUCCESS)
 }

@@ -16,6 +16,7 @@ impl UserData for LuaMlp {
         });
         methods.add_method("n_inputs", |_, this, ()| Ok(this.0.n_inputs()));
         methods.add_method("n_outputs", |_, this, ()| Ok(this.0.n_outputs()));
+        methods.add_method("input_names", |_, this, ()| Ok(this.0.inputs.clone()));
     }
 }
 
