@@ -19,7 +19,7 @@ use super::navigation::{
 };
 use super::store::{generate, read_samples, write_atomic, Experiment};
 use super::TrainSettings;
-use crate::io::plot::{line_chart, Chart, Series};
+use crate::io::plot::{figure, line_chart, series_colour, Chart, Outlines, Series};
 use crate::mission::{run_mission, RunOptions};
 use crate::scripting::{shipped, MissionSource, ModuleRoot, Pilot};
 
@@ -244,6 +244,92 @@ fn run_case(name: &str, lua: &Path, dir: &Path, opts: &ReproduceOptions) -> crat
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
+/// The samples of Fig. 11 at one ΔT, deg, and their least-squares line (slope, intercept).
+struct Fig11Set {
+    interval: f64,
+    points: Vec<(f64, f64)>,
+    line: (f64, f64),
+}
+
+/// Fig. 11 as the seed draws it: every sample a point (a small diamond, one
+/// colour per ΔT), with its least-squares line.
+fn fig11_figure(out: &Path, sets: &[Fig11Set]) -> crate::Result<()> {
+    let all = || sets.iter().flat_map(|s| s.points.iter());
+    let span = |f: fn(&(f64, f64)) -> f64| {
+        let (lo, hi) = all()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |m, v| {
+                (m.0.min(v), m.1.max(v))
+            });
+        (hi - lo).max(1e-9)
+    };
+    // Half-sizes of about 4 pixels on each axis of the 600 × 500 plotting area.
+    let (hx, hy) = (span(|p| p.0) * 0.007, span(|p| p.1) * 0.008);
+    let diamonds: Vec<Vec<Vec<(f64, f64)>>> = sets
+        .iter()
+        .map(|s| {
+            s.points
+                .iter()
+                .map(|&(x, y)| vec![(x - hx, y), (x, y + hy), (x + hx, y), (x, y - hy)])
+                .collect()
+        })
+        .collect();
+    let names: Vec<(String, String)> = sets
+        .iter()
+        .map(|s| {
+            let (a, b) = s.line;
+            (
+                format!("ΔT = {} s", s.interval),
+                format!("fit {a:.2} x {b:+.1}"),
+            )
+        })
+        .collect();
+    let outlines: Vec<Outlines> = sets
+        .iter()
+        .enumerate()
+        .map(|(i, _)| Outlines {
+            name: &names[i].0,
+            shapes: &diamonds[i],
+            colour: series_colour("", i),
+            labels: &[],
+        })
+        .collect();
+    let lines: Vec<Vec<(f64, f64)>> = sets
+        .iter()
+        .map(|s| {
+            let (a, b) = s.line;
+            let (lo, hi) = s
+                .points
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |m, p| {
+                    (m.0.min(p.0), m.1.max(p.0))
+                });
+            vec![(lo, a * lo + b), (hi, a * hi + b)]
+        })
+        .collect();
+    let series: Vec<Series> = lines
+        .iter()
+        .enumerate()
+        .map(|(i, p)| Series {
+            name: &names[i].1,
+            points: p,
+        })
+        .collect();
+    let chart = Chart {
+        title: "Fig. 11: pitch change against the next tail-root deflection",
+        x_label: "theta_TEroot,i+1 (deg)",
+        y_label: "delta theta over dT (deg)",
+        equal_axes: false,
+    };
+    figure(
+        &out.join("fig11_pitch_vs_tail_root.svg"),
+        &chart,
+        &series,
+        &outlines,
+    )?;
+    Ok(())
+}
+
 fn chart(
     out: &Path,
     file: &str,
@@ -403,40 +489,21 @@ fn write_report(
         "all samples",
     );
     let (interval, next, dth) = (col("interval"), col("theta_root_next"), col("dtheta"));
-    let mut fig11: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    let mut fig11: Vec<Fig11Set> = Vec::new();
     let mut fits = String::new();
     for target in [0.5, 1.0, 1.5] {
-        let (x, y): (Vec<f64>, Vec<f64>) = interval
+        let points: Vec<(f64, f64)> = interval
             .iter()
             .zip(next.iter().zip(&dth))
             .filter(|(i, _)| (**i - target).abs() < 1e-9)
             .map(|(_, (a, b))| (a * DEG, b * DEG))
-            .unzip();
-        if x.len() < 2 {
+            .collect();
+        if points.len() < 2 {
             continue;
         }
+        let (x, y): (Vec<f64>, Vec<f64>) = points.iter().copied().unzip();
         let (a, b, res, r) = fit_line(&x, &y);
         let _ = writeln!(fits, "| {target} | {a:.3} | {b:.3} | {res:.2} | {r:.3} |");
-        let mut levels: Vec<f64> = x.clone();
-        levels.sort_by(f64::total_cmp);
-        levels.dedup();
-        let mean: Vec<(f64, f64)> = levels
-            .iter()
-            .map(|l| {
-                let v: Vec<f64> = x
-                    .iter()
-                    .zip(&y)
-                    .filter(|(a, _)| *a == l)
-                    .map(|(_, b)| *b)
-                    .collect();
-                (*l, v.iter().sum::<f64>() / v.len() as f64)
-            })
-            .collect();
-        fig11.push((format!("ΔT = {target} s, mean"), mean));
-        fig11.push((
-            format!("ΔT = {target} s, fit"),
-            vec![(-60.0, a * -60.0 + b), (60.0, a * 60.0 + b)],
-        ));
         if target == 0.5 {
             row(
                 "Fig. 11: Δθ against θ_TEroot,i+1 (ΔT = 0.5 s)",
@@ -445,20 +512,13 @@ fn write_report(
                 "pitch change over the predicted interval",
             );
         }
+        fig11.push(Fig11Set {
+            interval: target,
+            points,
+            line: (a, b),
+        });
     }
-    let s: Vec<Series> = fig11
-        .iter()
-        .map(|(n, p)| Series { name: n, points: p })
-        .collect();
-    chart(
-        out,
-        "fig11_pitch_vs_tail_root.svg",
-        "Fig. 11: pitch change against the next tail-root deflection",
-        "theta_TEroot,i+1 (deg)",
-        "delta theta (deg)",
-        false,
-        &s,
-    )?;
+    fig11_figure(out, &fig11)?;
 
     // Fig. 13 from the acceleration samples.
     let (h, rows) = read_samples(&acc_dir.join("samples.csv"))?;
@@ -752,4 +812,50 @@ fn write_report(
     let path = out.join("report.md");
     write_atomic(&path, &md)?;
     Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Fig. 11 draws one closed marker per sample and one line per ΔT.
+    #[test]
+    fn fig11_is_a_scatter_with_its_fit_lines() {
+        let dir = std::env::temp_dir().join(format!("biofish-fig11-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let set = |interval: f64, n: usize| {
+            let points: Vec<(f64, f64)> = (0..n)
+                .map(|k| {
+                    (
+                        k as f64 * 20.0 - 60.0,
+                        0.5 * (k as f64 * 20.0 - 60.0) + k as f64,
+                    )
+                })
+                .collect();
+            let (x, y): (Vec<f64>, Vec<f64>) = points.iter().copied().unzip();
+            let (a, b, _, _) = fit_line(&x, &y);
+            Fig11Set {
+                interval,
+                points,
+                line: (a, b),
+            }
+        };
+        fig11_figure(&dir, &[set(0.5, 7), set(1.5, 5)]).unwrap();
+        let svg = std::fs::read_to_string(dir.join("fig11_pitch_vs_tail_root.svg")).unwrap();
+        // Markers are closed 5-point paths; the two fit lines and the legend's
+        // four strokes are 2-point paths.
+        let closed = svg
+            .match_indices("<polyline")
+            .filter(|(i, _)| {
+                let end = svg[*i..].find("/>").unwrap();
+                svg[*i..*i + end].matches(',').count() == 5
+            })
+            .count();
+        assert_eq!(closed, 12, "{svg}");
+        assert!(
+            svg.contains("ΔT = 0.5 s") && svg.contains("fit 0.55 x"),
+            "{svg}"
+        );
+        std::fs::remove_dir_all(dir).unwrap();
+    }
 }

@@ -1,5 +1,6 @@
 """BioFish.fmu runs the seed's cases with the trained networks: the shipped
-Eq. 40 navigation law (lua/ann/navigation.json) steers navigation case 1, and
+Eq. 40 navigation law (lua/ann/navigation_dt0.5.json, the network for the
+mission's sample_time) steers navigation case 1, and
 the Eq. 42 acceleration law's C-start runs as a mission_script."""
 
 import numpy as np
