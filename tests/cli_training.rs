@@ -17,7 +17,7 @@ fn tmp(name: &str) -> std::path::PathBuf {
 fn train_data_refuses_a_folder_made_with_other_settings() {
     let dir = tmp("refuse");
     std::fs::create_dir_all(dir.join("cases")).unwrap();
-    // The shipped navigation data's manifest (Δt = 0.01 s), asked for at 0.05 s.
+    // The shipped navigation data's manifest (Δt = 2.5 ms), asked for at 0.05 s.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     std::fs::copy(
         root.join("docs/reproduction/data/navigation/manifest.json"),
@@ -35,7 +35,7 @@ fn train_data_refuses_a_folder_made_with_other_settings() {
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("other settings") && err.contains("dt: 0.01 → 0.05"),
+        err.contains("other settings") && err.contains("dt: 0.0025 → 0.05"),
         "{err}"
     );
     // Nothing was computed into it.

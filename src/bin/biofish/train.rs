@@ -198,8 +198,8 @@ fn train_navigation(
     let networks = training::train_navigation_networks_in(data, settings, axes)?;
     let files = training::write_navigation_networks(out, &networks)?;
     for ((_, record), file) in networks.iter().zip(&files) {
-        let axes = record.navigation.map(|n| n.axes);
-        print!("{}: {axes:?} axes, ", file.display());
+        let axes = record.navigation.map_or("velocity", |n| n.axes.name());
+        print!("{}: {axes} axes, ", file.display());
         print_errors(record);
     }
     println!(
