@@ -3,6 +3,7 @@
 //! ```sh
 //! RAYON_NUM_THREADS=1 cargo run --release --example wake_cost -- tradeoff
 //! RAYON_NUM_THREADS=1 cargo run --release --example wake_cost -- scaling [OUT_DIR]
+//! RAYON_NUM_THREADS=1 cargo run --release --example wake_cost -- foil [REPEATS] [OUT.csv]
 //! ```
 //!
 //! `tradeoff`: error against the direct sum and time of one treecode sum
@@ -10,7 +11,10 @@
 //! order p and θ. `scaling`: one panel step (solve + advance, 40 panels) against
 //! the wake size N_w, direct and treecode, as a table, `wake_scaling.csv` and
 //! `wake_scaling.svg` (log–log) in OUT_DIR (default `out`). Every time is the
-//! minimum of several repeats: other jobs on the machine only add.
+//! minimum of several repeats: other jobs on the machine only add. `foil`: the
+//! rigid plunging foil of `biofish bench` at the defaults (amalgamated wake,
+//! 1 600 steps), the minimum wall and CPU time of REPEATS runs (default 5), and
+//! with OUT.csv its coefficient history at full precision (to compare builds).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -160,11 +164,57 @@ fn scaling(out: PathBuf) {
     println!("wrote {}", out.join("wake_scaling.{csv,svg}").display());
 }
 
+/// Time the calling thread has spent on a CPU, s (Linux).
+fn thread_cpu() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|t| t.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(f64::NAN, |ns| ns * 1e-9)
+}
+
+fn foil(repeats: usize, out: Option<PathBuf>) {
+    let case = biofish::validation::cost::plunging_foil_amalgamated(1600);
+    let (mut wall, mut cpu) = (f64::INFINITY, f64::INFINITY);
+    let mut samples = Vec::new();
+    for _ in 0..repeats {
+        let (t, c) = (Instant::now(), thread_cpu());
+        samples = case.run(|_, _| {}).unwrap();
+        cpu = cpu.min(thread_cpu() - c);
+        wall = wall.min(t.elapsed().as_secs_f64());
+    }
+    println!(
+        "rigid foil, 1600 steps, amalgamated: min of {repeats}: wall {wall:.4} s, CPU {cpu:.4} s; {:.0}× (CPU) the NumPy code's 94 s",
+        94.0 / cpu
+    );
+    if let Some(out) = out {
+        let mut csv = String::from("t,cl,ct,cm,cpow,gamma_bound,gamma_wake,n_wake\n");
+        for s in &samples {
+            csv += &format!(
+                "{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}\n",
+                s.t, s.cl, s.ct, s.cm, s.cpow, s.gamma_bound, s.gamma_wake, s.n_wake
+            );
+        }
+        std::fs::write(&out, csv).unwrap();
+        println!("wrote {}", out.display());
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("tradeoff") => tradeoff(),
         Some("scaling") => scaling(PathBuf::from(args.get(1).map_or("out", |s| s.as_str()))),
-        _ => eprintln!("usage: wake_cost tradeoff | scaling [OUT_DIR]"),
+        // On a worker of a one-thread pool, as `biofish bench` runs it.
+        Some("foil") => rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| {
+                foil(
+                    args.get(1).map_or(5, |s| s.parse().unwrap()),
+                    args.get(2).map(PathBuf::from),
+                )
+            }),
+        _ => eprintln!("usage: wake_cost tradeoff | scaling [OUT_DIR] | foil [REPEATS] [OUT.csv]"),
     }
 }

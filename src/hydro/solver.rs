@@ -42,10 +42,89 @@ pub struct FlowSolver {
     rhs: Vec<f64>,
     arc: Vec<f64>,
     /// For a rigid body ([`FlowSolver::for_rigid_body`]): its nodes in its own
-    /// frame, the influence matrices above being kept from them.
-    rigid: Option<Vec<Vector2<f64>>>,
+    /// frame and the solution operators kept from them.
+    rigid: Option<RigidBody>,
     /// The wake's buffers (predicted positions, the wake sums).
     pub(crate) wake: WakeBuffers,
+}
+
+/// What a rigid body keeps: its nodes in its own frame, and the solution
+/// operators of its influence matrices, K = D⁻¹S and D⁻¹ (N × N row-major),
+/// which a rigid motion keeps.
+#[derive(Clone, Debug)]
+struct RigidBody {
+    nodes: Vec<Vector2<f64>>,
+    d_inv_s: Vec<f64>,
+    d_inv: Vec<f64>,
+}
+
+impl RigidBody {
+    /// K and D⁻¹ from the factorised doublet matrix and the source matrix.
+    fn new(nodes: &[Vector2<f64>], lu: &Lu, src: &[f64], n: usize) -> Self {
+        let mut acc = Vec::new();
+        let mut d_inv_s = src.to_vec();
+        lu.solve_block(&mut d_inv_s, n, &mut acc);
+        let mut d_inv = vec![0.0; n * n];
+        for i in 0..n {
+            d_inv[i * n + i] = 1.0;
+        }
+        lu.solve_block(&mut d_inv, n, &mut acc);
+        Self {
+            nodes: nodes.to_vec(),
+            d_inv_s,
+            d_inv,
+        }
+    }
+
+    /// The solved block of [`FlowSolver::run`] (n × w, w = nQ + 4, row-major:
+    /// the unit potentials, the flow's potential, the Kutta column, φ_X, φ_Y)
+    /// by two products instead of a factorised solve: −K·[n·J | σ | 0 | n_x |
+    /// n_y] with D⁻¹·(the wake's right-hand side, the Kutta column) added to
+    /// the flow's and the Kutta columns. `b` is scratch.
+    #[allow(clippy::too_many_arguments)]
+    fn solve(
+        &self,
+        geom: &BodyGeometry,
+        normal_jac: &[f64],
+        sigma: &[f64],
+        wake_rhs: &[f64],
+        kutta: &[f64],
+        block: &mut [f64],
+        b: &mut Vec<f64>,
+    ) {
+        let n = sigma.len();
+        let nq = normal_jac.len() / n;
+        let w = nq + 4;
+        b.clear();
+        for k in 0..n {
+            b.extend_from_slice(&normal_jac[k * nq..(k + 1) * nq]);
+            b.extend([sigma[k], 0.0, geom.normals[k].x, geom.normals[k].y]);
+        }
+        for i in 0..n {
+            let out = &mut block[i * w..(i + 1) * w];
+            out.fill(-0.0);
+            let row = &self.d_inv_s[i * n..(i + 1) * n];
+            for (a, bk) in row.iter().zip(b.chunks_exact(w)) {
+                for (o, v) in out.iter_mut().zip(bk) {
+                    *o += a * v;
+                }
+            }
+            let (mut r, mut z) = (-0.0, -0.0);
+            for ((a, y), k) in self.d_inv[i * n..(i + 1) * n]
+                .iter()
+                .zip(wake_rhs)
+                .zip(kutta)
+            {
+                r += a * y;
+                z += a * k;
+            }
+            for o in out.iter_mut() {
+                *o = -*o;
+            }
+            out[nq] += r;
+            out[nq + 1] = z;
+        }
+    }
 }
 
 /// How the wake enters a solve.
@@ -91,9 +170,13 @@ impl FlowSolver {
             body.n_panels(),
             format!("must be at least {MIN_PANELS}"),
         )?;
+        if let Some((a, b)) = crossing_panels(body) {
+            return Err(crossing_error(a, b));
+        }
         let mut solver = Self::default();
         solver.assemble(body)?;
-        solver.rigid = Some(body.nodes.clone());
+        let n = body.n_panels();
+        solver.rigid = Some(RigidBody::new(&body.nodes, &solver.lu, &solver.src, n));
         Ok(solver)
     }
 
@@ -140,7 +223,7 @@ impl FlowSolver {
         check::positive("dt", dt)?;
         check::finite("current.x", current.x)?;
         check::finite("current.y", current.y)?;
-        check_inputs(flow.params(), geom, qdot)?;
+        self.check_inputs(flow.params(), geom, qdot)?;
         if let Some(prev) = flow.previous() {
             if prev.unit_potentials.shape() != (geom.n_panels(), geom.n_coords()) {
                 return Err(InvalidParameter::new(
@@ -198,7 +281,7 @@ impl FlowSolver {
         qdot: &[f64],
     ) -> Result<FlowSolution, HydroError> {
         params.validate()?;
-        check_inputs(params, geom, qdot)?;
+        self.check_inputs(params, geom, qdot)?;
         let v = node_velocity(geom, 0, qdot);
         if v.norm().is_nan() || v.norm() == 0.0 {
             return Err(InvalidParameter::new(
@@ -261,7 +344,8 @@ impl FlowSolver {
         let w = nq + 4;
         self.block.clear();
         self.block.resize(n * w, 0.0);
-        for i in 0..n {
+        let rigid = self.rigid.is_some();
+        for i in (0..n).filter(|_| !rigid) {
             let acc = &mut self.block[i * w..i * w + nq];
             acc.fill(-0.0);
             for k in 0..n {
@@ -288,9 +372,14 @@ impl FlowSolver {
         // the potential of the unit wake doublet at the trailing edge.
         let te = geom.nodes[0];
         self.rhs.clear();
-        for i in 0..n {
-            let s: f64 = (0..n).map(|k| self.src[i * n + k] * sigma[k]).sum();
-            self.rhs.push(-s);
+        if rigid {
+            // The body's part, −K σ, comes with the unit potentials below.
+            self.rhs.resize(n, 0.0);
+        } else {
+            for i in 0..n {
+                let s: f64 = (0..n).map(|k| self.src[i * n + k] * sigma[k]).sum();
+                self.rhs.push(-s);
+            }
         }
         self.kutta.clear();
         let (shed, dt, n_wake) = match &mode {
@@ -320,11 +409,24 @@ impl FlowSolver {
 
         // Sherman–Morrison on the one factorisation: (D + c eᵀ) μ = r with
         // eᵀμ = μ_upper − μ_lower = μ_N−1 − μ_0 (Morino's Kutta condition).
-        for i in 0..n {
-            self.block[i * w + nq] = self.rhs[i];
-            self.block[i * w + nq + 1] = self.kutta[i];
+        match &self.rigid {
+            Some(rigid) => rigid.solve(
+                geom,
+                &self.normal_jac,
+                &sigma,
+                &self.rhs,
+                &self.kutta,
+                &mut self.block,
+                &mut self.acc,
+            ),
+            None => {
+                for i in 0..n {
+                    self.block[i * w + nq] = self.rhs[i];
+                    self.block[i * w + nq + 1] = self.kutta[i];
+                }
+                self.lu.solve_block(&mut self.block, w, &mut self.acc);
+            }
         }
-        self.lu.solve_block(&mut self.block, w, &mut self.acc);
         let mut unit = DMatrix::zeros(n, nq);
         // The current's potential about the body, φ_U = −U·(φ_X, φ_Y).
         let mut current_potential = Vec::with_capacity(n);
@@ -473,8 +575,8 @@ impl FlowSolver {
     /// Builds the doublet (factorised) and source influence matrices and the
     /// arc length of every control point.
     fn assemble(&mut self, geom: &BodyGeometry) -> Result<(), HydroError> {
-        if let Some(local) = &self.rigid {
-            return check_rigid_motion(local, &geom.nodes);
+        if let Some(rigid) = &self.rigid {
+            return check_rigid_motion(&rigid.nodes, &geom.nodes);
         }
         let n = geom.n_panels();
         self.lu.reset(n);
@@ -568,7 +670,42 @@ pub(crate) fn node_velocity(geom: &BodyGeometry, k: usize, qdot: &[f64]) -> Vect
         .sum()
 }
 
-fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Result<(), HydroError> {
+impl FlowSolver {
+    /// [`check_inputs`], and for a rigid body that `geom` is a rigid motion
+    /// of it, which cannot cross itself as the body was checked not to.
+    fn check_inputs(
+        &self,
+        params: &FlowParams,
+        geom: &BodyGeometry,
+        qdot: &[f64],
+    ) -> Result<(), HydroError> {
+        match &self.rigid {
+            Some(rigid) => {
+                check_inputs(params, geom, qdot, false)?;
+                check_rigid_motion(&rigid.nodes, &geom.nodes)
+            }
+            None => check_inputs(params, geom, qdot, true),
+        }
+    }
+}
+
+fn crossing_error(a: usize, b: usize) -> HydroError {
+    InvalidParameter::new(
+        "geom",
+        format!("panels {a} and {b} cross"),
+        "the body surface must not intersect itself",
+    )
+    .into()
+}
+
+/// The checks of every solve's inputs; `crossing`: also that the body does
+/// not intersect itself (O(N²)).
+fn check_inputs(
+    params: &FlowParams,
+    geom: &BodyGeometry,
+    qdot: &[f64],
+    crossing: bool,
+) -> Result<(), HydroError> {
     params.validate()?;
     let n = geom.n_panels();
     if n < MIN_PANELS {
@@ -596,13 +733,10 @@ fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Resul
         .into());
     }
     check::finite_slice("qdot", qdot)?;
-    if let Some((a, b)) = crossing_panels(geom) {
-        return Err(InvalidParameter::new(
-            "geom",
-            format!("panels {a} and {b} cross"),
-            "the body surface must not intersect itself",
-        )
-        .into());
+    if crossing {
+        if let Some((a, b)) = crossing_panels(geom) {
+            return Err(crossing_error(a, b));
+        }
     }
     Ok(())
 }

@@ -35,7 +35,7 @@ use rayon::prelude::*;
 use super::flow::SurfaceHistory;
 use super::influence::INV_2PI;
 use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, SourcePanels, LANES};
-use super::treecode::{BlobTreecode, ChainTreecode, DoubletSegment, SourceExpansion};
+use super::treecode::{BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceExpansion};
 use super::{
     Flow, FlowSolution, FlowSolver, HydroError, PointVortex, TreecodeParams, WakeSummation,
 };
@@ -97,6 +97,10 @@ pub(crate) struct WakeBuffers {
     chain_input: Vec<DoubletSegment>,
     chain_params: Option<TreecodeParams>,
     segments: Vec<DoubletSegment>,
+    /// The far chain's local expansion about the body (below `direct_below`)
+    /// and the chain's strengths in chain order.
+    local: ChainLocal,
+    segments_mu: Vec<f64>,
 }
 
 impl WakeBuffers {
@@ -154,7 +158,31 @@ impl WakeBuffers {
                     .zip(points.par_iter())
                     .for_each(|(r, cp)| *r -= chain.potential(cp));
             }
-            _ => {
+            WakeSummation::Treecode(_) => {
+                // The chain in chain order: shed → newest → … → oldest.
+                self.px.clear();
+                self.py.clear();
+                self.px.push(shed.x);
+                self.py.push(shed.y);
+                self.px.extend(pos.iter().rev().map(|p| p.x));
+                self.py.extend(pos.iter().rev().map(|p| p.y));
+                self.segments_mu.clear();
+                self.segments_mu.extend(mu.iter().rev());
+                self.local
+                    .build(points, &self.px, &self.py, &self.segments_mu);
+                let (local, nx, ny, cmu) = (&self.local, &self.px, &self.py, &self.segments_mu);
+                rhs.par_chunks_mut(LANES)
+                    .zip(points.par_chunks(LANES))
+                    .for_each(|(r, cp)| {
+                        let (bx, by) = lanes_of(cp);
+                        let mut w = [0.0; LANES];
+                        local.add4(&bx, &by, nx, ny, cmu, &mut w);
+                        for (r, w) in r.iter_mut().zip(w) {
+                            *r -= INV_2PI * w;
+                        }
+                    });
+            }
+            WakeSummation::Direct => {
                 self.px.clear();
                 self.py.clear();
                 self.px.extend(pos.iter().map(|p| p.x));
@@ -246,6 +274,16 @@ fn same_bits(a: &[DoubletSegment], b: &[DoubletSegment]) -> bool {
         })
 }
 
+/// Up to [`LANES`] points as lanes, a short batch padded with its first point.
+fn lanes_of(points: &[Vector2<f64>]) -> ([f64; LANES], [f64; LANES]) {
+    let (mut bx, mut by) = ([points[0].x; LANES], [points[0].y; LANES]);
+    for (l, p) in points.iter().enumerate() {
+        bx[l] = p.x;
+        by[l] = p.y;
+    }
+    (bx, by)
+}
+
 /// Subtracts from `rhs[i]` the potential at `points[i]` of the free wake: a
 /// chain of constant doublet panels `shed` → `pos[m−1]` → … → `pos[0]` (newest
 /// vortex last, positions (`px`, `py`)), panel j carrying `mu[j]`, the
@@ -266,11 +304,7 @@ pub(crate) fn wake_potential(
     rhs.par_chunks_mut(LANES)
         .zip(points.par_chunks(LANES))
         .for_each(|(r, cp)| {
-            let (mut bx, mut by) = ([cp[0].x; LANES], [cp[0].y; LANES]);
-            for (l, p) in cp.iter().enumerate() {
-                bx[l] = p.x;
-                by[l] = p.y;
-            }
+            let (bx, by) = lanes_of(cp);
             let w = chain_sum4(&bx, &by, (shed.x, shed.y), px, py, mu);
             for (r, w) in r.iter_mut().zip(w) {
                 *r -= INV_2PI * w;

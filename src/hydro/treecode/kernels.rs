@@ -264,26 +264,87 @@ pub fn chain_sum4(
     if m == 0 {
         return w;
     }
-    let (mut ax, mut ay) = ([0.0; LANES], [0.0; LANES]);
-    for l in 0..LANES {
-        ax[l] = tx[l] - shed.0;
-        ay[l] = ty[l] - shed.1;
-    }
-    // Panel a → b, strength g: β = atan2(ra × rb, ra · rb).
-    let mut panel = |bx: f64, by: f64, g: f64, ax: &mut [f64; LANES], ay: &mut [f64; LANES]| {
-        for l in 0..LANES {
-            let rx = tx[l] - bx;
-            let ry = ty[l] - by;
-            w[l] += g * fast_atan2(ax[l] * ry - ay[l] * rx, ax[l] * rx + ay[l] * ry);
-            ax[l] = rx;
-            ay[l] = ry;
-        }
-    };
-    panel(px[m - 1], py[m - 1], mu[m - 1], &mut ax, &mut ay);
+    let (mut ax, mut ay) = offsets4(tx, ty, shed.0, shed.1);
+    doublet_panel4(
+        tx,
+        ty,
+        px[m - 1],
+        py[m - 1],
+        mu[m - 1],
+        &mut ax,
+        &mut ay,
+        &mut w,
+    );
     for j in (1..m).rev() {
-        panel(px[j - 1], py[j - 1], mu[j - 1], &mut ax, &mut ay);
+        doublet_panel4(
+            tx,
+            ty,
+            px[j - 1],
+            py[j - 1],
+            mu[j - 1],
+            &mut ax,
+            &mut ay,
+            &mut w,
+        );
     }
     w
+}
+
+/// Adds Σ_s μ_s β_s at four points to `w` (without the 1/2π): the chain of
+/// doublet panels `nodes[s] → nodes[s+1]` (nodes (`nx`, `ny`), one more than
+/// `mu`) carrying `mu[s]`, in that order, each node's offset shared by its two
+/// panels. A run of [`chain_sum4`]'s chain in chain order gives the same sums,
+/// bit for bit.
+#[inline]
+pub fn chain_run4(
+    tx: &[f64; LANES],
+    ty: &[f64; LANES],
+    nx: &[f64],
+    ny: &[f64],
+    mu: &[f64],
+    w: &mut [f64; LANES],
+) {
+    debug_assert_eq!(nx.len(), mu.len() + 1);
+    if mu.is_empty() {
+        return;
+    }
+    let (mut ax, mut ay) = offsets4(tx, ty, nx[0], ny[0]);
+    for ((bx, by), g) in nx[1..].iter().zip(&ny[1..]).zip(mu) {
+        doublet_panel4(tx, ty, *bx, *by, *g, &mut ax, &mut ay, w);
+    }
+}
+
+/// The offsets of four targets from the point (x, y).
+#[inline(always)]
+fn offsets4(tx: &[f64; LANES], ty: &[f64; LANES], x: f64, y: f64) -> ([f64; LANES], [f64; LANES]) {
+    (
+        std::array::from_fn(|l| tx[l] - x),
+        std::array::from_fn(|l| ty[l] - y),
+    )
+}
+
+/// One doublet panel a → b of strength g at four targets, `(ax, ay)` holding
+/// their offsets from a (replaced by those from b): w += g β with
+/// β = atan2(ra × rb, ra · rb), the angle the panel subtends.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn doublet_panel4(
+    tx: &[f64; LANES],
+    ty: &[f64; LANES],
+    bx: f64,
+    by: f64,
+    g: f64,
+    ax: &mut [f64; LANES],
+    ay: &mut [f64; LANES],
+    w: &mut [f64; LANES],
+) {
+    for l in 0..LANES {
+        let rx = tx[l] - bx;
+        let ry = ty[l] - by;
+        w[l] += g * fast_atan2(ax[l] * ry - ay[l] * rx, ax[l] * rx + ay[l] * ry);
+        ax[l] = rx;
+        ay[l] = ry;
+    }
 }
 
 #[cfg(test)]

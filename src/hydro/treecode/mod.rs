@@ -17,6 +17,7 @@
 mod blob;
 mod chain;
 pub mod kernels;
+mod local;
 pub mod samples;
 mod sources;
 mod tree;
@@ -26,6 +27,7 @@ use serde::{Deserialize, Serialize};
 
 pub use blob::{direct_velocities, BlobTreecode, MAX_ORDER};
 pub use chain::{ChainTreecode, DoubletSegment};
+pub use local::{ChainLocal, LOCAL_MAX_ORDER, LOCAL_THETA, LOCAL_TOLERANCE};
 pub use sources::SourceExpansion;
 
 use super::HydroError;

@@ -8,7 +8,9 @@
 //! u − iv = (1/2π) Σ_{n≥0} D_n / w^(n+1),   D_n = Σ σ ((b − c)^(n+1) − (a − c)^(n+1)) / ((n+1) t)
 //! ```
 //!
-//! (∫ (ζ − c)ⁿ ds along the straight panel, dζ = t ds). Truncated at n = p − 1
+//! (∫ (ζ − c)ⁿ ds along the straight panel, dζ = t ds); node k, the end of
+//! panel k − 1 and the start of panel k, enters D_n once, with the weight
+//! σ_{k−1}/t_{k−1} − σ_k/t_k, so a build costs one power sequence a node. Truncated at n = p − 1
 //! its error is below Σ σ l θ^p / (1 − θ) / 2π|w| when r < θ|w|. Targets nearer
 //! than r/θ are summed panel by panel.
 
@@ -44,20 +46,41 @@ impl SourceExpansion {
         let c = Complex::new(self.centre.x, self.centre.y);
         self.coeffs.clear();
         self.coeffs.resize(ORDER, Complex::new(0.0, 0.0));
-        for (s, w) in sigma.iter().zip(nodes.windows(2)) {
-            let a = Complex::new(w[0].x, w[0].y) - c;
-            let b = Complex::new(w[1].x, w[1].y) - c;
-            let l = (b - a).norm();
-            if l == 0.0 {
+        // Node k ends panel k − 1 and starts panel k: one power sequence a
+        // node, weighted by σ/t of the panel it ends less that of the one it
+        // starts (σ/t = σ t̄, |t| = 1).
+        let scale = |k: usize| -> Complex<f64> {
+            match (sigma.get(k), nodes.get(k + 1)) {
+                (Some(s), Some(b)) => {
+                    let d = b - nodes[k];
+                    let l = d.norm();
+                    if l == 0.0 {
+                        Complex::new(0.0, 0.0)
+                    } else {
+                        Complex::new(d.x, -d.y) * (*s / l)
+                    }
+                }
+                _ => Complex::new(0.0, 0.0),
+            }
+        };
+        // The scale of the panel ending at the node (none before node 0).
+        let mut ending = Complex::new(0.0, 0.0);
+        for k in 0..nodes.len() {
+            let starting = scale(k);
+            let weight = ending - starting;
+            ending = starting;
+            if weight.re == 0.0 && weight.im == 0.0 {
                 continue;
             }
-            let scale = *s / ((b - a) / l);
-            let (mut an, mut bn) = (a, b);
-            for (n, d) in self.coeffs.iter_mut().enumerate() {
-                *d += (bn - an) * scale / (n + 1) as f64;
-                an *= a;
-                bn *= b;
+            let z = Complex::new(nodes[k].x, nodes[k].y) - c;
+            let mut zn = z * weight;
+            for d in self.coeffs.iter_mut() {
+                *d += zn;
+                zn *= z;
             }
+        }
+        for (n, d) in self.coeffs.iter_mut().enumerate() {
+            *d *= 1.0 / (n + 1) as f64;
         }
     }
 
