@@ -78,3 +78,44 @@ fn a_body_that_is_not_a_rigid_motion_is_refused() {
     let finer = RigidShape::naca(NacaSection::naca0012(), 1.0, 60, 0.25).unwrap();
     refused(&finer.geometry(&[0.0; 3]).unwrap(), &mut solver);
 }
+
+/// A self-intersecting body (a figure of eight) is refused when a rigid solver
+/// is built for it, as every solve of the rebuilding solver refuses it: a
+/// rigid solver checks the crossing once, its solves only the rigid motion.
+#[test]
+fn a_self_intersecting_rigid_body_is_refused_at_construction() {
+    let n = 40;
+    let nodes: Vec<nalgebra::Vector2<f64>> = (0..=n)
+        .map(|k| {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+            nalgebra::Vector2::new(0.5 * t.cos(), 0.1 * (2.0 * t).sin())
+        })
+        .collect();
+    let jac = nodes
+        .iter()
+        .map(|p| {
+            vec![
+                nalgebra::Vector2::new(1.0, 0.0),
+                nalgebra::Vector2::new(0.0, 1.0),
+                nalgebra::Vector2::new(-p.y, p.x),
+            ]
+        })
+        .collect();
+    let eight = BodyGeometry::from_nodes(nodes, jac, Vec::new()).unwrap();
+    let crossing = |r: Result<_, HydroError>| match r {
+        Err(HydroError::Invalid(e)) => {
+            assert_eq!(e.name, "geom");
+            assert!(e.to_string().contains("cross"), "{e}");
+        }
+        Err(other) => panic!("another error: {other}"),
+        Ok(_) => panic!("accepted"),
+    };
+    crossing(FlowSolver::for_rigid_body(&eight).map(|_| ()));
+    let flow = Flow::new(FlowParams::default()).unwrap();
+    let qd = [-1.0, 0.0, 0.0];
+    crossing(
+        FlowSolver::new()
+            .solve(&flow, &eight, &qd, 0.01)
+            .map(|_| ()),
+    );
+}

@@ -2,9 +2,10 @@
 //! its error falls with the order as θ^(p+1), and its result does not depend on
 //! the thread count.
 
+use biofish::hydro::treecode::kernels::{chain_sum4, LANES};
 use biofish::hydro::treecode::samples::{karman_street, random_cloud, relative_rms, VortexSet};
 use biofish::hydro::treecode::{
-    direct_velocities, BlobTreecode, ChainTreecode, DoubletSegment, TreecodeParams,
+    direct_velocities, BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, TreecodeParams,
 };
 use nalgebra::Vector2;
 use std::f64::consts::PI;
@@ -171,4 +172,106 @@ fn chain_potential_matches_the_direct_sum() {
     let e = (e / r).sqrt();
     println!("chain potential: relative RMS error {e:.2e}");
     assert!(e < 1e-8, "{e}");
+}
+
+/// A 40-point body (a thin ellipse, chord 1, centred at the origin) as lanes.
+fn body_lanes() -> Vec<([f64; LANES], [f64; LANES])> {
+    let p: Vec<(f64, f64)> = (0..40)
+        .map(|k| {
+            let t = 2.0 * PI * (k as f64 + 0.5) / 40.0;
+            (0.5 * t.cos(), 0.06 * t.sin())
+        })
+        .collect();
+    p.chunks(LANES)
+        .map(|c| {
+            (
+                std::array::from_fn(|l| c[l].0),
+                std::array::from_fn(|l| c[l].1),
+            )
+        })
+        .collect()
+}
+
+/// The chain's potential (Σ μ β, without the 1/2π) at the body by the local
+/// expansion against the direct sum: the worst difference over Σ|μ|, the
+/// number of panels summed directly and the expansion's order.
+fn local_against_direct(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, usize, usize) {
+    let body = body_lanes();
+    let targets: Vec<Vector2<f64>> = body
+        .iter()
+        .flat_map(|(x, y)| (0..LANES).map(|l| Vector2::new(x[l], y[l])))
+        .collect();
+    let mut local = ChainLocal::new();
+    local.build(&targets, nx, ny, mu);
+    // chain_sum4 takes the chain from the shed point newest-first backwards:
+    // its arrays are the chain's nodes 1.. reversed.
+    let m = mu.len();
+    let px: Vec<f64> = nx[1..].iter().rev().copied().collect();
+    let py: Vec<f64> = ny[1..].iter().rev().copied().collect();
+    let pm: Vec<f64> = mu.iter().rev().copied().collect();
+    let scale: f64 = mu.iter().map(|v| v.abs()).sum();
+    let mut worst: f64 = 0.0;
+    for (bx, by) in &body {
+        let direct = chain_sum4(bx, by, (nx[0], ny[0]), &px, &py, &pm);
+        let mut fast = [0.0; LANES];
+        local.add4(bx, by, nx, ny, mu, &mut fast);
+        for l in 0..LANES {
+            worst = worst.max((fast[l] - direct[l]).abs() / scale);
+        }
+    }
+    assert_eq!(px.len(), m);
+    (worst, local.near_panels(), local.order())
+}
+
+/// The far wake's local expansion about the body: a street trailing the body
+/// out to 100 chords (all but the near wake expanded), one that curls back
+/// past the body and crosses its disc, and one too near to expand, against the
+/// direct sum of the panels, to round-off (the expansion's own bound is
+/// 1e-16 Σ|W| / 2π; the direct arctangents carry 2e-15 each).
+#[test]
+fn chain_local_expansion_matches_the_direct_sum() {
+    // A reverse Kármán street from the trailing edge (x = 0.5) to x = 100,
+    // spaced geometrically as an amalgamated wake, with its cumulative strengths.
+    let m = 200;
+    let (mut nx, mut ny) = (vec![0.52], vec![0.0]);
+    for j in 0..m {
+        let x = 0.5 + 0.06 * (1.0 + 0.03f64).powi(j as i32) * (j + 1) as f64;
+        nx.push(x.min(100.0) + 1e-3 * j as f64);
+        ny.push(0.05 * if j % 2 == 0 { 1.0 } else { -1.0 });
+    }
+    let gamma: Vec<f64> = (0..m).map(|j| 0.01 * (0.3 * j as f64).sin()).collect();
+    let mut mu = Vec::new();
+    let mut acc: f64 = gamma.iter().sum();
+    for g in &gamma {
+        mu.push(acc);
+        acc -= g;
+    }
+    let (e, near, order) = local_against_direct(&nx, &ny, &mu);
+    println!("street: error {e:.1e} of Σ|μ|, {near} of {m} panels direct, order {order}");
+    assert!(e < 1e-14, "{e:e}");
+    assert!(near < m / 10, "{near} panels summed directly");
+
+    // A wake that turns back and passes the body on both sides, with long
+    // panels between far nodes that cross the body's disc.
+    let (mut nx, mut ny) = (vec![0.52], vec![0.0]);
+    for j in 0..m {
+        let t = 0.05 * j as f64;
+        nx.push(0.5 + 3.0 * t.sin());
+        ny.push(if j % 7 == 3 {
+            -4.0
+        } else {
+            1.5 * t.cos() + 0.1 * j as f64 / m as f64
+        });
+    }
+    let (e, near, _) = local_against_direct(&nx, &ny, &mu);
+    println!("curled wake: error {e:.1e} of Σ|μ|, {near} of {m} panels direct");
+    assert!(e < 1e-14, "{e:e}");
+    assert!(near > 0 && near < m);
+
+    // Everything within the body's reach: all direct, the direct sum's bits.
+    let (nx, ny): (Vec<f64>, Vec<f64>) = (0..=m)
+        .map(|j| (0.52 + 0.002 * j as f64, 0.01 * (j as f64).sin()))
+        .unzip();
+    let (e, near, order) = local_against_direct(&nx, &ny, &mu);
+    assert_eq!((e, near, order), (0.0, m, 0));
 }

@@ -95,36 +95,47 @@ impl RigidBody {
         let n = sigma.len();
         let nq = normal_jac.len() / n;
         let w = nq + 4;
+        // The right-hand sides column by column (each contiguous), so that
+        // every entry is one dot product of a row of K or D⁻¹ with a column.
         b.clear();
-        for k in 0..n {
-            b.extend_from_slice(&normal_jac[k * nq..(k + 1) * nq]);
-            b.extend([sigma[k], 0.0, geom.normals[k].x, geom.normals[k].y]);
+        for j in 0..nq {
+            b.extend((0..n).map(|k| normal_jac[k * nq + j]));
         }
+        b.extend_from_slice(sigma);
+        b.extend(geom.normals.iter().map(|v| v.x));
+        b.extend(geom.normals.iter().map(|v| v.y));
+        let body_columns = (0..nq).chain([nq, nq + 2, nq + 3]);
         for i in 0..n {
             let out = &mut block[i * w..(i + 1) * w];
-            out.fill(-0.0);
             let row = &self.d_inv_s[i * n..(i + 1) * n];
-            for (a, bk) in row.iter().zip(b.chunks_exact(w)) {
-                for (o, v) in out.iter_mut().zip(bk) {
-                    *o += a * v;
-                }
+            for (c, col) in body_columns.clone().zip(b.chunks_exact(n)) {
+                out[c] = -dot(row, col);
             }
-            let (mut r, mut z) = (-0.0, -0.0);
-            for ((a, y), k) in self.d_inv[i * n..(i + 1) * n]
-                .iter()
-                .zip(wake_rhs)
-                .zip(kutta)
-            {
-                r += a * y;
-                z += a * k;
-            }
-            for o in out.iter_mut() {
-                *o = -*o;
-            }
-            out[nq] += r;
-            out[nq + 1] = z;
+            let row = &self.d_inv[i * n..(i + 1) * n];
+            out[nq] += dot(row, wake_rhs);
+            out[nq + 1] = dot(row, kutta);
         }
     }
+}
+
+/// Σ a_k b_k over four interleaved partial sums (so it vectorises), added in
+/// a fixed order: the same bits on every run.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
 }
 
 /// How the wake enters a solve.

@@ -240,11 +240,11 @@ impl WakeBuffers {
                     } else {
                         blob_sum4(bx, by, &s.x, &s.y, &s.gamma, delta2)
                     };
-                    let far: [Option<Vector2<f64>>; LANES] = std::array::from_fn(|l| {
-                        body_theta
-                            .and_then(|theta| body.velocity(&Vector2::new(bx[l], by[l]), theta))
-                    });
-                    if far[..m].iter().any(Option::is_none) {
+                    // The body's multipole when every target of the batch
+                    // is far from it (a short batch's padding copies its
+                    // first target), else its panels.
+                    let far = body_theta.and_then(|theta| body.velocity4(bx, by, theta));
+                    if far.is_none() {
                         let (a, b) = panels.velocity4(bx, by);
                         for l in 0..LANES {
                             u[l] += a[l];
@@ -253,9 +253,9 @@ impl WakeBuffers {
                     }
                     for l in 0..m {
                         let w = Vector2::new(u[l], v[l]) * INV_2PI;
-                        out[i + l] = match far[l] {
-                            Some(b) if far[..m].iter().all(Option::is_some) => w + b,
-                            _ => w,
+                        out[i + l] = match far {
+                            Some((fu, fv)) => w + Vector2::new(fu[l], fv[l]),
+                            None => w,
                         };
                     }
                 });

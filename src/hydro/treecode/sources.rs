@@ -17,6 +17,7 @@
 use nalgebra::{Complex, Vector2};
 
 use super::blob::MAX_ORDER;
+use super::kernels::LANES;
 use crate::hydro::influence::INV_2PI;
 
 /// Order of the body's source expansion: one cluster, so the highest order
@@ -97,5 +98,100 @@ impl SourceExpansion {
             acc = (acc + d) * iw;
         }
         Some(Vector2::new(acc.re * INV_2PI, -acc.im * INV_2PI))
+    }
+
+    /// [`SourceExpansion::velocity`] at four targets in lanes (the same bits
+    /// a lane), or `None` when any of them is nearer than radius/θ.
+    #[inline]
+    pub fn velocity4(
+        &self,
+        tx: &[f64; LANES],
+        ty: &[f64; LANES],
+        theta: f64,
+    ) -> Option<([f64; LANES], [f64; LANES])> {
+        let rx: [f64; LANES] = std::array::from_fn(|l| tx[l] - self.centre.x);
+        let ry: [f64; LANES] = std::array::from_fn(|l| ty[l] - self.centre.y);
+        let near = (0..LANES).any(|l| self.radius >= theta * Vector2::new(rx[l], ry[l]).norm());
+        if near {
+            return None;
+        }
+        let (mut ir, mut ii) = ([0.0; LANES], [0.0; LANES]);
+        for l in 0..LANES {
+            let n2 = rx[l] * rx[l] + ry[l] * ry[l];
+            ir[l] = rx[l] / n2;
+            ii[l] = -ry[l] / n2;
+        }
+        let (mut ar, mut ai) = ([0.0; LANES], [0.0; LANES]);
+        for d in self.coeffs.iter().rev() {
+            for l in 0..LANES {
+                let (r, i) = (ar[l] + d.re, ai[l] + d.im);
+                ar[l] = r * ir[l] - i * ii[l];
+                ai[l] = r * ii[l] + i * ir[l];
+            }
+        }
+        Some((
+            std::array::from_fn(|l| ar[l] * INV_2PI),
+            std::array::from_fn(|l| -ai[l] * INV_2PI),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hydro::treecode::kernels::SourcePanels;
+
+    /// The expansion against the panels at targets beyond radius/θ, within its
+    /// bound Σ|σ| l θ^p / (1 − θ) / 2π|w| (θ = 0.4 at the nearest accepted
+    /// target, 2e-10 relative there) and to round-off farther out.
+    #[test]
+    fn the_expansion_matches_the_panels_beyond_radius_over_theta() {
+        let nodes: Vec<Vector2<f64>> = (0..=40)
+            .map(|k| {
+                let t = 2.0 * std::f64::consts::PI * k as f64 / 40.0;
+                Vector2::new(0.3 + 0.5 * t.cos(), -0.2 + 0.06 * t.sin())
+            })
+            .collect();
+        let sigma: Vec<f64> = (0..40).map(|k| (0.3 * k as f64).sin() - 0.1).collect();
+        let mut exp = SourceExpansion::default();
+        exp.build(&nodes, &sigma);
+        let mut panels = SourcePanels::default();
+        panels.load(&nodes, &sigma);
+        let theta = 0.4;
+        let strength: f64 = sigma
+            .iter()
+            .zip(nodes.windows(2))
+            .map(|(s, w)| s.abs() * (w[1] - w[0]).norm())
+            .sum();
+        for (k, r) in [1.26, 1.5, 3.0, 10.0, 100.0].iter().enumerate() {
+            let tx: [f64; LANES] =
+                std::array::from_fn(|l| 0.3 + r * (0.7 * (k * LANES + l) as f64).cos());
+            let ty: [f64; LANES] =
+                std::array::from_fn(|l| -0.2 + r * (0.7 * (k * LANES + l) as f64).sin());
+            let (u, v) = panels.velocity4(&tx, &ty);
+            let (fu, fv) = exp.velocity4(&tx, &ty, theta).unwrap();
+            for l in 0..LANES {
+                let one = exp.velocity(&Vector2::new(tx[l], ty[l]), theta).unwrap();
+                assert_eq!(
+                    (fu[l].to_bits(), fv[l].to_bits()),
+                    (one.x.to_bits(), one.y.to_bits())
+                );
+                let far = exp.velocity(&Vector2::new(tx[l], ty[l]), theta).unwrap();
+                let direct = Vector2::new(u[l], v[l]) * INV_2PI;
+                let t = 0.5 / r;
+                let bound = strength * t.powi(ORDER as i32) / (1.0 - t) * INV_2PI / r;
+                let err = (far - direct).norm();
+                assert!(
+                    err <= bound + 1e-15 * strength,
+                    "r = {r}: {err:e} > {bound:e}"
+                );
+            }
+        }
+        assert!(exp
+            .velocity(&Vector2::new(0.3 + 1.2, -0.2), theta)
+            .is_none());
+        let (mut tx, ty) = ([5.0; LANES], [0.0; LANES]);
+        tx[3] = 1.5;
+        assert!(exp.velocity4(&tx, &ty, theta).is_none());
     }
 }
