@@ -2,14 +2,15 @@
 //! the direct Krasny-blob sum (lane kernel) and the treecode (build +
 //! evaluation) at the default order, θ and leaf size, for all targets; the
 //! doublet chain's potential at 40 body points (direct lane kernel, and the
-//! treecode's build + evaluation); and the 40 body source panels' velocity at
+//! treecode's build + evaluation, and the local expansion about the body with
+//! its near panels direct, build + evaluation); and the 40 body source panels' velocity at
 //! every vortex (direct lane kernel). Divide a direct time by the number of
 //! pairs for the cost of one kernel evaluation.
 
 use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, SourcePanels, LANES};
 use biofish::hydro::treecode::samples::karman_street;
 use biofish::hydro::treecode::{
-    direct_velocities, BlobTreecode, ChainTreecode, DoubletSegment, TreecodeParams,
+    direct_velocities, BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, TreecodeParams,
 };
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector2;
@@ -57,7 +58,7 @@ fn chain(c: &mut Criterion) {
     group.sample_size(20);
     let params = TreecodeParams::default();
     let points = &body()[..40];
-    for n in [1_000, 8_000, 20_000] {
+    for n in [100, 300, 1_000, 8_000, 20_000] {
         let w = karman_street(n);
         let mu: Vec<f64> = (0..n).map(|j| w.gamma[..=j].iter().sum()).collect();
         let segments: Vec<DoubletSegment> = (0..n - 1)
@@ -76,6 +77,26 @@ fn chain(c: &mut Criterion) {
                     total += chain_sum4(bx, by, (0.0, 0.0), &w.x, &w.y, &mu)
                         .iter()
                         .sum::<f64>()
+                });
+                total
+            })
+        });
+        // The same chain for the local expansion: from the origin (the shed
+        // point of `chain_sum4` above) along the wake, in chain order.
+        let (cx, cy): (Vec<f64>, Vec<f64>) = std::iter::once((0.0, 0.0))
+            .chain(w.x.iter().zip(&w.y).rev().map(|(x, y)| (*x, *y)))
+            .unzip();
+        let cmu: Vec<f64> = mu.iter().rev().copied().collect();
+        let mut local = ChainLocal::new();
+        group.bench_with_input(BenchmarkId::new("local", n), &n, |b, _| {
+            let (px, py): (Vec<f64>, Vec<f64>) = points.iter().map(|p| (p.x, p.y)).unzip();
+            b.iter(|| {
+                local.build(points, &cx, &cy, &cmu);
+                let mut total = 0.0;
+                for_lanes(&px, &py, |_, bx, by| {
+                    let mut w4 = [0.0; LANES];
+                    local.add4(bx, by, &cx, &cy, &cmu, &mut w4);
+                    total += w4.iter().sum::<f64>()
                 });
                 total
             })
