@@ -169,9 +169,12 @@ impl FlowSolver {
     /// the relative geometry of the panels, which a rigid motion keeps, so
     /// they are built and the doublet matrix factorised once, here; every
     /// solve then costs O(N²) for the body instead of N² logarithms and
-    /// arctangents and an O(N³) factorisation. Each solve checks that its
-    /// body is a rigid motion of `body` (to 1e-10 of its size) and fails with
-    /// [`HydroError::Invalid`] otherwise. The results differ from
+    /// arctangents and an O(N³) factorisation; K = D⁻¹S and D⁻¹ are kept
+    /// too, so a solve is dot products of their rows with its right-hand
+    /// sides, with no triangular solve. `body` is checked not to intersect
+    /// itself here; each solve checks only that its body is a rigid motion of
+    /// `body` (to 1e-10 of its size) and fails with [`HydroError::Invalid`]
+    /// otherwise. The results differ from
     /// [`FlowSolver::new`]'s at round-off: the matrices are those of `body`,
     /// not of the moved copy.
     pub fn for_rigid_body(body: &BodyGeometry) -> Result<Self, HydroError> {

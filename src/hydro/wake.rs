@@ -22,7 +22,9 @@
 //! With [`WakeSummation::Treecode`] (the default) they run through the treecodes
 //! of [`super::treecode`] once a sum has at least
 //! [`super::TreecodeParams::direct_below`] sources, else directly (O(N_w²) a
-//! step); both parallel over targets, each target's sum sequential. After the
+//! step), except the potential at the body, whose far wake is one local
+//! expansion about the body below that size ([`super::treecode::ChainLocal`]);
+//! all parallel over targets, each target's sum sequential. After the
 //! commit the far wake may be amalgamated ([`super::Amalgamation`]).
 //!
 //! ## Reference

@@ -4,7 +4,8 @@
 //! induces on every other (Krasny blobs, [`BlobTreecode`]: a Cartesian Taylor
 //! treecode of the regularised kernel itself) and the potential of the wake's
 //! doublet chain at the body's control points ([`ChainTreecode`]: complex
-//! multipoles of doublet segments). Both sort their sources into the same kind
+//! multipoles of doublet segments; below the treecode's size, [`ChainLocal`]:
+//! the far chain as one local expansion about the body). Both treecodes sort their sources into the same kind
 //! of bisection tree ([`tree`]) and evaluate every target by its own
 //! sequential traversal, so targets run in parallel with rayon and the result
 //! is the same, bit for bit, whatever the thread count. The direct sums stay as
