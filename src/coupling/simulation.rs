@@ -235,6 +235,56 @@ impl Simulation {
 mod tests {
     use super::*;
 
+    /// The cost model of a step of the default integrator (two stages, both at
+    /// t + Δt/2): three skin builds (each with its Jacobian) and three flow
+    /// solves, two for the stages and one about the state reached, which the
+    /// outputs, a command and the next step's commit all reuse. A fourth solve
+    /// anywhere (outputs, energy, a command, a restored state) fails this.
+    #[test]
+    fn a_step_builds_the_skin_and_solves_the_flow_three_times() {
+        let mut sim = Simulation::new(SimConfig {
+            dt: 0.01,
+            ..SimConfig::default()
+        })
+        .unwrap();
+        let counts = |sim: &Simulation| {
+            let c = sim.work.counts();
+            (c.skin_builds, c.flow_solves)
+        };
+        assert_eq!(counts(&sim), (1, 1), "the initial state is solved once");
+        for n in 1..=4 {
+            sim.step().unwrap();
+            assert_eq!(counts(&sim), (1 + 3 * n, 1 + 3 * n), "after {n} steps");
+        }
+        // Reading the outputs, commanding the spine and setting the current
+        // reuse the flow about the current state.
+        let _ = sim.outputs().clone();
+        sim.command(SpineCommand::Undulate {
+            frequency: 1.0,
+            amplitude: 0.2,
+        })
+        .unwrap();
+        sim.set_current(0.1, 0.0).unwrap();
+        assert_eq!(counts(&sim), (13, 13));
+        sim.step().unwrap();
+        assert_eq!(counts(&sim), (16, 16));
+        // Restoring a state solves its flow once, then steps as before.
+        let mut restored = Simulation::load_state(&sim.save_state()).unwrap();
+        assert_eq!(counts(&restored), (1, 1));
+        restored.step().unwrap();
+        assert_eq!(counts(&restored), (4, 4));
+        // In vacuum the stages need no skin: one build a step (the outline).
+        let mut vacuum = Simulation::new(SimConfig {
+            dt: 0.01,
+            fluid_density: 0.0,
+            ..SimConfig::default()
+        })
+        .unwrap();
+        vacuum.step().unwrap();
+        vacuum.step().unwrap();
+        assert_eq!(counts(&vacuum), (3, 0));
+    }
+
     #[test]
     fn a_non_finite_state_stops_the_run_at_the_time_it_happened() {
         // Nothing a user sets reaches a NaN before the geometry or the flow

@@ -23,6 +23,16 @@ pub(super) struct Buffers {
     pub solver: FlowSolver,
     /// The body and its flow at the current time (not yet committed).
     pub current: Option<Current>,
+    /// Skin builds (each with its Jacobian) and flow solves since the
+    /// buffers were made: the cost model of a step, checked by the tests.
+    pub counts: WorkCounts,
+}
+
+/// How often the time loop built the skin and solved the flow.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) struct WorkCounts {
+    pub skin_builds: u64,
+    pub flow_solves: u64,
 }
 
 /// The body at one instant and the flow about it (`None` in vacuum).
@@ -55,16 +65,19 @@ impl Work {
                 skin,
                 solver: FlowSolver::new(),
                 current: None,
+                counts: WorkCounts::default(),
             });
         }
         let buffers = self.0.as_mut().expect("built above");
         if buffers.current.is_none() {
+            buffers.counts.skin_builds += 1;
             let geom = buffers
                 .skin
                 .build(state.q.as_slice())
                 .map_err(|e| geometry_error(state.t, e))?;
             let sol = match &state.flow {
-                Some(flow) => Some(
+                Some(flow) => Some({
+                    buffers.counts.flow_solves += 1;
                     buffers
                         .solver
                         .solve_in_current(
@@ -74,8 +87,8 @@ impl Work {
                             state.flow_dt,
                             state.current.now,
                         )
-                        .map_err(|e| hydro_error(state.t, e))?,
-                ),
+                        .map_err(|e| hydro_error(state.t, e))?
+                }),
                 None => None,
             };
             buffers.current = Some(Current { geom, sol });
@@ -86,6 +99,11 @@ impl Work {
     /// The body and its flow at the current state, when solved.
     pub fn current(&self) -> Option<&Current> {
         self.0.as_ref().and_then(|b| b.current.as_ref())
+    }
+
+    /// Skin builds and flow solves so far (zero before the buffers exist).
+    pub fn counts(&self) -> WorkCounts {
+        self.0.as_ref().map_or_else(WorkCounts::default, |b| b.counts)
     }
 
     /// The buffers and, taken out of them, the flow about the current state.
@@ -151,6 +169,8 @@ pub(super) fn advance(
             let solved;
             let body = match flow {
                 Some(flow) if tau > 1e-12 * dt => {
+                    buffers.counts.skin_builds += 1;
+                    buffers.counts.flow_solves += 1;
                     let geom = buffers
                         .skin
                         .build(stage.q.as_slice())
