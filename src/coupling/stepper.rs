@@ -102,8 +102,11 @@ impl Work {
     }
 
     /// Skin builds and flow solves so far (zero before the buffers exist).
+    #[cfg(test)]
     pub fn counts(&self) -> WorkCounts {
-        self.0.as_ref().map_or_else(WorkCounts::default, |b| b.counts)
+        self.0
+            .as_ref()
+            .map_or_else(WorkCounts::default, |b| b.counts)
     }
 
     /// The buffers and, taken out of them, the flow about the current state.

@@ -154,8 +154,82 @@ pub struct SkinBuilder {
     nodes: Vec<Vector2<f64>>,
     /// Largest `y_t |κ|` over the stations of the last shape evaluation.
     max_fold: (f64, f64),
+    /// Arc length of each station on the camber line (fixed: the camber's
+    /// knots are the joints' arc lengths).
+    station_s: Vec<f64>,
+    /// The camber's unit tangent and speed |c′| at each station, from the
+    /// last shape evaluation.
+    station_t: Vec<Vector2<f64>>,
+    station_speed: Vec<f64>,
+    /// The last link's direction, the camber's end slope, of the last shape.
+    end_dir: Vector2<f64>,
+    /// The camber spline's fixed linear weights at the stations.
+    weights: CamberWeights,
     /// Forward-mode buffers of the joint columns of the Jacobian.
     tan: SkinTangents,
+}
+
+/// The camber spline has fixed knots, so its value and slope at a fixed
+/// station are fixed linear combinations of the joint points and of the two
+/// end slopes: `c(s_i) = Σ_k W_ik p_k + E_i d_start + F_i d_end`, likewise
+/// `c′(s_i)`. Built once per chain from the spline's cardinal functions; the
+/// joint columns of the Jacobian use them in closed form.
+#[derive(Clone, Debug, Default)]
+struct CamberWeights {
+    /// Joint points, station-major: `value[i * points + k]` = W_ik, and the
+    /// same for the slope c′.
+    value: Vec<f64>,
+    slope: Vec<f64>,
+    /// Weights of the end slope d_end at each station.
+    end_value: Vec<f64>,
+    end_slope: Vec<f64>,
+    /// Suffix sums `Σ_{k > j + 1} W_ik` of every station and joint direction
+    /// `j` (joint `j + 2`, turning the points beyond `p_{j+1}`), station-major.
+    suffix_value: Vec<f64>,
+    suffix_slope: Vec<f64>,
+}
+
+impl CamberWeights {
+    /// The weights of `camber` (its knots set) at the arc lengths `stations`.
+    fn new(camber: &Spline, stations: &[f64]) -> Self {
+        let points = camber.t.len();
+        let dirs = points.saturating_sub(2);
+        let mut basis = Spline::new(camber.t.clone(), vec![Vector2::zeros(); points]);
+        let mut w = Self::default();
+        let columns = |basis: &mut Spline, value: &mut Vec<Vec<f64>>, slope: &mut Vec<Vec<f64>>| {
+            value.push(Vec::with_capacity(stations.len()));
+            slope.push(Vec::with_capacity(stations.len()));
+            for &s in stations {
+                let (v, d1, _) = basis.eval(s);
+                value.last_mut().expect("pushed").push(v.x);
+                slope.last_mut().expect("pushed").push(d1.x);
+            }
+        };
+        let (mut value, mut slope) = (Vec::new(), Vec::new());
+        let zero = End::Clamped(Vector2::zeros());
+        for k in 0..points {
+            basis.p.fill(Vector2::zeros());
+            basis.p[k] = Vector2::x();
+            basis.fit(zero, zero);
+            columns(&mut basis, &mut value, &mut slope);
+        }
+        basis.p.fill(Vector2::zeros());
+        basis.fit(zero, End::Clamped(Vector2::x()));
+        columns(&mut basis, &mut value, &mut slope);
+        for i in 0..stations.len() {
+            w.value.extend((0..points).map(|k| value[k][i]));
+            w.slope.extend((0..points).map(|k| slope[k][i]));
+            w.end_value.push(value[points][i]);
+            w.end_slope.push(slope[points][i]);
+            for j in 0..dirs {
+                w.suffix_value
+                    .push((j + 2..points).map(|k| value[k][i]).sum());
+                w.suffix_slope
+                    .push((j + 2..points).map(|k| slope[k][i]).sum());
+            }
+        }
+        w
+    }
 }
 
 impl SkinBuilder {
@@ -170,6 +244,13 @@ impl SkinBuilder {
             .collect();
         half[m - 1] = 0.0; // closed trailing edge, exactly
         let camber = Spline::new(chain.joint_arc_lengths(), Vec::new());
+        let length = camber.t_end();
+        let station_s: Vec<f64> = xi
+            .iter()
+            .enumerate()
+            .map(|(i, &x)| if i + 1 == m { length } else { x * length })
+            .collect();
+        let weights = CamberWeights::new(&camber, &station_s);
         let side = Spline::new(vec![0.0; m], vec![Vector2::zeros(); m]);
         Ok(Self {
             chain: chain.clone(),
@@ -181,6 +262,11 @@ impl SkinBuilder {
             node_frac: cosine_fractions(params.panels / 2),
             nodes: vec![Vector2::zeros(); params.panels + 1],
             max_fold: (0.0, 0.0),
+            station_s,
+            station_t: vec![Vector2::zeros(); m],
+            station_speed: vec![0.0; m],
+            end_dir: Vector2::zeros(),
+            weights,
             tan: SkinTangents::default(),
         })
     }
@@ -251,6 +337,7 @@ impl SkinBuilder {
             self.camber.p.push(p);
         }
         self.camber.fit(End::Clamped(first_dir), End::Clamped(dir));
+        self.end_dir = dir;
 
         // Stations on both sides.
         let length = self.camber.t_end();
@@ -258,14 +345,11 @@ impl SkinBuilder {
         let mut nose_normal = Vector2::zeros();
         let [lower, upper] = &mut self.sides;
         for (i, (&xi, &half)) in self.xi.iter().zip(&self.half).enumerate() {
-            let s = if i + 1 == self.xi.len() {
-                length
-            } else {
-                xi * length
-            };
-            let (c, dc, ddc) = self.camber.eval(s);
+            let (c, dc, ddc) = self.camber.eval(self.station_s[i]);
             let speed = dc.norm();
             let t = dc / speed;
+            self.station_t[i] = t;
+            self.station_speed[i] = speed;
             let n = Vector2::new(-t.y, t.x);
             if i == 0 {
                 nose_normal = n;
@@ -377,9 +461,10 @@ impl SkinBuilder {
     ///   `∂p_k = ẑ × (p_k − p_i)` for `k > i`, 0 otherwise; the head link's
     ///   direction (the camber's start slope) is fixed and the last link's
     ///   turns, `∂d_end = ẑ × d_end`;
-    /// - the camber spline's knots are fixed, so its tangent is the spline fit
-    ///   of those data tangents ([`Spline::fit_tangent`]), evaluated at the
-    ///   fixed stations `s = ξ L`;
+    /// - the camber spline's knots are fixed, so its value and slope at the
+    ///   fixed stations `s = ξ L` are fixed linear combinations of the joint
+    ///   points and end slopes ([`CamberWeights`]), and so are their tangents:
+    ///   suffix sums over the joints beyond each pivot;
     /// - station `c ± y_t n` moves by `∂c ± y_t ∂n`, with
     ///   `∂t̂ = (∂c′ − t̂ (t̂·∂c′)) / |c′|` and `n = ẑ × t̂`;
     /// - each side's knots (cumulative chord lengths) move by `û · ∂(p_i − p_{i−1})`,
@@ -391,75 +476,57 @@ impl SkinBuilder {
     fn joint_tangents(&mut self) {
         let n_links = self.chain.n_links();
         let dirs = n_links - 1;
+        let points = n_links + 1;
         let tan = &mut self.tan;
         let joints = &self.camber.p;
-        // Joint points and the camber's end slopes.
-        tan.joints.clear();
-        tan.joints.resize((n_links + 1) * dirs, Vector2::zeros());
-        for k in 0..=n_links {
-            for j in 0..dirs {
-                let i = j + 1;
-                if k > i {
-                    let r = joints[k] - joints[i];
-                    tan.joints[k * dirs + j] = Vector2::new(-r.y, r.x);
-                }
-            }
-        }
-        let last = joints[n_links] - joints[n_links - 1];
-        let last_dir = last / last.norm();
-        tan.start.clear();
-        tan.start.resize(dirs, Vector2::zeros());
-        tan.end.clear();
-        tan.end.resize(dirs, Vector2::new(-last_dir.y, last_dir.x));
-        let camber_tangent = Tangent {
-            dirs,
-            t: None,
-            p: &tan.joints,
-        };
-        self.camber.fit_tangent(
-            &camber_tangent,
-            EndTangent::Clamped(&tan.start),
-            EndTangent::Clamped(&tan.end),
-            &mut tan.camber_m,
-        );
-
-        // Stations.
+        let w = &self.weights;
+        // The camber at station i along direction j: the points beyond
+        // p_{j+1} turn about it, ∂p_k = ẑ × (p_k − p_{j+1}) for k > j + 1, the
+        // start slope stays and the end slope turns, ∂d_end = ẑ × d_end, so
+        // ∂c_i = ẑ × (Σ_{k>j+1} W_ik p_k − (Σ_{k>j+1} W_ik) p_{j+1} + F_i d_end)
+        // (the suffix sums accumulated from the tail), and ∂c′_i likewise.
         let m = self.xi.len();
         let length = self.camber.t_end();
         for side in &mut tan.stations {
-            side.clear();
             side.resize(m * dirs, Vector2::zeros());
         }
+        tan.le_normal.resize(dirs, Vector2::zeros());
         tan.dc.resize(dirs, Vector2::zeros());
-        tan.dn.resize(dirs, Vector2::zeros());
-        tan.le_normal.clear();
-        for (i, (&xi, &half)) in self.xi.iter().zip(&self.half).enumerate() {
-            let s = if i + 1 == m { length } else { xi * length };
-            let (_, dc, _) = self.camber.eval(s);
-            let speed = dc.norm();
-            let t = dc / speed;
-            let range = i * dirs..(i + 1) * dirs;
-            let [lower, upper] = &mut tan.stations;
-            self.camber.eval_tangent(
-                s,
-                None,
-                &camber_tangent,
-                &tan.camber_m,
-                &mut lower[range.clone()],
-                &mut tan.dc,
+        let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
+        let d_end = self.end_dir;
+        let [lower, upper] = &mut tan.stations;
+        for i in 0..m {
+            let t = self.station_t[i];
+            let inv_speed = 1.0 / self.station_speed[i];
+            let yt = self.half[i] * length;
+            let (wv, ws) = (
+                &w.value[i * points..(i + 1) * points],
+                &w.slope[i * points..(i + 1) * points],
             );
-            let yt = half * length;
-            for j in 0..dirs {
-                let ddc = tan.dc[j];
-                let dt = (ddc - t * t.dot(&ddc)) / speed;
-                let dn = Vector2::new(-dt.y, dt.x);
-                tan.dn[j] = dn;
-                let dcj = lower[i * dirs + j];
-                lower[i * dirs + j] = dcj - dn * yt;
-                upper[i * dirs + j] = dcj + dn * yt;
-            }
-            if i == 0 {
-                tan.le_normal.extend_from_slice(&tan.dn);
+            let (sv, ss) = (
+                &w.suffix_value[i * dirs..(i + 1) * dirs],
+                &w.suffix_slope[i * dirs..(i + 1) * dirs],
+            );
+            let (ev, es) = (d_end * w.end_value[i], d_end * w.end_slope[i]);
+            let (lower, upper) = (
+                &mut lower[i * dirs..(i + 1) * dirs],
+                &mut upper[i * dirs..(i + 1) * dirs],
+            );
+            let (mut acc_v, mut acc_s) = (Vector2::zeros(), Vector2::zeros());
+            for j in (0..dirs).rev() {
+                let pk = joints[j + 2];
+                acc_v += pk * wv[j + 2];
+                acc_s += pk * ws[j + 2];
+                let pivot = joints[j + 1];
+                let dc = perp(acc_v - pivot * sv[j] + ev);
+                let ddc = perp(acc_s - pivot * ss[j] + es);
+                // ∂t̂ = (∂c′ − t̂ (t̂·∂c′)) / |c′|, n = ẑ × t̂.
+                let dn = perp((ddc - t * t.dot(&ddc)) * inv_speed);
+                lower[j] = dc - dn * yt;
+                upper[j] = dc + dn * yt;
+                if i == 0 {
+                    tan.le_normal[j] = dn;
+                }
             }
         }
 
@@ -527,10 +594,6 @@ impl SkinBuilder {
 /// point-major with one entry per joint direction.
 #[derive(Clone, Debug, Default)]
 struct SkinTangents {
-    joints: Vec<Vector2<f64>>,
-    start: Vec<Vector2<f64>>,
-    end: Vec<Vector2<f64>>,
-    camber_m: Vec<Vector2<f64>>,
     /// Lower and upper stations.
     stations: [Vec<Vector2<f64>>; 2],
     knots: Vec<f64>,
@@ -538,7 +601,6 @@ struct SkinTangents {
     le_normal: Vec<Vector2<f64>>,
     le_tangent: Vec<Vector2<f64>>,
     dc: Vec<Vector2<f64>>,
-    dn: Vec<Vector2<f64>>,
     dx: Vec<f64>,
     nodes: Vec<Vector2<f64>>,
 }

@@ -147,45 +147,53 @@ impl Spline {
         let n = self.t.len();
         let k = d.dirs;
         debug_assert!(d.p.len() == n * k && d.t.map_or(true, |dt| dt.len() == n * k));
-        // ∂h_i and ∂slope_i of every interval, interval-major.
+        // ∂h_i and ∂slope_i of every interval, interval-major (every entry
+        // written, so the buffers are only resized).
         let (dh, ds) = (&mut self.dh, &mut self.ds);
-        dh.clear();
-        ds.clear();
-        for i in 0..n - 1 {
-            let h = self.t[i + 1] - self.t[i];
-            let slope = (self.p[i + 1] - self.p[i]) / h;
+        dh.resize((n - 1) * k, 0.0);
+        ds.resize((n - 1) * k, Vector2::zeros());
+        for (i, (dh, ds)) in dh
+            .chunks_exact_mut(k)
+            .zip(ds.chunks_exact_mut(k))
+            .enumerate()
+        {
+            let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
+            let slope = (self.p[i + 1] - self.p[i]) * inv_h;
             let (p0, p1) = (&d.p[i * k..(i + 1) * k], &d.p[(i + 1) * k..(i + 2) * k]);
             match d.t {
                 Some(dt) => {
                     let (t0, t1) = (&dt[i * k..(i + 1) * k], &dt[(i + 1) * k..(i + 2) * k]);
                     for j in 0..k {
                         let dhj = t1[j] - t0[j];
-                        dh.push(dhj);
-                        ds.push(((p1[j] - p0[j]) - slope * dhj) / h);
+                        dh[j] = dhj;
+                        ds[j] = ((p1[j] - p0[j]) - slope * dhj) * inv_h;
                     }
                 }
                 None => {
-                    dh.resize(dh.len() + k, 0.0);
-                    ds.extend((0..k).map(|j| (p1[j] - p0[j]) / h));
+                    dh.fill(0.0);
+                    for j in 0..k {
+                        ds[j] = (p1[j] - p0[j]) * inv_h;
+                    }
                 }
             }
         }
         let (dh, ds, m) = (&self.dh, &self.ds, &self.m);
-        dm.clear();
         dm.resize(n * k, Vector2::zeros());
         // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
         match start {
             EndTangent::Clamped(dd) => {
+                let inv = 1.0 / self.den[0];
                 for j in 0..k {
                     let r = (ds[j] - dd[j]) * 6.0 - (m[0] * 2.0 + m[1]) * dh[j];
-                    dm[j] = r / self.den[0];
+                    dm[j] = r * inv;
                 }
             }
-            EndTangent::Natural => {}
+            // A natural end's row is M = 0 whatever the data.
+            EndTangent::Natural => dm[..k].fill(Vector2::zeros()),
         }
         for i in 1..n - 1 {
             let (mp, mi, mn) = (m[i - 1], m[i], m[i + 1]);
-            let (sub, den) = (self.sub[i], self.den[i]);
+            let (sub, inv) = (self.sub[i], 1.0 / self.den[i]);
             let (dha, dhc) = (&dh[(i - 1) * k..i * k], &dh[i * k..(i + 1) * k]);
             let (dsa, dsc) = (&ds[(i - 1) * k..i * k], &ds[i * k..(i + 1) * k]);
             let (done, rest) = dm.split_at_mut(i * k);
@@ -193,18 +201,22 @@ impl Spline {
             for j in 0..k {
                 let (da, dc) = (dha[j], dhc[j]);
                 let r = (dsc[j] - dsa[j]) * 6.0 - (mp * da + mi * (2.0 * (da + dc)) + mn * dc);
-                row[j] = (r - prev[j] * sub) / den;
+                row[j] = (r - prev[j] * sub) * inv;
             }
         }
-        if let EndTangent::Clamped(dd) = end {
-            let i = n - 1;
-            for j in 0..k {
-                let r = (dd[j] - ds[(n - 2) * k + j]) * 6.0
-                    - (m[n - 2] + m[n - 1] * 2.0) * dh[(n - 2) * k + j];
-                dm[i * k + j] = (r - dm[(i - 1) * k + j] * self.sub[i]) / self.den[i];
+        match end {
+            EndTangent::Clamped(dd) => {
+                let (i, inv) = (n - 1, 1.0 / self.den[n - 1]);
+                let (done, last) = dm.split_at_mut(i * k);
+                let prev = &done[(i - 1) * k..];
+                for j in 0..k {
+                    let r = (dd[j] - ds[(n - 2) * k + j]) * 6.0
+                        - (m[n - 2] + m[n - 1] * 2.0) * dh[(n - 2) * k + j];
+                    last[j] = (r - prev[j] * self.sub[i]) * inv;
+                }
             }
-        } else {
             // A natural end's row is M = 0 whatever the data: r = 0, sub = 0.
+            EndTangent::Natural => dm[(n - 1) * k..].fill(Vector2::zeros()),
         }
         // Back substitution.
         for i in (0..n - 1).rev() {
