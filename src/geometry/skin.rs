@@ -539,33 +539,26 @@ impl SkinBuilder {
         tan.le_tangent.extend(tan.le_normal.iter().map(|v| -v));
         for (which, side) in self.sides.iter_mut().enumerate() {
             let dp = &tan.stations[which];
-            let knots = &mut tan.knots;
-            knots.clear();
-            knots.resize(m * dirs, 0.0);
-            for i in 1..m {
-                let u = side.p[i] - side.p[i - 1];
-                let u = u / u.norm();
-                for j in 0..dirs {
-                    knots[i * dirs + j] = knots[(i - 1) * dirs + j]
-                        + u.dot(&(dp[i * dirs + j] - dp[(i - 1) * dirs + j]));
-                }
-            }
-            let side_tangent = Tangent {
-                dirs,
-                t: Some(knots),
-                p: dp,
-            };
             let le = if which == 0 {
                 &tan.le_tangent
             } else {
                 &tan.le_normal
             };
-            side.fit_tangent(
-                &side_tangent,
+            // The knots are the stations' cumulative chord lengths.
+            side.fit_tangent_chord(
+                dirs,
+                dp,
                 EndTangent::Clamped(le),
                 EndTangent::Natural,
+                &mut tan.knots,
                 &mut tan.side_m,
             );
+            let knots = &tan.knots;
+            let side_tangent = Tangent {
+                dirs,
+                t: Some(knots),
+                p: dp,
+            };
             let s_end = side.t_end();
             let d_end = &knots[(m - 1) * dirs..];
             for (j, &f) in self.node_frac.iter().enumerate() {

@@ -177,6 +177,61 @@ impl Spline {
                 }
             }
         }
+        self.solve_tangent(k, start, end, dm);
+    }
+
+    /// [`Spline::fit_tangent`] of a spline whose knots are the cumulative
+    /// chord lengths of its data (`t_0 = 0`, `t_{i+1} = t_i + |p_{i+1} − p_i|`),
+    /// from the data tangents `dp` alone (`dirs` directions, point-major):
+    /// the knots' tangents follow from them, `∂h_i = û_i·∂Δ_i` with
+    /// `û_i = Δ_i / h_i` the interval's slope, and are written to `dt` for
+    /// [`Spline::eval_tangent`]; the slope's tangent is the normal part,
+    /// `∂slope_i = (∂Δ_i − û_i ∂h_i) / h_i`.
+    pub fn fit_tangent_chord(
+        &mut self,
+        dirs: usize,
+        dp: &[Vector2<f64>],
+        start: EndTangent,
+        end: EndTangent,
+        dt: &mut Vec<f64>,
+        dm: &mut Vec<Vector2<f64>>,
+    ) {
+        let n = self.t.len();
+        let k = dirs;
+        debug_assert!(dp.len() == n * k);
+        let (dh, ds) = (&mut self.dh, &mut self.ds);
+        dh.resize((n - 1) * k, 0.0);
+        ds.resize((n - 1) * k, Vector2::zeros());
+        dt.resize(n * k, 0.0);
+        dt[..k].fill(0.0);
+        for i in 0..n - 1 {
+            let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
+            let slope = (self.p[i + 1] - self.p[i]) * inv_h;
+            let (p0, p1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
+            let (dh, ds) = (&mut dh[i * k..(i + 1) * k], &mut ds[i * k..(i + 1) * k]);
+            let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
+            for j in 0..k {
+                let delta = p1[j] - p0[j];
+                let dhj = slope.dot(&delta);
+                dh[j] = dhj;
+                t1[j] = t0[j] + dhj;
+                ds[j] = (delta - slope * dhj) * inv_h;
+            }
+        }
+        self.solve_tangent(k, start, end, dm);
+    }
+
+    /// The tangents `dm` of the second derivatives from the intervals'
+    /// `∂h` and `∂slope` (in `self.dh`, `self.ds`) and the end conditions',
+    /// on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`.
+    fn solve_tangent(
+        &self,
+        k: usize,
+        start: EndTangent,
+        end: EndTangent,
+        dm: &mut Vec<Vector2<f64>>,
+    ) {
+        let n = self.t.len();
         let (dh, ds, m) = (&self.dh, &self.ds, &self.m);
         dm.resize(n * k, Vector2::zeros());
         // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
@@ -422,6 +477,67 @@ mod tests {
             let fd_d1 = (d1p - d1m) / (2.0 * h);
             assert!((dv[j] - fd_v).norm() < 1e-8, "{j}: {} vs {fd_v}", dv[j]);
             assert!((dd1[j] - fd_d1).norm() < 1e-8, "{j}: {} vs {fd_d1}", dd1[j]);
+        }
+    }
+
+    /// The chord-length form derives the knots' tangents from the data's and
+    /// agrees with the general form given those knot tangents explicitly.
+    #[test]
+    fn chord_length_tangents_match_the_general_form() {
+        let k = 3;
+        let p: Vec<Vector2<f64>> = (0..9)
+            .map(|i| {
+                let x = i as f64 * 0.3;
+                Vector2::new(x + 0.1 * x.sin(), (1.3 * x).cos())
+            })
+            .collect();
+        let mut sp = Spline::new(vec![0.0; 9], p);
+        for i in 1..9 {
+            sp.t[i] = sp.t[i - 1] + (sp.p[i] - sp.p[i - 1]).norm();
+        }
+        let start = Vector2::new(0.6, -0.8);
+        sp.fit(End::Clamped(start), End::Natural);
+        let dp: Vec<Vector2<f64>> = (0..9 * k)
+            .map(|e| Vector2::new((e as f64 * 0.7).sin(), (e as f64 * 0.4).cos()))
+            .collect();
+        let d0 = [
+            Vector2::new(0.1, 0.2),
+            Vector2::new(-0.3, 0.0),
+            Vector2::zeros(),
+        ];
+        let mut dt = vec![0.0; 9 * k];
+        for i in 1..9 {
+            let u = (sp.p[i] - sp.p[i - 1]).normalize();
+            for j in 0..k {
+                dt[i * k + j] = dt[(i - 1) * k + j] + u.dot(&(dp[i * k + j] - dp[(i - 1) * k + j]));
+            }
+        }
+        let d = Tangent {
+            dirs: k,
+            t: Some(&dt),
+            p: &dp,
+        };
+        let (mut general, mut chord, mut dt_chord) = (Vec::new(), Vec::new(), Vec::new());
+        let mut other = sp.clone();
+        sp.fit_tangent(
+            &d,
+            EndTangent::Clamped(&d0),
+            EndTangent::Natural,
+            &mut general,
+        );
+        other.fit_tangent_chord(
+            k,
+            &dp,
+            EndTangent::Clamped(&d0),
+            EndTangent::Natural,
+            &mut dt_chord,
+            &mut chord,
+        );
+        for (a, b) in dt.iter().zip(&dt_chord) {
+            assert!((a - b).abs() < 1e-14, "{a} vs {b}");
+        }
+        for (a, b) in general.iter().zip(&chord) {
+            assert!((a - b).norm() < 1e-12 * (1.0 + a.norm()), "{a} vs {b}");
         }
     }
 }
