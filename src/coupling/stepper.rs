@@ -217,7 +217,7 @@ pub(super) fn advance(
         let shift = before - vehicle.centre_of_mass(q.as_slice());
         q[0] += shift.x;
         q[1] += shift.y;
-        let rates: Vec<(usize, f64)> = a.zip(qda).collect();
+        let rates: [(usize, f64); N_ACTUATED] = std::array::from_fn(|i| (N_BASE + i, qda[i]));
         impose_rates(
             &buffers.model,
             &mut buffers.ws,

@@ -25,13 +25,24 @@ pub fn mass_matrix(
 
 pub(crate) fn crba_unchecked(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) -> DMatrix<f64> {
     let n = model.n_coords();
+    let mut m = DMatrix::zeros(n, n);
+    crba_into(model, ws, q, &mut m);
+    m
+}
+
+/// [`crba_unchecked`] into `m` (resized to n × n if it is not; every entry
+/// is written).
+pub(crate) fn crba_into(model: &PlanarModel, ws: &mut Workspace, q: &[f64], m: &mut DMatrix<f64>) {
+    let n = model.n_coords();
+    if m.shape() != (n, n) {
+        *m = DMatrix::zeros(n, n);
+    }
     positions(model, ws, q);
     let mut composite = nalgebra::Matrix3::zeros();
     for k in (0..n).rev() {
         composite += ws.inertia[k];
         ws.comp[k] = composite;
     }
-    let mut m = DMatrix::zeros(n, n);
     for j in 0..n {
         let f = ws.comp[j] * ws.axis[j];
         for i in 0..=j {
@@ -40,5 +51,4 @@ pub(crate) fn crba_unchecked(model: &PlanarModel, ws: &mut Workspace, q: &[f64])
             m[(j, i)] = mij;
         }
     }
-    m
 }

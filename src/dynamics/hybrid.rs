@@ -19,10 +19,10 @@
 //! R. Featherstone, *Rigid Body Dynamics Algorithms*, Springer 2008, §9.2.
 //! Galls & Rediniotis, AIAA J. 45(5) 2007, Eqs. 8–21 (actuated), 22–34 (tail).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use super::crba::crba_unchecked;
+use super::crba::crba_into;
 use super::model::{PlanarModel, Workspace};
 use super::rnea::rnea_unchecked;
 use super::DynamicsError;
@@ -51,72 +51,92 @@ pub fn hybrid_dynamics(
     f_ext: &DVector<f64>,
     extra_mass: Option<&DMatrix<f64>>,
 ) -> Result<HybridSolution, DynamicsError> {
-    let n = model.n_coords();
     model.check("q", q)?;
     model.check("qd", qd)?;
     model.check("tau_free", tau_free.as_slice())?;
     model.check("f_ext", f_ext.as_slice())?;
-    let mut is_prescribed = vec![false; n];
-    for &(i, a) in prescribed_qdd {
-        if i >= n || is_prescribed[i] {
-            return Err(DynamicsError::BadPrescribed { index: i, n });
-        }
-        if !a.is_finite() {
-            return Err(DynamicsError::NonFinite {
-                what: "prescribed_qdd",
-                index: i,
-                value: a,
-            });
-        }
-        is_prescribed[i] = true;
-    }
-    let mut m = crba_unchecked(model, ws, q);
-    if let Some(extra) = extra_mass {
-        if extra.nrows() != n || extra.ncols() != n {
-            return Err(DynamicsError::Dimension {
-                what: "extra_mass",
-                expected: n,
-                got: extra.nrows().max(extra.ncols()),
-            });
-        }
-        if let Some(v) = extra.iter().find(|v| !v.is_finite()) {
-            return Err(DynamicsError::NonFinite {
-                what: "extra_mass",
-                index: 0,
-                value: *v,
-            });
-        }
-        m += extra;
-    }
-    let zero = vec![0.0; n];
-    let h = rnea_unchecked(model, ws, q, qd, &zero);
-    let free: Vec<usize> = (0..n).filter(|&i| !is_prescribed[i]).collect();
-    let mut qdd = DVector::zeros(n);
-    for &(i, a) in prescribed_qdd {
-        qdd[i] = a;
-    }
-    if !free.is_empty() {
-        let nf = free.len();
-        let mut mff = DMatrix::zeros(nf, nf);
-        let mut rhs = DVector::zeros(nf);
-        for (a, &i) in free.iter().enumerate() {
-            for (b, &j) in free.iter().enumerate() {
-                mff[(a, b)] = m[(i, j)];
+    // The matrices and lists live in the workspace between calls.
+    let mut scratch = std::mem::take(&mut ws.hybrid);
+    let s = &mut scratch;
+    let result = (|| {
+        let n = model.n_coords();
+        let is_prescribed = &mut s.is_prescribed;
+        is_prescribed.clear();
+        is_prescribed.resize(n, false);
+        for &(i, a) in prescribed_qdd {
+            if i >= n || is_prescribed[i] {
+                return Err(DynamicsError::BadPrescribed { index: i, n });
             }
-            let coupling: f64 = prescribed_qdd.iter().map(|&(j, aj)| m[(i, j)] * aj).sum();
-            rhs[a] = tau_free[i] + f_ext[i] - h[i] - coupling;
+            if !a.is_finite() {
+                return Err(DynamicsError::NonFinite {
+                    what: "prescribed_qdd",
+                    index: i,
+                    value: a,
+                });
+            }
+            is_prescribed[i] = true;
         }
-        let chol = mff.cholesky().ok_or(DynamicsError::NotPositiveDefinite {
-            what: "free-coordinate",
-        })?;
-        let x = chol.solve(&rhs);
-        for (a, &i) in free.iter().enumerate() {
-            qdd[i] = x[a];
+        crba_into(model, ws, q, &mut s.mass);
+        let m = &mut s.mass;
+        if let Some(extra) = extra_mass {
+            if extra.nrows() != n || extra.ncols() != n {
+                return Err(DynamicsError::Dimension {
+                    what: "extra_mass",
+                    expected: n,
+                    got: extra.nrows().max(extra.ncols()),
+                });
+            }
+            if let Some(v) = extra.iter().find(|v| !v.is_finite()) {
+                return Err(DynamicsError::NonFinite {
+                    what: "extra_mass",
+                    index: 0,
+                    value: *v,
+                });
+            }
+            *m += extra;
         }
-    }
-    let torques = prescribed_qdd
-        .iter()
-        .map(|&(i, _)| m.row(i).dot(&qdd.transpose()) + h[i] - f_ext[i] - tau_free[i])
-        .collect();
-    Ok(HybridSolution { qdd, torques })
+        s.zero.clear();
+        s.zero.resize(n, 0.0);
+        let h = rnea_unchecked(model, ws, q, qd, &s.zero);
+        s.free.clear();
+        s.free.extend((0..n).filter(|&i| !is_prescribed[i]));
+        let free = &s.free;
+        let mut qdd = DVector::zeros(n);
+        for &(i, a) in prescribed_qdd {
+            qdd[i] = a;
+        }
+        if !free.is_empty() {
+            let nf = free.len();
+            let mut mff = std::mem::replace(&mut s.mff, DMatrix::zeros(0, 0));
+            if mff.shape() != (nf, nf) {
+                mff = DMatrix::zeros(nf, nf);
+            }
+            let rhs = &mut s.rhs;
+            if rhs.len() != nf {
+                *rhs = DVector::zeros(nf);
+            }
+            for (a, &i) in free.iter().enumerate() {
+                for (b, &j) in free.iter().enumerate() {
+                    mff[(a, b)] = m[(i, j)];
+                }
+                let coupling: f64 = prescribed_qdd.iter().map(|&(j, aj)| m[(i, j)] * aj).sum();
+                rhs[a] = tau_free[i] + f_ext[i] - h[i] - coupling;
+            }
+            let chol = Cholesky::new(mff).ok_or(DynamicsError::NotPositiveDefinite {
+                what: "free-coordinate",
+            })?;
+            chol.solve_mut(rhs);
+            for (a, &i) in free.iter().enumerate() {
+                qdd[i] = rhs[a];
+            }
+            s.mff = chol.unpack_dirty();
+        }
+        let torques = prescribed_qdd
+            .iter()
+            .map(|&(i, _)| m.row(i).dot(&qdd.transpose()) + h[i] - f_ext[i] - tau_free[i])
+            .collect();
+        Ok(HybridSolution { qdd, torques })
+    })();
+    ws.hybrid = scratch;
+    result
 }

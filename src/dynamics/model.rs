@@ -8,7 +8,7 @@
 //! joint `k`, so the model covers `Q = [x0, y0, θ, q1..q16]` of
 //! `geometry::chain` exactly.
 
-use nalgebra::{DVector, Matrix3, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::spatial::{self, Force, Motion};
@@ -197,6 +197,22 @@ pub struct Workspace {
     pub(crate) force: Vec<Force>,
     /// Composite or articulated inertia.
     pub(crate) comp: Vec<Matrix3<f64>>,
+    /// The hybrid dynamics' matrices and index lists, kept between calls.
+    pub(crate) hybrid: HybridScratch,
+}
+
+/// Buffers of [`super::hybrid_dynamics`], sized on first use, so a time loop
+/// allocates them once.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct HybridScratch {
+    /// The mass matrix M_s (+ M_extra).
+    pub mass: DMatrix<f64>,
+    pub is_prescribed: Vec<bool>,
+    pub free: Vec<usize>,
+    pub zero: Vec<f64>,
+    /// The free block M_FF (factorised in place) and its right-hand side.
+    pub mff: DMatrix<f64>,
+    pub rhs: DVector<f64>,
 }
 
 impl Workspace {
@@ -214,6 +230,7 @@ impl Workspace {
             acc: vec![Motion::zeros(); n],
             force: vec![Force::zeros(); n],
             comp: vec![Matrix3::zeros(); n],
+            hybrid: HybridScratch::default(),
         }
     }
 

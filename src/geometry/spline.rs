@@ -136,7 +136,10 @@ impl Spline {
     /// second derivatives, `dm[i * d.dirs + j] = ∂M_i` along direction `j`. Call
     /// after `fit` with the same end conditions' kinds. Differentiating the
     /// system `A(t) M = r(t, p)` gives `A ∂M = ∂r − ∂A M`, solved on `fit`'s
-    /// factorisation (the rows' derivatives follow the rows of `fit`).
+    /// factorisation (the rows' derivatives follow the rows of `fit`). The
+    /// skin uses the chord-length form ([`Spline::fit_tangent_chord`]); this
+    /// general one is its oracle in the tests.
+    #[cfg(test)]
     pub fn fit_tangent(
         &mut self,
         d: &Tangent,
