@@ -42,10 +42,100 @@ pub struct FlowSolver {
     rhs: Vec<f64>,
     arc: Vec<f64>,
     /// For a rigid body ([`FlowSolver::for_rigid_body`]): its nodes in its own
-    /// frame, the influence matrices above being kept from them.
-    rigid: Option<Vec<Vector2<f64>>>,
+    /// frame and the solution operators kept from them.
+    rigid: Option<RigidBody>,
     /// The wake's buffers (predicted positions, the wake sums).
     pub(crate) wake: WakeBuffers,
+}
+
+/// What a rigid body keeps: its nodes in its own frame, and the solution
+/// operators of its influence matrices, K = D⁻¹S and D⁻¹ (N × N row-major),
+/// which a rigid motion keeps.
+#[derive(Clone, Debug)]
+struct RigidBody {
+    nodes: Vec<Vector2<f64>>,
+    d_inv_s: Vec<f64>,
+    d_inv: Vec<f64>,
+}
+
+impl RigidBody {
+    /// K and D⁻¹ from the factorised doublet matrix and the source matrix.
+    fn new(nodes: &[Vector2<f64>], lu: &Lu, src: &[f64], n: usize) -> Self {
+        let mut acc = Vec::new();
+        let mut d_inv_s = src.to_vec();
+        lu.solve_block(&mut d_inv_s, n, &mut acc);
+        let mut d_inv = vec![0.0; n * n];
+        for i in 0..n {
+            d_inv[i * n + i] = 1.0;
+        }
+        lu.solve_block(&mut d_inv, n, &mut acc);
+        Self {
+            nodes: nodes.to_vec(),
+            d_inv_s,
+            d_inv,
+        }
+    }
+
+    /// The solved block of [`FlowSolver::run`] (n × w, w = nQ + 4, row-major:
+    /// the unit potentials, the flow's potential, the Kutta column, φ_X, φ_Y)
+    /// by two products instead of a factorised solve: −K·[n·J | σ | 0 | n_x |
+    /// n_y] with D⁻¹·(the wake's right-hand side, the Kutta column) added to
+    /// the flow's and the Kutta columns. `b` is scratch.
+    #[allow(clippy::too_many_arguments)]
+    fn solve(
+        &self,
+        geom: &BodyGeometry,
+        normal_jac: &[f64],
+        sigma: &[f64],
+        wake_rhs: &[f64],
+        kutta: &[f64],
+        block: &mut [f64],
+        b: &mut Vec<f64>,
+    ) {
+        let n = sigma.len();
+        let nq = normal_jac.len() / n;
+        let w = nq + 4;
+        // The right-hand sides column by column (each contiguous), so that
+        // every entry is one dot product of a row of K or D⁻¹ with a column.
+        b.clear();
+        for j in 0..nq {
+            b.extend((0..n).map(|k| normal_jac[k * nq + j]));
+        }
+        b.extend_from_slice(sigma);
+        b.extend(geom.normals.iter().map(|v| v.x));
+        b.extend(geom.normals.iter().map(|v| v.y));
+        let body_columns = (0..nq).chain([nq, nq + 2, nq + 3]);
+        for i in 0..n {
+            let out = &mut block[i * w..(i + 1) * w];
+            let row = &self.d_inv_s[i * n..(i + 1) * n];
+            for (c, col) in body_columns.clone().zip(b.chunks_exact(n)) {
+                out[c] = -dot(row, col);
+            }
+            let row = &self.d_inv[i * n..(i + 1) * n];
+            out[nq] += dot(row, wake_rhs);
+            out[nq + 1] = dot(row, kutta);
+        }
+    }
+}
+
+/// Σ a_k b_k over four interleaved partial sums (so it vectorises), added in
+/// a fixed order: the same bits on every run.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
 }
 
 /// How the wake enters a solve.
@@ -79,9 +169,12 @@ impl FlowSolver {
     /// the relative geometry of the panels, which a rigid motion keeps, so
     /// they are built and the doublet matrix factorised once, here; every
     /// solve then costs O(N²) for the body instead of N² logarithms and
-    /// arctangents and an O(N³) factorisation. Each solve checks that its
-    /// body is a rigid motion of `body` (to 1e-10 of its size) and fails with
-    /// [`HydroError::Invalid`] otherwise. The results differ from
+    /// arctangents and an O(N³) factorisation; K = D⁻¹S and D⁻¹ are kept
+    /// too, so a solve is dot products of their rows with its right-hand
+    /// sides, with no triangular solve. `body` is checked not to intersect
+    /// itself here; each solve checks only that its body is a rigid motion of
+    /// `body` (to 1e-10 of its size) and fails with [`HydroError::Invalid`]
+    /// otherwise. The results differ from
     /// [`FlowSolver::new`]'s at round-off: the matrices are those of `body`,
     /// not of the moved copy.
     pub fn for_rigid_body(body: &BodyGeometry) -> Result<Self, HydroError> {
@@ -91,9 +184,13 @@ impl FlowSolver {
             body.n_panels(),
             format!("must be at least {MIN_PANELS}"),
         )?;
+        if let Some((a, b)) = crossing_panels(body) {
+            return Err(crossing_error(a, b));
+        }
         let mut solver = Self::default();
         solver.assemble(body)?;
-        solver.rigid = Some(body.nodes.clone());
+        let n = body.n_panels();
+        solver.rigid = Some(RigidBody::new(&body.nodes, &solver.lu, &solver.src, n));
         Ok(solver)
     }
 
@@ -140,7 +237,7 @@ impl FlowSolver {
         check::positive("dt", dt)?;
         check::finite("current.x", current.x)?;
         check::finite("current.y", current.y)?;
-        check_inputs(flow.params(), geom, qdot)?;
+        self.check_inputs(flow.params(), geom, qdot)?;
         if let Some(prev) = flow.previous() {
             if prev.unit_potentials.shape() != (geom.n_panels(), geom.n_coords()) {
                 return Err(InvalidParameter::new(
@@ -198,7 +295,7 @@ impl FlowSolver {
         qdot: &[f64],
     ) -> Result<FlowSolution, HydroError> {
         params.validate()?;
-        check_inputs(params, geom, qdot)?;
+        self.check_inputs(params, geom, qdot)?;
         let v = node_velocity(geom, 0, qdot);
         if v.norm().is_nan() || v.norm() == 0.0 {
             return Err(InvalidParameter::new(
@@ -261,7 +358,8 @@ impl FlowSolver {
         let w = nq + 4;
         self.block.clear();
         self.block.resize(n * w, 0.0);
-        for i in 0..n {
+        let rigid = self.rigid.is_some();
+        for i in (0..n).filter(|_| !rigid) {
             let acc = &mut self.block[i * w..i * w + nq];
             acc.fill(-0.0);
             for k in 0..n {
@@ -288,9 +386,14 @@ impl FlowSolver {
         // the potential of the unit wake doublet at the trailing edge.
         let te = geom.nodes[0];
         self.rhs.clear();
-        for i in 0..n {
-            let s: f64 = (0..n).map(|k| self.src[i * n + k] * sigma[k]).sum();
-            self.rhs.push(-s);
+        if rigid {
+            // The body's part, −K σ, comes with the unit potentials below.
+            self.rhs.resize(n, 0.0);
+        } else {
+            for i in 0..n {
+                let s: f64 = (0..n).map(|k| self.src[i * n + k] * sigma[k]).sum();
+                self.rhs.push(-s);
+            }
         }
         self.kutta.clear();
         let (shed, dt, n_wake) = match &mode {
@@ -320,11 +423,24 @@ impl FlowSolver {
 
         // Sherman–Morrison on the one factorisation: (D + c eᵀ) μ = r with
         // eᵀμ = μ_upper − μ_lower = μ_N−1 − μ_0 (Morino's Kutta condition).
-        for i in 0..n {
-            self.block[i * w + nq] = self.rhs[i];
-            self.block[i * w + nq + 1] = self.kutta[i];
+        match &self.rigid {
+            Some(rigid) => rigid.solve(
+                geom,
+                &self.normal_jac,
+                &sigma,
+                &self.rhs,
+                &self.kutta,
+                &mut self.block,
+                &mut self.acc,
+            ),
+            None => {
+                for i in 0..n {
+                    self.block[i * w + nq] = self.rhs[i];
+                    self.block[i * w + nq + 1] = self.kutta[i];
+                }
+                self.lu.solve_block(&mut self.block, w, &mut self.acc);
+            }
         }
-        self.lu.solve_block(&mut self.block, w, &mut self.acc);
         let mut unit = DMatrix::zeros(n, nq);
         // The current's potential about the body, φ_U = −U·(φ_X, φ_Y).
         let mut current_potential = Vec::with_capacity(n);
@@ -473,8 +589,8 @@ impl FlowSolver {
     /// Builds the doublet (factorised) and source influence matrices and the
     /// arc length of every control point.
     fn assemble(&mut self, geom: &BodyGeometry) -> Result<(), HydroError> {
-        if let Some(local) = &self.rigid {
-            return check_rigid_motion(local, &geom.nodes);
+        if let Some(rigid) = &self.rigid {
+            return check_rigid_motion(&rigid.nodes, &geom.nodes);
         }
         let n = geom.n_panels();
         self.lu.reset(n);
@@ -568,7 +684,42 @@ pub(crate) fn node_velocity(geom: &BodyGeometry, k: usize, qdot: &[f64]) -> Vect
         .sum()
 }
 
-fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Result<(), HydroError> {
+impl FlowSolver {
+    /// [`check_inputs`], and for a rigid body that `geom` is a rigid motion
+    /// of it, which cannot cross itself as the body was checked not to.
+    fn check_inputs(
+        &self,
+        params: &FlowParams,
+        geom: &BodyGeometry,
+        qdot: &[f64],
+    ) -> Result<(), HydroError> {
+        match &self.rigid {
+            Some(rigid) => {
+                check_inputs(params, geom, qdot, false)?;
+                check_rigid_motion(&rigid.nodes, &geom.nodes)
+            }
+            None => check_inputs(params, geom, qdot, true),
+        }
+    }
+}
+
+fn crossing_error(a: usize, b: usize) -> HydroError {
+    InvalidParameter::new(
+        "geom",
+        format!("panels {a} and {b} cross"),
+        "the body surface must not intersect itself",
+    )
+    .into()
+}
+
+/// The checks of every solve's inputs; `crossing`: also that the body does
+/// not intersect itself (O(N²)).
+fn check_inputs(
+    params: &FlowParams,
+    geom: &BodyGeometry,
+    qdot: &[f64],
+    crossing: bool,
+) -> Result<(), HydroError> {
     params.validate()?;
     let n = geom.n_panels();
     if n < MIN_PANELS {
@@ -596,13 +747,10 @@ fn check_inputs(params: &FlowParams, geom: &BodyGeometry, qdot: &[f64]) -> Resul
         .into());
     }
     check::finite_slice("qdot", qdot)?;
-    if let Some((a, b)) = crossing_panels(geom) {
-        return Err(InvalidParameter::new(
-            "geom",
-            format!("panels {a} and {b} cross"),
-            "the body surface must not intersect itself",
-        )
-        .into());
+    if crossing {
+        if let Some((a, b)) = crossing_panels(geom) {
+            return Err(crossing_error(a, b));
+        }
     }
     Ok(())
 }
