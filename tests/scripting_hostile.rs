@@ -93,6 +93,12 @@ fn run(mission: &Path, out: &Path) -> (bool, String) {
     }
 }
 
+/// A script that exhausts its instruction budget on an idle machine may hit the
+/// per-call wall-clock watchdog first on a loaded one: both limits contain it.
+fn budget_or_watchdog(words: &[String], fault: &str) -> bool {
+    words.iter().any(|w| w == "instruction budget") && fault.contains("(watchdog)")
+}
+
 fn located_at(text: &str, file: &str) -> bool {
     text.split(&format!("{file}:")).skip(1).any(|rest| {
         rest.split(':')
@@ -132,7 +138,8 @@ fn every_hostile_script_is_contained_and_the_run_completes() {
             Expect::Fault(words) => {
                 let fault = fault.unwrap_or_else(|| panic!("{name}: not disabled"));
                 assert!(
-                    words.iter().any(|w| fault.contains(w.as_str())),
+                    words.iter().any(|w| fault.contains(w.as_str()))
+                        || budget_or_watchdog(words, fault),
                     "{name}: {fault}"
                 );
                 assert!(located_at(fault, &name), "{name}: no file:line in {fault}");
