@@ -14,8 +14,9 @@ function Swim.update(_, state)
 end
 return {
   name = "seed_acceleration_1_swim",
-  dt = 0.01,
-  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
+  dt = 0.0025, -- the seed's step, as the training data
+  -- far-wake amalgamation at the library's default (the training runs keep every
+  -- vortex; docs/training.md gives what the merging changes in these cases)
   duration = 20.0,
   sample_time = 0.25,
   initial_speed = 0.11,

@@ -4,8 +4,9 @@
 -- navigation law brings the vehicle back to the path.
 return {
   name = "seed_acceleration_2",
-  dt = 0.01,
-  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
+  dt = 0.0025, -- the seed's step, as the training data
+  -- far-wake amalgamation at the library's default (the training runs keep every
+  -- vortex; docs/training.md gives what the merging changes in these cases)
   duration = 20.0,
   sample_time = 0.5,
   initial_speed = 1.14,

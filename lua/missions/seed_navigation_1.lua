@@ -1,12 +1,12 @@
 -- The seed's navigation case 1 (Galls & Rediniotis 2007, Fig. 14): the trained
 -- Eq. 40 law on a lane-change path, sampled every dT = dT4 = 0.5 s. Its twin
 -- seed_navigation_1_slow.lua samples every dT3 = 1.5 s on the same path for
--- the same time. dt = 0.01 s, the step the shipped networks were trained at
--- (docs/training.md); set dt = 0.0025 for the seed's step.
+-- the same time.
 return {
   name = "seed_navigation_1",
-  dt = 0.01,
-  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
+  dt = 0.0025, -- the seed's step, as the training data
+  -- far-wake amalgamation at the library's default (the training runs keep every
+  -- vortex; docs/training.md gives what the merging changes in these cases)
   duration = 12.0,
   sample_time = 0.5,
   initial_speed = 1.14,

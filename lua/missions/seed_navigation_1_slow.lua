@@ -1,11 +1,10 @@
 -- The seed's navigation case 1 at the slow sampling, dT = dT3 = 1.5 s (Fig. 14):
 -- the same path, law and duration as seed_navigation_1.lua (dT = dT4 = 0.5 s).
--- dt = 0.01 s, the step the shipped networks were trained at
--- (docs/training.md); set dt = 0.0025 for the seed's step.
 return {
   name = "seed_navigation_1_slow",
-  dt = 0.01,
-  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
+  dt = 0.0025, -- the seed's step, as the training data
+  -- far-wake amalgamation at the library's default (the training runs keep every
+  -- vortex; docs/training.md gives what the merging changes in these cases)
   duration = 12.0,
   sample_time = 1.5,
   initial_speed = 1.14,

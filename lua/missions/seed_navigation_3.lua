@@ -3,8 +3,9 @@
 -- on y/c = 0, steered by the trained Eq. 40 law sampled every 0.5 s.
 return {
   name = "seed_navigation_3",
-  dt = 0.01,
-  amalgamation = false, -- every shed vortex kept, as the seed and the training runs
+  dt = 0.0025, -- the seed's step, as the training data
+  -- far-wake amalgamation at the library's default (the training runs keep every
+  -- vortex; docs/training.md gives what the merging changes in these cases)
   duration = 15.0,
   sample_time = 0.5,
   initial_speed = 1.14,

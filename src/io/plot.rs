@@ -92,6 +92,16 @@ pub fn line_chart(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), I
     figure(path, chart, series, &[])
 }
 
+/// Draws `series` as unjoined markers (a colour and a shape per series: circle,
+/// triangle, cross in turn) into an SVG file at `path`, for samples on a grid
+/// (the seed's Fig. 13). Non-finite points are skipped.
+pub fn scatter_chart(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), IoError> {
+    draw(path, chart, series, &[], true).map_err(|e| IoError::Plot {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
 /// Draws `series` as lines and `outlines` as closed shapes into an SVG file
 /// at `path`, with the legend to the right of the plot (never over the data).
 pub fn figure(
@@ -100,7 +110,7 @@ pub fn figure(
     series: &[Series],
     outlines: &[Outlines],
 ) -> Result<(), IoError> {
-    draw(path, chart, series, outlines).map_err(|e| IoError::Plot {
+    draw(path, chart, series, outlines, false).map_err(|e| IoError::Plot {
         path: path.to_path_buf(),
         message: e.to_string(),
     })
@@ -145,6 +155,7 @@ fn draw(
     chart: &Chart,
     series: &[Series],
     outlines: &[Outlines],
+    markers: bool,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
     let all = || {
@@ -195,7 +206,8 @@ fn draw(
         .x_desc(chart.x_label)
         .y_desc(chart.y_label)
         .draw()?;
-    let mut entries: Vec<(String, RGBColor, bool)> = Vec::new();
+    // (name, colour, outline, marker shape or none for a line)
+    let mut entries: Vec<(String, RGBColor, bool, Option<usize>)> = Vec::new();
     for o in outlines {
         let colour = plot_colour(o.colour);
         for (k, shape) in o.shapes.iter().enumerate() {
@@ -216,22 +228,40 @@ fn draw(
                 )))?;
             }
         }
-        entries.push((o.name.to_owned(), colour, true));
+        entries.push((o.name.to_owned(), colour, true, None));
     }
     for (i, s) in series.iter().enumerate() {
         let colour = plot_colour(series_colour(s.name, i));
-        ctx.draw_series(LineSeries::new(
-            s.points.iter().copied().filter(|p| finite(&p)),
-            colour.stroke_width(2),
-        ))?;
-        entries.push((s.name.to_owned(), colour, false));
+        let points = s.points.iter().copied().filter(|p| finite(&p));
+        if markers {
+            // Circle, triangle, cross in turn.
+            match i % 3 {
+                0 => ctx.draw_series(points.map(|p| Circle::new(p, MARKER, colour.filled())))?,
+                1 => ctx.draw_series(
+                    points.map(|p| TriangleMarker::new(p, MARKER + 1, colour.filled())),
+                )?,
+                _ => {
+                    ctx.draw_series(points.map(|p| Cross::new(p, MARKER, colour.stroke_width(2))))?
+                }
+            };
+        } else {
+            ctx.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
+        }
+        entries.push((s.name.to_owned(), colour, false, markers.then_some(i)));
     }
     if legend {
         // The legend in its own strip right of the plot: it covers no data.
-        for (k, (name, colour, outline)) in entries.iter().enumerate() {
+        for (k, (name, colour, outline, shape)) in entries.iter().enumerate() {
             let y = MARGIN as i32 + 10 + 24 * k as i32;
             let style = colour.stroke_width(if *outline { 1 } else { 2 });
-            strip.draw(&PathElement::new(vec![(5, y), (30, y)], style))?;
+            match shape {
+                Some(i) => match i % 3 {
+                    0 => strip.draw(&Circle::new((17, y), MARKER, colour.filled()))?,
+                    1 => strip.draw(&TriangleMarker::new((17, y), MARKER + 1, colour.filled()))?,
+                    _ => strip.draw(&Cross::new((17, y), MARKER, colour.stroke_width(2)))?,
+                },
+                None => strip.draw(&PathElement::new(vec![(5, y), (30, y)], style))?,
+            }
             strip.draw(&Text::new(
                 name.clone(),
                 (36, y - 7),
@@ -242,6 +272,9 @@ fn draw(
     root.present()?;
     Ok(())
 }
+
+/// Size of the markers of [`scatter_chart`], pixels.
+const MARKER: i32 = 5;
 
 #[cfg(test)]
 mod tests {
@@ -276,6 +309,38 @@ mod tests {
         .unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
         assert!(svg.contains("<svg") && svg.contains("t (s)") && svg.contains("sine"));
+        std::fs::remove_file(path).unwrap();
+    }
+
+    #[test]
+    fn a_scatter_chart_draws_a_marker_per_point_and_no_lines() {
+        let path = std::env::temp_dir().join(format!("biofish-scatter-{}.svg", std::process::id()));
+        let a = [(0.0, 1.0), (1.0, 2.0), (2.0, 1.5)];
+        let b = [(0.0, 0.5), (1.0, 0.7)];
+        let chart = Chart {
+            title: "grid",
+            x_label: "V",
+            y_label: "dV",
+            equal_axes: false,
+        };
+        let series = [
+            Series {
+                name: "a",
+                points: &a,
+            },
+            Series {
+                name: "b",
+                points: &b,
+            },
+        ];
+        scatter_chart(&path, &chart, &series).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        // Three circles of `a` and its legend marker; two triangles of `b` and its legend marker.
+        assert_eq!(svg.matches("<circle").count(), 4, "{svg}");
+        assert_eq!(svg.matches("<polygon").count(), 3, "{svg}");
+        line_chart(&path, &chart, &series).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(svg.matches("<circle").count(), 0);
         std::fs::remove_file(path).unwrap();
     }
 }

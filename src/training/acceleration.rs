@@ -31,7 +31,9 @@ pub struct AccelerationSettings {
     pub average: f64,
     /// The θmax levels, degrees (seed: 20…80 by 20).
     pub theta_max_deg: Vec<f64>,
-    /// The starting speeds, m/s (seed: 0.12…1.67 c/s by about 0.82, c = 1 m).
+    /// The starting speeds, m/s (seed: 0.12…1.67 c/s by about 0.82, c = 1 m;
+    /// default 16 levels over the same range, which the network needs to reach
+    /// the seed's error, docs/training.md).
     pub initial_speeds: Vec<f64>,
 }
 
@@ -44,8 +46,8 @@ impl Default for AccelerationSettings {
             coast: 2.0,
             average: 0.5,
             theta_max_deg: vec![20.0, 40.0, 60.0, 80.0],
-            initial_speeds: (0..8)
-                .map(|k| 0.12 + (1.67 - 0.12) * k as f64 / 7.0)
+            initial_speeds: (0..16)
+                .map(|k| 0.12 + (1.67 - 0.12) * k as f64 / 15.0)
                 .collect(),
         }
     }

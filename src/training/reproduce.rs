@@ -17,7 +17,7 @@ use super::dataset::{train_law, Law, TrainingRecord};
 use super::navigation::{NavigationGrid, NavigationSettings};
 use super::store::{generate, read_samples, write_atomic, Experiment};
 use super::TrainSettings;
-use crate::io::plot::{line_chart, Chart, Series};
+use crate::io::plot::{line_chart, scatter_chart, Chart, Series};
 use crate::mission::{run_mission, RunOptions};
 use crate::scripting::{shipped, MissionSource, ModuleRoot, Pilot};
 
@@ -484,13 +484,16 @@ fn write_report(
         .iter()
         .map(|(n, p)| Series { name: n, points: p })
         .collect();
-    chart(
-        out,
-        "fig13_delta_v.svg",
-        "Fig. 13: speed change of the C-start against the starting speed",
-        "V (c/s)",
-        "delta V (c/s)",
-        false,
+    // Points, as the seed's: one marker per simulated case, one shape and
+    // colour per θmax.
+    scatter_chart(
+        &out.join("fig13_delta_v.svg"),
+        &Chart {
+            title: "Fig. 13: speed change of the C-start against the starting speed",
+            x_label: "V (c/s)",
+            y_label: "delta V (c/s)",
+            equal_axes: false,
+        },
         &s,
     )?;
     let falls = fig13

@@ -62,12 +62,15 @@ pub struct TrainArgs {
     /// Seed of the split and the initial weights.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Neurons of the two tanh layers, e.g. 10,10.
-    #[arg(long, value_delimiter = ',', default_value = "10,10")]
-    hidden: Vec<usize>,
-    /// Independent starts; the lowest validation error wins.
-    #[arg(long, default_value_t = 5)]
-    restarts: usize,
+    /// Neurons of the two tanh layers, e.g. 10,10 [default: the shipped
+    /// network's, `shipped_settings`: 10,10 for navigation, the acceleration
+    /// network's in docs/training.md].
+    #[arg(long, value_delimiter = ',')]
+    hidden: Option<Vec<usize>>,
+    /// Independent starts; the lowest validation error wins [default: the
+    /// shipped network's].
+    #[arg(long)]
+    restarts: Option<usize>,
 }
 
 fn bar(total: usize, what: &str) -> ProgressBar {
@@ -149,13 +152,14 @@ pub fn record_path(network: &Path) -> PathBuf {
 }
 
 pub fn run_train(args: TrainArgs) -> Result<ExitCode, Box<dyn std::error::Error>> {
+    let law = args.kind.law();
+    let shipped = training::shipped_settings(law);
     let settings = TrainSettings {
         seed: args.seed,
-        hidden: args.hidden,
-        restarts: args.restarts,
-        ..TrainSettings::default()
+        hidden: args.hidden.unwrap_or_else(|| shipped.hidden.clone()),
+        restarts: args.restarts.unwrap_or(shipped.restarts),
+        ..shipped
     };
-    let law = args.kind.law();
     let record = train_to(law, &args.data, &args.out, &settings)?;
     let r = &record.report;
     let (scale, unit) = (180.0 / std::f64::consts::PI, "deg");
