@@ -52,7 +52,7 @@ fn main() {
     let (fine, rough) = (acc(0.0025), acc(coarse));
     println!("acceleration, dt = {coarse} s against 0.0025 s:");
     println!("case  theta_max  V      dV fine  coarse  V(dTa) fine  coarse");
-    for case in [0, 15, 24, 31] {
+    for case in [0, 31, 48, 63] {
         let (a, b) = (fine.run_case(case), rough.run_case(case));
         println!(
             "{case:4}  {:5.1}  {:.3}  {:.4}  {:.4}  {:.4}  {:.4}",

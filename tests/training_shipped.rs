@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use biofish::control::Mlp;
 use biofish::mission::{run_mission, RunOptions};
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
-use biofish::training::{dataset, set_error, train, Law, Split, TrainingRecord};
+use biofish::training::{dataset, set_error, shipped_settings, train, Law, Split, TrainingRecord};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -54,9 +54,30 @@ fn shipped_networks_reproduce_their_stored_errors() {
 }
 
 #[test]
+fn the_shipped_acceleration_network_meets_the_seeds_error_on_every_set() {
+    // The seed: θmax = h(ΔV, V) predicted "with an error of less than 0.1 %",
+    // here of the 60° θmax range, on the training set and on the held-out
+    // validation and test cases alike (docs/training.md).
+    let (net, record) = shipped(Law::Acceleration);
+    let data = dataset(Law::Acceleration, &data_dir(Law::Acceleration)).unwrap();
+    let range = 60f64.to_radians();
+    for set in [Split::Train, Split::Validation, Split::Test] {
+        let e = set_error(&net, &data, &record.report.split, set);
+        assert!(e.samples >= 9, "{set:?}: {e:?}");
+        assert!(
+            e.rms < 1e-3 * range,
+            "{set:?}: rms {:.4}°",
+            e.rms.to_degrees()
+        );
+    }
+}
+
+#[test]
 fn retraining_with_the_recorded_settings_gives_the_shipped_acceleration_network() {
     let (net, record) = shipped(Law::Acceleration);
     let data = dataset(Law::Acceleration, &data_dir(Law::Acceleration)).unwrap();
+    // The record's settings are those `biofish reproduce` trains with.
+    assert_eq!(record.settings, shipped_settings(Law::Acceleration));
     let (mut again, report) = train(&data, &record.settings).unwrap();
     again.description = net.description.clone();
     assert_eq!(again, net);

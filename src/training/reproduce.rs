@@ -149,12 +149,13 @@ pub fn reproduce(opts: &ReproduceOptions, progress: Progress) -> crate::Result<P
 }
 
 /// The training settings of the shipped networks: 10–10 tanh units for Eq. 40,
-/// 5–5 for Eq. 42 (32 samples), seed 1, five starts.
+/// 8–8 for Eq. 42 (64 cases; the size with the lowest validation error of
+/// 3–3 to 12–12, docs/training.md), seed 1, five starts.
 pub fn shipped_settings(law: Law) -> TrainSettings {
     TrainSettings {
         hidden: match law {
             Law::Navigation => vec![10, 10],
-            Law::Acceleration => vec![5, 5],
+            Law::Acceleration => vec![8, 8],
         },
         ..TrainSettings::default()
     }
@@ -511,7 +512,7 @@ fn write_report(
     row("navigation network error", "< 3°", format!("rms {:.2}° / max {:.1}° (train), rms {:.2}° (validation), rms {:.2}° / max {:.1}° (test)", nr.train.rms * DEG, nr.train.max_abs * DEG, nr.validation.rms * DEG, nr.test.rms * DEG, nr.test.max_abs * DEG), "Eq. 40 inputs, every ΔT in one network");
     let ar = &acc_rec.report;
     let range = 80.0 - 20.0;
-    row("acceleration network error", "< 0.1 %", format!("rms {:.2}° = {:.2} % of the θmax range (train), {:.2} % (validation), {:.2} % (test); max {:.2} % (test)", ar.train.rms * DEG, 100.0 * ar.train.rms * DEG / range, 100.0 * ar.validation.rms * DEG / range, 100.0 * ar.test.rms * DEG / range, 100.0 * ar.test.max_abs * DEG / range), "% of 60°");
+    row("acceleration network error", "< 0.1 %", format!("rms {:.4}° = {:.3} % of the θmax range (train), {:.3} % (validation), {:.3} % (test); max {:.3} % (test)", ar.train.rms * DEG, 100.0 * ar.train.rms * DEG / range, 100.0 * ar.validation.rms * DEG / range, 100.0 * ar.test.rms * DEG / range, 100.0 * ar.test.max_abs * DEG / range), "% of 60°");
 
     // Navigation case 1.
     let (fast, slow) = (run("seed_navigation_1"), run("seed_navigation_1_slow"));
@@ -685,7 +686,7 @@ fn write_report(
         md,
         "# Reproduction of Galls & Rediniotis 2007: navigation and acceleration\n"
     );
-    let _ = writeln!(md, "Written by `biofish reproduce --out {} --dt {} --panels {}`. The seed used Δt = 0.0025 s and 40 panels; docs/training.md says what each choice costs and how it was checked.\n", out.display(), opts.dt, opts.panels);
+    let _ = writeln!(md, "Written by `biofish reproduce --out {} --dt {} --panels {}`. The seed used Δt = 0.0025 s and 40 panels; docs/training.md says what each choice costs and how it was checked. The grids keep every shed vortex; the seed's cases run with the library's default far-wake amalgamation (docs/training.md: under a millimetre and 1e-4 m/s on two cases).\n", out.display(), opts.dt, opts.panels);
     let _ = writeln!(md, "## The seed's numbers beside ours\n");
     let _ = writeln!(
         md,
