@@ -22,7 +22,9 @@
 //! With [`WakeSummation::Treecode`] (the default) they run through the treecodes
 //! of [`super::treecode`] once a sum has at least
 //! [`super::TreecodeParams::direct_below`] sources, else directly (O(N_w²) a
-//! step); both parallel over targets, each target's sum sequential. After the
+//! step), except the potential at the body, whose far wake is one local
+//! expansion about the body below that size ([`super::treecode::ChainLocal`]);
+//! all parallel over targets, each target's sum sequential. After the
 //! commit the far wake may be amalgamated ([`super::Amalgamation`]).
 //!
 //! ## Reference
@@ -35,7 +37,7 @@ use rayon::prelude::*;
 use super::flow::SurfaceHistory;
 use super::influence::INV_2PI;
 use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, SourcePanels, LANES};
-use super::treecode::{BlobTreecode, ChainTreecode, DoubletSegment, SourceExpansion};
+use super::treecode::{BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceExpansion};
 use super::{
     Flow, FlowSolution, FlowSolver, HydroError, PointVortex, TreecodeParams, WakeSummation,
 };
@@ -97,6 +99,10 @@ pub(crate) struct WakeBuffers {
     chain_input: Vec<DoubletSegment>,
     chain_params: Option<TreecodeParams>,
     segments: Vec<DoubletSegment>,
+    /// The far chain's local expansion about the body (below `direct_below`)
+    /// and the chain's strengths in chain order.
+    local: ChainLocal,
+    segments_mu: Vec<f64>,
 }
 
 impl WakeBuffers {
@@ -154,7 +160,31 @@ impl WakeBuffers {
                     .zip(points.par_iter())
                     .for_each(|(r, cp)| *r -= chain.potential(cp));
             }
-            _ => {
+            WakeSummation::Treecode(_) => {
+                // The chain in chain order: shed → newest → … → oldest.
+                self.px.clear();
+                self.py.clear();
+                self.px.push(shed.x);
+                self.py.push(shed.y);
+                self.px.extend(pos.iter().rev().map(|p| p.x));
+                self.py.extend(pos.iter().rev().map(|p| p.y));
+                self.segments_mu.clear();
+                self.segments_mu.extend(mu.iter().rev());
+                self.local
+                    .build(points, &self.px, &self.py, &self.segments_mu);
+                let (local, nx, ny, cmu) = (&self.local, &self.px, &self.py, &self.segments_mu);
+                rhs.par_chunks_mut(LANES)
+                    .zip(points.par_chunks(LANES))
+                    .for_each(|(r, cp)| {
+                        let (bx, by) = lanes_of(cp);
+                        let mut w = [0.0; LANES];
+                        local.add4(&bx, &by, nx, ny, cmu, &mut w);
+                        for (r, w) in r.iter_mut().zip(w) {
+                            *r -= INV_2PI * w;
+                        }
+                    });
+            }
+            WakeSummation::Direct => {
                 self.px.clear();
                 self.py.clear();
                 self.px.extend(pos.iter().map(|p| p.x));
@@ -212,11 +242,11 @@ impl WakeBuffers {
                     } else {
                         blob_sum4(bx, by, &s.x, &s.y, &s.gamma, delta2)
                     };
-                    let far: [Option<Vector2<f64>>; LANES] = std::array::from_fn(|l| {
-                        body_theta
-                            .and_then(|theta| body.velocity(&Vector2::new(bx[l], by[l]), theta))
-                    });
-                    if far[..m].iter().any(Option::is_none) {
+                    // The body's multipole when every target of the batch
+                    // is far from it (a short batch's padding copies its
+                    // first target), else its panels.
+                    let far = body_theta.and_then(|theta| body.velocity4(bx, by, theta));
+                    if far.is_none() {
                         let (a, b) = panels.velocity4(bx, by);
                         for l in 0..LANES {
                             u[l] += a[l];
@@ -225,9 +255,9 @@ impl WakeBuffers {
                     }
                     for l in 0..m {
                         let w = Vector2::new(u[l], v[l]) * INV_2PI;
-                        out[i + l] = match far[l] {
-                            Some(b) if far[..m].iter().all(Option::is_some) => w + b,
-                            _ => w,
+                        out[i + l] = match far {
+                            Some((fu, fv)) => w + Vector2::new(fu[l], fv[l]),
+                            None => w,
                         };
                     }
                 });
@@ -244,6 +274,16 @@ fn same_bits(a: &[DoubletSegment], b: &[DoubletSegment]) -> bool {
                 .zip([t.a.x, t.a.y, t.b.x, t.b.y, t.mu])
                 .all(|(x, y)| x.to_bits() == y.to_bits())
         })
+}
+
+/// Up to [`LANES`] points as lanes, a short batch padded with its first point.
+fn lanes_of(points: &[Vector2<f64>]) -> ([f64; LANES], [f64; LANES]) {
+    let (mut bx, mut by) = ([points[0].x; LANES], [points[0].y; LANES]);
+    for (l, p) in points.iter().enumerate() {
+        bx[l] = p.x;
+        by[l] = p.y;
+    }
+    (bx, by)
 }
 
 /// Subtracts from `rhs[i]` the potential at `points[i]` of the free wake: a
@@ -266,11 +306,7 @@ pub(crate) fn wake_potential(
     rhs.par_chunks_mut(LANES)
         .zip(points.par_chunks(LANES))
         .for_each(|(r, cp)| {
-            let (mut bx, mut by) = ([cp[0].x; LANES], [cp[0].y; LANES]);
-            for (l, p) in cp.iter().enumerate() {
-                bx[l] = p.x;
-                by[l] = p.y;
-            }
+            let (bx, by) = lanes_of(cp);
             let w = chain_sum4(&bx, &by, (shed.x, shed.y), px, py, mu);
             for (r, w) in r.iter_mut().zip(w) {
                 *r -= INV_2PI * w;
