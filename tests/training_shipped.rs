@@ -108,9 +108,30 @@ fn retraining_with_the_shipped_settings_gives_the_shipped_navigation_networks() 
 }
 
 #[test]
+fn the_shipped_acceleration_network_meets_the_seeds_error_on_every_set() {
+    // The seed: θmax = h(ΔV, V) predicted "with an error of less than 0.1 %",
+    // here of the 60° θmax range, on the training set and on the held-out
+    // validation and test cases alike (docs/training.md).
+    let (net, record) = shipped(Law::Acceleration);
+    let data = dataset(Law::Acceleration, &data_dir(Law::Acceleration)).unwrap();
+    let range = 60f64.to_radians();
+    for set in [Split::Train, Split::Validation, Split::Test] {
+        let e = set_error(&net, &data, &record.report.split, set);
+        assert!(e.samples >= 9, "{set:?}: {e:?}");
+        assert!(
+            e.rms < 1e-3 * range,
+            "{set:?}: rms {:.4}°",
+            e.rms.to_degrees()
+        );
+    }
+}
+
+#[test]
 fn retraining_with_the_recorded_settings_gives_the_shipped_acceleration_network() {
     let (net, record) = shipped(Law::Acceleration);
     let data = dataset(Law::Acceleration, &data_dir(Law::Acceleration)).unwrap();
+    // The record's settings are those `biofish reproduce` trains with.
+    assert_eq!(record.settings, shipped_settings(Law::Acceleration));
     let (mut again, report) = train(&data, &record.settings).unwrap();
     again.description = net.description.clone();
     assert_eq!(again, net);
