@@ -14,7 +14,7 @@ pub enum CouplingError {
     #[error(transparent)]
     Invalid(#[from] InvalidParameter),
     /// A spine command refused at simulation time `t`.
-    #[error("invalid command at t = {t} s: {message}")]
+    #[error("invalid command at t = {t:.6} s: {message}")]
     InvalidCommand {
         /// Simulation time, s.
         t: f64,
@@ -22,7 +22,7 @@ pub enum CouplingError {
         message: String,
     },
     /// A coordinate, rate or output became NaN or infinite.
-    #[error("non-finite state at t = {t} s: {what}")]
+    #[error("non-finite state at t = {t:.6} s: {what}")]
     NonFinite {
         /// Simulation time, s.
         t: f64,
@@ -30,7 +30,7 @@ pub enum CouplingError {
         what: String,
     },
     /// The skin crossed itself.
-    #[error("the body intersects itself at t = {t} s: {detail}")]
+    #[error("the body intersects itself at t = {t:.6} s: {detail}")]
     SelfIntersection {
         /// Simulation time, s.
         t: f64,
@@ -38,7 +38,7 @@ pub enum CouplingError {
         detail: String,
     },
     /// A wake vortex was convected into the body.
-    #[error("wake vortex {index} entered the body at t = {t} s")]
+    #[error("wake vortex {index} entered the body at t = {t:.6} s")]
     VortexInsideBody {
         /// Simulation time, s.
         t: f64,
@@ -46,7 +46,7 @@ pub enum CouplingError {
         index: usize,
     },
     /// A solver the loop calls failed at `t`.
-    #[error("at t = {t} s: {source}")]
+    #[error("at t = {t:.6} s: {source}")]
     Solver {
         /// Simulation time, s.
         t: f64,
