@@ -20,7 +20,7 @@
 
 use std::path::PathBuf;
 
-use biofish::training::{read_samples, train, Dataset, TrainSettings};
+use biofish::training::{read_samples, select_samples, train, Dataset, TrainSettings};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
@@ -45,27 +45,11 @@ impl Samples {
     }
     /// The data set with `inputs` → theta_root_next over the samples at `interval`.
     fn dataset(&self, inputs: &[&str], interval: Option<f64>) -> Dataset {
-        let ins: Vec<usize> = inputs.iter().map(|c| self.col(c)).collect();
-        let (out, case, dt) = (
-            self.col("theta_root_next"),
-            self.col("case"),
-            self.col("interval"),
-        );
-        let rows: Vec<&Vec<f64>> = self
-            .rows
-            .iter()
-            .filter(|r| interval.is_none_or(|s| (r[dt] - s).abs() < 1e-9))
-            .collect();
-        Dataset {
-            inputs: rows
-                .iter()
-                .map(|r| ins.iter().map(|&i| r[i]).collect())
-                .collect(),
-            targets: rows.iter().map(|r| vec![r[out]]).collect(),
-            groups: rows.iter().map(|r| r[case] as usize).collect(),
-            input_names: inputs.iter().map(|s| s.to_string()).collect(),
-            output_names: vec!["theta_root_next".into()],
-        }
+        let dt = self.col("interval");
+        select_samples(&self.header, &self.rows, inputs, "theta_root_next", |r| {
+            interval.is_none_or(|s| (r[dt] - s).abs() < 1e-9)
+        })
+        .unwrap_or_else(|name| panic!("no column {name}"))
     }
     /// Samples keyed by (θ_i−1, θ_i) group and ΔT: (Δȳ, θ_i+1) sorted by θ_i+1.
     fn curves(&self, dy: &str) -> Vec<(usize, f64, Vec<(f64, f64)>)> {

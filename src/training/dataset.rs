@@ -107,16 +107,42 @@ fn dataset_of(
         let interval = col("interval")?;
         keep = Box::new(move |r| (r[interval] - net.interval).abs() < 1e-9);
     }
-    let ins: Vec<usize> = inputs.iter().map(|c| col(c)).collect::<Result<_, _>>()?;
-    let out = col(output)?;
-    let case = col("case")?;
-    let rows: Vec<&Vec<f64>> = rows.iter().filter(|r| keep(r)).collect();
-    if let (true, Some(net)) = (rows.is_empty(), network) {
+    let mut data = select_samples(&header, &rows, inputs, output, |r| keep(r)).map_err(|name| {
+        TrainingError::Data {
+            path: path.clone(),
+            message: format!("no column `{name}`"),
+        }
+    })?;
+    if let (true, Some(net)) = (data.targets.is_empty(), network) {
         return Err(TrainingError::Data {
             path,
             message: format!("no samples at interval {} s", net.interval),
         });
     }
+    data.input_names = input_names.iter().map(|s| s.to_string()).collect();
+    data.output_names = vec![output_name.to_string()];
+    Ok(data)
+}
+
+/// The rows of a `samples.csv` (`header`, `rows`) that `keep` accepts as a data
+/// set: the columns `inputs` in, `output` out, named after them, grouped by
+/// the `case` column. `Err` names a column the header lacks.
+pub fn select_samples(
+    header: &[String],
+    rows: &[Vec<f64>],
+    inputs: &[&str],
+    output: &str,
+    keep: impl Fn(&[f64]) -> bool,
+) -> Result<Dataset, String> {
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| name.to_string())
+    };
+    let ins: Vec<usize> = inputs.iter().map(|c| col(c)).collect::<Result<_, _>>()?;
+    let (out, case) = (col(output)?, col("case")?);
+    let rows: Vec<&Vec<f64>> = rows.iter().filter(|r| keep(r)).collect();
     Ok(Dataset {
         inputs: rows
             .iter()
@@ -124,8 +150,8 @@ fn dataset_of(
             .collect(),
         targets: rows.iter().map(|r| vec![r[out]]).collect(),
         groups: rows.iter().map(|r| r[case] as usize).collect(),
-        input_names: input_names.iter().map(|s| s.to_string()).collect(),
-        output_names: vec![output_name.to_string()],
+        input_names: inputs.iter().map(|s| s.to_string()).collect(),
+        output_names: vec![output.to_string()],
     })
 }
 

@@ -25,7 +25,9 @@ mod store;
 pub use acceleration::{
     AccelerationGrid, AccelerationRecord, AccelerationSettings, ACCELERATION_COLUMNS,
 };
-pub use dataset::{dataset, navigation_dataset, train_law, train_navigation, Law, TrainingRecord};
+pub use dataset::{
+    dataset, navigation_dataset, select_samples, train_law, train_navigation, Law, TrainingRecord,
+};
 pub use error::TrainingError;
 pub use history::{wrap, History};
 pub use lm::{set_error, split, train, Dataset, SetError, Split, TrainReport, TrainSettings};
