@@ -6,7 +6,7 @@ use super::CouplingError;
 use crate::check::{self, InvalidParameter};
 use crate::dynamics::Integrator;
 use crate::geometry::MIN_SKIN_PANELS;
-use crate::hydro::{Amalgamation, WakeSummation};
+use crate::hydro::{Amalgamation, NearBody, WakeSummation};
 
 /// Smallest and largest internal time step, s.
 pub const MIN_DT: f64 = 1e-5;
@@ -96,6 +96,11 @@ pub struct SimConfig {
     /// `true` or a table of its fields.
     #[serde(with = "crate::hydro::amalgamation_setting")]
     pub amalgamation: Option<Amalgamation>,
+    /// What happens to a wake vortex convected into the body (see
+    /// `hydro::near_body`): `reflect` (the default) moves it back out and
+    /// logs the event, `error` stops the run. In a file or a mission table:
+    /// `near_body = "reflect"` or `"error"`.
+    pub near_body: NearBody,
     /// Uniform ambient current at the start, inertial x, m/s (default 0). It
     /// stays steady unless changed by `Simulation::set_current`; the vehicle
     /// starts at `initial_speed` through the water, i.e. with the current added.
@@ -127,6 +132,7 @@ impl Default for SimConfig {
             integrator: Integrator::default(),
             wake: WakeSummation::default(),
             amalgamation: Some(Amalgamation::default()),
+            near_body: NearBody::default(),
             current_u: 0.0,
             current_v: 0.0,
         }

@@ -72,6 +72,7 @@ impl State {
                 core_radius: CORE_RADIUS_FRACTION * config.chord,
                 wake_summation: config.wake,
                 amalgamation: config.amalgamation,
+                near_body: config.near_body,
                 ..FlowParams::default()
             };
             Some(Flow::new(params).map_err(|e| CouplingError::Setup(e.into()))?)

@@ -3,7 +3,7 @@
 use nalgebra::{DMatrix, Vector2};
 use serde::{Deserialize, Serialize};
 
-use super::{FlowParams, HydroError};
+use super::{FlowParams, HydroError, NearBodyEvent};
 use crate::check::InvalidParameter;
 
 /// A free wake vortex: position in the inertial frame (m) and circulation
@@ -52,6 +52,10 @@ pub struct Flow {
     velocities: Vec<Vector2<f64>>,
     previous: Option<SurfaceHistory>,
     max_shed: f64,
+    /// Every vortex the near-body rule moved out of the body, in order
+    /// (absent from saved states without one).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    near_body: Vec<NearBodyEvent>,
 }
 
 impl Flow {
@@ -65,6 +69,7 @@ impl Flow {
             velocities: Vec::new(),
             previous: None,
             max_shed: 0.0,
+            near_body: Vec::new(),
         })
     }
 
@@ -119,6 +124,12 @@ impl Flow {
         self.max_shed
     }
 
+    /// Every wake vortex the near-body rule ([`super::NearBody::Reflect`])
+    /// moved out of the body so far, in order.
+    pub fn near_body_events(&self) -> &[NearBodyEvent] {
+        &self.near_body
+    }
+
     /// The free wake vortices, oldest first.
     pub fn vortices(&self) -> &[PointVortex] {
         &self.vortices
@@ -157,6 +168,7 @@ impl Flow {
         velocities: &[Vector2<f64>],
         shed: PointVortex,
         history: SurfaceHistory,
+        near_body: &[NearBodyEvent],
     ) {
         debug_assert_eq!(positions.len(), self.vortices.len());
         debug_assert_eq!(velocities.len(), self.vortices.len() + 1);
@@ -169,6 +181,9 @@ impl Flow {
         self.max_shed = self.max_shed.max(shed.gamma.abs());
         self.previous = Some(history);
         self.steps += 1;
+        let step = self.steps;
+        self.near_body
+            .extend(near_body.iter().map(|e| NearBodyEvent { step, ..*e }));
     }
 
     /// Merges far-wake neighbours by the flow's [`super::Amalgamation`], if any,

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Amalgamation, HydroError, WakeSummation};
+use super::{Amalgamation, HydroError, NearBody, WakeSummation};
 use crate::check::{self, InvalidParameter};
 
 /// Fluid and wake-model parameters. Unknown fields are an error when loaded.
@@ -27,6 +27,12 @@ pub struct FlowParams {
     pub wake_summation: WakeSummation,
     /// Far-wake amalgamation (see [`Amalgamation`]); `None` keeps every shed vortex.
     pub amalgamation: Option<Amalgamation>,
+    /// What the wake's convection does with a vortex it puts inside the body
+    /// (see [`super::near_body`]): `Reflect` (the default) moves it back out
+    /// and logs the event, `Error` stops with
+    /// [`HydroError::VortexInsideBody`]. States saved without this field load
+    /// with the default.
+    pub near_body: NearBody,
 }
 
 impl Default for FlowParams {
@@ -37,6 +43,7 @@ impl Default for FlowParams {
             shed_fraction: 1.0,
             wake_summation: WakeSummation::default(),
             amalgamation: None,
+            near_body: NearBody::default(),
         }
     }
 }

@@ -270,7 +270,7 @@ impl FlowSolver {
             ),
         };
         let shed = shed_point(geom, te, te_prev, flow.params().shed_fraction);
-        self.wake.predict(flow, dt);
+        self.wake.predict(flow, dt, geom);
         let ambient = Ambient {
             velocity: current,
             rate,
@@ -417,6 +417,7 @@ impl FlowSolver {
                 }
                 self.wake
                     .subtract_potential(flow, *shed, &geom.control_points, &mut self.rhs);
+                self.wake.unwrap_crossings(flow, *shed, geom, &mut self.rhs);
                 (te + 0.5 * (shed - te), *dt, flow.n_wake())
             }
         };

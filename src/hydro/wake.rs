@@ -36,10 +36,12 @@ use rayon::prelude::*;
 
 use super::flow::SurfaceHistory;
 use super::influence::INV_2PI;
+use super::near_body::{self, Outline, CLEARANCE};
 use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, SourcePanels, LANES};
 use super::treecode::{BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceExpansion};
 use super::{
-    Flow, FlowSolution, FlowSolver, HydroError, PointVortex, TreecodeParams, WakeSummation,
+    Flow, FlowSolution, FlowSolver, HydroError, NearBody, NearBodyEvent, NearBodyStage,
+    PointVortex, TreecodeParams, WakeSummation,
 };
 use crate::check::InvalidParameter;
 use crate::geometry::BodyGeometry;
@@ -103,12 +105,66 @@ pub(crate) struct WakeBuffers {
     /// and the chain's strengths in chain order.
     local: ChainLocal,
     segments_mu: Vec<f64>,
+    /// The vortices the near-body rule moved in the last prediction and
+    /// correction (their `step` is set when committed).
+    moved: Vec<NearBodyEvent>,
+    /// The chain panels found crossing the body in the last solve.
+    crossings: Vec<NearBodyEvent>,
 }
 
 impl WakeBuffers {
-    /// Predicts the wake of `flow` a time `dt` ahead (the positions a solve sees).
-    pub(crate) fn predict(&mut self, flow: &Flow, dt: f64) {
+    /// Predicts the wake of `flow` a time `dt` ahead (the positions a solve
+    /// sees), about the body `geom` at that time: with
+    /// [`NearBody::Reflect`] a predicted position inside it is moved out
+    /// (and recorded in `moved`), so that no solve sees a vortex inside the body.
+    pub(crate) fn predict(&mut self, flow: &Flow, dt: f64, geom: &BodyGeometry) {
         flow.predict(dt, &mut self.predicted);
+        self.moved.clear();
+        if flow.params().near_body == NearBody::Reflect {
+            let clearance = CLEARANCE * flow.params().core_radius;
+            reflect(
+                &Outline::new(geom),
+                clearance,
+                NearBodyStage::Predicted,
+                &mut self.predicted,
+                &mut self.moved,
+            );
+        }
+    }
+
+    /// With [`NearBody::Reflect`], removes from `rhs` (minus the free wake's
+    /// potential at the control points of `geom`, from
+    /// [`WakeBuffers::subtract_potential`]) the jumps of the chain panels
+    /// that cross the body (see [`super::near_body::unwrap_crossings`]),
+    /// recording them for the commit.
+    pub(crate) fn unwrap_crossings(
+        &mut self,
+        flow: &Flow,
+        shed: Vector2<f64>,
+        geom: &BodyGeometry,
+        rhs: &mut [f64],
+    ) {
+        self.crossings.clear();
+        if flow.params().near_body != NearBody::Reflect || self.predicted.is_empty() {
+            return;
+        }
+        let pos = &self.predicted;
+        let m = pos.len();
+        let mut mu = 0.0;
+        let cumulative: Vec<f64> = flow
+            .vortices()
+            .iter()
+            .map(|v| {
+                mu += v.gamma;
+                mu
+            })
+            .collect();
+        // Chain panel j runs from the next newer node to vortex j, with μ_j.
+        let links = (0..m).map(|j| {
+            let a = if j + 1 == m { shed } else { pos[j + 1] };
+            (a, pos[j], cumulative[j], j)
+        });
+        near_body::unwrap_crossings(geom, links, rhs, &mut self.crossings);
     }
 
     /// Forgets the prediction (a steady solve has no free wake).
@@ -360,7 +416,7 @@ impl FlowSolver {
         }
         let delta2 = flow.params().core_radius.powi(2);
         let w = &mut self.wake;
-        w.predict(flow, dt);
+        w.predict(flow, dt, geom);
         let m = w.predicted.len();
 
         // Targets: the predicted wake and the newborn vortex.
@@ -405,7 +461,13 @@ impl FlowSolver {
             w.new_pos
                 .push(v.position + 0.5 * dt * (u0 + w.target_vel[k]));
         }
-        if let Some(i) = first_inside(geom, &w.new_pos) {
+        let outline = Outline::new(geom);
+        if flow.params().near_body == NearBody::Reflect {
+            let clearance = CLEARANCE * flow.params().core_radius;
+            let stage = NearBodyStage::Corrected;
+            reflect(&outline, clearance, stage, &mut w.new_pos, &mut w.moved);
+        }
+        if let Some(i) = outline.first_inside(&w.new_pos) {
             let p = w.new_pos[i];
             return Err(HydroError::VortexInsideBody {
                 index: i,
@@ -413,6 +475,8 @@ impl FlowSolver {
                 y: p.y,
             });
         }
+        // The solution committed was the last solve's: its chain crossings.
+        w.moved.extend_from_slice(&w.crossings);
         if w.target_vel
             .iter()
             .any(|u| !(u.x.is_finite() && u.y.is_finite()))
@@ -427,7 +491,7 @@ impl FlowSolver {
             position: sol.shed_position,
             gamma: sol.shed_gamma,
         };
-        flow.commit(&w.new_pos, &w.target_vel, shed, history);
+        flow.commit(&w.new_pos, &w.target_vel, shed, history, &w.moved);
         flow.amalgamate(&body_centre(geom));
         Ok(())
     }
@@ -474,27 +538,30 @@ fn body_centre(geom: &BodyGeometry) -> Vector2<f64> {
     0.5 * (lo + hi)
 }
 
-/// Index of the first point inside the body polygon (even–odd rule), if any.
-fn first_inside(geom: &BodyGeometry, points: &[Vector2<f64>]) -> Option<usize> {
-    let (mut lo, mut hi) = (geom.nodes[0], geom.nodes[0]);
-    for p in &geom.nodes {
-        lo = lo.inf(p);
-        hi = hi.sup(p);
+/// [`NearBody::Reflect`] on `points`: each one inside the body is moved out
+/// (left where it is if the rule cannot place it, for the caller's check) and
+/// recorded in `moved`.
+fn reflect(
+    outline: &Outline<'_>,
+    clearance: f64,
+    stage: NearBodyStage,
+    points: &mut [Vector2<f64>],
+    moved: &mut Vec<NearBodyEvent>,
+) {
+    for (index, p) in points.iter_mut().enumerate() {
+        if !outline.contains(p) {
+            continue;
+        }
+        if let Some((to, depth)) = outline.move_out(p, clearance) {
+            moved.push(NearBodyEvent {
+                step: 0,
+                index,
+                stage,
+                from: *p,
+                to,
+                depth,
+            });
+            *p = to;
+        }
     }
-    points.iter().position(|p| {
-        if p.x < lo.x || p.x > hi.x || p.y < lo.y || p.y > hi.y {
-            return false;
-        }
-        let mut inside = false;
-        for w in geom.nodes.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            if (a.y > p.y) != (b.y > p.y) {
-                let x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-                if p.x < x {
-                    inside = !inside;
-                }
-            }
-        }
-        inside
-    })
 }

@@ -12,6 +12,7 @@ use serde::Serialize;
 
 use super::{fly, standard_plots, SnapshotRecorder, TrajectoryCsv, SNAPSHOT_FILE};
 use crate::coupling::{Outputs, Simulation};
+use crate::hydro::{NearBodyEvent, NearBodyStage};
 use crate::io::write_json;
 use crate::outputs::Record;
 use crate::scripting::{LogEntry, Mission, Pilot};
@@ -80,6 +81,59 @@ pub struct MissionSummary {
     /// Why the simulation stopped before `duration`, if it did (e.g. a wake
     /// vortex entering the body); the files hold everything up to then.
     pub simulation_error: Option<String>,
+    /// Wake vortices the near-body rule moved out of the body
+    /// (`hydro::near_body`): committed (corrected) positions, and predicted
+    /// positions of committed steps. Each event is also logged with its time
+    /// and the vortex's index.
+    pub near_body_events: NearBodyCounts,
+}
+
+/// How often the near-body rule acted in a run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct NearBodyCounts {
+    /// Corrected (committed) positions moved out of the body.
+    pub corrected: usize,
+    /// Predicted positions moved out of the body.
+    pub predicted: usize,
+    /// Chain panels crossing the body whose potential jump was removed
+    /// (counted once a committed step and panel).
+    pub crossings: usize,
+}
+
+impl NearBodyCounts {
+    fn of(events: &[NearBodyEvent]) -> Self {
+        let count = |stage| events.iter().filter(|e| e.stage == stage).count();
+        Self {
+            corrected: count(NearBodyStage::Corrected),
+            predicted: count(NearBodyStage::Predicted),
+            crossings: count(NearBodyStage::Crossing),
+        }
+    }
+}
+
+/// The log line of the near-body events of one step.
+fn near_body_message(events: &[NearBodyEvent]) -> String {
+    let list: Vec<String> = events
+        .iter()
+        .map(|e| match e.stage {
+            NearBodyStage::Crossing => format!(
+                "chain panel at vortex {} crosses the body (cut taken around it, mu {:.4} m^2/s)",
+                e.index, e.depth
+            ),
+            stage => format!(
+                "vortex {} moved out of the body ({}, {:.2} mm deep, moved {:.2} mm)",
+                e.index,
+                if stage == NearBodyStage::Predicted {
+                    "predicted"
+                } else {
+                    "corrected"
+                },
+                1e3 * e.depth,
+                1e3 * (e.to - e.from).norm()
+            ),
+        })
+        .collect();
+    format!("near-body rule: {}", list.join("; "))
 }
 
 /// What a run wrote.
@@ -95,6 +149,11 @@ pub struct RunReport {
     pub plots: Vec<PathBuf>,
     /// The snapshot file, if snapshots were recorded.
     pub snapshots: Option<PathBuf>,
+}
+
+/// The near-body events of the run so far.
+fn near_body_events(sim: &Simulation) -> &[NearBodyEvent] {
+    sim.flow().map_or(&[], |f| f.near_body_events())
 }
 
 /// Runs `mission` with its `pilot` and writes `trajectory.csv`, `summary.json`
@@ -149,9 +208,18 @@ pub fn run_mission(
         if step == steps {
             break;
         }
+        // A step commits the wake at its start time, where the rule acts.
+        let (before, t) = (near_body_events(&sim).len(), sim.time());
         if let Err(e) = sim.step() {
             simulation_error = Some(e.to_string());
             break;
+        }
+        let events = &near_body_events(&sim)[before..];
+        if !events.is_empty() {
+            observer.log(&LogEntry {
+                t,
+                message: near_body_message(events),
+            });
         }
         observer.progress(step + 1, sim.time());
     }
@@ -172,6 +240,7 @@ pub fn run_mission(
         final_speed: out.speed,
         script_fault: pilot.fault().map(str::to_string),
         simulation_error,
+        near_body_events: NearBodyCounts::of(near_body_events(&sim)),
     };
     let summary_json = options.out_dir.join("summary.json");
     write_json(&summary_json, &summary)?;
