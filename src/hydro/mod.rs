@@ -54,6 +54,19 @@
 //! **Wake**: shed vorticity becomes Krasny-blob point vortices convected by
 //! Heun's second-order method (see [`FlowSolver::advance`]).
 //!
+//! **Near the body** ([`near_body`], [`FlowParams::near_body`]): with
+//! [`NearBody::Reflect`] (the default) a vortex that the predictor or the
+//! corrector puts inside the body is mirrored back out across the nearest
+//! panel (at least a quarter core radius outside), its circulation kept, so
+//! Kelvin's theorem stays exact; and where a panel of the doublet chain passes
+//! through the body (a tail sweeping through its wake) the chain's potential
+//! jump of μ at the control points is removed, i.e. the branch cut is taken
+//! around the body, so the surface potential stays smooth and dφ/dt sees no
+//! spurious ρμ/Δt. Both only ever act where the strict mode
+//! ([`NearBody::Error`], which stops with [`HydroError::VortexInsideBody`])
+//! would stop or see the jump: every other run is bit for bit the same. The
+//! events are kept in the flow ([`Flow::near_body_events`]).
+//!
 //! **Ambient current** ([`FlowSolver::solve_in_current`]): a uniform current
 //! U(t) in the inertial frame. φ is then the perturbation of the current, the
 //! fluid velocity U + ∇φ. The body sees the relative flow, σ = n·(v_s − U);

@@ -1,52 +1,68 @@
 //! The near-body rule: what the wake's convection does with a vortex it puts
-//! inside the body.
+//! inside the body, and with a panel of the wake's doublet chain that passes
+//! through the body.
 //!
 //! Heun's step ([`super::FlowSolver::advance`]) moves every wake vortex with
-//! the fluid velocity at discrete times; a vortex near a surface that sweeps
-//! through the wake (a tail beating back through its own wake, a body running
-//! into the wake of an earlier burst) can land a step later inside the body
-//! polygon, where the potential flow has no meaning. [`NearBody::Reflect`]
-//! (the default) moves such a vortex back out: across the nearest panel along
-//! its outward normal, to its mirror image or, if that is closer,
-//! [`CLEARANCE`] core radii from the surface; its circulation is kept.
-//! [`NearBody::Error`], the strict mode, stops the run with
-//! [`super::HydroError::VortexInsideBody`] instead.
+//! the fluid velocity at discrete times; near a surface that sweeps through
+//! the wake (a tail beating back through its own wake, a body running into
+//! the wake of an earlier burst) two things happen that the continuous flow
+//! never allows:
 //!
-//! The rule acts on the positions the stage solves see (the Heun predictor
-//! x + Δt u, so no solve has a vortex inside the body) and on the corrected
-//! positions that are committed. It only ever changes a position that lies
-//! inside the body, so a run in which no vortex enters is bit for bit the run
-//! of the strict mode. Every vortex moved by the corrector or by the committed
-//! step's predictor is logged in the flow ([`super::Flow::near_body_events`]).
+//! 1. **A vortex lands inside the body polygon.** [`NearBody::Reflect`] (the
+//!    default) moves it back out: across the nearest panel along its outward
+//!    normal, to its mirror image or, if that is closer, [`CLEARANCE`] core
+//!    radii from the surface; its circulation is kept. This acts on the
+//!    positions the stage solves see (the predictor x + Δt u, so no solve
+//!    sees a vortex inside the body) and on the corrected, committed ones.
+//! 2. **A chain panel crosses the body.** The free wake's potential is that of
+//!    a chain of constant doublet panels through the vortices (the vortices
+//!    with their branch cuts along the wake). A chain panel between two
+//!    vortices outside the body can still pass through a thin tail; the
+//!    chain's potential at the control points then jumps by the panel's μ
+//!    where it crosses the surface. No smooth surface potential represents
+//!    that, and as the crossing moves from step to step dφ/dt turns it into a
+//!    pressure impulse of ρμ/Δt: in `seed_acceleration_2` a panel of
+//!    0.32 m²/s of the amalgamated far wake made the force jump from 55 N to
+//!    1.8 kN in one step at t = 9.93 s; the divergence that followed put the first vortex inside
+//!    the body 0.6 s later. [`NearBody::Reflect`] removes the jump
+//!    ([`unwrap_crossings`]): the same point vortices with the cut taken
+//!    around the body, a field harmonic inside it as the interior Dirichlet
+//!    condition needs.
+//!
+//! [`NearBody::Error`], the strict mode, does neither and stops the run with
+//! [`super::HydroError::VortexInsideBody`] on a corrected vortex inside the
+//! body, as the solver did before the rule. Both actions only ever change a
+//! position inside the body or a potential across a crossing, so a run in
+//! which neither occurs is bit for bit the run of the strict mode. Every
+//! action of a committed step is logged in the flow
+//! ([`super::Flow::near_body_events`]).
 //!
 //! # Why reflection, and what it costs
 //! - **Kelvin's theorem** stays exact: no circulation is created, lost or
-//!   moved between vortices; only one position changes.
+//!   moved between vortices; only one position changes. Removing a crossing's
+//!   jump changes no circulation either (the bound circulation is the jump
+//!   at the trailing edge, which both sides of a removed jump share).
 //! - **Smallest change**: a vortex that went a depth h into the surface comes
-//!   out at h (or the clearance), the image that a slip wall gives a vortex
-//!   reaching it (Chorin's reflection of vortex blobs at a wall). The
+//!   out at h (or the clearance), the image a slip wall gives a vortex that
+//!   reaches it (Chorin's reflection of vortex blobs at a wall). The
 //!   alternatives change more: absorbing the vortex into the body hands its
 //!   circulation on to the next shed vortex at the trailing edge (a spurious
 //!   jump of the bound circulation) or to a neighbour in the wake (moving Γ by
-//!   up to the wake's spacing), and deleting it breaks Kelvin's theorem.
+//!   the wake's spacing), and deleting it breaks Kelvin's theorem.
 //! - **Cost**: displacing a vortex Γ by d changes the fluid impulse by about
-//!   ρ Γ d (per unit span), which the body sees as a force impulse in the steps
-//!   that follow; with d at most 2 h + clearance, a few millimetres at the
-//!   seed's Δt, it is small against the impulse of a tail beat
-//!   (tests/hydro_near_body.rs gives the numbers).
-//! - The free wake's doublet chain passes through the vortices, so moving one
-//!   moves the two chain panels at it. A chain panel between two vortices
-//!   outside the body can still cross a thin tail (the tail sweeping between
-//!   two neighbours); the even–odd test sees no vortex inside then and the
-//!   rule does not act. The chain's potential at the control points then jumps
-//!   by the panel's doublet strength across the crossing, as it does without
-//!   the rule.
+//!   ρ Γ d per unit span, which the body sees as a force impulse in the steps
+//!   that follow; d is about 2 h + clearance, 5 mm for the test's vortex of
+//!   0.05 m²/s (ρΓd/Δt = 26 N/m over its step, less than the roughness of the
+//!   force in the steps before, while the vortex came within a millimetre of
+//!   the surface: a vortex within the core radius of a 5 cm panel is not
+//!   resolved by the panels either way). tests/hydro_near_body.rs gives the
+//!   numbers.
 //!
 //! ## Reference
 //! Chorin, A. J., "Numerical study of slightly viscous flow", J. Fluid Mech.
 //! 57 (1973) 785–796 (blobs that cross a wall are reflected back into the
-//! fluid); Katz & Plotkin, *Low-Speed Aerodynamics*, 2nd ed., §13.8 (wake
-//! vortices near a surface).
+//! fluid); Katz & Plotkin, *Low-Speed Aerodynamics*, 2nd ed. (2001), §13.8
+//! (the free wake of an unsteady panel method).
 
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
