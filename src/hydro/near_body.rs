@@ -23,11 +23,14 @@
 //!    that, and as the crossing moves from step to step dφ/dt turns it into a
 //!    pressure impulse of ρμ/Δt: in `seed_acceleration_2` a panel of
 //!    0.32 m²/s of the amalgamated far wake made the force jump from 55 N to
-//!    1.8 kN in one step at t = 9.93 s; the divergence that followed put the first vortex inside
-//!    the body 0.6 s later. [`NearBody::Reflect`] removes the jump
-//!    ([`unwrap_crossings`]): the same point vortices with the cut taken
-//!    around the body, a field harmonic inside it as the interior Dirichlet
-//!    condition needs.
+//!    1.8 kN in one step at t = 9.93 s; the divergence that followed put the
+//!    first vortex inside the body 0.6 s later. [`NearBody::Reflect`] removes
+//!    the jump (`unwrap_crossings`): the same point vortices with the cut
+//!    taken around the body, a field harmonic inside it as the interior
+//!    Dirichlet condition needs. Which way round the body the cut goes (the
+//!    longest stretch of surface is left unchanged) only adds a uniform
+//!    potential to the surface; its pressure does no work on the rigid-body
+//!    coordinates and on the others only through the area change ∂A/∂Q.
 //!
 //! [`NearBody::Error`], the strict mode, does neither and stops the run with
 //! [`super::HydroError::VortexInsideBody`] on a corrected vortex inside the

@@ -108,8 +108,10 @@ pub(crate) struct WakeBuffers {
     /// The vortices the near-body rule moved in the last prediction and
     /// correction (their `step` is set when committed).
     moved: Vec<NearBodyEvent>,
-    /// The chain panels found crossing the body in the last solve.
+    /// The chain panels found crossing the body in the last solve, and the
+    /// chain's strengths they were found with.
     crossings: Vec<NearBodyEvent>,
+    crossing_mu: Vec<f64>,
 }
 
 impl WakeBuffers {
@@ -148,17 +150,14 @@ impl WakeBuffers {
         if flow.params().near_body != NearBody::Reflect || self.predicted.is_empty() {
             return;
         }
-        let pos = &self.predicted;
+        let (pos, cumulative) = (&self.predicted, &mut self.crossing_mu);
         let m = pos.len();
+        cumulative.clear();
         let mut mu = 0.0;
-        let cumulative: Vec<f64> = flow
-            .vortices()
-            .iter()
-            .map(|v| {
-                mu += v.gamma;
-                mu
-            })
-            .collect();
+        cumulative.extend(flow.vortices().iter().map(|v| {
+            mu += v.gamma;
+            mu
+        }));
         // Chain panel j runs from the next newer node to vortex j, with μ_j.
         let links = (0..m).map(|j| {
             let a = if j + 1 == m { shed } else { pos[j + 1] };
