@@ -14,6 +14,8 @@ mod stage;
 mod state;
 mod stepper;
 
+/// The near-body rule's setting ([`SimConfig::near_body`]) and its log.
+pub use crate::hydro::{NearBody, NearBodyEvent, NearBodyStage};
 pub use cases::{Deviation, Maneuver};
 pub use command::SpineCommand;
 pub use config::{CouplingScheme, DragModel, SimConfig, MAX_SPEED};

@@ -11,8 +11,7 @@ use std::path::PathBuf;
 use serde::Serialize;
 
 use super::{fly, standard_plots, SnapshotRecorder, TrajectoryCsv, SNAPSHOT_FILE};
-use crate::coupling::{Outputs, Simulation};
-use crate::hydro::{NearBodyEvent, NearBodyStage};
+use crate::coupling::{NearBodyEvent, NearBodyStage, Outputs, Simulation};
 use crate::io::write_json;
 use crate::outputs::Record;
 use crate::scripting::{LogEntry, Mission, Pilot};
