@@ -1,7 +1,7 @@
 -- The seed's navigation case 1 (Galls & Rediniotis 2007, Fig. 14): the trained
 -- Eq. 40 law on a lane-change path, sampled every dT = dT4 = 0.5 s. Its twin
--- seed_navigation_1_slow.lua samples every dT3 = 1.5 s on the same path for
--- the same time.
+-- seed_navigation_1_slow.lua samples every dT3 = 1.5 s on the same path, with
+-- the same network, for the same time.
 return {
   name = "seed_navigation_1",
   dt = 0.0025, -- the seed's step, as the training data

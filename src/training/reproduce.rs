@@ -85,8 +85,31 @@ impl Run {
         self.col(y).iter().fold(0.0, |m, v| m.max(v.abs()))
     }
     fn rms(&self, y: &str) -> f64 {
-        let v = self.col(y);
+        self.rms_from(y, f64::NEG_INFINITY)
+    }
+    /// The rms of `y` over the samples at or after `from`.
+    fn rms_from(&self, y: &str, from: f64) -> f64 {
+        let v: Vec<f64> = self
+            .col("t")
+            .iter()
+            .zip(self.col(y))
+            .filter(|(t, _)| **t >= from)
+            .map(|(_, v)| v)
+            .collect();
         (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt()
+    }
+    /// max |y|, leaving out the last [`STOP_MARGIN`] s of a run that stopped
+    /// on an error (a vortex entering the body spikes the forces there).
+    fn peak_before_stop(&self, y: &str) -> f64 {
+        let to = match self.error {
+            Some(_) => self.end() - STOP_MARGIN,
+            None => f64::INFINITY,
+        };
+        self.col("t")
+            .iter()
+            .zip(self.col(y))
+            .filter(|(t, _)| **t <= to)
+            .fold(0.0, |m, (_, v)| m.max(v.abs()))
     }
     /// The times at which the waypoint steered to changes, with the new index.
     fn switches(&self) -> Vec<(f64, usize)> {
@@ -100,6 +123,9 @@ impl Run {
         self.col("t").last().copied().unwrap_or(0.0)
     }
 }
+
+/// What a peak leaves out at the end of a run that stopped early, s.
+const STOP_MARGIN: f64 = 0.5;
 
 /// Runs everything and writes the report; returns its path.
 pub fn reproduce(opts: &ReproduceOptions, progress: Progress) -> crate::Result<PathBuf> {
@@ -433,6 +459,35 @@ fn fit_line(x: &[f64], y: &[f64]) -> (f64, f64, f64, f64) {
     (a, b, res, sxy / (sxx * syy).sqrt())
 }
 
+/// Fig. 11 at a fixed history: the samples grouped by (θ_i−1, θ_i) (the
+/// entries of `history`), a line of `y` against `x` fitted in each group;
+/// returns the median correlation of the groups and the rms residual over all
+/// their samples. Groups of fewer than three samples are left out.
+fn fixed_history_fit(history: &[(f64, f64)], x: &[f64], y: &[f64]) -> (f64, f64) {
+    let mut keys: Vec<(f64, f64)> = history.to_vec();
+    keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    keys.dedup();
+    let (mut rs, mut sq, mut n) = (Vec::new(), 0.0, 0usize);
+    for key in keys {
+        let (gx, gy): (Vec<f64>, Vec<f64>) = history
+            .iter()
+            .zip(x.iter().zip(y))
+            .filter(|(h, _)| **h == key)
+            .map(|(_, (a, b))| (*a, *b))
+            .unzip();
+        if gx.len() < 3 {
+            continue;
+        }
+        let (_, _, res, r) = fit_line(&gx, &gy);
+        rs.push(r);
+        sq += res * res * gx.len() as f64;
+        n += gx.len();
+    }
+    rs.sort_by(f64::total_cmp);
+    let median = rs.get(rs.len() / 2).copied().unwrap_or(f64::NAN);
+    (median, (sq / n.max(1) as f64).sqrt())
+}
+
 fn std_dev(v: &[f64]) -> f64 {
     let n = v.len() as f64;
     let m = v.iter().sum::<f64>() / n;
@@ -490,6 +545,7 @@ fn write_report(
         "all samples",
     );
     let (interval, next, dth) = (col("interval"), col("theta_root_next"), col("dtheta"));
+    let (prev, cur) = (col("theta_root_prev"), col("theta_root"));
     let mut fig11: Vec<Fig11Set> = Vec::new();
     let mut fits = String::new();
     for target in [0.5, 1.0, 1.5] {
@@ -504,13 +560,23 @@ fn write_report(
         }
         let (x, y): (Vec<f64>, Vec<f64>) = points.iter().copied().unzip();
         let (a, b, res, r) = fit_line(&x, &y);
-        let _ = writeln!(fits, "| {target} | {a:.3} | {b:.3} | {res:.2} | {r:.3} |");
+        let history: Vec<(f64, f64)> = interval
+            .iter()
+            .zip(prev.iter().zip(&cur))
+            .filter(|(i, _)| (**i - target).abs() < 1e-9)
+            .map(|(_, (p, c))| (*p, *c))
+            .collect();
+        let (r_fixed, res_fixed) = fixed_history_fit(&history, &x, &y);
+        let _ = writeln!(
+            fits,
+            "| {target} | {a:.3} | {b:.3} | {res:.2} | {r:.3} | {r_fixed:.4} | {res_fixed:.2} |"
+        );
         if target == 0.5 {
             row(
                 "Fig. 11: Δθ against θ_TEroot,i+1 (ΔT = 0.5 s)",
                 "close to linear",
-                format!("slope {a:.3}, residual {res:.2}° rms, r = {r:.3}"),
-                "pitch change over the predicted interval",
+                format!("slope {a:.3}, residual {res:.2}° rms, r = {r:.3}; at a fixed (θ_TEroot,i−1, θ_TEroot,i): residual {res_fixed:.2}° rms, median r = {r_fixed:.4}"),
+                "pitch change over the predicted interval (differences.md)",
             );
         }
         fig11.push(Fig11Set {
@@ -620,16 +686,18 @@ fn write_report(
         ),
         "",
     );
-    let ratio = slow.max_abs("joint_torque[6]") / fast.max_abs("joint_torque[6]");
+    let (peak_slow, peak_fast) = (
+        slow.peak_before_stop("joint_torque[6]"),
+        fast.peak_before_stop("joint_torque[6]"),
+    );
     row(
         "case 1: peak joint-6 torque, slow / fast",
         "≈ 1.25",
         format!(
-            "{ratio:.2} ({:.2} / {:.2} N·m)",
-            slow.max_abs("joint_torque[6]"),
-            fast.max_abs("joint_torque[6]")
+            "{:.2} ({peak_slow:.2} / {peak_fast:.2} N·m)",
+            peak_slow / peak_fast
         ),
-        "",
+        "the same network at both rates; a run that stopped early without its last 0.5 s",
     );
     row(
         "case 1: energy, slow / fast",
@@ -655,14 +723,25 @@ fn write_report(
         format!("{} c/s (start 1.14)", speeds.join(", ")),
         "",
     );
-    let last_turn = c2.switches().last().map_or(c2.end(), |s| s.0);
-    let horizon = 2.0;
-    let look = horizon * c2.at("speed", last_turn) * 0.5;
+    // The law's look-ahead at its last sample before a waypoint switch.
+    let look = |t: f64| {
+        let (horizon, sample) = (2.0, 0.5);
+        horizon * c2.at("speed", (t / sample).floor() * sample) * sample
+    };
+    let turns = c2.switches();
     row(
-        "case 2: look-ahead at the last turn",
-        "2.45 chords",
-        format!("{look:.2} chords"),
-        "horizon·V·ΔT, horizon 2",
+        "case 2: look-ahead at the third turn / the last",
+        "about 2.45 chords as the third turn is reached",
+        format!(
+            "{} / {} chords",
+            turns
+                .get(2)
+                .map_or("not reached".into(), |s| format!("{:.2}", look(s.0))),
+            turns
+                .last()
+                .map_or("not reached".into(), |s| format!("{:.2}", look(s.0)))
+        ),
+        "horizon·V·ΔT, horizon 2, V at the law's sample",
     );
     row(
         "case 2: reached the last waypoint",
@@ -683,15 +762,16 @@ fn write_report(
         "",
     );
     row(
-        "case 3: absolute cross-track at the end",
+        "case 3: absolute cross-track at the end; rms over the last 5 s",
         "on y/c = 0",
         format!(
-            "{:.2} m",
+            "{:.2} m; {:.2} m",
             c3.col("cross_track_error")
                 .last()
                 .copied()
                 .unwrap_or(f64::NAN)
-                .abs()
+                .abs(),
+            c3.rms_from("cross_track_error", c3.end() - 5.0)
         ),
         c3.error.as_deref().unwrap_or(""),
     );
@@ -769,7 +849,7 @@ fn write_report(
     for [a, b, c, d] in &table {
         let _ = writeln!(md, "| {a} | {b} | {c} | {d} |");
     }
-    let _ = writeln!(md, "\n## Order reduction\n\nFig. 11: the pitch change over the predicted interval against θ_TEroot,i+1, with least-squares lines:\n\n| ΔT (s) | slope (deg/deg) | intercept (deg) | residual rms (deg) | r |\n|---|---|---|---|---|\n{fits}");
+    let _ = writeln!(md, "\n## Order reduction\n\nFig. 11: the pitch change over the predicted interval against θ_TEroot,i+1, with least-squares lines:\n\n| ΔT (s) | slope (deg/deg) | intercept (deg) | residual rms (deg) | r | at a fixed (θ_TEroot,i−1, θ_TEroot,i): median r | and the residual rms (deg) |\n|---|---|---|---|---|---|---|\n{fits}\nThe pooled scatter mixes every history (θ_TEroot,i−1, θ_TEroot,i); at one history Δθ is linear in θ_TEroot,i+1, which is what lets Eq. 40 drop Δθ (docs/reproduction/differences.md).\n");
     let _ = writeln!(
         md,
         "![Fig. 11](fig11_pitch_vs_tail_root.svg)\n\n![Fig. 13](fig13_delta_v.svg)\n"
@@ -821,6 +901,59 @@ fn write_report(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// At a fixed history the fit is exact when Δθ is linear in θ_i+1 with an
+    /// offset set by the history, while the pooled line is not.
+    #[test]
+    fn fig11_at_a_fixed_history_removes_the_offset_of_each_history() {
+        let levels = [-40.0, 0.0, 40.0];
+        let (mut history, mut x, mut y) = (Vec::new(), Vec::new(), Vec::new());
+        for p in levels {
+            for c in levels {
+                for n in levels {
+                    history.push((p, c));
+                    x.push(n);
+                    y.push(-1.1 * n + 0.5 * c + 0.1 * p);
+                }
+            }
+        }
+        let (_, _, pooled, _) = fit_line(&x, &y);
+        let (r, res) = fixed_history_fit(&history, &x, &y);
+        assert!(pooled > 10.0, "pooled residual {pooled}");
+        assert!(
+            res < 1e-9 && (r + 1.0).abs() < 1e-12,
+            "r {r}, residual {res}"
+        );
+        // One history off its line by ±1 on two of its three points.
+        y[1] += 1.0;
+        y[2] -= 1.0;
+        let (_, res) = fixed_history_fit(&history, &x, &y);
+        assert!(res > 0.1 && res < 1.0, "residual {res}");
+    }
+
+    /// A run that stopped early loses its last STOP_MARGIN s from the peak;
+    /// a finished one keeps every sample.
+    #[test]
+    fn the_peak_of_a_stopped_run_leaves_out_its_last_half_second() {
+        let rows: Vec<Vec<f64>> = (0..=40)
+            .map(|k| {
+                let t = k as f64 * 0.05;
+                vec![t, if t > 1.8 { -50.0 } else { t }]
+            })
+            .collect();
+        let mut run = Run {
+            name: "r".into(),
+            header: vec!["t".into(), "joint_torque[6]".into()],
+            rows,
+            waypoints: vec![],
+            error: None,
+        };
+        assert_eq!(run.peak_before_stop("joint_torque[6]"), 50.0);
+        run.error = Some("a vortex entered the body".into());
+        let peak = run.peak_before_stop("joint_torque[6]");
+        assert!((peak - 1.5).abs() < 1e-9, "{peak}");
+        assert!((run.rms_from("joint_torque[6]", 1.85) - 50.0).abs() < 1e-9);
+    }
 
     /// Fig. 11 draws one closed marker per sample and one line per ΔT.
     #[test]
