@@ -633,7 +633,7 @@ fn steady(out: &Path) {
     println!("Times from the start of the maneuver (0.25 s), s. \"Steady\" is the mean speed over the run's last second; \"1-s mean\" the running mean over one second.\n");
     println!("| run | ended | steady (c/s) | stays within 5 % | within 2 % | within 10 % | 1-s mean within 5 % | first reaches 95 % |");
     println!("|---|---|---|---|---|---|---|---|");
-    let mut fast_times = None;
+    let mut fast_times: Option<[f64; 5]> = None;
     for (what, r) in &runs {
         let (t, v) = (r.t(), r.col("speed"));
         let last = r.values_in("speed", r.end() - 1.0, f64::INFINITY);
@@ -651,23 +651,20 @@ fn steady(out: &Path) {
             stays_within(&t, &mean, reference, 0.05, 0.25),
             first,
         ];
-        let ratio = |k: usize| {
-            fast_times.map_or(String::new(), |f: [f64; 5]| {
-                format!(" ({:.3})", f[k] / times[k])
-            })
+        // NaN: the speed never stays within the band (the stroke's own
+        // oscillation is wider), or never reaches it.
+        let ratio = |k: usize| match fast_times {
+            _ if times[k].is_nan() => "never".to_string(),
+            None => format!("{:.2}", times[k]),
+            Some(f) => format!("{:.2} ({:.3})", times[k], f[k] / times[k]),
         };
         println!(
-            "| {what} | {} | {reference:.3} | {:.2}{} | {:.2}{} | {:.2}{} | {:.2}{} | {:.2}{} |",
+            "| {what} | {} | {reference:.3} | {} | {} | {} | {} | {} |",
             r.ended(),
-            times[0],
             ratio(0),
-            times[1],
             ratio(1),
-            times[2],
             ratio(2),
-            times[3],
             ratio(3),
-            times[4],
             ratio(4)
         );
         if fast_times.is_none() {
