@@ -117,14 +117,14 @@ FAILING = """
 stop_time = 1.5
 timeout = 60.0
 [grid]
-tail_stiffness = [-1.0, 320.0]
+tail_stiffness = [-1.0, 0.01]
 [parameters]
 dt = 0.005
-tail_damping = 0.3
+tail_damping = 0.0
 initial_speed = 0.0
 [maneuver]
 name = "turn"
-angle_deg = 10.0
+angle_deg = 60.0
 ramp_time = 0.1
 [metrics]
 energy = { kind = "energy" }
@@ -134,9 +134,9 @@ energy = { kind = "energy" }
 def test_failing_points_are_recorded_with_their_errors(fmu_path, tmp_path):
     import tomllib
 
-    # A rejected parameter (fmi2Error) and a diverging point (fmi2Discard: with the
-    # vehicle at rest and the tail almost undamped, a shed vortex is swept into
-    # the body), then a point whose time limit runs out.
+    # A rejected parameter (fmi2Error) and a diverging point (fmi2Discard: a tail
+    # with almost no stiffness and no damping, bent 60° from rest, folds the skin
+    # onto itself), then a point whose time limit runs out.
     sweep = parse(tomllib.loads(FAILING))
     slow = parse(tomllib.loads(SHORT.read_text().replace("stop_time = 0.3", "stop_time = 5.0")
                                .replace("timeout = 60.0", "timeout = 0.2").replace("t = 0.3", "t = 5.0")))
@@ -148,9 +148,9 @@ def test_failing_points_are_recorded_with_their_errors(fmu_path, tmp_path):
     bad = by_k[-1.0]
     assert bad["status"] == "error"
     assert "tail_stiffness" in bad["error"] and "fmi2SetReal" in bad["error"], bad["error"]
-    diverged = by_k[320.0]
+    diverged = by_k[0.01]
     assert diverged["status"] == "error"
-    assert "status 2 (discard)" in diverged["error"] and "entered the body" in diverged["error"], diverged["error"]
+    assert "status 2 (discard)" in diverged["error"] and "intersects itself" in diverged["error"], diverged["error"]
     for r in rows(tmp_path / slow.name).values():
         assert r["status"] == "timeout" and "time limit" in r["error"], r
         assert r["seconds"] < 30.0
