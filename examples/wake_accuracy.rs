@@ -82,6 +82,7 @@ fn main() {
             Some(Amalgamation {
                 min_distance,
                 ratio,
+                ..Amalgamation::default()
             }),
         )],
         _ => vec![

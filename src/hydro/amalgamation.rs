@@ -1,9 +1,12 @@
-//! Far-wake amalgamation: neighbouring vortices far from the body merge into one.
+//! Far-wake amalgamation: neighbouring vortices far from the body merge into
+//! one, and so do neighbours whose merge changes the flow negligibly.
 //!
 //! The wake is shed one vortex a step, a few millimetres apart, far closer than
 //! the core radius; far downstream that resolution no longer matters to the
 //! body. Two neighbours along the wake (consecutive in shedding order, so the
-//! doublet chain of the body problem stays a chain) merge when
+//! doublet chain of the body problem stays a chain) merge by one of two rules.
+//!
+//! **Far rule** (exact in Γ and Σ Γ x). They merge when
 //!
 //! - both lie farther than [`Amalgamation::min_distance`] from the body's centre,
 //! - their separation is below [`Amalgamation::ratio`] times the nearer one's
@@ -15,15 +18,57 @@
 //! Γ-weighted mean velocity. For same-sign pairs the weights are positive, so
 //! the centroid lies between the two and the total circulation (Kelvin's
 //! theorem) and its first moment Σ Γ x (the wake's impulse) are both conserved,
-//! to round-off; mixed-sign pairs, whose centroid would leave the segment and
-//! whose |Γ|-weighted centroid would change the impulse, are never merged.
+//! to round-off. Mixed-sign pairs are left to the second rule: their centroid
+//! would leave the segment (and go to infinity as Γ_a + Γ_b → 0), and their
+//! |Γ|-weighted centroid would change the impulse by 2|Γ_weak|/(1 + s)·d
+//! (s = |Γ_weak/Γ_strong|), physically.
+//!
+//! **Negligible rule** (anywhere but the newest vortex, any signs). A pair
+//! whose weaker vortex has
+//!
+//! ```text
+//! |Γ_weak| < ε · Γ_ref,   Γ_ref = max_k |μ_k| + Σ_j |Γ_j|,   ε = Amalgamation::negligible (1e-12)
+//! ```
+//!
+//! with μ_k the body's surface potential of the step (the flow's own potential
+//! scale, which the caller passes) and Σ|Γ_j| the wake's, merges into one
+//! vortex Γ_a + Γ_b **at the stronger one's position, with its velocity**.
+//! Its effect is bounded exactly, whatever the distance: the merge removes
+//! Γ_weak from x_weak and adds it at x_strong (separation d), so
+//!
+//! - the potential changes anywhere by Γ_weak·α/2π, α the angle the segment
+//!   subtends there (|α| < π away from the segment; the chain's branch cut
+//!   moves only across the triangle of the removed node and its neighbours),
+//!   i.e. by less than |Γ_weak|/2 < ε Γ_ref/2;
+//! - the blob velocity changes anywhere by less than
+//!   min(2 max|K_δ|, d max|∇K_δ|)·|Γ_weak| = |Γ_weak| min(1/(2πδ), d/(2πδ²)),
+//!   and at a distance r ≫ d by |Γ_weak| d/(2πr²) (a dipole);
+//! - the first moment Σ Γ x changes by |Γ_weak| d, the least any point of the
+//!   segment gives (at distance t·d from x_strong it is (|Γ_weak| + t|Γ_a + Γ_b|)d);
+//! - Σ Γ is conserved to round-off, as by the far rule.
+//!
+//! Every merge removes a vortex, so a run of S steps makes fewer than S of
+//! them and the potential moves by less than S ε Γ_ref,max/2 in all (8000
+//! steps: 4e-9 of Γ_ref). A vortex whose circulation is below 1e-12 of the
+//! flow's potential scale is a round-off residue: a straight, mirror-symmetric
+//! glide sheds |Γ| ~ 1e-16 m²/s of alternating sign each step (μ ~ 0.1 m²/s),
+//! which the far rule never merges; this rule collapses such a wake to a few
+//! vortices, a pair of them a step. A swimming body's shed vortices carry
+//! 1e-4–1e-2 of Γ_ref, 8 orders and more above the threshold, so its reverse
+//! Kármán street, mixed signs included, merges by the far rule only (a vortex
+//! shed exactly at a zero crossing of Γ may fall under ε Γ_ref and merge: by
+//! the bounds above that changes nothing above 1e-12 of the flow). A wake
+//! that is all round-off behind a body whose own potential is round-off too
+//! (nothing moves) has no scale to be negligible against, and stays as it is.
+//!
 //! Each vortex merges at most once a pass, so the wake coarsens gradually.
 //! A wake of length L then holds about ln(L / min_distance) / ratio vortices
 //! beyond `min_distance` instead of growing by one a step.
 //!
-//! The defaults (1 m, 0.05) keep the 20 s default mission near 300 vortices
-//! instead of 8 000 and cost under 0.1 % RMS in force and moment and under
-//! 1 mm in the final pose on the reference maneuvers (docs/performance.md).
+//! The defaults (1 m, 0.05, 1e-12) keep the 20 s default mission near 300
+//! vortices instead of 8 000 and cost under 0.1 % RMS in force and moment and
+//! under 1 mm in the final pose on the reference maneuvers
+//! (docs/performance.md).
 //!
 //! Compare BEM-2D (Willis & Moored), which lumps the wake older than four
 //! cycles into one element at the |Γ|-weighted centroid: that keeps the total
@@ -45,6 +90,11 @@ pub struct Amalgamation {
     /// Largest separation of a merging pair, as a fraction of its distance
     /// from the body's centre (default 0.05).
     pub ratio: f64,
+    /// Largest circulation of the weaker vortex of a pair that merges
+    /// anywhere and whatever the signs, as a fraction of the flow's
+    /// potential scale (the body's largest |μ| plus the wake's Σ|Γ|):
+    /// default 1e-12 ([`Amalgamation::NEGLIGIBLE`]); 0 turns the rule off.
+    pub negligible: f64,
 }
 
 impl Default for Amalgamation {
@@ -52,11 +102,17 @@ impl Default for Amalgamation {
         Self {
             min_distance: 1.0,
             ratio: 0.05,
+            negligible: Self::NEGLIGIBLE,
         }
     }
 }
 
 impl Amalgamation {
+    /// The default [`Amalgamation::negligible`]: 1e-12 of the flow's
+    /// potential scale, ten thousand times the round-off of a solve's
+    /// circulations and eight orders below a swimming body's shed vortices.
+    pub const NEGLIGIBLE: f64 = 1e-12;
+
     /// Checks every field; the error names the field and its limit.
     pub fn validate(&self) -> Result<(), HydroError> {
         check::ensure(
@@ -71,15 +127,24 @@ impl Amalgamation {
             self.ratio,
             "must lie in (0, 1)",
         )?;
+        check::ensure(
+            self.negligible.is_finite() && (0.0..=1e-6).contains(&self.negligible),
+            "amalgamation.negligible",
+            self.negligible,
+            "must lie in [0, 1e-6]",
+        )?;
         Ok(())
     }
 
     /// One pass over the wake (oldest first) with its velocities; merges pairs
     /// of neighbours as described in the module documentation, in place.
-    /// The newest vortex never merges. Returns the number of merges.
+    /// `potential_scale` is the body's largest |μ| of the step (0 if none);
+    /// the negligible rule measures circulations against it plus the wake's
+    /// Σ|Γ|. The newest vortex never merges. Returns the number of merges.
     pub fn apply(
         &self,
         centre: &Vector2<f64>,
+        potential_scale: f64,
         vortices: &mut Vec<PointVortex>,
         velocities: &mut Vec<Vector2<f64>>,
     ) -> usize {
@@ -90,6 +155,8 @@ impl Amalgamation {
         }
         let min2 = self.min_distance * self.min_distance;
         let ratio2 = self.ratio * self.ratio;
+        let wake_abs: f64 = vortices.iter().map(|v| v.gamma.abs()).sum();
+        let negligible = self.negligible * (potential_scale.abs() + wake_abs);
         let (mut w, mut merged, mut i) = (0, 0, 0);
         while i < n {
             let a = vortices[i];
@@ -98,19 +165,32 @@ impl Amalgamation {
                 let da = (a.position - centre).norm_squared();
                 let db = (b.position - centre).norm_squared();
                 let sep = (a.position - b.position).norm_squared();
-                if a.gamma * b.gamma >= 0.0 && da.min(db) > min2 && sep < ratio2 * da.min(db) {
-                    let g = a.gamma + b.gamma;
-                    let (pos, vel) = if g != 0.0 {
-                        (
-                            (a.gamma * a.position + b.gamma * b.position) / g,
-                            (a.gamma * velocities[i] + b.gamma * velocities[i + 1]) / g,
-                        )
+                let g = a.gamma + b.gamma;
+                let merge =
+                    if a.gamma * b.gamma >= 0.0 && da.min(db) > min2 && sep < ratio2 * da.min(db) {
+                        // Far rule: the Γ-weighted centroid.
+                        Some(if g != 0.0 {
+                            (
+                                (a.gamma * a.position + b.gamma * b.position) / g,
+                                (a.gamma * velocities[i] + b.gamma * velocities[i + 1]) / g,
+                            )
+                        } else {
+                            (
+                                0.5 * (a.position + b.position),
+                                0.5 * (velocities[i] + velocities[i + 1]),
+                            )
+                        })
+                    } else if a.gamma.abs().min(b.gamma.abs()) < negligible {
+                        // Negligible rule: at the stronger one (the older on a tie).
+                        Some(if b.gamma.abs() > a.gamma.abs() {
+                            (b.position, velocities[i + 1])
+                        } else {
+                            (a.position, velocities[i])
+                        })
                     } else {
-                        (
-                            0.5 * (a.position + b.position),
-                            0.5 * (velocities[i] + velocities[i + 1]),
-                        )
+                        None
                     };
+                if let Some((pos, vel)) = merge {
                     vortices[w] = PointVortex {
                         position: pos,
                         gamma: g,

@@ -171,11 +171,17 @@ impl Flow {
         self.steps += 1;
     }
 
-    /// Merges far-wake neighbours by the flow's [`super::Amalgamation`], if any,
-    /// about a body centred at `centre`. Returns the number of merges.
-    pub(crate) fn amalgamate(&mut self, centre: &Vector2<f64>) -> usize {
+    /// Merges wake neighbours by the flow's [`super::Amalgamation`], if any,
+    /// about a body centred at `centre` whose surface potential peaks at
+    /// `potential_scale` (largest |μ|). Returns the number of merges.
+    pub(crate) fn amalgamate(&mut self, centre: &Vector2<f64>, potential_scale: f64) -> usize {
         match self.params.amalgamation {
-            Some(a) => a.apply(centre, &mut self.vortices, &mut self.velocities),
+            Some(a) => a.apply(
+                centre,
+                potential_scale,
+                &mut self.vortices,
+                &mut self.velocities,
+            ),
             None => 0,
         }
     }

@@ -428,7 +428,8 @@ impl FlowSolver {
             gamma: sol.shed_gamma,
         };
         flow.commit(&w.new_pos, &w.target_vel, shed, history);
-        flow.amalgamate(&body_centre(geom));
+        let potential_scale = sol.potential.iter().fold(0.0, |m: f64, p| m.max(p.abs()));
+        flow.amalgamate(&body_centre(geom), potential_scale);
         Ok(())
     }
 }

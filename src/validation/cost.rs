@@ -67,6 +67,7 @@ pub fn plunging_foil_amalgamated(steps: usize) -> AirfoilCase {
 pub const COARSE_FOIL_AMALGAMATION: Amalgamation = Amalgamation {
     min_distance: 1.0,
     ratio: 0.1,
+    negligible: Amalgamation::NEGLIGIBLE,
 };
 
 /// [`plunging_foil`] with the far-wake amalgamation `amalgamation`.
