@@ -19,6 +19,8 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector2;
 
+use super::treecode::kernels::{fast_atan2, fast_ln};
+
 pub(crate) const INV_2PI: f64 = 0.5 / PI;
 
 #[inline]
@@ -75,17 +77,36 @@ pub(crate) fn source_potential(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f
 /// Potentials at `x` of a unit doublet panel and a unit source panel `a → b`,
 /// `(doublet, source)`: the two share the subtended angle, the one arctangent
 /// of an influence entry. Bit-identical to [`doublet_potential`] and
-/// [`source_potential`] one by one. (The assembly uses [`PanelFrame`] itself.)
+/// [`source_potential`] one by one, with the library's `atan2` and `ln`: the
+/// oracle of the assembly, which uses [`PanelFrame`] with the lane kernels'
+/// `fast_atan2` and `fast_ln`.
 #[cfg(test)]
 pub(crate) fn panel_potentials(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> (f64, f64) {
     let log = |rs: f64| (rs, if rs > 0.0 { rs.ln() } else { 0.0 });
     PanelFrame::new(a, b).potentials(
         a,
-        b,
         x,
+        subtended_angle(a, b, x),
         log((x - a).norm_squared()),
         log((x - b).norm_squared()),
     )
+}
+
+/// The angle the segment `a → b` subtends at `x` by the lane kernels'
+/// `fast_atan2` (within 2e-15 of [`subtended_angle`]): the assembly's.
+#[inline]
+pub(crate) fn fast_subtended_angle(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
+    let ra = x - a;
+    let rb = x - b;
+    fast_atan2(cross(&ra, &rb), ra.dot(&rb))
+}
+
+/// `(|x − p|², ln |x − p|²)` by the lane kernels' `fast_ln` (within 2 ulp of
+/// `f64::ln`; the logarithm of a zero distance is 0 and never used).
+#[inline]
+pub(crate) fn fast_log_distance(x: &Vector2<f64>, p: &Vector2<f64>) -> (f64, f64) {
+    let rs = (x - p).norm_squared();
+    (rs, if rs > 0.0 { fast_ln(rs) } else { 0.0 })
 }
 
 /// A panel's length and unit tangent, kept while a matrix is assembled.
@@ -103,21 +124,21 @@ impl PanelFrame {
         Self { l, t: d / l }
     }
 
-    /// [`panel_potentials`] of this panel `a → b` at `x`, given
-    /// `(|x − a|², ln |x − a|²)` and the same for `b` (the logarithm of a zero
-    /// distance is never used): an assembly shares them between the two
-    /// panels meeting at a node. The same operations as one by one, so the
-    /// same bits.
+    /// [`panel_potentials`] of this panel `a → b` at `x`, given the angle
+    /// `beta` it subtends there, `(|x − a|², ln |x − a|²)` and the same for
+    /// `b` (the logarithm of a zero distance is never used): an assembly
+    /// shares the logarithms between the two panels meeting at a node. With
+    /// the library's `atan2` and `ln` the same operations as one by one, so
+    /// the same bits.
     #[inline]
     pub(crate) fn potentials(
         &self,
         a: &Vector2<f64>,
-        b: &Vector2<f64>,
         x: &Vector2<f64>,
+        beta: f64,
         (r1s, ln_r1s): (f64, f64),
         (r2s, ln_r2s): (f64, f64),
     ) -> (f64, f64) {
-        let beta = subtended_angle(a, b, x);
         let (l, t) = (self.l, self.t);
         let r = x - a;
         let xi = r.dot(&t);
@@ -184,6 +205,40 @@ mod tests {
         let x = Vector2::new(300.0, 400.0);
         let far = source_potential(&a, &b, &x);
         assert!((far - INV_2PI * (x - Vector2::new(0.5, 0.0)).norm().ln()).abs() < 1e-6);
+    }
+
+    /// The assembly's entries (fast arctangent and logarithm) against the
+    /// library-call oracle on a 40-panel ellipse, at every control point:
+    /// the doublet within 2e-15/2π (the arctangent's bound), the source
+    /// within 1e-15 (a few ulp of its logarithm terms and the angle's bound).
+    #[test]
+    fn fast_entries_match_the_panel_formulas() {
+        let nodes: Vec<Vector2<f64>> = (0..=40)
+            .map(|k| {
+                let t = 2.0 * PI * k as f64 / 40.0;
+                Vector2::new(0.5 * t.cos(), 0.06 * t.sin())
+            })
+            .collect();
+        let (mut dd, mut ds): (f64, f64) = (0.0, 0.0);
+        for i in 0..40 {
+            let cp = 0.5 * (nodes[i] + nodes[i + 1]) - 1e-9 * Vector2::new(0.0, 1.0);
+            for k in 0..40 {
+                let (a, b) = (&nodes[k], &nodes[k + 1]);
+                let (d0, s0) = panel_potentials(a, b, &cp);
+                let (d1, s1) = PanelFrame::new(a, b).potentials(
+                    a,
+                    &cp,
+                    fast_subtended_angle(a, b, &cp),
+                    fast_log_distance(&cp, a),
+                    fast_log_distance(&cp, b),
+                );
+                dd = dd.max((d1 - d0).abs());
+                ds = ds.max((s1 - s0).abs());
+            }
+        }
+        println!("doublet {dd:e}, source {ds:e}");
+        assert!(dd <= 2e-15 * INV_2PI, "{dd:e}");
+        assert!(ds <= 1e-15, "{ds:e}");
     }
 
     #[test]

@@ -5,7 +5,9 @@
 
 use nalgebra::{DMatrix, DVector, Vector2};
 
-use super::influence::{cross, linear_doublet_potential, PanelFrame, INV_2PI};
+use super::influence::{
+    cross, fast_log_distance, fast_subtended_angle, linear_doublet_potential, PanelFrame, INV_2PI,
+};
 use super::lu::Lu;
 use super::wake::WakeBuffers;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
@@ -603,19 +605,19 @@ impl FlowSolver {
             .extend(nodes.windows(2).map(|w| PanelFrame::new(&w[0], &w[1])));
         for (i, cp) in geom.control_points.iter().enumerate() {
             // |x − node_k|² and its logarithm, shared by the two panels
-            // meeting at node k: N + 1 logarithms a row instead of 2N.
+            // meeting at node k: N + 1 logarithms a row instead of 2N. The
+            // logarithms and the arctangents are the lane kernels' (within
+            // 2 ulp and 2e-15 of the library's; no library call).
             self.node_logs.clear();
-            self.node_logs.extend(nodes.iter().map(|p| {
-                let rs = (cp - p).norm_squared();
-                (rs, if rs > 0.0 { rs.ln() } else { 0.0 })
-            }));
+            self.node_logs
+                .extend(nodes.iter().map(|p| fast_log_distance(cp, p)));
             for (k, frame) in self.frames.iter().enumerate() {
                 // The control point sits just inside the body: the doublet's own
                 // panel contributes −1/2 there.
                 let (d, s) = frame.potentials(
                     &nodes[k],
-                    &nodes[k + 1],
                     cp,
+                    fast_subtended_angle(&nodes[k], &nodes[k + 1], cp),
                     self.node_logs[k],
                     self.node_logs[k + 1],
                 );
