@@ -19,6 +19,7 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector2;
 
+#[cfg(test)]
 use super::treecode::kernels::{fast_atan2, fast_ln};
 
 pub(crate) const INV_2PI: f64 = 0.5 / PI;
@@ -93,8 +94,9 @@ pub(crate) fn panel_potentials(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f
 }
 
 /// The angle the segment `a → b` subtends at `x` by the lane kernels'
-/// `fast_atan2` (within 2e-15 of [`subtended_angle`]): the assembly's.
-#[inline]
+/// `fast_atan2` (within 2e-15 of [`subtended_angle`]), as the assembly
+/// computes it row by row.
+#[cfg(test)]
 pub(crate) fn fast_subtended_angle(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vector2<f64>) -> f64 {
     let ra = x - a;
     let rb = x - b;
@@ -102,8 +104,9 @@ pub(crate) fn fast_subtended_angle(a: &Vector2<f64>, b: &Vector2<f64>, x: &Vecto
 }
 
 /// `(|x − p|², ln |x − p|²)` by the lane kernels' `fast_ln` (within 2 ulp of
-/// `f64::ln`; the logarithm of a zero distance is 0 and never used).
-#[inline]
+/// `f64::ln`; the logarithm of a zero distance is 0 and never used), as the
+/// assembly computes them row by row.
+#[cfg(test)]
 pub(crate) fn fast_log_distance(x: &Vector2<f64>, p: &Vector2<f64>) -> (f64, f64) {
     let rs = (x - p).norm_squared();
     (rs, if rs > 0.0 { fast_ln(rs) } else { 0.0 })

@@ -5,10 +5,9 @@
 
 use nalgebra::{DMatrix, DVector, Vector2};
 
-use super::influence::{
-    cross, fast_log_distance, fast_subtended_angle, linear_doublet_potential, PanelFrame, INV_2PI,
-};
+use super::influence::{cross, linear_doublet_potential, PanelFrame, INV_2PI};
 use super::lu::Lu;
+use super::treecode::kernels::{fast_atan2, fast_ln};
 use super::wake::WakeBuffers;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
 use crate::check::{self, InvalidParameter};
@@ -36,10 +35,15 @@ pub struct FlowSolver {
     acc: Vec<f64>,
     /// The added-mass sums, nQ × nQ row-major.
     mass: Vec<f64>,
-    /// Each panel's length and tangent, and each node's |x − node|² and its
-    /// logarithm at the control point being assembled.
+    /// Each panel's length and tangent.
     frames: Vec<PanelFrame>,
-    node_logs: Vec<(f64, f64)>,
+    /// Per row of the assembly: |x − node|², its logarithm, and each panel's
+    /// (cross, dot) of x − a and x − b and the angle it subtends.
+    row_rs: Vec<f64>,
+    row_ln: Vec<f64>,
+    row_cross: Vec<f64>,
+    row_dot: Vec<f64>,
+    row_beta: Vec<f64>,
     kutta: Vec<f64>,
     rhs: Vec<f64>,
     arc: Vec<f64>,
@@ -607,19 +611,43 @@ impl FlowSolver {
             // |x − node_k|² and its logarithm, shared by the two panels
             // meeting at node k: N + 1 logarithms a row instead of 2N. The
             // logarithms and the arctangents are the lane kernels' (within
-            // 2 ulp and 2e-15 of the library's; no library call).
-            self.node_logs.clear();
-            self.node_logs
-                .extend(nodes.iter().map(|p| fast_log_distance(cp, p)));
+            // 2 ulp and 2e-15 of the library's; no library call), each over
+            // the row's arrays in a loop of its own, so that they vectorise.
+            self.row_rs.clear();
+            self.row_rs
+                .extend(nodes.iter().map(|p| (cp - p).norm_squared()));
+            self.row_ln.clear();
+            self.row_ln.extend(self.row_rs.iter().map(|&rs| {
+                let ln = fast_ln(rs.max(f64::MIN_POSITIVE));
+                if rs > 0.0 {
+                    ln
+                } else {
+                    0.0
+                }
+            }));
+            self.row_cross.clear();
+            self.row_dot.clear();
+            for w in nodes.windows(2) {
+                let (ra, rb) = (cp - w[0], cp - w[1]);
+                self.row_cross.push(cross(&ra, &rb));
+                self.row_dot.push(ra.dot(&rb));
+            }
+            self.row_beta.clear();
+            self.row_beta.extend(
+                self.row_cross
+                    .iter()
+                    .zip(&self.row_dot)
+                    .map(|(&y, &x)| fast_atan2(y, x)),
+            );
             for (k, frame) in self.frames.iter().enumerate() {
                 // The control point sits just inside the body: the doublet's own
                 // panel contributes −1/2 there.
                 let (d, s) = frame.potentials(
                     &nodes[k],
                     cp,
-                    fast_subtended_angle(&nodes[k], &nodes[k + 1], cp),
-                    self.node_logs[k],
-                    self.node_logs[k + 1],
+                    self.row_beta[k],
+                    (self.row_rs[k], self.row_ln[k]),
+                    (self.row_rs[k + 1], self.row_ln[k + 1]),
                 );
                 let d = if i == k { -0.5 } else { d };
                 self.lu.set(i, k, d);
