@@ -27,8 +27,12 @@ def test_the_parameters_are_declared(md, vr):
 
 def test_a_run_writes_floor_t_over_interval_plus_one_frames(fmu_path, tmp_path):
     path = tmp_path / "fish.snapshots.jsonl"
+    # A bent spine makes the body asymmetric, so it sheds a real wake (a
+    # straight glide sheds round-off circulations, which the amalgamation
+    # collapses to a few vortices).
     result = simulate_fmu(fmu_path, stop_time=1.0, output_interval=0.25, output=["wake_vortices"],
-                          start_values={"dt": 0.01, "snapshot_interval": 0.25, "snapshot_file": str(path)})
+                          start_values={"dt": 0.01, "snapshot_interval": 0.25, "snapshot_file": str(path),
+                                        "joint_angle[6]": 0.2})
     header, fs = frames(path)
     assert (header["format"], header["version"], header["source"]) == ("biofish-snapshots", 1, "fmu")
     assert header["interval"] == 0.25 and header["dt"] == 0.01 and header["core_radius"] == 0.02
