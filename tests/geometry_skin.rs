@@ -520,3 +520,40 @@ fn bad_inputs_give_errors_naming_the_parameter() {
         .to_string()
         .contains("thickness"));
 }
+
+/// A skin says it was checked for crossings, so the flow solver does not
+/// test it again; the mark follows the nodes: folding a checked skin's
+/// nodes afterwards voids it, and the solver then finds the crossing with
+/// its own error naming the problem.
+#[test]
+fn a_checked_skin_is_trusted_only_while_its_nodes_are_unchanged() {
+    use biofish::hydro::{Flow, FlowParams, FlowSolver};
+    let chain = chain();
+    let q = travelling_wave(&chain, 0.3);
+    let g = build_skin(&chain, &q, &params(40)).unwrap();
+    assert!(g.checked_simple());
+    assert!(g.clone().checked_simple());
+    let flow = Flow::new(FlowParams::default()).unwrap();
+    let mut solver = FlowSolver::new();
+    let mut qd = vec![0.0; chain.n_coords()];
+    qd[0] = 0.5;
+    solver.solve(&flow, &g, &qd, 0.0025).unwrap();
+
+    // The same nodes through `from_nodes` carry no mark.
+    let plain = BodyGeometry::from_nodes(g.nodes.clone(), g.node_jacobian.clone(), vec![]).unwrap();
+    assert!(!plain.checked_simple());
+
+    // Two upper-surface nodes pulled through the lower surface.
+    let mut folded = g.clone();
+    let n = folded.n_panels();
+    let lower_y = folded.nodes[n / 4].y;
+    for k in [3 * n / 4, 3 * n / 4 + 1] {
+        folded.nodes[k].y = lower_y - 0.05;
+    }
+    assert!(!folded.checked_simple());
+    let e = solver
+        .solve(&flow, &folded, &qd, 0.0025)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`geom`") && e.contains("intersect"), "{e}");
+}

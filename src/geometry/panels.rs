@@ -31,6 +31,23 @@ pub struct BodyGeometry {
     /// The link each panel's control point is carried by (for load transfer);
     /// empty when the body is not a link chain.
     pub link_of_panel: Vec<usize>,
+    /// Fingerprint of `nodes` when their builder checked that no two
+    /// non-adjacent panels meet ([`BodyGeometry::checked_simple`]); `None`
+    /// when nobody did. Not saved: a deserialised body is checked again.
+    #[serde(skip)]
+    simple: Option<u64>,
+}
+
+/// A hash of the nodes' bits (FNV-1a over the coordinates): any change to a
+/// node after the check changes it, so a stale mark is never trusted.
+fn fingerprint(nodes: &[Vector2<f64>]) -> u64 {
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+    nodes
+        .iter()
+        .flat_map(|p| [p.x.to_bits(), p.y.to_bits()])
+        .fold(0xcbf2_9ce4_8422_2325, |h, bits| {
+            (h ^ bits).wrapping_mul(PRIME)
+        })
 }
 
 impl BodyGeometry {
@@ -99,7 +116,25 @@ impl BodyGeometry {
             node_jacobian,
             jacobian,
             link_of_panel,
+            simple: None,
         })
+    }
+
+    /// Records that the caller has checked the nodes as they are now for
+    /// self-intersection (closed segments, touching counts: at least as
+    /// strict as the flow solver's own test), so the solver need not repeat
+    /// it. Only the builders in this module tree may say so.
+    pub(crate) fn mark_simple(&mut self) {
+        self.simple = Some(fingerprint(&self.nodes));
+    }
+
+    /// Whether the nodes, exactly as they are now, were checked not to
+    /// intersect themselves when the body was built (O(N), against the
+    /// O(N²) test). A body built by [`super::SkinBuilder`] says so; one from
+    /// [`BodyGeometry::from_nodes`], deserialised, or whose nodes changed
+    /// since, does not.
+    pub fn checked_simple(&self) -> bool {
+        self.simple == Some(fingerprint(&self.nodes))
     }
 
     /// Number of panels.

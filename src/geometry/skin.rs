@@ -296,7 +296,10 @@ impl SkinBuilder {
         let nodes = self.nodes.clone();
         let link_of_panel = self.link_of_panel();
         let node_jacobian = self.jacobian(q);
-        BodyGeometry::from_nodes(nodes, node_jacobian, link_of_panel)
+        let mut geom = BodyGeometry::from_nodes(nodes, node_jacobian, link_of_panel)?;
+        // `check_valid` ran the crossing test on exactly these nodes.
+        geom.mark_simple();
+        Ok(geom)
     }
 
     /// Fold and crossing checks on the last shape.

@@ -698,7 +698,8 @@ impl FlowSolver {
                 check_inputs(params, geom, qdot, false)?;
                 check_rigid_motion(&rigid.nodes, &geom.nodes)
             }
-            None => check_inputs(params, geom, qdot, true),
+            // A skin builder's body was checked for crossings when built.
+            None => check_inputs(params, geom, qdot, !geom.checked_simple()),
         }
     }
 }
