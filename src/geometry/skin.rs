@@ -54,7 +54,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::intersect::first_crossing;
-use super::spline::{End, EndTangent, Spline, Tangent};
+use super::spline::{End, EndTangent, Spline};
 use super::{BodyGeometry, GeometryError, LinkChain, NacaSection, N_BASE};
 use crate::check::{self, InvalidParameter};
 
@@ -494,7 +494,6 @@ impl SkinBuilder {
             side.resize(m * dirs, Vector2::zeros());
         }
         tan.le_normal.resize(dirs, Vector2::zeros());
-        tan.dc.resize(dirs, Vector2::zeros());
         let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
         let d_end = self.end_dir;
         let [lower, upper] = &mut tan.stations;
@@ -556,14 +555,6 @@ impl SkinBuilder {
                 &mut tan.knots,
                 &mut tan.side_m,
             );
-            let knots = &tan.knots;
-            let side_tangent = Tangent {
-                dirs,
-                t: Some(knots),
-                p: dp,
-            };
-            let s_end = side.t_end();
-            let d_end = &knots[(m - 1) * dirs..];
             for (j, &f) in self.node_frac.iter().enumerate() {
                 let k = if which == 0 { half_n - j } else { half_n + j };
                 let out = &mut tan.nodes[k * dirs..(k + 1) * dirs];
@@ -571,16 +562,8 @@ impl SkinBuilder {
                     out.copy_from_slice(&dp[(m - 1) * dirs..]);
                     continue;
                 }
-                tan.dx.clear();
-                tan.dx.extend(d_end.iter().map(|d| f * d));
-                side.eval_tangent(
-                    f * s_end,
-                    Some(&tan.dx),
-                    &side_tangent,
-                    &tan.side_m,
-                    out,
-                    &mut tan.dc,
-                );
+                // Node `f σ_end` moves with the knots and its abscissa.
+                side.value_tangent_at_fraction(f, dirs, &tan.knots, dp, &tan.side_m, out);
             }
         }
     }
@@ -596,8 +579,6 @@ struct SkinTangents {
     side_m: Vec<Vector2<f64>>,
     le_normal: Vec<Vector2<f64>>,
     le_tangent: Vec<Vector2<f64>>,
-    dc: Vec<Vector2<f64>>,
-    dx: Vec<f64>,
     nodes: Vec<Vector2<f64>>,
 }
 

@@ -52,7 +52,8 @@ pub(crate) struct Spline {
 
 /// Tangents of a spline's data along `dirs` directions, each array laid out
 /// point-major: entry `i * dirs + j` is the derivative of point `i`'s quantity
-/// along direction `j`.
+/// along direction `j` (the general forms' argument, the tests' oracle).
+#[cfg(test)]
 pub(crate) struct Tangent<'a> {
     /// Number of directions.
     pub dirs: usize,
@@ -70,6 +71,19 @@ pub(crate) enum EndTangent<'a> {
     Clamped(&'a [Vector2<f64>]),
     /// Zero second derivative whatever the data.
     Natural,
+}
+
+/// The back substitution of the tangent solve: `dm_i −= c_i dm_{i+1}` from
+/// the last row up, `k` directions a row (`c` the factorisation's modified
+/// super-diagonal).
+fn back_substitute(c: &[f64], k: usize, dm: &mut [Vector2<f64>]) {
+    for i in (0..c.len() - 1).rev() {
+        let c = c[i];
+        let (head, tail) = dm.split_at_mut((i + 1) * k);
+        for (v, next) in head[i * k..].iter_mut().zip(&tail[..k]) {
+            *v -= next * c;
+        }
+    }
 }
 
 impl Spline {
@@ -201,17 +215,23 @@ impl Spline {
     ) {
         let n = self.t.len();
         let k = dirs;
-        debug_assert!(dp.len() == n * k);
+        debug_assert!(dp.len() == n * k && n >= 2);
+        // The intervals' ∂h and ∂slope are made as the forward sweep reaches
+        // them, two at a time (rows i − 1 and i of interval i − 1 and i), in
+        // place of whole arrays: the operations of [`Spline::fit_tangent`]
+        // and [`Spline::solve_tangent`] in the same order, the same bits.
+        let (t, p, m) = (&self.t, &self.p, &self.m);
         let (dh, ds) = (&mut self.dh, &mut self.ds);
-        dh.resize((n - 1) * k, 0.0);
-        ds.resize((n - 1) * k, Vector2::zeros());
+        dh.resize(2 * k, 0.0);
+        ds.resize(2 * k, Vector2::zeros());
         dt.resize(n * k, 0.0);
         dt[..k].fill(0.0);
-        for i in 0..n - 1 {
-            let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
-            let slope = (self.p[i + 1] - self.p[i]) * inv_h;
+        dm.resize(n * k, Vector2::zeros());
+        // Interval i into (dh, ds) and the knot tangents ∂t_{i+1}.
+        let interval = |i: usize, dh: &mut [f64], ds: &mut [Vector2<f64>], dt: &mut [f64]| {
+            let inv_h = 1.0 / (t[i + 1] - t[i]);
+            let slope = (p[i + 1] - p[i]) * inv_h;
             let (p0, p1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
-            let (dh, ds) = (&mut dh[i * k..(i + 1) * k], &mut ds[i * k..(i + 1) * k]);
             let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
             for j in 0..k {
                 let delta = p1[j] - p0[j];
@@ -220,13 +240,58 @@ impl Spline {
                 t1[j] = t0[j] + dhj;
                 ds[j] = (delta - slope * dhj) * inv_h;
             }
+        };
+        let (mut dh_a, mut dh_c) = dh.split_at_mut(k);
+        let (mut ds_a, mut ds_c) = ds.split_at_mut(k);
+        interval(0, dh_a, ds_a, dt);
+        // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
+        match start {
+            EndTangent::Clamped(dd) => {
+                let inv = 1.0 / self.den[0];
+                for j in 0..k {
+                    let r = (ds_a[j] - dd[j]) * 6.0 - (m[0] * 2.0 + m[1]) * dh_a[j];
+                    dm[j] = r * inv;
+                }
+            }
+            // A natural end's row is M = 0 whatever the data.
+            EndTangent::Natural => dm[..k].fill(Vector2::zeros()),
         }
-        self.solve_tangent(k, start, end, dm);
+        for i in 1..n - 1 {
+            interval(i, dh_c, ds_c, dt);
+            let (mp, mi, mn) = (m[i - 1], m[i], m[i + 1]);
+            let (sub, inv) = (self.sub[i], 1.0 / self.den[i]);
+            let (done, rest) = dm.split_at_mut(i * k);
+            let (prev, row) = (&done[(i - 1) * k..], &mut rest[..k]);
+            for j in 0..k {
+                let (da, dc) = (dh_a[j], dh_c[j]);
+                let r = (ds_c[j] - ds_a[j]) * 6.0 - (mp * da + mi * (2.0 * (da + dc)) + mn * dc);
+                row[j] = (r - prev[j] * sub) * inv;
+            }
+            // Interval i is row i + 1's first.
+            std::mem::swap(&mut dh_a, &mut dh_c);
+            std::mem::swap(&mut ds_a, &mut ds_c);
+        }
+        // (dh_a, ds_a) now hold the last interval, n − 2.
+        match end {
+            EndTangent::Clamped(dd) => {
+                let (i, inv) = (n - 1, 1.0 / self.den[n - 1]);
+                let (done, last) = dm.split_at_mut(i * k);
+                let prev = &done[(i - 1) * k..];
+                for j in 0..k {
+                    let r = (dd[j] - ds_a[j]) * 6.0 - (m[n - 2] + m[n - 1] * 2.0) * dh_a[j];
+                    last[j] = (r - prev[j] * self.sub[i]) * inv;
+                }
+            }
+            // A natural end's row is M = 0 whatever the data: r = 0, sub = 0.
+            EndTangent::Natural => dm[(n - 1) * k..].fill(Vector2::zeros()),
+        }
+        back_substitute(&self.c, k, dm);
     }
 
     /// The tangents `dm` of the second derivatives from the intervals'
     /// `∂h` and `∂slope` (in `self.dh`, `self.ds`) and the end conditions',
     /// on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`.
+    #[cfg(test)]
     fn solve_tangent(
         &self,
         k: usize,
@@ -276,21 +341,18 @@ impl Spline {
             // A natural end's row is M = 0 whatever the data: r = 0, sub = 0.
             EndTangent::Natural => dm[(n - 1) * k..].fill(Vector2::zeros()),
         }
-        // Back substitution.
-        for i in (0..n - 1).rev() {
-            let c = self.c[i];
-            let (head, tail) = dm.split_at_mut((i + 1) * k);
-            for (v, next) in head[i * k..].iter_mut().zip(&tail[..k]) {
-                *v -= next * c;
-            }
-        }
+        back_substitute(&self.c, k, dm);
     }
 
     /// Forward-mode derivative of [`Spline::eval`] at `x`: the tangents of the
     /// value and of the first derivative, into `dv` and `dd1` (one per
     /// direction), from the tangents `d` of the knots and data, `dm` of the
     /// second derivatives ([`Spline::fit_tangent`]) and `dx` of `x` itself
-    /// (`None` when `x` is fixed). The interval is the one `eval` uses.
+    /// (`None` when `x` is fixed). The interval is the one `eval` uses. The
+    /// skin uses its value part at a fraction of the length
+    /// ([`Spline::value_tangent_at_fraction`]); this general form is its
+    /// oracle in the tests.
+    #[cfg(test)]
     pub fn eval_tangent(
         &self,
         x: f64,
@@ -344,6 +406,50 @@ impl Spline {
             dd1[j] = (dp1 - dp0) / h - (p1 - p0) * (dh / (h * h))
                 + (dm1 * sb - dm0 * sa + m1 * (6.0 * b * db) - m0 * (6.0 * a * da)) * (h / 6.0)
                 + bend * (dh / 6.0);
+        }
+    }
+
+    /// The value part of [`Spline::eval_tangent`] at `x = f t_end`, a fixed
+    /// fraction `f` of the length of a spline whose knots move (`dt`, from
+    /// [`Spline::fit_tangent_chord`]): `∂x = f ∂t_end`. The same operations
+    /// as `eval_tangent`'s value in the same order, so the same bits, without
+    /// the first derivative's tangent, which the skin's nodes do not need.
+    pub fn value_tangent_at_fraction(
+        &self,
+        f: f64,
+        dirs: usize,
+        dt: &[f64],
+        dp: &[Vector2<f64>],
+        dm: &[Vector2<f64>],
+        dv: &mut [Vector2<f64>],
+    ) {
+        let k = dirs;
+        let n = self.t.len();
+        let (i, h, a, b) = self.locate(f * self.t_end());
+        let (p0, p1) = (self.p[i], self.p[i + 1]);
+        let (m0, m1) = (self.m[i], self.m[i + 1]);
+        let (ca, cb) = (a * a * a - a, b * b * b - b);
+        let (sa, sb) = (3.0 * a * a - 1.0, 3.0 * b * b - 1.0);
+        let curve = m0 * ca + m1 * cb;
+        let w2 = h * h / 6.0;
+        let (dt0, dt1, dt_end) = (
+            &dt[i * k..(i + 1) * k],
+            &dt[(i + 1) * k..(i + 2) * k],
+            &dt[(n - 1) * k..n * k],
+        );
+        let (dp0, dp1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
+        let (dm0, dm1) = (&dm[i * k..(i + 1) * k], &dm[(i + 1) * k..(i + 2) * k]);
+        for j in 0..k {
+            let (dt0, dt1) = (dt0[j], dt1[j]);
+            let dh = dt1 - dt0;
+            let dxj = f * dt_end[j];
+            let db = (dxj - dt0 - b * dh) / h;
+            let da = -db;
+            dv[j] = dp0[j] * a
+                + dp1[j] * b
+                + (p1 - p0) * db
+                + (dm0[j] * ca + dm1[j] * cb + m0 * (sa * da) + m1 * (sb * db)) * w2
+                + curve * (h * dh / 3.0);
         }
     }
 
@@ -541,6 +647,28 @@ mod tests {
         }
         for (a, b) in general.iter().zip(&chord) {
             assert!((a - b).norm() < 1e-12 * (1.0 + a.norm()), "{a} vs {b}");
+        }
+        // The value at a fraction of the length is the general evaluation's
+        // value, bit for bit, with ∂x = f ∂t_end.
+        let d = Tangent {
+            dirs: k,
+            t: Some(&dt_chord),
+            p: &dp,
+        };
+        let mut dv = vec![Vector2::zeros(); k];
+        let (mut want, mut dd1) = (vec![Vector2::zeros(); k], vec![Vector2::zeros(); k]);
+        for f in [0.0, 0.013, 0.25, 0.5, 0.77, 0.999, 1.0] {
+            let dx: Vec<f64> = dt_chord[8 * k..].iter().map(|d| f * d).collect();
+            other.eval_tangent(
+                f * other.t_end(),
+                Some(&dx),
+                &d,
+                &chord,
+                &mut want,
+                &mut dd1,
+            );
+            other.value_tangent_at_fraction(f, k, &dt_chord, &dp, &chord, &mut dv);
+            assert_eq!(dv, want, "f = {f}");
         }
     }
 }
