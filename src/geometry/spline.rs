@@ -45,7 +45,7 @@ pub(crate) struct Spline {
     /// The factorisation's sub-diagonal and pivots (kept for [`Spline::fit_tangent`]).
     sub: Vec<f64>,
     den: Vec<f64>,
-    /// The tangent sweep's scratch: ∂h and ∂slope of two intervals.
+    /// [`Spline::fit_tangent`]'s scratch: ∂h and ∂slope of every interval.
     dh: Vec<f64>,
     ds: Vec<Vector2<f64>>,
 }
@@ -151,30 +151,37 @@ impl Spline {
         let n = self.t.len();
         let k = d.dirs;
         debug_assert!(d.p.len() == n * k && d.t.map_or(true, |dt| dt.len() == n * k));
-        // ∂h_i and ∂slope_i of interval i.
-        let interval =
-            |t: &[f64], p: &[Vector2<f64>], i: usize, dh: &mut [f64], ds: &mut [Vector2<f64>]| {
-                let inv_h = 1.0 / (t[i + 1] - t[i]);
-                let slope = (p[i + 1] - p[i]) * inv_h;
-                let (p0, p1) = (&d.p[i * k..(i + 1) * k], &d.p[(i + 1) * k..(i + 2) * k]);
-                match d.t {
-                    Some(dt) => {
-                        let (t0, t1) = (&dt[i * k..(i + 1) * k], &dt[(i + 1) * k..(i + 2) * k]);
-                        for j in 0..k {
-                            let dhj = t1[j] - t0[j];
-                            dh[j] = dhj;
-                            ds[j] = ((p1[j] - p0[j]) - slope * dhj) * inv_h;
-                        }
-                    }
-                    None => {
-                        dh.fill(0.0);
-                        for j in 0..k {
-                            ds[j] = (p1[j] - p0[j]) * inv_h;
-                        }
+        // ∂h_i and ∂slope_i of every interval, interval-major (every entry
+        // written, so the buffers are only resized).
+        let (dh, ds) = (&mut self.dh, &mut self.ds);
+        dh.resize((n - 1) * k, 0.0);
+        ds.resize((n - 1) * k, Vector2::zeros());
+        for (i, (dh, ds)) in dh
+            .chunks_exact_mut(k)
+            .zip(ds.chunks_exact_mut(k))
+            .enumerate()
+        {
+            let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
+            let slope = (self.p[i + 1] - self.p[i]) * inv_h;
+            let (p0, p1) = (&d.p[i * k..(i + 1) * k], &d.p[(i + 1) * k..(i + 2) * k]);
+            match d.t {
+                Some(dt) => {
+                    let (t0, t1) = (&dt[i * k..(i + 1) * k], &dt[(i + 1) * k..(i + 2) * k]);
+                    for j in 0..k {
+                        let dhj = t1[j] - t0[j];
+                        dh[j] = dhj;
+                        ds[j] = ((p1[j] - p0[j]) - slope * dhj) * inv_h;
                     }
                 }
-            };
-        self.tangent_sweep(k, start, end, interval, dm);
+                None => {
+                    dh.fill(0.0);
+                    for j in 0..k {
+                        ds[j] = (p1[j] - p0[j]) * inv_h;
+                    }
+                }
+            }
+        }
+        self.solve_tangent(k, start, end, dm);
     }
 
     /// [`Spline::fit_tangent`] of a spline whose knots are the cumulative
@@ -195,64 +202,48 @@ impl Spline {
     ) {
         let n = self.t.len();
         let k = dirs;
-        debug_assert!(dp.len() == n * k && n >= 2);
+        debug_assert!(dp.len() == n * k);
+        let (dh, ds) = (&mut self.dh, &mut self.ds);
+        dh.resize((n - 1) * k, 0.0);
+        ds.resize((n - 1) * k, Vector2::zeros());
         dt.resize(n * k, 0.0);
         dt[..k].fill(0.0);
-        // ∂h_i and ∂slope_i of interval i, and the knot tangents ∂t_{i+1}.
-        let interval =
-            |t: &[f64], p: &[Vector2<f64>], i: usize, dh: &mut [f64], ds: &mut [Vector2<f64>]| {
-                let inv_h = 1.0 / (t[i + 1] - t[i]);
-                let slope = (p[i + 1] - p[i]) * inv_h;
-                let (p0, p1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
-                let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
-                for j in 0..k {
-                    let delta = p1[j] - p0[j];
-                    let dhj = slope.dot(&delta);
-                    dh[j] = dhj;
-                    t1[j] = t0[j] + dhj;
-                    ds[j] = (delta - slope * dhj) * inv_h;
-                }
-            };
-        self.tangent_sweep(k, start, end, interval, dm);
+        for i in 0..n - 1 {
+            let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
+            let slope = (self.p[i + 1] - self.p[i]) * inv_h;
+            let (p0, p1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
+            let (dh, ds) = (&mut dh[i * k..(i + 1) * k], &mut ds[i * k..(i + 1) * k]);
+            let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
+            for j in 0..k {
+                let delta = p1[j] - p0[j];
+                let dhj = slope.dot(&delta);
+                dh[j] = dhj;
+                t1[j] = t0[j] + dhj;
+                ds[j] = (delta - slope * dhj) * inv_h;
+            }
+        }
+        self.solve_tangent(k, start, end, dm);
     }
 
-    /// The tangents `dm` of the second derivatives, `A ∂M = ∂r − ∂A M`, on
-    /// `fit`'s factorisation, `k` directions a row. `interval(t, p, i, dh,
-    /// ds)` writes interval i's `∂h` and `∂slope`; it is called once an
-    /// interval, as the forward sweep reaches it, into two rows of scratch
-    /// (`self.dh`, `self.ds`) rather than whole arrays. The rows'
-    /// derivatives follow the rows of `fit`.
-    fn tangent_sweep(
-        &mut self,
+    /// The tangents `dm` of the second derivatives from the intervals'
+    /// `∂h` and `∂slope` (in `self.dh`, `self.ds`) and the end conditions',
+    /// on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`.
+    fn solve_tangent(
+        &self,
         k: usize,
         start: EndTangent,
         end: EndTangent,
-        mut interval: impl FnMut(&[f64], &[Vector2<f64>], usize, &mut [f64], &mut [Vector2<f64>]),
         dm: &mut Vec<Vector2<f64>>,
     ) {
-        let Self {
-            t,
-            p,
-            m,
-            c,
-            sub,
-            den,
-            dh,
-            ds,
-        } = self;
-        let n = m.len();
-        dh.resize(2 * k, 0.0);
-        ds.resize(2 * k, Vector2::zeros());
+        let n = self.t.len();
+        let (dh, ds, m) = (&self.dh, &self.ds, &self.m);
         dm.resize(n * k, Vector2::zeros());
-        let (mut dh_a, mut dh_c) = dh.split_at_mut(k);
-        let (mut ds_a, mut ds_c) = ds.split_at_mut(k);
-        interval(t, p, 0, dh_a, ds_a);
         // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
         match start {
             EndTangent::Clamped(dd) => {
-                let inv = 1.0 / den[0];
+                let inv = 1.0 / self.den[0];
                 for j in 0..k {
-                    let r = (ds_a[j] - dd[j]) * 6.0 - (m[0] * 2.0 + m[1]) * dh_a[j];
+                    let r = (ds[j] - dd[j]) * 6.0 - (m[0] * 2.0 + m[1]) * dh[j];
                     dm[j] = r * inv;
                 }
             }
@@ -260,29 +251,27 @@ impl Spline {
             EndTangent::Natural => dm[..k].fill(Vector2::zeros()),
         }
         for i in 1..n - 1 {
-            interval(t, p, i, dh_c, ds_c);
             let (mp, mi, mn) = (m[i - 1], m[i], m[i + 1]);
-            let (sub, inv) = (sub[i], 1.0 / den[i]);
+            let (sub, inv) = (self.sub[i], 1.0 / self.den[i]);
+            let (dha, dhc) = (&dh[(i - 1) * k..i * k], &dh[i * k..(i + 1) * k]);
+            let (dsa, dsc) = (&ds[(i - 1) * k..i * k], &ds[i * k..(i + 1) * k]);
             let (done, rest) = dm.split_at_mut(i * k);
             let (prev, row) = (&done[(i - 1) * k..], &mut rest[..k]);
             for j in 0..k {
-                let (da, dc) = (dh_a[j], dh_c[j]);
-                let r = (ds_c[j] - ds_a[j]) * 6.0 - (mp * da + mi * (2.0 * (da + dc)) + mn * dc);
+                let (da, dc) = (dha[j], dhc[j]);
+                let r = (dsc[j] - dsa[j]) * 6.0 - (mp * da + mi * (2.0 * (da + dc)) + mn * dc);
                 row[j] = (r - prev[j] * sub) * inv;
             }
-            // Interval i is row i + 1's first.
-            std::mem::swap(&mut dh_a, &mut dh_c);
-            std::mem::swap(&mut ds_a, &mut ds_c);
         }
-        // (dh_a, ds_a) now hold the last interval, n − 2.
         match end {
             EndTangent::Clamped(dd) => {
-                let (i, inv) = (n - 1, 1.0 / den[n - 1]);
+                let (i, inv) = (n - 1, 1.0 / self.den[n - 1]);
                 let (done, last) = dm.split_at_mut(i * k);
                 let prev = &done[(i - 1) * k..];
                 for j in 0..k {
-                    let r = (dd[j] - ds_a[j]) * 6.0 - (m[n - 2] + m[n - 1] * 2.0) * dh_a[j];
-                    last[j] = (r - prev[j] * sub[i]) * inv;
+                    let r = (dd[j] - ds[(n - 2) * k + j]) * 6.0
+                        - (m[n - 2] + m[n - 1] * 2.0) * dh[(n - 2) * k + j];
+                    last[j] = (r - prev[j] * self.sub[i]) * inv;
                 }
             }
             // A natural end's row is M = 0 whatever the data: r = 0, sub = 0.
@@ -290,10 +279,10 @@ impl Spline {
         }
         // Back substitution.
         for i in (0..n - 1).rev() {
-            let ci = c[i];
+            let c = self.c[i];
             let (head, tail) = dm.split_at_mut((i + 1) * k);
             for (v, next) in head[i * k..].iter_mut().zip(&tail[..k]) {
-                *v -= next * ci;
+                *v -= next * c;
             }
         }
     }
