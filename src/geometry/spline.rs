@@ -52,7 +52,8 @@ pub(crate) struct Spline {
 
 /// Tangents of a spline's data along `dirs` directions, each array laid out
 /// point-major: entry `i * dirs + j` is the derivative of point `i`'s quantity
-/// along direction `j`.
+/// along direction `j` (the general forms' argument, the tests' oracle).
+#[cfg(test)]
 pub(crate) struct Tangent<'a> {
     /// Number of directions.
     pub dirs: usize,
@@ -290,7 +291,11 @@ impl Spline {
     /// value and of the first derivative, into `dv` and `dd1` (one per
     /// direction), from the tangents `d` of the knots and data, `dm` of the
     /// second derivatives ([`Spline::fit_tangent`]) and `dx` of `x` itself
-    /// (`None` when `x` is fixed). The interval is the one `eval` uses.
+    /// (`None` when `x` is fixed). The interval is the one `eval` uses. The
+    /// skin uses its value part at a fraction of the length
+    /// ([`Spline::value_tangent_at_fraction`]); this general form is its
+    /// oracle in the tests.
+    #[cfg(test)]
     pub fn eval_tangent(
         &self,
         x: f64,
@@ -344,6 +349,50 @@ impl Spline {
             dd1[j] = (dp1 - dp0) / h - (p1 - p0) * (dh / (h * h))
                 + (dm1 * sb - dm0 * sa + m1 * (6.0 * b * db) - m0 * (6.0 * a * da)) * (h / 6.0)
                 + bend * (dh / 6.0);
+        }
+    }
+
+    /// The value part of [`Spline::eval_tangent`] at `x = f t_end`, a fixed
+    /// fraction `f` of the length of a spline whose knots move (`dt`, from
+    /// [`Spline::fit_tangent_chord`]): `∂x = f ∂t_end`. The same operations
+    /// as `eval_tangent`'s value in the same order, so the same bits, without
+    /// the first derivative's tangent, which the skin's nodes do not need.
+    pub fn value_tangent_at_fraction(
+        &self,
+        f: f64,
+        dirs: usize,
+        dt: &[f64],
+        dp: &[Vector2<f64>],
+        dm: &[Vector2<f64>],
+        dv: &mut [Vector2<f64>],
+    ) {
+        let k = dirs;
+        let n = self.t.len();
+        let (i, h, a, b) = self.locate(f * self.t_end());
+        let (p0, p1) = (self.p[i], self.p[i + 1]);
+        let (m0, m1) = (self.m[i], self.m[i + 1]);
+        let (ca, cb) = (a * a * a - a, b * b * b - b);
+        let (sa, sb) = (3.0 * a * a - 1.0, 3.0 * b * b - 1.0);
+        let curve = m0 * ca + m1 * cb;
+        let w2 = h * h / 6.0;
+        let (dt0, dt1, dt_end) = (
+            &dt[i * k..(i + 1) * k],
+            &dt[(i + 1) * k..(i + 2) * k],
+            &dt[(n - 1) * k..n * k],
+        );
+        let (dp0, dp1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
+        let (dm0, dm1) = (&dm[i * k..(i + 1) * k], &dm[(i + 1) * k..(i + 2) * k]);
+        for j in 0..k {
+            let (dt0, dt1) = (dt0[j], dt1[j]);
+            let dh = dt1 - dt0;
+            let dxj = f * dt_end[j];
+            let db = (dxj - dt0 - b * dh) / h;
+            let da = -db;
+            dv[j] = dp0[j] * a
+                + dp1[j] * b
+                + (p1 - p0) * db
+                + (dm0[j] * ca + dm1[j] * cb + m0 * (sa * da) + m1 * (sb * db)) * w2
+                + curve * (h * dh / 3.0);
         }
     }
 
@@ -541,6 +590,28 @@ mod tests {
         }
         for (a, b) in general.iter().zip(&chord) {
             assert!((a - b).norm() < 1e-12 * (1.0 + a.norm()), "{a} vs {b}");
+        }
+        // The value at a fraction of the length is the general evaluation's
+        // value, bit for bit, with ∂x = f ∂t_end.
+        let d = Tangent {
+            dirs: k,
+            t: Some(&dt_chord),
+            p: &dp,
+        };
+        let mut dv = vec![Vector2::zeros(); k];
+        let (mut want, mut dd1) = (vec![Vector2::zeros(); k], vec![Vector2::zeros(); k]);
+        for f in [0.0, 0.013, 0.25, 0.5, 0.77, 0.999, 1.0] {
+            let dx: Vec<f64> = dt_chord[8 * k..].iter().map(|d| f * d).collect();
+            other.eval_tangent(
+                f * other.t_end(),
+                Some(&dx),
+                &d,
+                &chord,
+                &mut want,
+                &mut dd1,
+            );
+            other.value_tangent_at_fraction(f, k, &dt_chord, &dp, &chord, &mut dv);
+            assert_eq!(dv, want, "f = {f}");
         }
     }
 }
