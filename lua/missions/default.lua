@@ -2,8 +2,8 @@
 -- round three sides of a rectangle, 20 s of simulated time at the seed's
 -- starting speed of 1.14 m/s (about 23 m). It runs at Δt = 0.01 s (2000 steps,
 -- seconds): at this speed the path agrees with the seed's 2.5 ms to
--- millimetres. Set dt = 0.0025 to run at the seed's step (8000 steps, about a
--- minute of CPU: docs/performance.md).
+-- millimetres. Set dt = 0.0025 to run at the seed's step (8000 steps, about
+-- 13 s of CPU on one thread: docs/performance.md).
 return {
   name = "default",
   duration = 20.0,
