@@ -11,26 +11,7 @@
 mod common;
 
 use biofish::hydro::{Flow, FlowParams, FlowSolver};
-use common::DeformingFoil;
-
-/// Plunge, pitch and bending of a NACA 0012 flying at unit speed: Q, Q̇, Q̈.
-fn motion(t: f64) -> ([f64; 5], [f64; 5], [f64; 5]) {
-    let w = 2.0;
-    let (s, c) = (w * t).sin_cos();
-    let (s2, c2) = (2.0 * w * t).sin_cos();
-    let (sp, cp) = (w * t + 0.3).sin_cos();
-    (
-        [-t, 0.1 * s, 0.15 * sp, 0.1 * s2, 0.0],
-        [-1.0, 0.1 * w * c, 0.15 * w * cp, 0.2 * w * c2, 0.0],
-        [
-            0.0,
-            -0.1 * w * w * s,
-            -0.15 * w * w * sp,
-            -0.4 * w * w * s2,
-            0.0,
-        ],
-    )
-}
+use common::{plunge_pitch_bend as motion, DeformingFoil};
 
 #[test]
 fn bookkeeping_total_circulation_stays_zero_to_round_off_over_a_deforming_run() {

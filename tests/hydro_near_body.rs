@@ -18,7 +18,7 @@ use biofish::hydro::near_body::CLEARANCE;
 use biofish::hydro::{
     Flow, FlowParams, FlowSolver, HydroError, NearBody, NearBodyEvent, NearBodyStage, PointVortex,
 };
-use common::DeformingFoil;
+use common::{plunge_pitch_bend, DeformingFoil};
 use nalgebra::Vector2;
 
 const DT: f64 = 0.01;
@@ -261,19 +261,6 @@ fn a_chain_panel_through_the_foil_leaves_the_force_smooth() {
     assert!(reflect.kelvin <= 1e-14);
 }
 
-/// Plunge, pitch and bending of a NACA 0012 flying at unit speed (as
-/// tests/hydro_kelvin.rs): Q, Q̇.
-fn motion(t: f64) -> ([f64; 5], [f64; 5]) {
-    let w = 2.0;
-    let (s, c) = (w * t).sin_cos();
-    let (s2, c2) = (2.0 * w * t).sin_cos();
-    let (sp, cp) = (w * t + 0.3).sin_cos();
-    (
-        [-t, 0.1 * s, 0.15 * sp, 0.1 * s2, 0.0],
-        [-1.0, 0.1 * w * c, 0.15 * w * cp, 0.2 * w * c2, 0.0],
-    )
-}
-
 #[test]
 fn a_run_without_an_event_is_bitwise_the_run_of_the_strict_mode() {
     let foil = DeformingFoil::new(0.12, 40);
@@ -286,7 +273,7 @@ fn a_run_without_an_event_is_bitwise_the_run_of_the_strict_mode() {
         let mut solver = FlowSolver::new();
         let mut potentials = vec![];
         for step in 1..=300 {
-            let (q, qd) = motion(step as f64 * 0.02);
+            let (q, qd, _) = plunge_pitch_bend(step as f64 * 0.02);
             let geom = foil.geometry(&q);
             let sol = solver.solve(&flow, &geom, &qd, 0.02).unwrap();
             potentials.extend(sol.potential.iter().map(|p| p.to_bits()));

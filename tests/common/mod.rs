@@ -43,3 +43,24 @@ impl DeformingFoil {
         BodyGeometry::from_nodes(nodes, jac, vec![]).unwrap()
     }
 }
+
+/// Plunge, pitch and bending of a [`DeformingFoil`] flying at unit speed
+/// (the Kelvin and near-body tests' motion): Q, Q̇, Q̈.
+#[allow(dead_code)] // not every test binary that includes this module uses it
+pub fn plunge_pitch_bend(t: f64) -> ([f64; 5], [f64; 5], [f64; 5]) {
+    let w = 2.0;
+    let (s, c) = (w * t).sin_cos();
+    let (s2, c2) = (2.0 * w * t).sin_cos();
+    let (sp, cp) = (w * t + 0.3).sin_cos();
+    (
+        [-t, 0.1 * s, 0.15 * sp, 0.1 * s2, 0.0],
+        [-1.0, 0.1 * w * c, 0.15 * w * cp, 0.2 * w * c2, 0.0],
+        [
+            0.0,
+            -0.1 * w * w * s,
+            -0.15 * w * w * sp,
+            -0.4 * w * w * s2,
+            0.0,
+        ],
+    )
+}
