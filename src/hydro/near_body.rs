@@ -145,6 +145,11 @@ impl<'a> Outline<'a> {
         Self { geom, lo, hi }
     }
 
+    /// Centre of the body's bounding box.
+    pub(crate) fn centre(&self) -> Vector2<f64> {
+        0.5 * (self.lo + self.hi)
+    }
+
     /// Whether `p` lies inside the body polygon (even–odd rule).
     pub(crate) fn contains(&self, p: &Vector2<f64>) -> bool {
         if p.x < self.lo.x || p.x > self.hi.x || p.y < self.lo.y || p.y > self.hi.y {

@@ -492,7 +492,7 @@ impl FlowSolver {
         };
         flow.commit(&w.new_pos, &w.target_vel, shed, history, &w.moved);
         let potential_scale = sol.potential.iter().fold(0.0, |m: f64, p| m.max(p.abs()));
-        flow.amalgamate(&body_centre(geom), potential_scale);
+        flow.amalgamate(&outline.centre(), potential_scale);
         Ok(())
     }
 }
@@ -526,16 +526,6 @@ fn refill_history(
             current_potential: sol.current_potential.clone(),
         },
     }
-}
-
-/// Centre of the body's bounding box.
-fn body_centre(geom: &BodyGeometry) -> Vector2<f64> {
-    let (mut lo, mut hi) = (geom.nodes[0], geom.nodes[0]);
-    for p in &geom.nodes {
-        lo = lo.inf(p);
-        hi = hi.sup(p);
-    }
-    0.5 * (lo + hi)
 }
 
 /// [`NearBody::Reflect`] on `points`: each one inside the body is moved out
