@@ -81,3 +81,30 @@ fn mission_only_prints_the_mission_table_alone() {
     assert!(!both.status.success());
     assert!(String::from_utf8_lossy(&both.stderr).contains("--no-mission"));
 }
+
+/// `--integrator` runs the default mission with another structural
+/// integrator and names it; an unknown name is refused with the list.
+#[test]
+fn integrator_option_chooses_the_missions_integrator() {
+    let out = biofish(&[
+        "bench",
+        "--quick",
+        "--mission-only",
+        "--integrator",
+        "linearly-implicit-euler",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    assert!(
+        text.contains("integrator: linearly-implicit-euler"),
+        "{text}"
+    );
+    assert!(text.contains("| 0.0025 | 0.10 | 40 |"), "{text}");
+    let out = biofish(&["bench", "--quick", "--integrator", "backward"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("unknown integrator `backward`") && err.contains("linearly-implicit-euler"),
+        "{err}"
+    );
+}

@@ -225,3 +225,153 @@ fn implicit_midpoint_conserves_a_stiff_oscillators_energy_and_damps_a_damped_one
         }
     }
 }
+
+/// One step of `integ` on `m q̈ = −k q − d q̇`, the springs and dampers given to
+/// the scheme's implicit part (as the vehicle's tail is).
+fn oscillator_step(
+    integ: Integrator,
+    (m, k, d): (f64, f64, f64),
+    t: f64,
+    dt: f64,
+    q: &DVector<f64>,
+    v: &DVector<f64>,
+) -> (DVector<f64>, DVector<f64>) {
+    let (stiffness, damping) = (DVector::from_element(1, k), DVector::from_element(1, d));
+    integ
+        .step(t, dt, q, v, |s| {
+            let mut mass = DMatrix::from_element(1, 1, m);
+            let mut force = DVector::from_element(1, -k * s.q[0] - d * s.qd[0]);
+            if let Some(imp) = &s.implicit {
+                imp.apply(&stiffness, &damping, &mut mass, &mut force);
+            }
+            Ok::<_, ()>(DVector::from_element(1, force[0] / mass[(0, 0)]))
+        })
+        .unwrap()
+}
+
+#[test]
+fn one_stage_linearly_implicit_schemes_converge_at_their_order_on_a_damped_oscillator() {
+    // m q̈ + d q̇ + k q = 0 from q = 1 at rest, underdamped (ζ = 0.1, ω₀ = 2π):
+    // q(t) = e^(−ζω₀t) (cos ω_d t + ζω₀/ω_d sin ω_d t).
+    let (m, k, d) = (
+        1.0,
+        (2.0 * std::f64::consts::PI).powi(2),
+        0.4 * std::f64::consts::PI,
+    );
+    let (w0, zeta) = ((k / m).sqrt(), d / (2.0 * (k * m).sqrt()));
+    let wd = w0 * (1.0 - zeta * zeta).sqrt();
+    let t_end = 1.0;
+    let exact =
+        (-zeta * w0 * t_end).exp() * ((wd * t_end).cos() + zeta * w0 / wd * (wd * t_end).sin());
+    // The linearly implicit Euler is first order; the start-evaluated midpoint
+    // is the implicit midpoint rule on a linear system, second order there.
+    for (integ, order) in [
+        (Integrator::LinearlyImplicitEuler, 1.0),
+        (Integrator::LinearlyImplicitMidpointStart, 2.0),
+    ] {
+        let errors: Vec<f64> = [0.004, 0.002, 0.001]
+            .iter()
+            .map(|&dt| {
+                let (mut q, mut v) = (DVector::from_element(1, 1.0), DVector::zeros(1));
+                for n in 0..(t_end / dt).round() as usize {
+                    (q, v) = oscillator_step(integ, (m, k, d), n as f64 * dt, dt, &q, &v);
+                }
+                (q[0] - exact).abs()
+            })
+            .collect();
+        let observed = (errors[1] / errors[2]).log2();
+        eprintln!(
+            "{:>24}: errors {errors:?}, order {observed:.3}",
+            integ.name()
+        );
+        // Asymptotic range: 2^p within a few per cent (see the pendulum test).
+        assert!(
+            (observed - order).abs() < 0.1,
+            "{}: {observed}",
+            integ.name()
+        );
+    }
+}
+
+#[test]
+fn linearly_implicit_euler_is_l_stable_on_a_stiff_spring() {
+    // Backward Euler on m q̈ = −k q: in the energy norm (ωq, q̇) the step is
+    // (I − Δt A)⁻¹ with A = ω·[[0, 1], [−1, 0]] skew, a normal matrix, so the
+    // energy falls by exactly 1/(1 + (ωΔt)²) every step: no growth at any
+    // Δt and, as ωΔt → ∞, the stiff mode is gone in one step (L-stability).
+    let (m, k) = (1e-4f64, 1e4f64);
+    let w = (k / m).sqrt();
+    for wdt in [1.0, 10.0, 1e3, 1e6] {
+        let dt = wdt / w;
+        let (mut q, mut v) = (
+            DVector::from_element(1, 0.01),
+            DVector::from_element(1, 0.3),
+        );
+        let energy =
+            |q: &DVector<f64>, v: &DVector<f64>| 0.5 * m * v[0] * v[0] + 0.5 * k * q[0] * q[0];
+        for n in 0..20 {
+            let e = energy(&q, &v);
+            (q, v) = oscillator_step(
+                Integrator::LinearlyImplicitEuler,
+                (m, k, 0.0),
+                n as f64 * dt,
+                dt,
+                &q,
+                &v,
+            );
+            let ratio = energy(&q, &v) / e;
+            let expected = 1.0 / (1.0 + wdt * wdt);
+            // q̇ₙ₊₁ = q̇ + Δt a cancels all but 1/(ωΔt)² of q̇: round-off
+            // grows as (ωΔt)²·1e-16.
+            let tolerance = 1e-12 + 1e-15 * wdt * wdt;
+            assert!(
+                (ratio - expected).abs() <= tolerance * expected,
+                "ωΔt = {wdt}, step {n}: energy ratio {ratio}, expected {expected}"
+            );
+            if energy(&q, &v) < 1e-300 {
+                break;
+            }
+        }
+    }
+    // The start-evaluated midpoint is only A-stable: the undamped stiff mode
+    // keeps its energy (to round-off) at ωΔt = 1000.
+    let dt = 1e3 / w;
+    let (mut q, mut v) = (DVector::from_element(1, 0.01), DVector::zeros(1));
+    let e0 = 0.5 * k * 1e-4;
+    for n in 0..1000 {
+        (q, v) = oscillator_step(
+            Integrator::LinearlyImplicitMidpointStart,
+            (m, k, 0.0),
+            n as f64 * dt,
+            dt,
+            &q,
+            &v,
+        );
+    }
+    let e = 0.5 * m * v[0] * v[0] + 0.5 * k * q[0] * q[0];
+    assert!((e - e0).abs() < 1e-10 * e0, "{e} vs {e0}");
+}
+
+#[test]
+fn linearly_implicit_euler_is_stable_on_the_stiff_tail_and_first_order() {
+    let q = tail_in_water(Integrator::LinearlyImplicitEuler, 0.0025, 1.0).unwrap();
+    let v = Vehicle::default();
+    let tail_max = v.tail_coords().map(|i| q[i].abs()).fold(0.0, f64::max);
+    assert!(tail_max < 0.5, "{tail_max}");
+    // Against the default at a sixteenth of the step: first order.
+    let reference =
+        tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025 / 16.0, 1.0).unwrap();
+    let e: Vec<f64> = [0.0025, 0.00125, 0.000625]
+        .iter()
+        .map(|&dt| {
+            (tail_in_water(Integrator::LinearlyImplicitEuler, dt, 1.0).unwrap() - &reference).amax()
+        })
+        .collect();
+    let order = (e[1] / e[2]).log2();
+    eprintln!("stiff tail, linearly implicit Euler: errors {e:?}, order {order:.2}");
+    // Measured: 4.7e-5, 1.8e-5, 7.4e-6 rad, ratios 2.7 and 2.4: at least first
+    // order (the stiff modes' start-up transient, damped out by the L-stable
+    // step, adds a part that falls faster), and small against the 0.5 rad tail.
+    assert!(order > 0.9 && order < 2.0, "observed order {order}");
+    assert!(e[0] < 1e-4, "{e:?}");
+}

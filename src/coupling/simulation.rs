@@ -285,6 +285,31 @@ mod tests {
         assert_eq!(counts(&vacuum), (3, 0));
     }
 
+    /// The one-stage linearly implicit Euler's only stage is at t, where the
+    /// flow about the current state is already solved: one skin build and one
+    /// flow solve a step, the one about the state reached.
+    #[test]
+    fn a_linearly_implicit_euler_step_builds_the_skin_and_solves_the_flow_once() {
+        let mut sim = Simulation::new(SimConfig {
+            dt: 0.01,
+            integrator: crate::dynamics::Integrator::LinearlyImplicitEuler,
+            ..SimConfig::default()
+        })
+        .unwrap();
+        let counts = |sim: &Simulation| {
+            let c = sim.work.counts();
+            (c.skin_builds, c.flow_solves)
+        };
+        assert_eq!(counts(&sim), (1, 1));
+        for n in 1..=4 {
+            sim.step().unwrap();
+            assert_eq!(counts(&sim), (1 + n, 1 + n), "after {n} steps");
+        }
+        let mut restored = Simulation::load_state(&sim.save_state()).unwrap();
+        restored.step().unwrap();
+        assert_eq!(counts(&restored), (2, 2));
+    }
+
     #[test]
     fn a_non_finite_state_stops_the_run_at_the_time_it_happened() {
         // Nothing a user sets reaches a NaN before the geometry or the flow

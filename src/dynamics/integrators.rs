@@ -18,6 +18,17 @@
 //!   (RK4 needs |λΔt| < 2.8). The implicit midpoint rule is A-stable and, for the
 //!   linear undamped part, conserves energy. Explicit schemes remain right for
 //!   systems without stiff springs (the pendulum, a vacuum test).
+//! - [`Integrator::LinearlyImplicitEuler`]: backward Euler for the tail's springs
+//!   and dampers, the rest explicit at the start of the step; first order, one
+//!   stage at `t`, L-stable on the linear part (the stiff modes are damped out, not
+//!   merely kept bounded). In the coupled loop its one stage reuses the flow solved
+//!   about the current state, so a step costs one skin build and one flow solve
+//!   instead of three (docs/performance.md, "One flow solve a step").
+//! - [`Integrator::LinearlyImplicitMidpointStart`]: the implicit midpoint rule for
+//!   the springs and dampers with every other force at the start of the step; one
+//!   stage at `t`, first order (second order on the linear part only), A-stable but
+//!   not L-stable. Kept as the alternative the study of docs/performance.md
+//!   compares.
 //!
 //! ## The linearly implicit midpoint step
 //! With `W = (Δt/2) D + (Δt²/4) K`, each stage solves `(M + W) a = F(q̃, ṽ) + W a_ref`:
@@ -30,6 +41,23 @@
 //! `W` to the mass matrix (e.g. as part of `extra_mass` in
 //! [`hybrid_dynamics`](super::hybrid_dynamics)) and `W a_ref` to the applied force;
 //! [`Implicit::apply`] does both for diagonal `K`, `D`.
+//!
+//! ## The one-stage linearly implicit steps
+//! Both solve one stage at the start, `(q, q̇)` at `t`, with the springs taken at a
+//! shifted position: `(M + W) a = F(q, q̇) − c K q̇` ([`Implicit::spring_shift`]
+//! is `c q̇`), `W = c D + c² K`. For the linear part `M a = −K q − D q̇` this is
+//! `M a = −K (q + c q̇ + c² a) − D (q̇ + c a)`:
+//! - linearly implicit Euler, `c = Δt`: `q̇ₙ₊₁ = q̇ + Δt a`, `qₙ₊₁ = q + Δt q̇ₙ₊₁`,
+//!   so the springs act at `qₙ₊₁` and the dampers at `q̇ₙ₊₁`: backward Euler, whose
+//!   amplification factor on an oscillator, `1/(1 + iωΔt)` undamped, goes to 0 as
+//!   `ωΔt → ∞`. Without springs it is the semi-implicit (symplectic) Euler step.
+//!   (Dropping the `−Δt K q̇` term would leave the springs at `q + Δt² a`: a
+//!   scheme whose undamped amplification matrix has determinant 1 at every `Δt`,
+//!   bounded but not damping the stiff modes.)
+//! - the start-evaluated midpoint, `c = Δt/2`: `q̇ₙ₊₁ = q̇ + Δt a`,
+//!   `qₙ₊₁ = q + Δt q̇ + (Δt²/2) a`, so the springs act at `(qₙ + qₙ₊₁)/2` and the
+//!   dampers at `(q̇ₙ + q̇ₙ₊₁)/2`: the implicit midpoint rule on the linear part.
+//!   Without springs it is explicit Euler on the velocity.
 //!
 //! Each scheme's convergence order is measured in `tests/dynamics_integrators.rs`.
 //!
@@ -57,10 +85,17 @@ pub enum Integrator {
     /// The linearly implicit midpoint rule, tail springs and dampers implicit (second order; the default).
     #[default]
     LinearlyImplicitMidpoint,
+    /// The linearly implicit Euler: backward Euler on the tail springs and dampers,
+    /// one stage at the start of the step (first order, L-stable on the linear part).
+    LinearlyImplicitEuler,
+    /// The implicit midpoint rule on the tail springs and dampers, every other force
+    /// at the start of the step (one stage, first order).
+    LinearlyImplicitMidpointStart,
 }
 
 /// Weights of the implicit linear part at one stage: the closure must solve
-/// `(M + W) q̈ = F + W a_ref` with `W = damping_weight · D + stiffness_weight · K`.
+/// `(M + W) q̈ = F + W a_ref − K s` with `W = damping_weight · D + stiffness_weight · K`
+/// and `s` the [`spring_shift`](Self::spring_shift) (zero if `None`).
 #[derive(Clone, Copy, Debug)]
 pub struct Implicit<'a> {
     /// Weight of the damping matrix D in `W`.
@@ -69,11 +104,14 @@ pub struct Implicit<'a> {
     pub stiffness_weight: f64,
     /// The reference acceleration the implicit correction is taken about.
     pub a_ref: &'a DVector<f64>,
+    /// The springs act at the stage's `q` plus this (`None`: at `q`); the
+    /// one-stage schemes use `c q̇` (module docs).
+    pub spring_shift: Option<&'a DVector<f64>>,
 }
 
 impl Implicit<'_> {
     /// For diagonal `K`, `D` (full coordinate length): adds `W` to `mass` and
-    /// `W a_ref` to `force`.
+    /// `W a_ref − K s` to `force`.
     pub fn apply(
         &self,
         stiffness: &DVector<f64>,
@@ -85,6 +123,9 @@ impl Implicit<'_> {
             let w = self.damping_weight * damping[i] + self.stiffness_weight * stiffness[i];
             mass[(i, i)] += w;
             force[i] += w * self.a_ref[i];
+            if let Some(shift) = self.spring_shift {
+                force[i] -= stiffness[i] * shift[i];
+            }
         }
     }
 }
@@ -104,18 +145,23 @@ pub struct Stage<'a> {
 
 impl Integrator {
     /// Every scheme.
-    pub const ALL: [Integrator; 5] = [
+    pub const ALL: [Integrator; 7] = [
         Integrator::ExplicitEuler,
         Integrator::SemiImplicitEuler,
         Integrator::Heun,
         Integrator::Rk4,
         Integrator::LinearlyImplicitMidpoint,
+        Integrator::LinearlyImplicitEuler,
+        Integrator::LinearlyImplicitMidpointStart,
     ];
 
     /// Global order of accuracy.
     pub fn order(self) -> u32 {
         match self {
-            Integrator::ExplicitEuler | Integrator::SemiImplicitEuler => 1,
+            Integrator::ExplicitEuler
+            | Integrator::SemiImplicitEuler
+            | Integrator::LinearlyImplicitEuler
+            | Integrator::LinearlyImplicitMidpointStart => 1,
             Integrator::Heun | Integrator::LinearlyImplicitMidpoint => 2,
             Integrator::Rk4 => 4,
         }
@@ -124,7 +170,10 @@ impl Integrator {
     /// Acceleration evaluations per step.
     pub fn stages(self) -> usize {
         match self {
-            Integrator::ExplicitEuler | Integrator::SemiImplicitEuler => 1,
+            Integrator::ExplicitEuler
+            | Integrator::SemiImplicitEuler
+            | Integrator::LinearlyImplicitEuler
+            | Integrator::LinearlyImplicitMidpointStart => 1,
             Integrator::Heun | Integrator::LinearlyImplicitMidpoint => 2,
             Integrator::Rk4 => 4,
         }
@@ -138,6 +187,8 @@ impl Integrator {
             Integrator::Heun => "heun",
             Integrator::Rk4 => "rk4",
             Integrator::LinearlyImplicitMidpoint => "implicit-midpoint",
+            Integrator::LinearlyImplicitEuler => "linearly-implicit-euler",
+            Integrator::LinearlyImplicitMidpointStart => "implicit-midpoint-start",
         }
     }
 
@@ -199,6 +250,7 @@ impl Integrator {
                     damping_weight: h,
                     stiffness_weight: h * h,
                     a_ref,
+                    spring_shift: None,
                 };
                 let q1 = q + qd * h;
                 let a1 = accel(&Stage {
@@ -217,8 +269,44 @@ impl Integrator {
                 })?;
                 Ok((q + qd * dt + &a2 * (0.5 * dt * dt), qd + a2 * dt))
             }
+            Integrator::LinearlyImplicitEuler => {
+                let a = one_stage(t, dt, q, qd, &mut accel)?;
+                let v = qd + a * dt;
+                Ok((q + &v * dt, v))
+            }
+            Integrator::LinearlyImplicitMidpointStart => {
+                let a = one_stage(t, 0.5 * dt, q, qd, &mut accel)?;
+                Ok((q + qd * dt + &a * (0.5 * dt * dt), qd + a * dt))
+            }
         }
     }
+}
+
+/// The one stage of the one-stage linearly implicit schemes: `(M + c D + c² K) a
+/// = F(q, q̇) − c K q̇` at the start of the step (module docs).
+fn one_stage<E, F>(
+    t: f64,
+    c: f64,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+    accel: &mut F,
+) -> Result<DVector<f64>, E>
+where
+    F: FnMut(&Stage) -> Result<DVector<f64>, E>,
+{
+    let zero = DVector::zeros(q.len());
+    let shift = qd * c;
+    accel(&Stage {
+        t,
+        q,
+        qd,
+        implicit: Some(Implicit {
+            damping_weight: c,
+            stiffness_weight: c * c,
+            a_ref: &zero,
+            spring_shift: Some(&shift),
+        }),
+    })
 }
 
 impl std::str::FromStr for Integrator {

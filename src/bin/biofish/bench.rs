@@ -7,6 +7,7 @@
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
+use biofish::dynamics::Integrator;
 use biofish::hydro::FlowSolver;
 use biofish::hydro::{TreecodeParams, WakeSummation};
 use biofish::mission::{run_mission, RunOptions};
@@ -34,6 +35,9 @@ pub struct Args {
     /// Simulated time of the default mission, s [default: 20, --quick 0.1].
     #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
+    /// Time integrator of the default mission [default: implicit-midpoint].
+    #[arg(long)]
+    pub integrator: Option<Integrator>,
     /// Skip the default mission (the longest table).
     #[arg(long)]
     pub no_mission: bool,
@@ -87,6 +91,10 @@ fn mission_table(args: &Args) -> Result<(), Box<dyn std::error::Error + Send + S
     )?;
     println!("## Default mission ({} panels)\n", mission.config.panels);
     println!(
+        "integrator: {}\n",
+        args.integrator.unwrap_or(mission.config.integrator).name()
+    );
+    println!(
         "| wake | dt (s) | simulated (s) | steps | final x, y (m) | wall (s) | faster than real time | CPU (s) | on CPU time |"
     );
     println!("|---|---|---|---|---|---|---|---|---|");
@@ -103,6 +111,9 @@ fn mission_table(args: &Args) -> Result<(), Box<dyn std::error::Error + Send + S
         )?;
         mission.duration = duration;
         mission.config.dt = args.dt;
+        if let Some(integrator) = args.integrator {
+            mission.config.integrator = integrator;
+        }
         if let Some(w) = wake {
             mission.config.wake = w;
             mission.config.amalgamation = None;

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use biofish::check;
 use biofish::coupling::{CouplingScheme, DragModel, Outputs, SimConfig, Simulation, SpineCommand};
+use biofish::dynamics::Integrator;
 use biofish::hydro::{Amalgamation, TreecodeParams, WakeSummation};
 use biofish::mission::{standard_plots, SnapshotRecorder, TrajectoryCsv};
 use biofish::outputs::Record;
@@ -107,6 +108,12 @@ pub struct Args {
     /// Far-wake amalgamation at its default parameters [default: true].
     #[arg(long)]
     amalgamation: Option<bool>,
+    /// Time integrator of the structure: implicit-midpoint (the default),
+    /// linearly-implicit-euler (one flow solve a step, first order), or the
+    /// explicit ones (explicit-euler, semi-implicit-euler, heun, rk4, unstable
+    /// with the default tail) [default: implicit-midpoint].
+    #[arg(long)]
+    integrator: Option<Integrator>,
     /// A JSON (.json) or TOML (.toml) file of simulation parameters (the fields of
     /// SimConfig). Precedence: the maneuver's defaults, then the file, then the
     /// options given on the command line.
@@ -162,6 +169,9 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
         Some(true) => config.amalgamation = Some(Amalgamation::default()),
         Some(false) => config.amalgamation = None,
         None => {}
+    }
+    if let Some(integrator) = args.integrator {
+        config.integrator = integrator;
     }
     let duration = args.duration.unwrap_or(match args.kind {
         Kind::Turn => 12.0,

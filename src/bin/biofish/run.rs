@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use biofish::check;
+use biofish::dynamics::Integrator;
 use biofish::mission::{run_mission, RunObserver, RunOptions};
 use biofish::scripting::{LogEntry, Mission, MissionSource, ModuleRoot, Pilot, MAX_DURATION};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -28,6 +29,10 @@ pub struct Args {
     /// Simulate this many seconds instead of the mission's `duration`.
     #[arg(long)]
     pub duration: Option<f64>,
+    /// Time integrator of the structure, overriding the mission's (e.g.
+    /// linearly-implicit-euler: one flow solve a step; see `maneuver --help`).
+    #[arg(long)]
+    pub integrator: Option<Integrator>,
     /// Record the body and the wake every EVERY seconds of simulated time into
     /// OUT/snapshots.jsonl (docs/outputs.md), at t = 0 and at the first step at or
     /// after each multiple of EVERY.
@@ -69,6 +74,9 @@ pub fn run(args: Args) -> Result<ExitCode, Box<dyn std::error::Error>> {
             format!("must be finite, > 0 and <= {MAX_DURATION} s"),
         )?;
         mission.duration = duration;
+    }
+    if let Some(integrator) = args.integrator {
+        mission.config.integrator = integrator;
     }
     if args.render && args.snapshots.is_none() {
         return Err("--render needs --snapshots EVERY".into());
@@ -127,6 +135,7 @@ pub fn run_default() -> Result<ExitCode, Box<dyn std::error::Error>> {
         lua: None,
         no_plots: false,
         duration: None,
+        integrator: None,
         snapshots: Some(DEFAULT_SNAPSHOTS),
         render: true,
     })
