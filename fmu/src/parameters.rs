@@ -15,13 +15,14 @@ pub const DRAG_ITTC57: i32 = 2;
 pub const COUPLING_ADDED_MASS_IMPLICIT: i32 = 1;
 pub const COUPLING_EXPLICIT: i32 = 2;
 /// Enumeration values of `integrator`, in the order of [`INTEGRATORS`] (from 1).
-pub const INTEGRATORS: [Integrator; 6] = [
+pub const INTEGRATORS: [Integrator; 7] = [
     Integrator::ExplicitEuler,
     Integrator::SemiImplicitEuler,
     Integrator::Heun,
     Integrator::Rk4,
     Integrator::LinearlyImplicitMidpoint,
     Integrator::LinearlyImplicitEuler,
+    Integrator::LinearlyImplicitMidpointStart,
 ];
 
 /// Every parameter value of one instance.
