@@ -285,29 +285,39 @@ mod tests {
         assert_eq!(counts(&vacuum), (3, 0));
     }
 
-    /// The one-stage linearly implicit Euler's only stage is at t, where the
-    /// flow about the current state is already solved: one skin build and one
-    /// flow solve a step, the one about the state reached.
+    /// The one-stage schemes' only stage is at t, where the flow about the
+    /// current state is already solved: one skin build and one flow solve a
+    /// step, the one about the state reached.
     #[test]
-    fn a_linearly_implicit_euler_step_builds_the_skin_and_solves_the_flow_once() {
-        let mut sim = Simulation::new(SimConfig {
-            dt: 0.01,
-            integrator: crate::dynamics::Integrator::LinearlyImplicitEuler,
-            ..SimConfig::default()
-        })
-        .unwrap();
-        let counts = |sim: &Simulation| {
-            let c = sim.work.counts();
-            (c.skin_builds, c.flow_solves)
-        };
-        assert_eq!(counts(&sim), (1, 1));
-        for n in 1..=4 {
-            sim.step().unwrap();
-            assert_eq!(counts(&sim), (1 + n, 1 + n), "after {n} steps");
+    fn a_one_stage_step_builds_the_skin_and_solves_the_flow_once() {
+        use crate::dynamics::Integrator;
+        for integrator in [
+            Integrator::LinearlyImplicitEuler,
+            Integrator::LinearlyImplicitMidpointStart,
+        ] {
+            let mut sim = Simulation::new(SimConfig {
+                dt: 0.01,
+                integrator,
+                ..SimConfig::default()
+            })
+            .unwrap();
+            let counts = |sim: &Simulation| {
+                let c = sim.work.counts();
+                (c.skin_builds, c.flow_solves)
+            };
+            assert_eq!(counts(&sim), (1, 1));
+            for n in 1..=4 {
+                sim.step().unwrap();
+                assert_eq!(
+                    counts(&sim),
+                    (1 + n, 1 + n),
+                    "{integrator:?} after {n} steps"
+                );
+            }
+            let mut restored = Simulation::load_state(&sim.save_state()).unwrap();
+            restored.step().unwrap();
+            assert_eq!(counts(&restored), (2, 2));
         }
-        let mut restored = Simulation::load_state(&sim.save_state()).unwrap();
-        restored.step().unwrap();
-        assert_eq!(counts(&restored), (2, 2));
     }
 
     #[test]

@@ -30,7 +30,7 @@ pub struct PendulumArgs {
     #[arg(long, default_value_t = 0.0025, allow_hyphen_values = true)]
     dt: f64,
     /// Integrator for `--from-torques`: explicit-euler, semi-implicit-euler, heun,
-    /// rk4, implicit-midpoint.
+    /// rk4, implicit-midpoint, linearly-implicit-euler, implicit-midpoint-start.
     #[arg(long, default_value = "implicit-midpoint")]
     integrator: Integrator,
 }
