@@ -132,8 +132,9 @@ impl PanelFrame {
     /// `b` (the logarithm of a zero distance is never used): an assembly
     /// shares the logarithms between the two panels meeting at a node. With
     /// the library's `atan2` and `ln` the same operations as one by one, so
-    /// the same bits.
-    #[inline]
+    /// the same bits. (The assembly evaluates its rows with
+    /// [`source_entry`]; this is the per-entry form the tests check it by.)
+    #[cfg(test)]
     pub(crate) fn potentials(
         &self,
         a: &Vector2<f64>,
@@ -142,16 +143,51 @@ impl PanelFrame {
         (r1s, ln_r1s): (f64, f64),
         (r2s, ln_r2s): (f64, f64),
     ) -> (f64, f64) {
-        let (l, t) = (self.l, self.t);
         let r = x - a;
-        let xi = r.dot(&t);
-        let eta = cross(&t, &r);
-        let log_term = |u: f64, rs: f64, ln: f64| if rs > 0.0 { 0.5 * u * ln } else { 0.0 };
-        let beta_s = if eta == 0.0 { 0.0 } else { beta };
-        let source = INV_2PI
-            * (log_term(l - xi, r2s, ln_r2s) - log_term(-xi, r1s, ln_r1s) - l + eta * beta_s);
+        let source = source_entry(
+            self.l,
+            (self.t.x, self.t.y),
+            (r.x, r.y),
+            beta,
+            (r1s, ln_r1s),
+            (r2s, ln_r2s),
+        );
         (INV_2PI * beta, source)
     }
+
+    /// The panel's length.
+    #[inline]
+    pub(crate) fn length(&self) -> f64 {
+        self.l
+    }
+
+    /// The panel's unit tangent.
+    #[inline]
+    pub(crate) fn tangent(&self) -> Vector2<f64> {
+        self.t
+    }
+}
+
+/// The source entry of [`PanelFrame::potentials`] on scalars, as the
+/// assembly's rows evaluate it (the same operations in the same order): a
+/// panel of length `l` and unit tangent `(tx, ty)`, `(rx, ry)` = x − a, the
+/// angle `beta` it subtends at x and `(|x − a|², ln |x − a|²)`,
+/// `(|x − b|², ln |x − b|²)`.
+#[inline(always)]
+pub(crate) fn source_entry(
+    l: f64,
+    (tx, ty): (f64, f64),
+    (rx, ry): (f64, f64),
+    beta: f64,
+    (r1s, ln_r1s): (f64, f64),
+    (r2s, ln_r2s): (f64, f64),
+) -> f64 {
+    // ξ = r·t, η = t × r.
+    let xi = rx * tx + ry * ty;
+    let eta = tx * ry - ty * rx;
+    let log_term = |u: f64, rs: f64, ln: f64| if rs > 0.0 { 0.5 * u * ln } else { 0.0 };
+    let beta_s = if eta == 0.0 { 0.0 } else { beta };
+    INV_2PI * (log_term(l - xi, r2s, ln_r2s) - log_term(-xi, r1s, ln_r1s) - l + eta * beta_s)
 }
 
 /// Velocity at `x` induced by a unit source panel `a → b` (the wake sums use

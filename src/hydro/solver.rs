@@ -5,8 +5,8 @@
 
 use nalgebra::{DMatrix, DVector, Vector2};
 
-use super::influence::{cross, linear_doublet_potential, PanelFrame, INV_2PI};
-use super::lu::Lu;
+use super::influence::{cross, linear_doublet_potential, source_entry, PanelFrame, INV_2PI};
+use super::lu::{blocked_sums, row_times_block, Lu};
 use super::treecode::kernels::{fast_atan2, fast_ln};
 use super::wake::WakeBuffers;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
@@ -28,6 +28,9 @@ pub struct FlowSolver {
     src: Vec<f64>,
     /// n_i · J_ij, N × nQ row-major.
     normal_jac: Vec<f64>,
+    /// The body's right-hand sides before −S: N × (nQ + 4) row-major, a row
+    /// [n·J | σ | 0 | n_x | n_y] per panel, laid out as `block`.
+    body_rhs: Vec<f64>,
     /// The right-hand sides of one solve, n × (nQ + 2) row-major: the
     /// Kirchhoff problems, the flow's and the Kutta column's.
     block: Vec<f64>,
@@ -35,10 +38,19 @@ pub struct FlowSolver {
     acc: Vec<f64>,
     /// The added-mass sums, nQ × nQ row-major.
     mass: Vec<f64>,
-    /// Each panel's length and tangent.
-    frames: Vec<PanelFrame>,
-    /// Per row of the assembly: |x − node|², its logarithm, and each panel's
-    /// (cross, dot) of x − a and x − b and the angle it subtends.
+    /// The load's sums, nQ.
+    load: Vec<f64>,
+    /// The nodes' coordinates and each panel's length and tangent, as
+    /// arrays for the assembly's row loops.
+    node_x: Vec<f64>,
+    node_y: Vec<f64>,
+    panel_l: Vec<f64>,
+    panel_tx: Vec<f64>,
+    panel_ty: Vec<f64>,
+    /// Per row of the assembly: x − node, |x − node|², its logarithm, and
+    /// each panel's (cross, dot) of x − a and x − b and the angle it subtends.
+    row_dx: Vec<f64>,
+    row_dy: Vec<f64>,
     row_rs: Vec<f64>,
     row_ln: Vec<f64>,
     row_cross: Vec<f64>,
@@ -340,20 +352,21 @@ impl FlowSolver {
         self.assemble(geom)?;
 
         // n·J and the source strengths σ = n·v_s.
-        self.normal_jac.clear();
-        for k in 0..n {
-            for j in 0..nq {
-                self.normal_jac
-                    .push(geom.normals[k].dot(&geom.jacobian[k][j]));
+        self.normal_jac.resize(n * nq, 0.0);
+        let rows = geom.normals.iter().zip(&geom.jacobian);
+        for (out, (normal, jac)) in self.normal_jac.chunks_exact_mut(nq).zip(rows) {
+            for (v, j) in out.iter_mut().zip(jac) {
+                *v = normal.dot(j);
             }
         }
         // σ = n·(v_s − U): the body sees the flow relative to the current.
-        let sigma: Vec<f64> = (0..n)
-            .map(|k| {
-                (0..nq)
-                    .map(|j| self.normal_jac[k * nq + j] * qdot[j])
-                    .sum::<f64>()
-                    - geom.normals[k].dot(&current)
+        let sigma: Vec<f64> = self
+            .normal_jac
+            .chunks_exact(nq)
+            .zip(&geom.normals)
+            .map(|(nj, normal)| {
+                let v: f64 = nj.iter().zip(qdot).map(|(a, q)| a * q).sum();
+                v - normal.dot(&current)
             })
             .collect();
 
@@ -361,46 +374,38 @@ impl FlowSolver {
         // the right-hand sides −S (n·J) as one n × nq block (the columns in
         // the inner loop), solved below with the flow's two and the two
         // translation potentials φ_X, φ_Y (D φ_X = −S n_x) the current needs.
+        // With the flow's −S σ, all four are one product −S·[n·J | σ | 0 |
+        // n_x | n_y] in the block's layout (the Kutta column's zeros
+        // overwritten below), each entry the sum over k in order from −0.0,
+        // as one `Iterator::sum` each.
         let w = nq + 4;
-        self.block.clear();
+        // Every entry of `block` is written below, on either path.
         self.block.resize(n * w, 0.0);
         let rigid = self.rigid.is_some();
-        for i in (0..n).filter(|_| !rigid) {
-            let acc = &mut self.block[i * w..i * w + nq];
-            acc.fill(-0.0);
-            for k in 0..n {
-                let s_ik = self.src[i * n + k];
-                let nj = &self.normal_jac[k * nq..(k + 1) * nq];
-                for (a, v) in acc.iter_mut().zip(nj) {
-                    *a += s_ik * v;
-                }
-            }
-            for a in acc.iter_mut() {
-                *a = -*a;
-            }
-            let (mut ax, mut ay) = (-0.0, -0.0);
-            for k in 0..n {
-                let s_ik = self.src[i * n + k];
-                ax += s_ik * geom.normals[k].x;
-                ay += s_ik * geom.normals[k].y;
-            }
-            self.block[i * w + nq + 2] = -ax;
-            self.block[i * w + nq + 3] = -ay;
-        }
-
-        // Right-hand side −S σ − (free-wake potential), and the Kutta column:
-        // the potential of the unit wake doublet at the trailing edge.
-        let te = geom.nodes[0];
         self.rhs.clear();
         if rigid {
             // The body's part, −K σ, comes with the unit potentials below.
             self.rhs.resize(n, 0.0);
         } else {
-            for i in 0..n {
-                let s: f64 = (0..n).map(|k| self.src[i * n + k] * sigma[k]).sum();
-                self.rhs.push(-s);
+            self.body_rhs.clear();
+            for (k, nj) in self.normal_jac.chunks_exact(nq).enumerate() {
+                let normal = geom.normals[k];
+                self.body_rhs.extend_from_slice(nj);
+                self.body_rhs
+                    .extend_from_slice(&[sigma[k], 0.0, normal.x, normal.y]);
+            }
+            for (s_i, out) in self.src.chunks_exact(n).zip(self.block.chunks_exact_mut(w)) {
+                row_times_block(s_i, &self.body_rhs, w, out);
+                for v in out.iter_mut() {
+                    *v = -*v;
+                }
+                self.rhs.push(out[nq]);
             }
         }
+
+        // Right-hand side −S σ − (free-wake potential), and the Kutta column:
+        // the potential of the unit wake doublet at the trailing edge.
+        let te = geom.nodes[0];
         self.kutta.clear();
         let (shed, dt, n_wake) = match &mode {
             WakeMode::Steady { dir } => {
@@ -448,18 +453,17 @@ impl FlowSolver {
                 self.lu.solve_block(&mut self.block, w, &mut self.acc);
             }
         }
-        let mut unit = DMatrix::zeros(n, nq);
+        let block = &self.block;
+        let unit = DMatrix::from_fn(n, nq, |i, j| block[i * w + j]);
         // The current's potential about the body, φ_U = −U·(φ_X, φ_Y).
         let mut current_potential = Vec::with_capacity(n);
-        for i in 0..n {
-            let row = &self.block[i * w..(i + 1) * w];
-            for j in 0..nq {
-                unit[(i, j)] = row[j];
-            }
+        for (i, row) in block.chunks_exact(w).enumerate() {
             self.rhs[i] = row[nq];
             self.kutta[i] = row[nq + 1];
             current_potential.push(-(current.x * row[nq + 2] + current.y * row[nq + 3]));
         }
+        // Row i of the unit potentials, contiguous.
+        let unit_row = |i: usize| &block[i * w..i * w + nq];
         let e_y = self.rhs[n - 1] - self.rhs[0];
         let e_z = self.kutta[n - 1] - self.kutta[0];
         let denom = 1.0 + e_z;
@@ -486,7 +490,8 @@ impl FlowSolver {
         // and the surface velocity of the fluid.
         let circ: Vec<f64> = (0..n)
             .map(|i| {
-                mu[i] - (0..nq).map(|j| unit[(i, j)] * qdot[j]).sum::<f64>() - current_potential[i]
+                let motion: f64 = unit_row(i).iter().zip(qdot).map(|(u, q)| u * q).sum();
+                mu[i] - motion - current_potential[i]
             })
             .collect();
         let fluid: Vec<Vector2<f64>> = (0..n)
@@ -505,8 +510,13 @@ impl FlowSolver {
             WakeMode::Unsteady { flow, dt, .. } => match flow.previous() {
                 Some(prev) => (0..n)
                     .map(|i| {
-                        let geo: f64 = (0..nq)
-                            .map(|j| qdot[j] * (unit[(i, j)] - prev.unit_potentials[(i, j)]))
+                        // Row i of the previous unit potentials (column-major).
+                        let prev_row = prev.unit_potentials.as_slice()[i..].iter().step_by(n);
+                        let geo: f64 = unit_row(i)
+                            .iter()
+                            .zip(qdot)
+                            .zip(prev_row)
+                            .map(|((u, q), p)| q * (u - p))
                             .sum();
                         let old = prev.current_potential.get(i).copied().unwrap_or(0.0);
                         let cur = current_potential[i] - old;
@@ -537,32 +547,36 @@ impl FlowSolver {
             .collect();
 
         // Added mass M_jk = −ρ Σ_i φ_j,i (n·J_k)_i l_i, then symmetrised.
-        // Summed over i in order for every entry, as one sum each would be.
-        self.mass.clear();
-        self.mass.resize(nq * nq, -0.0);
-        for i in 0..n {
-            let nj = &self.normal_jac[i * nq..(i + 1) * nq];
-            let li = geom.lengths[i];
-            for jj in 0..nq {
-                let u = unit[(i, jj)];
-                for (acc, v) in self.mass[jj * nq..(jj + 1) * nq].iter_mut().zip(nj) {
-                    *acc += u * v * li;
-                }
-            }
+        // Summed over i in order for every entry, as one sum each would be:
+        // row j is the column sums of n·J weighted by φ_j,i l_i (the unit
+        // potentials' column j, contiguous in the column-major `unit`).
+        self.mass.resize(nq * nq, 0.0);
+        let unit_columns = unit.as_slice().chunks_exact(n);
+        for (row, phi) in self.mass.chunks_exact_mut(nq).zip(unit_columns) {
+            let coef = phi.iter().zip(&geom.lengths).map(|(u, l)| (*u, *l));
+            blocked_sums(coef, &self.normal_jac, nq, row, |(u, l), v| u * v * l);
         }
-        let m = DMatrix::from_fn(nq, nq, |jj, kk| -rho * self.mass[jj * nq + kk]);
+        // M row by row, and its transpose by reading the same entries in
+        // column order.
+        let m = DMatrix::from_row_iterator(nq, nq, self.mass.iter().map(|v| -rho * v));
+        let m_t = DMatrix::from_iterator(nq, nq, self.mass.iter().map(|v| -rho * v));
         let norm = m.norm();
         let asym = if norm > 0.0 {
-            (&m - m.transpose()).norm() / norm
+            (&m - &m_t).norm() / norm
         } else {
             0.0
         };
-        let added_mass = 0.5 * (&m + m.transpose());
-        let load_rest = DVector::from_fn(nq, |j, _| {
-            -(0..n)
-                .map(|k| pressure_rest[k] * geom.lengths[k] * self.normal_jac[k * nq + j])
-                .sum::<f64>()
+        let added_mass = 0.5 * (&m + &m_t);
+        // F_j = −Σ_k p_k l_k (n·J)_kj, summed over k in order.
+        let coef = pressure_rest
+            .iter()
+            .zip(&geom.lengths)
+            .map(|(p, l)| (*p, *l));
+        self.load.resize(nq, 0.0);
+        blocked_sums(coef, &self.normal_jac, nq, &mut self.load, |(p, l), v| {
+            p * l * v
         });
+        let load_rest = DVector::from_iterator(nq, self.load.iter().map(|f| -f));
 
         if mu.iter().chain(&pressure_rest).any(|v| !v.is_finite()) {
             return Err(HydroError::NonFinite {
@@ -600,60 +614,90 @@ impl FlowSolver {
             return check_rigid_motion(&rigid.nodes, &geom.nodes);
         }
         let n = geom.n_panels();
-        self.lu.reset(n);
-        self.src.clear();
-        self.src.resize(n * n, 0.0);
         let nodes = &geom.nodes;
-        // Panel frames, once per panel rather than once per entry.
-        self.frames.clear();
-        self.frames
-            .extend(nodes.windows(2).map(|w| PanelFrame::new(&w[0], &w[1])));
-        for (i, cp) in geom.control_points.iter().enumerate() {
-            // |x − node_k|² and its logarithm, shared by the two panels
-            // meeting at node k: N + 1 logarithms a row instead of 2N. The
-            // logarithms and the arctangents are the lane kernels' (within
-            // 2 ulp and 2e-15 of the library's; no library call), each over
-            // the row's arrays in a loop of its own, so that they vectorise.
-            self.row_rs.clear();
-            self.row_rs
-                .extend(nodes.iter().map(|p| (cp - p).norm_squared()));
-            self.row_ln.clear();
-            self.row_ln.extend(self.row_rs.iter().map(|&rs| {
-                let ln = fast_ln(rs.max(f64::MIN_POSITIVE));
-                if rs > 0.0 {
-                    ln
-                } else {
-                    0.0
-                }
-            }));
-            self.row_cross.clear();
-            self.row_dot.clear();
-            for w in nodes.windows(2) {
-                let (ra, rb) = (cp - w[0], cp - w[1]);
-                self.row_cross.push(cross(&ra, &rb));
-                self.row_dot.push(ra.dot(&rb));
+        // The nodes and the panel frames as arrays, once per body rather than
+        // once per entry.
+        self.node_x.clear();
+        self.node_x.extend(nodes.iter().map(|p| p.x));
+        self.node_y.clear();
+        self.node_y.extend(nodes.iter().map(|p| p.y));
+        self.panel_l.clear();
+        self.panel_tx.clear();
+        self.panel_ty.clear();
+        for w in nodes.windows(2) {
+            let frame = PanelFrame::new(&w[0], &w[1]);
+            let t = frame.tangent();
+            self.panel_l.push(frame.length());
+            self.panel_tx.push(t.x);
+            self.panel_ty.push(t.y);
+        }
+        for row in [
+            &mut self.row_dx,
+            &mut self.row_dy,
+            &mut self.row_rs,
+            &mut self.row_ln,
+        ] {
+            row.resize(n + 1, 0.0);
+        }
+        for row in [&mut self.row_cross, &mut self.row_dot, &mut self.row_beta] {
+            row.resize(n, 0.0);
+        }
+        // Every entry of both matrices is written below.
+        let doublet = self.lu.matrix_mut(n);
+        self.src.resize(n * n, 0.0);
+        let rows = doublet
+            .chunks_exact_mut(n)
+            .zip(self.src.chunks_exact_mut(n));
+        for (i, (cp, (d_row, s_row))) in geom.control_points.iter().zip(rows).enumerate() {
+            // x − node_k and |x − node_k|² (as nalgebra's norm_squared), and
+            // the logarithm, shared by the two panels meeting at node k: N + 1
+            // logarithms a row instead of 2N. The logarithms and the
+            // arctangents are the lane kernels' (within 2 ulp and 2e-15 of the
+            // library's; no library call); each pass is a loop over the row's
+            // arrays of its own, so that it vectorises.
+            let (x, y) = (cp.x, cp.y);
+            let nodes_xy = self.node_x.iter().zip(&self.node_y);
+            let diffs = self.row_dx.iter_mut().zip(&mut self.row_dy);
+            for ((dx, dy), (rs, (px, py))) in diffs.zip(self.row_rs.iter_mut().zip(nodes_xy)) {
+                (*dx, *dy) = (x - px, y - py);
+                *rs = *dx * *dx + *dy * *dy;
             }
-            self.row_beta.clear();
-            self.row_beta.extend(
-                self.row_cross
-                    .iter()
-                    .zip(&self.row_dot)
-                    .map(|(&y, &x)| fast_atan2(y, x)),
-            );
-            for (k, frame) in self.frames.iter().enumerate() {
-                // The control point sits just inside the body: the doublet's own
-                // panel contributes −1/2 there.
-                let (d, s) = frame.potentials(
-                    &nodes[k],
-                    cp,
-                    self.row_beta[k],
-                    (self.row_rs[k], self.row_ln[k]),
-                    (self.row_rs[k + 1], self.row_ln[k + 1]),
+            for (ln, &rs) in self.row_ln.iter_mut().zip(&self.row_rs) {
+                let v = fast_ln(rs.max(f64::MIN_POSITIVE));
+                *ln = if rs > 0.0 { v } else { 0.0 };
+            }
+            // (x − a) × (x − b) and (x − a)·(x − b) of each panel a → b.
+            let (dx, dy) = (&self.row_dx[..], &self.row_dy[..]);
+            let ends = dx.windows(2).zip(dy.windows(2));
+            let out = self.row_cross.iter_mut().zip(&mut self.row_dot);
+            for ((c, d), (ex, ey)) in out.zip(ends) {
+                *c = ex[0] * ey[1] - ey[0] * ex[1];
+                *d = ex[0] * ex[1] + ey[0] * ey[1];
+            }
+            for (b, (&c, &d)) in self
+                .row_beta
+                .iter_mut()
+                .zip(self.row_cross.iter().zip(&self.row_dot))
+            {
+                *b = fast_atan2(c, d);
+            }
+            let (rs, ln) = (&self.row_rs[..n + 1], &self.row_ln[..n + 1]);
+            let (dx, dy, beta) = (&dx[..n], &dy[..n], &self.row_beta[..n]);
+            let (l, tx, ty) = (&self.panel_l[..n], &self.panel_tx[..n], &self.panel_ty[..n]);
+            for k in 0..n {
+                d_row[k] = INV_2PI * beta[k];
+                s_row[k] = source_entry(
+                    l[k],
+                    (tx[k], ty[k]),
+                    (dx[k], dy[k]),
+                    beta[k],
+                    (rs[k], ln[k]),
+                    (rs[k + 1], ln[k + 1]),
                 );
-                let d = if i == k { -0.5 } else { d };
-                self.lu.set(i, k, d);
-                self.src[i * n + k] = s;
             }
+            // The control point sits just inside the body: the doublet's own
+            // panel contributes −1/2 there.
+            d_row[i] = -0.5;
         }
         self.lu.factor().map_err(|k| {
             HydroError::Singular(format!(
