@@ -223,6 +223,85 @@ fn local_against_direct(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, usize, usiz
     (worst, local.near_panels(), local.order())
 }
 
+/// The blocked near field ([`ChainLocal::add4_blocks`]) against the direct
+/// sum: the error of Σ μ β relative to Σ|μ|, and the number of near blocks
+/// and of those with a multipole.
+fn blocks_against_direct(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, (usize, usize)) {
+    let body = body_lanes();
+    let targets: Vec<Vector2<f64>> = body
+        .iter()
+        .flat_map(|(x, y)| (0..LANES).map(|l| Vector2::new(x[l], y[l])))
+        .collect();
+    let mut local = ChainLocal::new();
+    local.build(&targets, nx, ny, mu);
+    let px: Vec<f64> = nx[1..].iter().rev().copied().collect();
+    let py: Vec<f64> = ny[1..].iter().rev().copied().collect();
+    let pm: Vec<f64> = mu.iter().rev().copied().collect();
+    let scale: f64 = mu.iter().map(|v| v.abs()).sum();
+    let mut worst: f64 = 0.0;
+    for (bx, by) in &body {
+        let direct = chain_sum4(bx, by, (nx[0], ny[0]), &px, &py, &pm);
+        let (mut fast, mut plain) = ([0.0; LANES], [0.0; LANES]);
+        local.add4_blocks(bx, by, nx, ny, mu, &mut fast);
+        local.add4(bx, by, nx, ny, mu, &mut plain);
+        for l in 0..LANES {
+            worst = worst.max((fast[l] - direct[l]).abs() / scale);
+        }
+        if local.near_blocks().1 == 0 {
+            assert_eq!(fast.map(f64::to_bits), plain.map(f64::to_bits));
+        }
+    }
+    (worst, local.near_blocks())
+}
+
+/// The near wake in blocks with their multipoles: a rolled-up street from
+/// the trailing edge (3 mm spacing, the near wake of a swimming run), the
+/// amalgamated street to 100 chords and the curled wake of the test below,
+/// all to round-off of the direct sum (each expanded block's bound is
+/// 1e-16 of its Σ|W|; the direct arctangents carry 2e-15 each); and blocks
+/// that no target is far from, summed directly to the bits of
+/// [`ChainLocal::add4`].
+#[test]
+fn near_blocks_match_the_direct_sum() {
+    let m = 300;
+    let street = karman_street(m + 1);
+    let (nx, ny): (Vec<f64>, Vec<f64>) = street
+        .x
+        .iter()
+        .zip(&street.y)
+        .map(|(x, y)| (0.505 + x, *y))
+        .unzip();
+    let mut acc = 0.0;
+    let mu: Vec<f64> = street.gamma[..m]
+        .iter()
+        .map(|g| {
+            acc += g;
+            acc
+        })
+        .collect();
+    let (e, (blocks, expanded)) = blocks_against_direct(&nx, &ny, &mu);
+    println!("near street: error {e:.1e} of Σ|μ|, {expanded} of {blocks} blocks expanded");
+    assert!(e < 1e-14, "{e:e}");
+    assert!(expanded > blocks / 2, "{expanded} of {blocks}");
+
+    let (nx, ny): (Vec<f64>, Vec<f64>) = (0..=m)
+        .map(|j| (0.52 + 0.002 * j as f64, 0.01 * (j as f64).sin()))
+        .unzip();
+    let (e, (blocks, expanded)) = blocks_against_direct(&nx, &ny, &mu);
+    println!("chain within reach: error {e:.1e} of Σ|μ|, {expanded} of {blocks} blocks expanded");
+    assert!(e < 1e-14, "{e:e}");
+    assert!(expanded > 0);
+
+    // Nodes alternating across the body: every block spans it, none expanded.
+    let (nx, ny): (Vec<f64>, Vec<f64>) = (0..=m)
+        .map(|j| (if j % 2 == 0 { 0.6 } else { -0.6 }, 0.001 * j as f64))
+        .unzip();
+    let (e, (blocks, expanded)) = blocks_against_direct(&nx, &ny, &mu);
+    assert_eq!(expanded, 0);
+    assert!(blocks > 0);
+    assert!(e < 1e-14, "{e:e}");
+}
+
 /// The far wake's local expansion about the body: a street trailing the body
 /// out to 100 chords (all but the near wake expanded), one that curls back
 /// past the body and crosses its disc, and one too near to expand, against the

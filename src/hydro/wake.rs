@@ -233,7 +233,7 @@ impl WakeBuffers {
                     .for_each(|(r, cp)| {
                         let (bx, by) = lanes_of(cp);
                         let mut w = [0.0; LANES];
-                        local.add4(&bx, &by, nx, ny, cmu, &mut w);
+                        local.add4_blocks(&bx, &by, nx, ny, cmu, &mut w);
                         for (r, w) in r.iter_mut().zip(w) {
                             *r -= INV_2PI * w;
                         }

@@ -32,6 +32,29 @@
 //! It is the chain potential's M2L step of a fast multipole method with one
 //! target box (Greengard & Rokhlin, J. Comput. Phys. 73, 1987), with the
 //! sources' own powers in place of their multipoles.
+//!
+//! ## The near panels in blocks
+//!
+//! The near runs are cut into blocks of at most [`NEAR_BLOCK`] consecutive
+//! panels, nodes s..=e, each with the multipole of its nodes about the centre
+//! c_b of their bounding box (radius r_b). At a target z with
+//! t_n = (x_n − c_b)/(z − c_b), |t_n| ≤ ½, each panel's angle is
+//! β = Im[Log(1 − t_b) − Log(1 − t_a)] with no 2π jump (|arg(1 − t)| < π/6),
+//! so, with W_n = μ(panel leaving n) − μ(panel reaching n) within the block,
+//!
+//! ```text
+//! Σ_block μ β = Im Σ_{k≥1} M_k / (z − c_b)ᵏ,   M_k = (1/k) Σ_n W_n (x_n − c_b)ᵏ,
+//! ```
+//!
+//! whose tail beyond order p is at most Σ|W_n| t^(p+1)/((p+1)(1 − t)),
+//! t = r_b/|z − c_b|: the bound of the far field, met in the same way (1e-16
+//! Σ|W_n|) at the lowest order for the batch's nearest target
+//! ([`ChainLocal::add4_blocks`]). A block is expanded for a batch of targets
+//! when every one of them has r_b < θ|z − c_b| ([`LOCAL_THETA`]), else its
+//! panels are summed directly, in the same order as [`ChainLocal::add4`]: with
+//! every block direct the two give the same bits. No arctangent is needed
+//! for an expanded block: p complex multiply–adds a target instead of one
+//! arctangent a panel.
 
 use nalgebra::{Complex, Vector2};
 
@@ -47,6 +70,22 @@ pub const LOCAL_TOLERANCE: f64 = 1e-16;
 /// Highest order: θ^(p+1)/((p+1)(1 − θ)) < [`LOCAL_TOLERANCE`] at θ = 0.5.
 pub const LOCAL_MAX_ORDER: usize = 48;
 
+/// Most panels in a block of the near runs (module documentation).
+pub const NEAR_BLOCK: usize = 8;
+
+/// A block of consecutive near panels [s, e) and its multipole, M_1 … M_order
+/// at `start..start + order` of the blocks' coefficient arrays (order 0: no
+/// target is far from it).
+#[derive(Clone, Copy, Debug)]
+struct NearBlock {
+    s: usize,
+    e: usize,
+    centre: Vector2<f64>,
+    radius2: f64,
+    start: usize,
+    order: usize,
+}
+
 /// The local expansion of the far chain about the targets and the runs of
 /// near panels. Buffers are reused by [`ChainLocal::build`].
 #[derive(Clone, Debug, Default)]
@@ -61,6 +100,10 @@ pub struct ChainLocal {
     near: Vec<(usize, usize)>,
     far_node: Vec<bool>,
     far_panel: Vec<bool>,
+    /// The near runs in blocks, and the blocks' multipoles.
+    blocks: Vec<NearBlock>,
+    block_re: Vec<f64>,
+    block_im: Vec<f64>,
 }
 
 impl ChainLocal {
@@ -78,6 +121,9 @@ impl ChainLocal {
         self.re.clear();
         self.im.clear();
         self.near.clear();
+        self.blocks.clear();
+        self.block_re.clear();
+        self.block_im.clear();
         self.constant = 0.0;
         let Some(first) = targets.first() else {
             return;
@@ -167,6 +213,73 @@ impl ChainLocal {
             *re *= inv;
             *im *= inv;
         }
+        self.build_blocks(targets, nx, ny, mu);
+    }
+
+    /// Cuts the near runs into blocks and builds each block's multipole to
+    /// the order its nearest far target needs.
+    fn build_blocks(&mut self, targets: &[Vector2<f64>], nx: &[f64], ny: &[f64], mu: &[f64]) {
+        let theta2 = LOCAL_THETA * LOCAL_THETA;
+        for &(run_s, run_e) in &self.near {
+            let mut s = run_s;
+            while s < run_e {
+                let e = (s + NEAR_BLOCK).min(run_e);
+                let (mut lo, mut hi) = (Vector2::new(nx[s], ny[s]), Vector2::new(nx[s], ny[s]));
+                for n in s..=e {
+                    let p = Vector2::new(nx[n], ny[n]);
+                    lo = lo.inf(&p);
+                    hi = hi.sup(&p);
+                }
+                let c = 0.5 * (lo + hi);
+                let radius2 = (s..=e).fold(0.0_f64, |r, n| {
+                    r.max((nx[n] - c.x).powi(2) + (ny[n] - c.y).powi(2))
+                });
+                // The largest t² = r²/|z − c|² of the targets far from the block.
+                let t2 = targets
+                    .iter()
+                    .map(|p| (p - c).norm_squared())
+                    .filter(|d2| radius2 < theta2 * d2)
+                    .fold(None, |t2: Option<f64>, d2| {
+                        Some(t2.map_or(radius2 / d2, |t2| t2.max(radius2 / d2)))
+                    });
+                let order = t2.map_or(0, |t2| node_order(t2.sqrt()));
+                let start = self.block_re.len();
+                self.block_re.resize(start + order, 0.0);
+                self.block_im.resize(start + order, 0.0);
+                if order > 0 {
+                    let (re, im) = (&mut self.block_re[start..], &mut self.block_im[start..]);
+                    for n in s..=e {
+                        let leaving = if n < e { mu[n] } else { 0.0 };
+                        let reaching = if n > s { mu[n - 1] } else { 0.0 };
+                        let weight = leaving - reaching;
+                        if weight == 0.0 {
+                            continue;
+                        }
+                        let d = Complex::new(nx[n] - c.x, ny[n] - c.y);
+                        let mut dk = d * weight;
+                        for (re, im) in re.iter_mut().zip(im.iter_mut()) {
+                            *re += dk.re;
+                            *im += dk.im;
+                            dk *= d;
+                        }
+                    }
+                    for (k, (re, im)) in re.iter_mut().zip(im.iter_mut()).enumerate() {
+                        let inv = 1.0 / (k + 1) as f64;
+                        *re *= inv;
+                        *im *= inv;
+                    }
+                }
+                self.blocks.push(NearBlock {
+                    s,
+                    e,
+                    centre: c,
+                    radius2,
+                    start,
+                    order,
+                });
+                s = e;
+            }
+        }
     }
 
     /// Adds the chain's Σ μ β at four targets to `w` (without the 1/2π): the
@@ -185,6 +298,58 @@ impl ChainLocal {
         for &(s, e) in &self.near {
             chain_run4(tx, ty, &nx[s..=e], &ny[s..=e], &mu[s..e], w);
         }
+        self.add_far4(tx, ty, w);
+    }
+
+    /// [`ChainLocal::add4`] with the near runs in blocks (module
+    /// documentation): a block every target of the batch is far from by its
+    /// multipole, the others directly. The targets must be those of
+    /// [`ChainLocal::build`].
+    pub fn add4_blocks(
+        &self,
+        tx: &[f64; LANES],
+        ty: &[f64; LANES],
+        nx: &[f64],
+        ny: &[f64],
+        mu: &[f64],
+        w: &mut [f64; LANES],
+    ) {
+        let theta2 = LOCAL_THETA * LOCAL_THETA;
+        for b in &self.blocks {
+            let (s, e) = (b.s, b.e);
+            let wr: [f64; LANES] = std::array::from_fn(|l| tx[l] - b.centre.x);
+            let wi: [f64; LANES] = std::array::from_fn(|l| ty[l] - b.centre.y);
+            let d2: [f64; LANES] = std::array::from_fn(|l| wr[l] * wr[l] + wi[l] * wi[l]);
+            let far = b.order > 0 && d2.iter().all(|d2| b.radius2 < theta2 * d2);
+            if !far {
+                chain_run4(tx, ty, &nx[s..=e], &ny[s..=e], &mu[s..e], w);
+                continue;
+            }
+            let t2 = d2.iter().fold(0.0_f64, |t, d2| t.max(b.radius2 / d2));
+            let p = node_order(t2.sqrt()).min(b.order);
+            let (re, im) = (&self.block_re[b.start..], &self.block_im[b.start..]);
+            // u = 1/(z − c); Horner: Σ_k M_k uᵏ = u (M_1 + u (M_2 + … + u M_p)).
+            let ur: [f64; LANES] = std::array::from_fn(|l| wr[l] / d2[l]);
+            let ui: [f64; LANES] = std::array::from_fn(|l| -wi[l] / d2[l]);
+            let (mut ar, mut ai) = ([0.0; LANES], [0.0; LANES]);
+            for k in (0..p).rev() {
+                for l in 0..LANES {
+                    let r = ar[l] + re[k];
+                    let i = ai[l] + im[k];
+                    ar[l] = r * ur[l] - i * ui[l];
+                    ai[l] = r * ui[l] + i * ur[l];
+                }
+            }
+            for l in 0..LANES {
+                w[l] += ai[l];
+            }
+        }
+        self.add_far4(tx, ty, w);
+    }
+
+    /// Adds the far field (the constant and the local expansion) at four
+    /// targets to `w`.
+    fn add_far4(&self, tx: &[f64; LANES], ty: &[f64; LANES], w: &mut [f64; LANES]) {
         let p = self.re.len();
         if p == 0 && self.constant == 0.0 {
             return;
@@ -217,6 +382,13 @@ impl ChainLocal {
     /// The number of panels summed directly.
     pub fn near_panels(&self) -> usize {
         self.near.iter().map(|(s, e)| e - s).sum()
+    }
+
+    /// The number of near blocks and of those with a multipole (some target
+    /// far from them), for diagnostics.
+    pub fn near_blocks(&self) -> (usize, usize) {
+        let expanded = self.blocks.iter().filter(|b| b.order > 0).count();
+        (self.blocks.len(), expanded)
     }
 }
 
