@@ -3,14 +3,17 @@
 //! evaluation) at the default order, θ and leaf size, for all targets; the
 //! doublet chain's potential at 40 body points (direct lane kernel, and the
 //! treecode's build + evaluation, and the local expansion about the body with
-//! its near panels direct, build + evaluation); and the 40 body source panels' velocity at
-//! every vortex (direct lane kernel). Divide a direct time by the number of
+//! its near panels direct, build + evaluation, and with its near panels in
+//! blocks, `local_blocks`); and the 40 body source panels' velocity at every
+//! vortex (direct lane kernel, and in groups with their multipoles,
+//! `groups`). Divide a direct time by the number of
 //! pairs for the cost of one kernel evaluation.
 
 use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, SourcePanels, LANES};
 use biofish::hydro::treecode::samples::karman_street;
 use biofish::hydro::treecode::{
-    direct_velocities, BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, TreecodeParams,
+    direct_velocities, BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceGroups,
+    TreecodeParams,
 };
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector2;
@@ -88,19 +91,25 @@ fn chain(c: &mut Criterion) {
             .unzip();
         let cmu: Vec<f64> = mu.iter().rev().copied().collect();
         let mut local = ChainLocal::new();
-        group.bench_with_input(BenchmarkId::new("local", n), &n, |b, _| {
-            let (px, py): (Vec<f64>, Vec<f64>) = points.iter().map(|p| (p.x, p.y)).unzip();
-            b.iter(|| {
-                local.build(points, &cx, &cy, &cmu);
-                let mut total = 0.0;
-                for_lanes(&px, &py, |_, bx, by| {
-                    let mut w4 = [0.0; LANES];
-                    local.add4(bx, by, &cx, &cy, &cmu, &mut w4);
-                    total += w4.iter().sum::<f64>()
-                });
-                total
-            })
-        });
+        let (px, py): (Vec<f64>, Vec<f64>) = points.iter().map(|p| (p.x, p.y)).unzip();
+        for (name, blocks) in [("local", false), ("local_blocks", true)] {
+            group.bench_with_input(BenchmarkId::new(name, n), &n, |b, _| {
+                b.iter(|| {
+                    local.build(points, &cx, &cy, &cmu);
+                    let mut total = 0.0;
+                    for_lanes(&px, &py, |_, bx, by| {
+                        let mut w4 = [0.0; LANES];
+                        if blocks {
+                            local.add4_blocks(bx, by, &cx, &cy, &cmu, &mut w4);
+                        } else {
+                            local.add4(bx, by, &cx, &cy, &cmu, &mut w4);
+                        }
+                        total += w4.iter().sum::<f64>()
+                    });
+                    total
+                })
+            });
+        }
         let mut tree = ChainTreecode::new();
         group.bench_with_input(BenchmarkId::new("treecode", n), &n, |b, _| {
             b.iter(|| {
@@ -119,7 +128,8 @@ fn body_sources(c: &mut Criterion) {
     let sigma: Vec<f64> = (0..40).map(|k| (0.3 * k as f64).sin()).collect();
     let mut panels = SourcePanels::default();
     panels.load(&nodes, &sigma);
-    for n in [1_000, 8_000] {
+    let mut groups = SourceGroups::default();
+    for n in [300, 1_000, 8_000] {
         let w = karman_street(n);
         group.throughput(Throughput::Elements((40 * n) as u64));
         group.bench_with_input(BenchmarkId::new("direct", n), &n, |b, _| {
@@ -127,6 +137,20 @@ fn body_sources(c: &mut Criterion) {
                 let mut total = [0.0; LANES];
                 for_lanes(&w.x, &w.y, |_, bx, by| {
                     let (u, _) = panels.velocity4(bx, by);
+                    for l in 0..LANES {
+                        total[l] += u[l];
+                    }
+                });
+                total
+            })
+        });
+        // The groups' multipoles where far from a group (build included).
+        group.bench_with_input(BenchmarkId::new("groups", n), &n, |b, _| {
+            b.iter(|| {
+                groups.build(&nodes, &sigma);
+                let mut total = [0.0; LANES];
+                for_lanes(&w.x, &w.y, |_, bx, by| {
+                    let (u, _) = groups.velocity4(bx, by, &panels);
                     for l in 0..LANES {
                         total[l] += u[l];
                     }

@@ -196,6 +196,23 @@ fn body_lanes() -> Vec<([f64; LANES], [f64; LANES])> {
 /// expansion against the direct sum: the worst difference over Σ|μ|, the
 /// number of panels summed directly and the expansion's order.
 fn local_against_direct(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, usize, usize) {
+    let (worst, _, local) = chain_errors(nx, ny, mu);
+    (worst, local.near_panels(), local.order())
+}
+
+/// The blocked near field ([`ChainLocal::add4_blocks`]) against the direct
+/// sum: the error of Σ μ β relative to Σ|μ|, and the number of near blocks
+/// and of those with a multipole.
+fn blocks_against_direct(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, (usize, usize)) {
+    let (_, worst, local) = chain_errors(nx, ny, mu);
+    (worst, local.near_blocks())
+}
+
+/// The largest errors of [`ChainLocal::add4`] and of
+/// [`ChainLocal::add4_blocks`] against the direct sum at the body's points,
+/// relative to Σ|μ|, and the expansion. With no block expanded the two give
+/// the same bits.
+fn chain_errors(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, f64, ChainLocal) {
     let body = body_lanes();
     let targets: Vec<Vector2<f64>> = body
         .iter()
@@ -210,48 +227,22 @@ fn local_against_direct(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, usize, usiz
     let py: Vec<f64> = ny[1..].iter().rev().copied().collect();
     let pm: Vec<f64> = mu.iter().rev().copied().collect();
     let scale: f64 = mu.iter().map(|v| v.abs()).sum();
-    let mut worst: f64 = 0.0;
+    let (mut worst, mut worst_blocks): (f64, f64) = (0.0, 0.0);
     for (bx, by) in &body {
         let direct = chain_sum4(bx, by, (nx[0], ny[0]), &px, &py, &pm);
-        let mut fast = [0.0; LANES];
+        let (mut fast, mut blocks) = ([0.0; LANES], [0.0; LANES]);
         local.add4(bx, by, nx, ny, mu, &mut fast);
+        local.add4_blocks(bx, by, nx, ny, mu, &mut blocks);
         for l in 0..LANES {
             worst = worst.max((fast[l] - direct[l]).abs() / scale);
+            worst_blocks = worst_blocks.max((blocks[l] - direct[l]).abs() / scale);
+        }
+        if local.near_blocks().1 == 0 {
+            assert_eq!(fast.map(f64::to_bits), blocks.map(f64::to_bits));
         }
     }
     assert_eq!(px.len(), m);
-    (worst, local.near_panels(), local.order())
-}
-
-/// The blocked near field ([`ChainLocal::add4_blocks`]) against the direct
-/// sum: the error of Σ μ β relative to Σ|μ|, and the number of near blocks
-/// and of those with a multipole.
-fn blocks_against_direct(nx: &[f64], ny: &[f64], mu: &[f64]) -> (f64, (usize, usize)) {
-    let body = body_lanes();
-    let targets: Vec<Vector2<f64>> = body
-        .iter()
-        .flat_map(|(x, y)| (0..LANES).map(|l| Vector2::new(x[l], y[l])))
-        .collect();
-    let mut local = ChainLocal::new();
-    local.build(&targets, nx, ny, mu);
-    let px: Vec<f64> = nx[1..].iter().rev().copied().collect();
-    let py: Vec<f64> = ny[1..].iter().rev().copied().collect();
-    let pm: Vec<f64> = mu.iter().rev().copied().collect();
-    let scale: f64 = mu.iter().map(|v| v.abs()).sum();
-    let mut worst: f64 = 0.0;
-    for (bx, by) in &body {
-        let direct = chain_sum4(bx, by, (nx[0], ny[0]), &px, &py, &pm);
-        let (mut fast, mut plain) = ([0.0; LANES], [0.0; LANES]);
-        local.add4_blocks(bx, by, nx, ny, mu, &mut fast);
-        local.add4(bx, by, nx, ny, mu, &mut plain);
-        for l in 0..LANES {
-            worst = worst.max((fast[l] - direct[l]).abs() / scale);
-        }
-        if local.near_blocks().1 == 0 {
-            assert_eq!(fast.map(f64::to_bits), plain.map(f64::to_bits));
-        }
-    }
-    (worst, local.near_blocks())
+    (worst, worst_blocks, local)
 }
 
 /// The near wake in blocks with their multipoles: a rolled-up street from

@@ -38,7 +38,9 @@ use super::flow::SurfaceHistory;
 use super::influence::INV_2PI;
 use super::near_body::{self, Outline, CLEARANCE};
 use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, SourcePanels, LANES};
-use super::treecode::{BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceExpansion};
+use super::treecode::{
+    BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceExpansion, SourceGroups,
+};
 use super::{
     Flow, FlowSolution, FlowSolver, HydroError, NearBody, NearBodyEvent, NearBodyStage,
     PointVortex, TreecodeParams, WakeSummation,
@@ -90,8 +92,10 @@ pub(crate) struct WakeBuffers {
     /// Treecodes of the vortices' velocity and of the body's sources.
     blobs: BlobTreecode,
     body_sources: SourceExpansion,
-    /// The body's source panels for the direct sums.
+    /// The body's source panels for the direct sums, and in groups with
+    /// their multipoles for the targets near the body.
     panels: SourcePanels,
+    groups: SourceGroups,
     /// The wake's predicted positions as structure-of-arrays (the chain's nodes).
     px: Vec<f64>,
     py: Vec<f64>,
@@ -261,10 +265,12 @@ impl WakeBuffers {
     ) {
         // The blob treecode when it pays (enough sources), else the direct
         // sum; the body's one multipole at every target far enough from it
-        // (its order-24 expansion costs less than 40 panels at any wake size).
+        // (its order-24 expansion costs less than 40 panels at any wake
+        // size), its groups' multipoles nearer.
         let (tree, body_theta) = match summation {
             WakeSummation::Treecode(tp) => {
                 self.body_sources.build(nodes, sigma);
+                self.groups.build(nodes, sigma);
                 let big = self.sources.x.len() >= tp.direct_below;
                 if big {
                     let s = &self.sources;
@@ -279,8 +285,13 @@ impl WakeBuffers {
         self.ty.clear();
         self.tx.extend(self.targets.iter().map(|p| p.x));
         self.ty.extend(self.targets.iter().map(|p| p.y));
-        let (s, blobs, body, panels) =
-            (&self.sources, &self.blobs, &self.body_sources, &self.panels);
+        let (s, blobs, body, panels, groups) = (
+            &self.sources,
+            &self.blobs,
+            &self.body_sources,
+            &self.panels,
+            &self.groups,
+        );
         self.target_vel.clear();
         self.target_vel.resize(self.targets.len(), Vector2::zeros());
         // Parallel over blocks of targets; within a block, lanes of targets.
@@ -299,10 +310,14 @@ impl WakeBuffers {
                     };
                     // The body's multipole when every target of the batch
                     // is far from it (a short batch's padding copies its
-                    // first target), else its panels.
+                    // first target), else its groups (the panels directly
+                    // with `WakeSummation::Direct`).
                     let far = body_theta.and_then(|theta| body.velocity4(bx, by, theta));
                     if far.is_none() {
-                        let (a, b) = panels.velocity4(bx, by);
+                        let (a, b) = match body_theta {
+                            Some(_) => groups.velocity4(bx, by, panels),
+                            None => panels.velocity4(bx, by),
+                        };
                         for l in 0..LANES {
                             u[l] += a[l];
                             v[l] += b[l];

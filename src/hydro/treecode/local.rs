@@ -70,8 +70,9 @@ pub const LOCAL_TOLERANCE: f64 = 1e-16;
 /// Highest order: θ^(p+1)/((p+1)(1 − θ)) < [`LOCAL_TOLERANCE`] at θ = 0.5.
 pub const LOCAL_MAX_ORDER: usize = 48;
 
-/// Most panels in a block of the near runs (module documentation).
-pub const NEAR_BLOCK: usize = 8;
+/// Most panels in a block of the near runs (module documentation): eight
+/// nodes, two lanes of four in the build.
+pub const NEAR_BLOCK: usize = 7;
 
 /// A block of consecutive near panels [s, e) and its multipole, M_1 … M_order
 /// at `start..start + order` of the blocks' coefficient arrays (order 0: no
@@ -104,6 +105,9 @@ pub struct ChainLocal {
     blocks: Vec<NearBlock>,
     block_re: Vec<f64>,
     block_im: Vec<f64>,
+    /// Scratch: a block's sums in lanes of nodes.
+    lanes_re: Vec<[f64; LANES]>,
+    lanes_im: Vec<[f64; LANES]>,
 }
 
 impl ChainLocal {
@@ -242,31 +246,54 @@ impl ChainLocal {
                     .fold(None, |t2: Option<f64>, d2| {
                         Some(t2.map_or(radius2 / d2, |t2| t2.max(radius2 / d2)))
                     });
-                let order = t2.map_or(0, |t2| node_order(t2.sqrt()));
+                let order = t2.map_or(0, order_at);
                 let start = self.block_re.len();
                 self.block_re.resize(start + order, 0.0);
                 self.block_im.resize(start + order, 0.0);
                 if order > 0 {
-                    let (re, im) = (&mut self.block_re[start..], &mut self.block_im[start..]);
-                    for n in s..=e {
-                        let leaving = if n < e { mu[n] } else { 0.0 };
-                        let reaching = if n > s { mu[n - 1] } else { 0.0 };
-                        let weight = leaving - reaching;
-                        if weight == 0.0 {
-                            continue;
+                    // The nodes' power sequences in lanes of four nodes,
+                    // the lanes summed in order at the end.
+                    let (acc_re, acc_im) = (&mut self.lanes_re, &mut self.lanes_im);
+                    acc_re.clear();
+                    acc_im.clear();
+                    acc_re.resize(order, [0.0; LANES]);
+                    acc_im.resize(order, [0.0; LANES]);
+                    for n0 in (s..=e).step_by(LANES) {
+                        let (mut dr, mut di) = ([0.0; LANES], [0.0; LANES]);
+                        let (mut kr, mut ki) = ([0.0; LANES], [0.0; LANES]);
+                        for l in 0..LANES {
+                            let n = n0 + l;
+                            if n > e {
+                                continue;
+                            }
+                            let leaving = if n < e { mu[n] } else { 0.0 };
+                            let reaching = if n > s { mu[n - 1] } else { 0.0 };
+                            let weight = leaving - reaching;
+                            dr[l] = nx[n] - c.x;
+                            di[l] = ny[n] - c.y;
+                            kr[l] = dr[l] * weight;
+                            ki[l] = di[l] * weight;
                         }
-                        let d = Complex::new(nx[n] - c.x, ny[n] - c.y);
-                        let mut dk = d * weight;
-                        for (re, im) in re.iter_mut().zip(im.iter_mut()) {
-                            *re += dk.re;
-                            *im += dk.im;
-                            dk *= d;
+                        for (ar, ai) in acc_re.iter_mut().zip(acc_im.iter_mut()) {
+                            for l in 0..LANES {
+                                ar[l] += kr[l];
+                                ai[l] += ki[l];
+                                let r = kr[l] * dr[l] - ki[l] * di[l];
+                                ki[l] = kr[l] * di[l] + ki[l] * dr[l];
+                                kr[l] = r;
+                            }
                         }
                     }
-                    for (k, (re, im)) in re.iter_mut().zip(im.iter_mut()).enumerate() {
+                    let (re, im) = (&mut self.block_re[start..], &mut self.block_im[start..]);
+                    for (k, ((re, im), (ar, ai))) in re
+                        .iter_mut()
+                        .zip(im.iter_mut())
+                        .zip(acc_re.iter().zip(acc_im.iter()))
+                        .enumerate()
+                    {
                         let inv = 1.0 / (k + 1) as f64;
-                        *re *= inv;
-                        *im *= inv;
+                        *re = ((ar[0] + ar[1]) + (ar[2] + ar[3])) * inv;
+                        *im = ((ai[0] + ai[1]) + (ai[2] + ai[3])) * inv;
                     }
                 }
                 self.blocks.push(NearBlock {
@@ -326,7 +353,7 @@ impl ChainLocal {
                 continue;
             }
             let t2 = d2.iter().fold(0.0_f64, |t, d2| t.max(b.radius2 / d2));
-            let p = node_order(t2.sqrt()).min(b.order);
+            let p = order_at(t2).min(b.order);
             let (re, im) = (&self.block_re[b.start..], &self.block_im[b.start..]);
             // u = 1/(z − c); Horner: Σ_k M_k uᵏ = u (M_1 + u (M_2 + … + u M_p)).
             let ur: [f64; LANES] = std::array::from_fn(|l| wr[l] / d2[l]);
@@ -392,9 +419,35 @@ impl ChainLocal {
     }
 }
 
+/// Bins per unit t of [`ORDER_TABLE`].
+const ORDER_BINS: usize = 256;
+
+/// `node_order` at the upper edge of each bin of t below [`LOCAL_THETA`].
+const ORDER_TABLE: [u8; ORDER_BINS / 2 + 1] = {
+    let mut table = [0; ORDER_BINS / 2 + 1];
+    let mut i = 0;
+    while i < table.len() {
+        table[i] = node_order((i + 1) as f64 / ORDER_BINS as f64) as u8;
+        i += 1;
+    }
+    table
+};
+
+/// An order that meets the bound of `node_order` at every t with t² ≤ `t2`
+/// (t < [`LOCAL_THETA`]): the lowest order at the upper edge of t's bin of
+/// width 1/256, from a table (at most two above the lowest from t = 1/64;
+/// test below).
+#[inline]
+pub(super) fn order_at(t2: f64) -> usize {
+    let bin = (t2.sqrt() * ORDER_BINS as f64) as usize;
+    ORDER_TABLE
+        .get(bin)
+        .map_or(LOCAL_MAX_ORDER, |&p| p as usize)
+}
+
 /// The lowest order p ≥ 1 with t^(p+1)/((p+1)(1 − t)) ≤ [`LOCAL_TOLERANCE`],
 /// at most [`LOCAL_MAX_ORDER`].
-fn node_order(t: f64) -> usize {
+pub(super) const fn node_order(t: f64) -> usize {
     let mut tail = t * t / (1.0 - t); // (p + 1) · bound at p = 1
     let mut p = 1;
     while p < LOCAL_MAX_ORDER && tail > LOCAL_TOLERANCE * (p + 1) as f64 {
@@ -432,6 +485,20 @@ mod tests {
             );
         }
         assert!(node_order(LOCAL_THETA) <= LOCAL_MAX_ORDER);
+    }
+
+    #[test]
+    fn the_order_table_meets_the_bound_a_few_orders_above_the_lowest() {
+        let bound = |t: f64, p: usize| t.powi(p as i32 + 1) / ((p + 1) as f64 * (1.0 - t));
+        for i in 1..50_000 {
+            let t = LOCAL_THETA * i as f64 / 50_000.0;
+            let p = order_at(t * t);
+            assert!(bound(t, p) <= LOCAL_TOLERANCE, "t = {t}, p = {p}");
+            // At most the order of a bin further on, and from t = 1/64 at
+            // most two orders more than needed.
+            assert!(p <= node_order(t + 1.0 / 128.0), "t = {t}, p = {p}");
+            assert!(t < 1.0 / 64.0 || p <= node_order(t) + 2, "t = {t}, p = {p}");
+        }
     }
 
     #[test]

@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 pub use blob::{direct_velocities, BlobTreecode, MAX_ORDER};
 pub use chain::{ChainTreecode, DoubletSegment};
 pub use local::{ChainLocal, LOCAL_MAX_ORDER, LOCAL_THETA, LOCAL_TOLERANCE, NEAR_BLOCK};
-pub use sources::SourceExpansion;
+pub use sources::{SourceExpansion, SourceGroups, SOURCE_GROUP};
 
 use super::HydroError;
 

@@ -17,7 +17,8 @@
 use nalgebra::{Complex, Vector2};
 
 use super::blob::MAX_ORDER;
-use super::kernels::LANES;
+use super::kernels::{SourcePanels, LANES};
+use super::local::{order_at, LOCAL_MAX_ORDER, LOCAL_THETA};
 use crate::hydro::influence::INV_2PI;
 
 /// Order of the body's source expansion: one cluster, so the highest order
@@ -35,6 +36,11 @@ pub struct SourceExpansion {
 impl SourceExpansion {
     /// Builds the expansion of the panels `nodes[k] → nodes[k+1]` with strengths `sigma[k]`.
     pub fn build(&mut self, nodes: &[Vector2<f64>], sigma: &[f64]) {
+        self.build_to(nodes, sigma, ORDER);
+    }
+
+    /// [`SourceExpansion::build`] to `order` terms.
+    fn build_to(&mut self, nodes: &[Vector2<f64>], sigma: &[f64], order: usize) {
         let (mut lo, mut hi) = (nodes[0], nodes[0]);
         for p in nodes {
             lo = lo.inf(p);
@@ -46,7 +52,7 @@ impl SourceExpansion {
             .fold(0.0_f64, |r, p| r.max((p - self.centre).norm()));
         let c = Complex::new(self.centre.x, self.centre.y);
         self.coeffs.clear();
-        self.coeffs.resize(ORDER, Complex::new(0.0, 0.0));
+        self.coeffs.resize(order, Complex::new(0.0, 0.0));
         // Node k ends panel k − 1 and starts panel k: one power sequence a
         // node, weighted by σ/t of the panel it ends less that of the one it
         // starts (σ/t = σ t̄, |t| = 1).
@@ -136,10 +142,195 @@ impl SourceExpansion {
     }
 }
 
+/// Most panels in a group of [`SourceGroups`].
+pub const SOURCE_GROUP: usize = 5;
+
+/// One group of [`SourceGroups`]: its centre and radius² (its coefficients
+/// D_0 … D_{P−1} at `g·P..(g + 1)·P`, P = [`LOCAL_MAX_ORDER`]).
+#[derive(Clone, Copy, Debug, Default)]
+struct SourceGroup {
+    centre: Vector2<f64>,
+    radius2: f64,
+}
+
+/// The body's source panels in groups of at most [`SOURCE_GROUP`]
+/// consecutive panels, each with its own multipole (the expansion of
+/// [`SourceExpansion`] about the group's centre c_g, radius r_g), for the
+/// targets near the body as a whole.
+///
+/// Per node of a group, the multipole's terms beyond order p add up to at
+/// most |W_k| t^(p+1)/((p+1)(1 − t)), t = r_g/|z − c_g|, W_k the node's weight
+/// (σ t̄ of the panel it ends less that of the one it starts, within the
+/// group): the bound of [`super::ChainLocal`], met in the same way, at the
+/// lowest order that puts it under 1e-16 |W_k| (1e-16 Σ|W_k|/2π in the
+/// velocity, below the direct kernel's own 1e-14). A group is expanded for a
+/// batch of four targets when r_g < θ|z − c_g| at every one of them (θ =
+/// [`LOCAL_THETA`]), to the order of the nearest; its panels are summed
+/// directly otherwise. A batch that no group is far from is the whole body's
+/// [`SourcePanels::velocity4`], bit for bit.
+#[derive(Clone, Debug, Default)]
+pub struct SourceGroups {
+    groups: Vec<SourceGroup>,
+    re: Vec<f64>,
+    im: Vec<f64>,
+    panels: Vec<SourcePanels>,
+}
+
+impl SourceGroups {
+    /// Builds the groups of the panels `nodes[k] → nodes[k+1]` with strengths `sigma[k]`.
+    pub fn build(&mut self, nodes: &[Vector2<f64>], sigma: &[f64]) {
+        let n = sigma.len();
+        debug_assert_eq!(nodes.len(), n + 1);
+        let count = n.div_ceil(SOURCE_GROUP);
+        self.groups.resize(count, SourceGroup::default());
+        self.panels.resize_with(count, SourcePanels::default);
+        self.re.clear();
+        self.im.clear();
+        self.re.resize(count * LOCAL_MAX_ORDER, 0.0);
+        self.im.resize(count * LOCAL_MAX_ORDER, 0.0);
+        let mut expansion = SourceExpansion::default();
+        for g in 0..count {
+            let (k0, k1) = (g * SOURCE_GROUP, ((g + 1) * SOURCE_GROUP).min(n));
+            let (nodes, sigma) = (&nodes[k0..=k1], &sigma[k0..k1]);
+            self.panels[g].load(nodes, sigma);
+            expansion.build_to(nodes, sigma, LOCAL_MAX_ORDER);
+            self.groups[g] = SourceGroup {
+                centre: expansion.centre,
+                radius2: expansion.radius * expansion.radius,
+            };
+            let range = g * LOCAL_MAX_ORDER..(g + 1) * LOCAL_MAX_ORDER;
+            for ((re, im), d) in self.re[range.clone()]
+                .iter_mut()
+                .zip(&mut self.im[range])
+                .zip(&expansion.coeffs)
+            {
+                *re = d.re;
+                *im = d.im;
+            }
+        }
+    }
+
+    /// The velocity (times 2π) of the panels at four targets: each group by
+    /// its multipole where every target is far from it, else by its panels;
+    /// `whole`'s [`SourcePanels::velocity4`] (the same panels loaded whole)
+    /// when no group is far.
+    #[inline]
+    pub fn velocity4(
+        &self,
+        tx: &[f64; LANES],
+        ty: &[f64; LANES],
+        whole: &SourcePanels,
+    ) -> ([f64; LANES], [f64; LANES]) {
+        let theta2 = LOCAL_THETA * LOCAL_THETA;
+        let far = |g: &SourceGroup| {
+            (0..LANES).all(|l| {
+                let d2 = (tx[l] - g.centre.x).powi(2) + (ty[l] - g.centre.y).powi(2);
+                g.radius2 < theta2 * d2
+            })
+        };
+        if !self.groups.iter().any(far) {
+            return whole.velocity4(tx, ty);
+        }
+        let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);
+        for (g, group) in self.groups.iter().enumerate() {
+            let (a, b) = if far(group) {
+                self.multipole4(g, tx, ty)
+            } else {
+                self.panels[g].velocity4(tx, ty)
+            };
+            for l in 0..LANES {
+                u[l] += a[l];
+                v[l] += b[l];
+            }
+        }
+        (u, v)
+    }
+
+    /// Group g's multipole (times 2π) at four targets far from it, to the
+    /// order of the nearest.
+    #[inline]
+    fn multipole4(
+        &self,
+        g: usize,
+        tx: &[f64; LANES],
+        ty: &[f64; LANES],
+    ) -> ([f64; LANES], [f64; LANES]) {
+        let group = &self.groups[g];
+        let rx: [f64; LANES] = std::array::from_fn(|l| tx[l] - group.centre.x);
+        let ry: [f64; LANES] = std::array::from_fn(|l| ty[l] - group.centre.y);
+        let n2: [f64; LANES] = std::array::from_fn(|l| rx[l] * rx[l] + ry[l] * ry[l]);
+        let t2 = n2.iter().fold(0.0_f64, |t, n2| t.max(group.radius2 / n2));
+        let p = order_at(t2);
+        let offset = g * LOCAL_MAX_ORDER;
+        let (re, im) = (&self.re[offset..offset + p], &self.im[offset..offset + p]);
+        let ir: [f64; LANES] = std::array::from_fn(|l| rx[l] / n2[l]);
+        let ii: [f64; LANES] = std::array::from_fn(|l| -ry[l] / n2[l]);
+        // Σ_{n<p} D_n wⁿ⁺¹ by Horner in 1/w, as SourceExpansion::velocity4.
+        let (mut ar, mut ai) = ([0.0; LANES], [0.0; LANES]);
+        for (dr, di) in re.iter().zip(im).rev() {
+            for l in 0..LANES {
+                let (r, i) = (ar[l] + dr, ai[l] + di);
+                ar[l] = r * ir[l] - i * ii[l];
+                ai[l] = r * ii[l] + i * ir[l];
+            }
+        }
+        (ar, std::array::from_fn(|l| -ai[l]))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::hydro::treecode::kernels::SourcePanels;
+
+    /// The groups against the whole body's panels at targets from the
+    /// surface out to far away: to round-off (the groups' truncation is
+    /// 1e-16 of Σ|W|, the panels' own error 1e-14), and bit for bit at a
+    /// batch that no group is far from.
+    #[test]
+    fn the_groups_match_the_panels_near_the_body() {
+        let nodes: Vec<Vector2<f64>> = (0..=40)
+            .map(|k| {
+                let t = 2.0 * std::f64::consts::PI * k as f64 / 40.0;
+                Vector2::new(0.5 * t.cos(), 0.06 * t.sin())
+            })
+            .collect();
+        let sigma: Vec<f64> = (0..40).map(|k| (0.3 * k as f64).sin() - 0.1).collect();
+        let mut panels = SourcePanels::default();
+        panels.load(&nodes, &sigma);
+        let mut groups = SourceGroups::default();
+        groups.build(&nodes, &sigma);
+        let mut worst: f64 = 0.0;
+        let mut mixed = 0;
+        for i in 0..400 {
+            // Batches of four neighbours on rings from 1 mm off the surface to 3 m.
+            let r = 1e-3 * 3000f64.powf((i % 40) as f64 / 39.0);
+            let a = 0.37 * i as f64;
+            let tx: [f64; LANES] = std::array::from_fn(|l| (0.5 + r) * (a + 0.01 * l as f64).cos());
+            let ty: [f64; LANES] =
+                std::array::from_fn(|l| (0.06 + r) * (a + 0.01 * l as f64).sin());
+            let (u, v) = panels.velocity4(&tx, &ty);
+            let (gu, gv) = groups.velocity4(&tx, &ty, &panels);
+            if (gu, gv) != (u, v) {
+                mixed += 1;
+            }
+            for l in 0..LANES {
+                worst = worst.max((gu[l] - u[l]).abs().max((gv[l] - v[l]).abs()) * INV_2PI);
+            }
+        }
+        assert!(worst < 1e-14, "{worst:e}");
+        assert!(
+            mixed > 100,
+            "{mixed} of 400 batches used a group's multipole"
+        );
+        // Across the body: every group is near some target, the panels' bits.
+        let tx = [-0.45, -0.15, 0.15, 0.45];
+        let ty = [0.0; LANES];
+        assert_eq!(
+            groups.velocity4(&tx, &ty, &panels),
+            panels.velocity4(&tx, &ty)
+        );
+    }
 
     /// The expansion against the panels at targets beyond radius/θ, within its
     /// bound Σ|σ| l θ^p / (1 − θ) / 2π|w| (θ = 0.4 at the nearest accepted
