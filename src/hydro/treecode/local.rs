@@ -238,15 +238,20 @@ impl ChainLocal {
                 let radius2 = (s..=e).fold(0.0_f64, |r, n| {
                     r.max((nx[n] - c.x).powi(2) + (ny[n] - c.y).powi(2))
                 });
-                // The largest t² = r²/|z − c|² of the targets far from the block.
-                let t2 = targets
-                    .iter()
-                    .map(|p| (p - c).norm_squared())
-                    .filter(|d2| radius2 < theta2 * d2)
-                    .fold(None, |t2: Option<f64>, d2| {
-                        Some(t2.map_or(radius2 / d2, |t2| t2.max(radius2 / d2)))
-                    });
-                let order = t2.map_or(0, order_at);
+                // The nearest target far from the block: the largest t².
+                let nearest = targets.iter().fold(f64::INFINITY, |m, p| {
+                    let d2 = (p.x - c.x) * (p.x - c.x) + (p.y - c.y) * (p.y - c.y);
+                    if radius2 < theta2 * d2 && d2 < m {
+                        d2
+                    } else {
+                        m
+                    }
+                });
+                let order = if nearest.is_finite() {
+                    order_at(radius2 / nearest)
+                } else {
+                    0
+                };
                 let start = self.block_re.len();
                 self.block_re.resize(start + order, 0.0);
                 self.block_im.resize(start + order, 0.0);
