@@ -23,7 +23,10 @@
 //! of [`super::treecode`] once a sum has at least
 //! [`super::TreecodeParams::direct_below`] sources, else directly (O(N_w²) a
 //! step), except the potential at the body, whose far wake is one local
-//! expansion about the body below that size ([`super::treecode::ChainLocal`]);
+//! expansion about the body below that size and its near wake blocks of
+//! panels with their multipoles ([`super::treecode::ChainLocal`]), and the
+//! body's source panels, by one multipole far from the body and by groups
+//! of panels with theirs nearer ([`super::treecode::SourceGroups`]);
 //! all parallel over targets, each target's sum sequential. After the
 //! commit the far wake may be amalgamated ([`super::Amalgamation`]).
 //!
