@@ -54,7 +54,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::intersect::first_crossing;
-use super::spline::{End, EndTangent, Spline};
+use super::spline::{End, EndTangent, Lanes, Located, Spline};
 use super::{BodyGeometry, GeometryError, LinkChain, NacaSection, N_BASE};
 use crate::check::{self, InvalidParameter};
 
@@ -154,9 +154,9 @@ pub struct SkinBuilder {
     nodes: Vec<Vector2<f64>>,
     /// Largest `y_t |κ|` over the stations of the last shape evaluation.
     max_fold: (f64, f64),
-    /// Arc length of each station on the camber line (fixed: the camber's
-    /// knots are the joints' arc lengths).
-    station_s: Vec<f64>,
+    /// Each station located on the camber spline (fixed: the camber's knots
+    /// are the joints' arc lengths and the stations sit at fixed arc lengths).
+    station_at: Vec<Located>,
     /// The camber's unit tangent and speed |c′| at each station, from the
     /// last shape evaluation.
     station_t: Vec<Vector2<f64>>,
@@ -184,9 +184,17 @@ struct CamberWeights {
     end_value: Vec<f64>,
     end_slope: Vec<f64>,
     /// Suffix sums `Σ_{k > j + 1} W_ik` of every station and joint direction
-    /// `j` (joint `j + 2`, turning the points beyond `p_{j+1}`), station-major.
+    /// `j` (joint `j + 2`, turning the points beyond `p_{j+1}`), station-major
+    /// with the stride [`lanes`] (the padding zero).
     suffix_value: Vec<f64>,
     suffix_slope: Vec<f64>,
+}
+
+/// The joint directions' count padded to an even number: the forward-mode
+/// loops run over the directions in pairs of `f64` lanes with no scalar
+/// remainder. The padding direction carries finite values nobody reads.
+fn lanes(dirs: usize) -> usize {
+    dirs + dirs % 2
 }
 
 impl CamberWeights {
@@ -194,6 +202,7 @@ impl CamberWeights {
     fn new(camber: &Spline, stations: &[f64]) -> Self {
         let points = camber.t.len();
         let dirs = points.saturating_sub(2);
+        let stride = lanes(dirs);
         let mut basis = Spline::new(camber.t.clone(), vec![Vector2::zeros(); points]);
         let mut w = Self::default();
         let columns = |basis: &mut Spline, value: &mut Vec<Vec<f64>>, slope: &mut Vec<Vec<f64>>| {
@@ -221,11 +230,15 @@ impl CamberWeights {
             w.slope.extend((0..points).map(|k| slope[k][i]));
             w.end_value.push(value[points][i]);
             w.end_slope.push(slope[points][i]);
-            for j in 0..dirs {
-                w.suffix_value
-                    .push((j + 2..points).map(|k| value[k][i]).sum());
-                w.suffix_slope
-                    .push((j + 2..points).map(|k| slope[k][i]).sum());
+            for j in 0..stride {
+                let sum = |of: &Vec<Vec<f64>>| (j + 2..points).map(|k| of[k][i]).sum::<f64>();
+                let (v, s) = if j < dirs {
+                    (sum(&value), sum(&slope))
+                } else {
+                    (0.0, 0.0)
+                };
+                w.suffix_value.push(v);
+                w.suffix_slope.push(s);
             }
         }
         w
@@ -251,6 +264,7 @@ impl SkinBuilder {
             .map(|(i, &x)| if i + 1 == m { length } else { x * length })
             .collect();
         let weights = CamberWeights::new(&camber, &station_s);
+        let station_at = station_s.iter().map(|&s| camber.locate_at(s)).collect();
         let side = Spline::new(vec![0.0; m], vec![Vector2::zeros(); m]);
         Ok(Self {
             chain: chain.clone(),
@@ -262,7 +276,7 @@ impl SkinBuilder {
             node_frac: cosine_fractions(params.panels / 2),
             nodes: vec![Vector2::zeros(); params.panels + 1],
             max_fold: (0.0, 0.0),
-            station_s,
+            station_at,
             station_t: vec![Vector2::zeros(); m],
             station_speed: vec![0.0; m],
             end_dir: Vector2::zeros(),
@@ -348,7 +362,7 @@ impl SkinBuilder {
         let mut nose_normal = Vector2::zeros();
         let [lower, upper] = &mut self.sides;
         for (i, (&xi, &half)) in self.xi.iter().zip(&self.half).enumerate() {
-            let (c, dc, ddc) = self.camber.eval(self.station_s[i]);
+            let (c, dc, ddc) = self.camber.eval_at(self.station_at[i]);
             let speed = dc.norm();
             let t = dc / speed;
             self.station_t[i] = t;
@@ -446,19 +460,15 @@ impl SkinBuilder {
                 row
             })
             .collect();
-        let dirs = nc - N_BASE - 1;
-        if dirs > 0 {
-            self.joint_tangents();
-            for (k, row) in jac.iter_mut().enumerate() {
-                row[N_BASE + 1..].copy_from_slice(&self.tan.nodes[k * dirs..(k + 1) * dirs]);
-            }
+        if nc > N_BASE + 1 {
+            self.joint_tangents(&mut jac);
         }
         jac
     }
 
     /// The node tangents along joints 2…n (direction `j` is joint `j + 2`,
-    /// `Q[N_BASE + 1 + j]`) into `self.tan.nodes`, node-major, by
-    /// differentiating each step of [`SkinBuilder::shape`] at its last `q`:
+    /// `Q[N_BASE + 1 + j]`) into the rows of `jac` (columns `N_BASE + 1..`),
+    /// by differentiating each step of [`SkinBuilder::shape`] at its last `q`:
     ///
     /// - joint point `p_k` turns about joint `i` when `q_i` changes:
     ///   `∂p_k = ẑ × (p_k − p_i)` for `k > i`, 0 otherwise; the head link's
@@ -475,10 +485,15 @@ impl SkinBuilder {
     ///   evaluation's derivative with the moving knots and abscissa.
     ///
     /// Every step is linear in the tangents with coefficients from the shape,
-    /// so the mirror symmetry of the construction carries over exactly.
-    fn joint_tangents(&mut self) {
+    /// so the mirror symmetry of the construction carries over exactly. The
+    /// tangents are held as x and y lanes ([`Lanes`]) over the directions,
+    /// padded to an even count ([`lanes`]), so the loops over the directions
+    /// vectorise; each coordinate gets the operations of the vector form in
+    /// the same order, so the bits are those of the vector form.
+    fn joint_tangents(&mut self, jac: &mut [Vec<Vector2<f64>>]) {
         let n_links = self.chain.n_links();
         let dirs = n_links - 1;
+        let k = lanes(dirs);
         let points = n_links + 1;
         let tan = &mut self.tan;
         let joints = &self.camber.p;
@@ -491,54 +506,69 @@ impl SkinBuilder {
         let m = self.xi.len();
         let length = self.camber.t_end();
         for side in &mut tan.stations {
-            side.resize(m * dirs, Vector2::zeros());
+            side.resize(m * k);
         }
-        tan.le_normal.resize(dirs, Vector2::zeros());
-        let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
+        tan.pivot.resize(k);
+        tan.value.resize(k, Vector2::zeros());
+        tan.slope.resize(k, Vector2::zeros());
+        for (j, p) in joints[1..=dirs].iter().enumerate() {
+            (tan.pivot.x[j], tan.pivot.y[j]) = (p.x, p.y);
+        }
         let d_end = self.end_dir;
         let [lower, upper] = &mut tan.stations;
         for i in 0..m {
             let t = self.station_t[i];
             let inv_speed = 1.0 / self.station_speed[i];
             let yt = self.half[i] * length;
-            let (wv, ws) = (
-                &w.value[i * points..(i + 1) * points],
-                &w.slope[i * points..(i + 1) * points],
-            );
-            let (sv, ss) = (
-                &w.suffix_value[i * dirs..(i + 1) * dirs],
-                &w.suffix_slope[i * dirs..(i + 1) * dirs],
-            );
             let (ev, es) = (d_end * w.end_value[i], d_end * w.end_slope[i]);
-            let (lower, upper) = (
-                &mut lower[i * dirs..(i + 1) * dirs],
-                &mut upper[i * dirs..(i + 1) * dirs],
+            // Σ_{k>j+1} W_ik p_k and the same for the slope, from the tail.
+            let (wv, ws) = (
+                &w.value[i * points + 2..(i + 1) * points],
+                &w.slope[i * points + 2..(i + 1) * points],
             );
             let (mut acc_v, mut acc_s) = (Vector2::zeros(), Vector2::zeros());
-            for j in (0..dirs).rev() {
-                let pk = joints[j + 2];
-                acc_v += pk * wv[j + 2];
-                acc_s += pk * ws[j + 2];
-                let pivot = joints[j + 1];
-                let dc = perp(acc_v - pivot * sv[j] + ev);
-                let ddc = perp(acc_s - pivot * ss[j] + es);
-                // ∂t̂ = (∂c′ − t̂ (t̂·∂c′)) / |c′|, n = ẑ × t̂.
-                let dn = perp((ddc - t * t.dot(&ddc)) * inv_speed);
-                lower[j] = dc - dn * yt;
-                upper[j] = dc + dn * yt;
-                if i == 0 {
-                    tan.le_normal[j] = dn;
+            for (((value, slope), pk), (&wv, &ws)) in tan.value[..dirs]
+                .iter_mut()
+                .zip(&mut tan.slope[..dirs])
+                .zip(&joints[2..points])
+                .zip(wv.iter().zip(ws))
+                .rev()
+            {
+                acc_v += pk * wv;
+                acc_s += pk * ws;
+                (*value, *slope) = (acc_v, acc_s);
+            }
+            let station = StationDirs {
+                value: &tan.value[..k],
+                slope: &tan.slope[..k],
+                pivot: (&tan.pivot.x[..k], &tan.pivot.y[..k]),
+                suffix: (&w.suffix_value[i * k..][..k], &w.suffix_slope[i * k..][..k]),
+                ev,
+                es,
+                t,
+                inv_speed,
+            };
+            station.sides(
+                yt,
+                &mut lower.x[i * k..][..k],
+                &mut lower.y[i * k..][..k],
+                &mut upper.x[i * k..][..k],
+                &mut upper.y[i * k..][..k],
+            );
+            if i == 0 {
+                // The normal's tangent at the nose: the sides' clamped ends.
+                tan.le_normal.resize(k);
+                tan.le_tangent.resize(k);
+                for j in 0..k {
+                    let (_, dn) = station.at(j);
+                    (tan.le_normal.x[j], tan.le_normal.y[j]) = (dn.x, dn.y);
+                    (tan.le_tangent.x[j], tan.le_tangent.y[j]) = (-dn.x, -dn.y);
                 }
             }
         }
 
         // Side knots, side splines and the nodes on them.
         let half_n = self.params.panels / 2;
-        tan.nodes.clear();
-        tan.nodes
-            .resize((self.params.panels + 1) * dirs, Vector2::zeros());
-        tan.le_tangent.clear();
-        tan.le_tangent.extend(tan.le_normal.iter().map(|v| -v));
         for (which, side) in self.sides.iter_mut().enumerate() {
             let dp = &tan.stations[which];
             let le = if which == 0 {
@@ -548,38 +578,118 @@ impl SkinBuilder {
             };
             // The knots are the stations' cumulative chord lengths.
             side.fit_tangent_chord(
-                dirs,
+                k,
                 dp,
-                EndTangent::Clamped(le),
+                EndTangent::Clamped(&le.x, &le.y),
                 EndTangent::Natural,
                 &mut tan.knots,
                 &mut tan.side_m,
             );
             for (j, &f) in self.node_frac.iter().enumerate() {
-                let k = if which == 0 { half_n - j } else { half_n + j };
-                let out = &mut tan.nodes[k * dirs..(k + 1) * dirs];
+                let node = if which == 0 { half_n - j } else { half_n + j };
+                let out = &mut jac[node][N_BASE + 1..];
                 if j == half_n {
-                    out.copy_from_slice(&dp[(m - 1) * dirs..]);
+                    let (x, y) = dp.rows((m - 1) * k, dirs);
+                    for (o, (&x, &y)) in out.iter_mut().zip(x.iter().zip(y)) {
+                        *o = Vector2::new(x, y);
+                    }
                     continue;
                 }
                 // Node `f σ_end` moves with the knots and its abscissa.
-                side.value_tangent_at_fraction(f, dirs, &tan.knots, dp, &tan.side_m, out);
+                side.value_tangent_at_fraction(f, k, &tan.knots, dp, &tan.side_m, out);
             }
         }
     }
 }
 
+/// One station's data for its tangents along every joint direction
+/// ([`SkinBuilder::joint_tangents`]), lanes over the directions.
+#[derive(Clone, Copy)]
+struct StationDirs<'a> {
+    /// Σ_{k>j+1} W_ik p_k of the value and the slope.
+    value: &'a [Vector2<f64>],
+    slope: &'a [Vector2<f64>],
+    /// The pivot p_{j+1} of each direction.
+    pivot: (&'a [f64], &'a [f64]),
+    /// Σ_{k>j+1} W_ik of the value and the slope.
+    suffix: (&'a [f64], &'a [f64]),
+    /// The end slope's terms F_i d_end of the value and the slope.
+    ev: Vector2<f64>,
+    es: Vector2<f64>,
+    /// The camber's unit tangent and 1 / |c′| at the station.
+    t: Vector2<f64>,
+    inv_speed: f64,
+}
+
+impl<'a> StationDirs<'a> {
+    /// `(∂c, ∂n)` along direction `j`: the camber's value tangent and the
+    /// normal's, with the operations of the vector form
+    /// `∂c = ẑ × (Σ W p − p_{j+1} Σ W + F d_end)`, `∂c′` likewise,
+    /// `∂n = ẑ × ((∂c′ − t̂ (t̂·∂c′)) / |c′|)`.
+    #[inline(always)]
+    fn at(&self, j: usize) -> (Vector2<f64>, Vector2<f64>) {
+        let (px, py) = (self.pivot.0[j], self.pivot.1[j]);
+        let (sv, ss) = (self.suffix.0[j], self.suffix.1[j]);
+        let (value, slope) = (self.value[j], self.slope[j]);
+        let (vx, vy) = (value.x - px * sv + self.ev.x, value.y - py * sv + self.ev.y);
+        let (sx, sy) = (slope.x - px * ss + self.es.x, slope.y - py * ss + self.es.y);
+        // ẑ × (x, y) = (−y, x).
+        let dc = Vector2::new(-vy, vx);
+        let (ddx, ddy) = (-sy, sx);
+        let along = self.t.x * ddx + self.t.y * ddy;
+        let (nx, ny) = (
+            (ddx - self.t.x * along) * self.inv_speed,
+            (ddy - self.t.y * along) * self.inv_speed,
+        );
+        (dc, Vector2::new(-ny, nx))
+    }
+
+    /// The tangents of the stations `c ∓ y_t n` of the lower and upper
+    /// side along every direction. The outputs are parameters so that the
+    /// compiler knows they overlap nothing and vectorises the loop.
+    #[inline(always)]
+    fn sides(
+        &self,
+        yt: f64,
+        lower_x: &mut [f64],
+        lower_y: &mut [f64],
+        upper_x: &mut [f64],
+        upper_y: &mut [f64],
+    ) {
+        let k = lower_x.len();
+        let (lower_y, upper_x, upper_y) = (&mut lower_y[..k], &mut upper_x[..k], &mut upper_y[..k]);
+        // Every input cut to `k` entries: no bounds checks in the loop.
+        let cut = |(x, y): (&'a [f64], &'a [f64])| (&x[..k], &y[..k]);
+        let station = StationDirs {
+            value: &self.value[..k],
+            slope: &self.slope[..k],
+            pivot: cut(self.pivot),
+            suffix: cut(self.suffix),
+            ..*self
+        };
+        for j in 0..k {
+            let (dc, dn) = station.at(j);
+            (lower_x[j], lower_y[j]) = (dc.x - dn.x * yt, dc.y - dn.y * yt);
+            (upper_x[j], upper_y[j]) = (dc.x + dn.x * yt, dc.y + dn.y * yt);
+        }
+    }
+}
+
 /// Buffers of the forward-mode skin derivative ([`SkinBuilder::joint_tangents`]),
-/// point-major with one entry per joint direction.
+/// point-major lanes with one entry per joint direction (padded).
 #[derive(Clone, Debug, Default)]
 struct SkinTangents {
     /// Lower and upper stations.
-    stations: [Vec<Vector2<f64>>; 2],
+    stations: [Lanes; 2],
+    /// One station's suffix sums Σ_{k>j+1} W_ik p_k of the value and slope.
+    value: Vec<Vector2<f64>>,
+    slope: Vec<Vector2<f64>>,
+    /// Each direction's pivot joint.
+    pivot: Lanes,
     knots: Vec<f64>,
-    side_m: Vec<Vector2<f64>>,
-    le_normal: Vec<Vector2<f64>>,
-    le_tangent: Vec<Vector2<f64>>,
-    nodes: Vec<Vector2<f64>>,
+    side_m: Lanes,
+    le_normal: Lanes,
+    le_tangent: Lanes,
 }
 
 #[cfg(test)]

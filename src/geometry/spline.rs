@@ -45,9 +45,34 @@ pub(crate) struct Spline {
     /// The factorisation's sub-diagonal and pivots (kept for [`Spline::fit_tangent`]).
     sub: Vec<f64>,
     den: Vec<f64>,
-    /// [`Spline::fit_tangent`]'s scratch: ∂h and ∂slope of every interval.
+    /// [`Spline::fit_tangent`]'s scratch: ∂h and ∂slope of every interval
+    /// (the slope's x and y apart).
     dh: Vec<f64>,
-    ds: Vec<Vector2<f64>>,
+    ds: Lanes,
+}
+
+/// A planar quantity's tangents along `dirs` directions with x and y in
+/// separate arrays, each point-major (entry `i * dirs + j` is point `i`'s
+/// along direction `j`): the loops over the directions then run on plain
+/// `f64` slices and vectorise, with no lane shuffles for the dot products
+/// and perpendiculars.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Lanes {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+}
+
+impl Lanes {
+    /// Sets both arrays to `len` entries (new ones zero).
+    pub fn resize(&mut self, len: usize) {
+        self.x.resize(len, 0.0);
+        self.y.resize(len, 0.0);
+    }
+
+    /// Both arrays' `len` entries from `start`.
+    pub fn rows(&self, start: usize, len: usize) -> (&[f64], &[f64]) {
+        (&self.x[start..][..len], &self.y[start..][..len])
+    }
 }
 
 /// Tangents of a spline's data along `dirs` directions, each array laid out
@@ -63,12 +88,22 @@ pub(crate) struct Tangent<'a> {
     pub p: &'a [Vector2<f64>],
 }
 
+/// A point located among a spline's knots ([`Spline::locate_at`]): its
+/// interval `i`, the interval's length `h` and the weights `a`, `b`.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Located {
+    i: usize,
+    h: f64,
+    a: f64,
+    b: f64,
+}
+
 /// Tangent of the end condition at one end: ∂(dp/dt) of a clamped end (one
 /// per direction), nothing for a natural one.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum EndTangent<'a> {
-    /// Derivatives of the prescribed first derivative.
-    Clamped(&'a [Vector2<f64>]),
+    /// Derivatives of the prescribed first derivative, x and y apart.
+    Clamped(&'a [f64], &'a [f64]),
     /// Zero second derivative whatever the data.
     Natural,
 }
@@ -79,46 +114,40 @@ impl Spline {
     pub fn fit(&mut self, start: End, end: End) {
         let n = self.t.len();
         debug_assert!(n >= 2 && self.p.len() == n);
-        self.m.clear();
+        // Every entry is written below except `sub[0]`, which row 0 does
+        // not have.
         self.m.resize(n, Vector2::zeros());
-        self.c.clear();
         self.c.resize(n, 0.0);
-        self.sub.clear();
         self.sub.resize(n, 0.0);
-        self.den.clear();
         self.den.resize(n, 0.0);
-        let t = &self.t;
-        let p = &self.p;
-        let h = |i: usize| t[i + 1] - t[i];
-        let slope = |i: usize| (p[i + 1] - p[i]) / h(i);
-        // Row i: a_i M_{i-1} + b_i M_i + c_i M_{i+1} = d_i.
-        let row = |i: usize| -> (f64, f64, f64, Vector2<f64>) {
-            if i == 0 {
-                match start {
-                    End::Clamped(d0) => (0.0, 2.0 * h(0), h(0), 6.0 * (slope(0) - d0)),
-                    End::Natural => (0.0, 1.0, 0.0, Vector2::zeros()),
-                }
-            } else if i == n - 1 {
-                match end {
-                    End::Clamped(dn) => (h(n - 2), 2.0 * h(n - 2), 0.0, 6.0 * (dn - slope(n - 2))),
-                    End::Natural => (0.0, 1.0, 0.0, Vector2::zeros()),
-                }
-            } else {
-                (
-                    h(i - 1),
-                    2.0 * (h(i - 1) + h(i)),
-                    h(i),
-                    6.0 * (slope(i) - slope(i - 1)),
-                )
-            }
+        self.sub[0] = 0.0;
+        let (t, p) = (&self.t, &self.p);
+        // Row i: a_i M_{i-1} + b_i M_i + c_i M_{i+1} = d_i, with the
+        // interval lengths h and slopes (p_{i+1} − p_i) / h of each interval
+        // formed once and carried to the next row.
+        let mut h_prev = t[1] - t[0];
+        let mut slope_prev = (p[1] - p[0]) / h_prev;
+        let (b0, c0, d0) = match start {
+            End::Clamped(d0) => (2.0 * h_prev, h_prev, 6.0 * (slope_prev - d0)),
+            End::Natural => (1.0, 0.0, Vector2::zeros()),
         };
         // Forward sweep.
-        let (_, b0, c0, d0) = row(0);
         self.c[0] = c0 / b0;
         self.m[0] = d0 / b0;
         self.den[0] = b0;
         for i in 1..n {
-            let (a, b, c, d) = row(i);
+            let (a, b, c, d) = if i == n - 1 {
+                match end {
+                    End::Clamped(dn) => (h_prev, 2.0 * h_prev, 0.0, 6.0 * (dn - slope_prev)),
+                    End::Natural => (0.0, 1.0, 0.0, Vector2::zeros()),
+                }
+            } else {
+                let h = t[i + 1] - t[i];
+                let slope = (p[i + 1] - p[i]) / h;
+                let row = (h_prev, 2.0 * (h_prev + h), h, 6.0 * (slope - slope_prev));
+                (h_prev, slope_prev) = (h, slope);
+                row
+            };
             let denom = b - a * self.c[i - 1];
             self.c[i] = c / denom;
             self.m[i] = (d - self.m[i - 1] * a) / denom;
@@ -153,35 +182,38 @@ impl Spline {
         debug_assert!(d.p.len() == n * k && d.t.map_or(true, |dt| dt.len() == n * k));
         // ∂h_i and ∂slope_i of every interval, interval-major (every entry
         // written, so the buffers are only resized).
-        let (dh, ds) = (&mut self.dh, &mut self.ds);
-        dh.resize((n - 1) * k, 0.0);
-        ds.resize((n - 1) * k, Vector2::zeros());
-        for (i, (dh, ds)) in dh
-            .chunks_exact_mut(k)
-            .zip(ds.chunks_exact_mut(k))
-            .enumerate()
-        {
+        self.dh.resize((n - 1) * k, 0.0);
+        self.ds.resize((n - 1) * k);
+        for i in 0..n - 1 {
             let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
             let slope = (self.p[i + 1] - self.p[i]) * inv_h;
-            let (p0, p1) = (&d.p[i * k..(i + 1) * k], &d.p[(i + 1) * k..(i + 2) * k]);
-            match d.t {
-                Some(dt) => {
-                    let (t0, t1) = (&dt[i * k..(i + 1) * k], &dt[(i + 1) * k..(i + 2) * k]);
-                    for j in 0..k {
-                        let dhj = t1[j] - t0[j];
-                        dh[j] = dhj;
-                        ds[j] = ((p1[j] - p0[j]) - slope * dhj) * inv_h;
+            for j in 0..k {
+                let (p0, p1) = (d.p[i * k + j], d.p[(i + 1) * k + j]);
+                let e = i * k + j;
+                let ds = match d.t {
+                    Some(dt) => {
+                        let dhj = dt[(i + 1) * k + j] - dt[i * k + j];
+                        self.dh[e] = dhj;
+                        ((p1 - p0) - slope * dhj) * inv_h
                     }
-                }
-                None => {
-                    dh.fill(0.0);
-                    for j in 0..k {
-                        ds[j] = (p1[j] - p0[j]) * inv_h;
+                    None => {
+                        self.dh[e] = 0.0;
+                        (p1 - p0) * inv_h
                     }
-                }
+                };
+                (self.ds.x[e], self.ds.y[e]) = (ds.x, ds.y);
             }
         }
-        self.solve_tangent(k, start, end, dm);
+        let mut lanes = Lanes::default();
+        self.solve_tangent(k, start, end, &mut lanes, None);
+        dm.clear();
+        dm.extend(
+            lanes
+                .x
+                .iter()
+                .zip(&lanes.y)
+                .map(|(&x, &y)| Vector2::new(x, y)),
+        );
     }
 
     /// [`Spline::fit_tangent`] of a spline whose knots are the cumulative
@@ -189,101 +221,165 @@ impl Spline {
     /// from the data tangents `dp` alone (`dirs` directions, point-major):
     /// the knots' tangents follow from them, `∂h_i = û_i·∂Δ_i` with
     /// `û_i = Δ_i / h_i` the interval's slope, and are written to `dt` for
-    /// [`Spline::eval_tangent`]; the slope's tangent is the normal part,
-    /// `∂slope_i = (∂Δ_i − û_i ∂h_i) / h_i`.
+    /// [`Spline::value_tangent_at_fraction`]; the slope's tangent is the
+    /// normal part, `∂slope_i = (∂Δ_i − û_i ∂h_i) / h_i`.
     pub fn fit_tangent_chord(
         &mut self,
         dirs: usize,
-        dp: &[Vector2<f64>],
+        dp: &Lanes,
         start: EndTangent,
         end: EndTangent,
         dt: &mut Vec<f64>,
-        dm: &mut Vec<Vector2<f64>>,
+        dm: &mut Lanes,
     ) {
         let n = self.t.len();
         let k = dirs;
-        debug_assert!(dp.len() == n * k);
-        let (dh, ds) = (&mut self.dh, &mut self.ds);
-        dh.resize((n - 1) * k, 0.0);
-        ds.resize((n - 1) * k, Vector2::zeros());
+        debug_assert!(dp.x.len() == n * k && dp.y.len() == n * k);
+        self.dh.resize((n - 1) * k, 0.0);
+        self.ds.resize((n - 1) * k);
         dt.resize(n * k, 0.0);
         dt[..k].fill(0.0);
-        for i in 0..n - 1 {
-            let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
-            let slope = (self.p[i + 1] - self.p[i]) * inv_h;
-            let (p0, p1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
-            let (dh, ds) = (&mut dh[i * k..(i + 1) * k], &mut ds[i * k..(i + 1) * k]);
-            let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
-            for j in 0..k {
-                let delta = p1[j] - p0[j];
-                let dhj = slope.dot(&delta);
-                dh[j] = dhj;
-                t1[j] = t0[j] + dhj;
-                ds[j] = (delta - slope * dhj) * inv_h;
-            }
+        // Interval 0 here; interval i with row i of the solve's sweep.
+        self.chord_interval(0, k, dp, dt);
+        self.solve_tangent(k, start, end, dm, Some((dp, dt)));
+    }
+
+    /// Interval `i` of [`Spline::fit_tangent_chord`] on its own: its `∂h`,
+    /// `∂slope` and the knot tangent `∂t_{i+1}`.
+    fn chord_interval(&mut self, i: usize, k: usize, dp: &Lanes, dt: &mut [f64]) {
+        let (inv_h, slope) = self.chord_slope(i);
+        let (p0x, p0y) = dp.rows(i * k, k);
+        let (p1x, p1y) = dp.rows((i + 1) * k, k);
+        let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
+        for j in 0..k {
+            let (dh, dsx, dsy) = chord_tangent(slope, inv_h, [p0x[j], p0y[j], p1x[j], p1y[j]]);
+            self.dh[i * k + j] = dh;
+            t1[j] = t0[j] + dh;
+            (self.ds.x[i * k + j], self.ds.y[i * k + j]) = (dsx, dsy);
         }
-        self.solve_tangent(k, start, end, dm);
+    }
+
+    /// `1 / h_i` and the unit slope `(p_{i+1} − p_i) / h_i` of interval `i`.
+    fn chord_slope(&self, i: usize) -> (f64, Vector2<f64>) {
+        let inv_h = 1.0 / (self.t[i + 1] - self.t[i]);
+        (inv_h, (self.p[i + 1] - self.p[i]) * inv_h)
     }
 
     /// The tangents `dm` of the second derivatives from the intervals'
     /// `∂h` and `∂slope` (in `self.dh`, `self.ds`) and the end conditions',
-    /// on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`.
+    /// on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`. Each coordinate gets
+    /// the operations of the vector form in the same order. With `chord`
+    /// (the data tangents and the knot tangents of
+    /// [`Spline::fit_tangent_chord`], interval 0 done), interval `i` is formed
+    /// in row `i`'s loop, where the row uses it.
     fn solve_tangent(
-        &self,
+        &mut self,
         k: usize,
         start: EndTangent,
         end: EndTangent,
-        dm: &mut Vec<Vector2<f64>>,
+        dm: &mut Lanes,
+        mut chord: Option<(&Lanes, &mut Vec<f64>)>,
     ) {
         let n = self.t.len();
-        let (dh, ds, m) = (&self.dh, &self.ds, &self.m);
-        dm.resize(n * k, Vector2::zeros());
+        dm.resize(n * k);
         // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
         match start {
-            EndTangent::Clamped(dd) => {
+            EndTangent::Clamped(ddx, ddy) => {
+                let (m, dh, ds) = (&self.m, &self.dh, &self.ds);
                 let inv = 1.0 / self.den[0];
+                let w = m[0] * 2.0 + m[1];
+                let (dh, (dsx, dsy)) = (&dh[..k], ds.rows(0, k));
+                let (ddx, ddy) = (&ddx[..k], &ddy[..k]);
+                let (rx, ry) = (&mut dm.x[..k], &mut dm.y[..k]);
                 for j in 0..k {
-                    let r = (ds[j] - dd[j]) * 6.0 - (m[0] * 2.0 + m[1]) * dh[j];
-                    dm[j] = r * inv;
+                    rx[j] = ((dsx[j] - ddx[j]) * 6.0 - w.x * dh[j]) * inv;
+                    ry[j] = ((dsy[j] - ddy[j]) * 6.0 - w.y * dh[j]) * inv;
                 }
             }
             // A natural end's row is M = 0 whatever the data.
-            EndTangent::Natural => dm[..k].fill(Vector2::zeros()),
-        }
-        for i in 1..n - 1 {
-            let (mp, mi, mn) = (m[i - 1], m[i], m[i + 1]);
-            let (sub, inv) = (self.sub[i], 1.0 / self.den[i]);
-            let (dha, dhc) = (&dh[(i - 1) * k..i * k], &dh[i * k..(i + 1) * k]);
-            let (dsa, dsc) = (&ds[(i - 1) * k..i * k], &ds[i * k..(i + 1) * k]);
-            let (done, rest) = dm.split_at_mut(i * k);
-            let (prev, row) = (&done[(i - 1) * k..], &mut rest[..k]);
-            for j in 0..k {
-                let (da, dc) = (dha[j], dhc[j]);
-                let r = (dsc[j] - dsa[j]) * 6.0 - (mp * da + mi * (2.0 * (da + dc)) + mn * dc);
-                row[j] = (r - prev[j] * sub) * inv;
+            EndTangent::Natural => {
+                dm.x[..k].fill(0.0);
+                dm.y[..k].fill(0.0);
             }
         }
+        for i in 1..n - 1 {
+            let (mp, mi, mn) = (self.m[i - 1], self.m[i], self.m[i + 1]);
+            let (sub, inv) = (self.sub[i], 1.0 / self.den[i]);
+            let (done_x, rest_x) = dm.x.split_at_mut(i * k);
+            let (done_y, rest_y) = dm.y.split_at_mut(i * k);
+            let prev = [&done_x[(i - 1) * k..][..k], &done_y[(i - 1) * k..][..k]];
+            let row = (&mut rest_x[..k], &mut rest_y[..k]);
+            let row_m = [mp, mi, mn];
+            if let Some((dp, dt)) = chord.as_mut() {
+                let (inv_h, slope) = self.chord_slope(i);
+                let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
+                let (before, now) = self.dh.split_at_mut(i * k);
+                let (before_x, now_x) = self.ds.x.split_at_mut(i * k);
+                let (before_y, now_y) = self.ds.y.split_at_mut(i * k);
+                let (p0x, p0y) = dp.rows(i * k, k);
+                let (p1x, p1y) = dp.rows((i + 1) * k, k);
+                chord_sweep_row(
+                    (inv_h, slope),
+                    (row_m, sub, inv),
+                    [p0x, p0y, p1x, p1y, t0],
+                    [
+                        &before[(i - 1) * k..],
+                        &before_x[(i - 1) * k..],
+                        &before_y[(i - 1) * k..],
+                        prev[0],
+                        prev[1],
+                    ],
+                    &mut now[..k],
+                    t1,
+                    &mut now_x[..k],
+                    &mut now_y[..k],
+                    row.0,
+                    row.1,
+                );
+                continue;
+            }
+            let (dha, dhc) = (&self.dh[(i - 1) * k..][..k], &self.dh[i * k..][..k]);
+            let (dsax, dsay) = self.ds.rows((i - 1) * k, k);
+            let (dscx, dscy) = self.ds.rows(i * k, k);
+            let m_x = row_m.map(|v| v.x);
+            let m_y = row_m.map(|v| v.y);
+            sweep_row(m_x, sub, inv, [dha, dhc, dsax, dscx, prev[0]], row.0);
+            sweep_row(m_y, sub, inv, [dha, dhc, dsay, dscy, prev[1]], row.1);
+        }
+        let (m, dh, ds) = (&self.m, &self.dh, &self.ds);
         match end {
-            EndTangent::Clamped(dd) => {
-                let (i, inv) = (n - 1, 1.0 / self.den[n - 1]);
-                let (done, last) = dm.split_at_mut(i * k);
-                let prev = &done[(i - 1) * k..];
+            EndTangent::Clamped(ddx, ddy) => {
+                let (i, inv, sub) = (n - 1, 1.0 / self.den[n - 1], self.sub[n - 1]);
+                let w = m[n - 2] + m[n - 1] * 2.0;
+                let (dh, (dsx, dsy)) = (&dh[(n - 2) * k..][..k], ds.rows((n - 2) * k, k));
+                let (ddx, ddy) = (&ddx[..k], &ddy[..k]);
+                let (done_x, last_x) = dm.x.split_at_mut(i * k);
+                let (done_y, last_y) = dm.y.split_at_mut(i * k);
+                let (prev_x, prev_y) = (&done_x[(i - 1) * k..][..k], &done_y[(i - 1) * k..][..k]);
+                let (last_x, last_y) = (&mut last_x[..k], &mut last_y[..k]);
                 for j in 0..k {
-                    let r = (dd[j] - ds[(n - 2) * k + j]) * 6.0
-                        - (m[n - 2] + m[n - 1] * 2.0) * dh[(n - 2) * k + j];
-                    last[j] = (r - prev[j] * self.sub[i]) * inv;
+                    let rx = (ddx[j] - dsx[j]) * 6.0 - w.x * dh[j];
+                    let ry = (ddy[j] - dsy[j]) * 6.0 - w.y * dh[j];
+                    last_x[j] = (rx - prev_x[j] * sub) * inv;
+                    last_y[j] = (ry - prev_y[j] * sub) * inv;
                 }
             }
             // A natural end's row is M = 0 whatever the data: r = 0, sub = 0.
-            EndTangent::Natural => dm[(n - 1) * k..].fill(Vector2::zeros()),
+            EndTangent::Natural => {
+                dm.x[(n - 1) * k..].fill(0.0);
+                dm.y[(n - 1) * k..].fill(0.0);
+            }
         }
         // Back substitution.
         for i in (0..n - 1).rev() {
-            let c = self.c[i];
-            let (head, tail) = dm.split_at_mut((i + 1) * k);
-            for (v, next) in head[i * k..].iter_mut().zip(&tail[..k]) {
-                *v -= next * c;
-            }
+            let (head_x, tail_x) = dm.x.split_at_mut((i + 1) * k);
+            let (head_y, tail_y) = dm.y.split_at_mut((i + 1) * k);
+            back_row(
+                self.c[i],
+                [&tail_x[..k], &tail_y[..k]],
+                &mut head_x[i * k..],
+                &mut head_y[i * k..],
+            );
         }
     }
 
@@ -354,16 +450,17 @@ impl Spline {
 
     /// The value part of [`Spline::eval_tangent`] at `x = f t_end`, a fixed
     /// fraction `f` of the length of a spline whose knots move (`dt`, from
-    /// [`Spline::fit_tangent_chord`]): `∂x = f ∂t_end`. The same operations
-    /// as `eval_tangent`'s value in the same order, so the same bits, without
+    /// [`Spline::fit_tangent_chord`]): `∂x = f ∂t_end`, for the first
+    /// `dv.len()` of the `dirs` directions. The same operations as
+    /// `eval_tangent`'s value in the same order, so the same bits, without
     /// the first derivative's tangent, which the skin's nodes do not need.
     pub fn value_tangent_at_fraction(
         &self,
         f: f64,
         dirs: usize,
         dt: &[f64],
-        dp: &[Vector2<f64>],
-        dm: &[Vector2<f64>],
+        dp: &Lanes,
+        dm: &Lanes,
         dv: &mut [Vector2<f64>],
     ) {
         let k = dirs;
@@ -374,26 +471,35 @@ impl Spline {
         let (ca, cb) = (a * a * a - a, b * b * b - b);
         let (sa, sb) = (3.0 * a * a - 1.0, 3.0 * b * b - 1.0);
         let curve = m0 * ca + m1 * cb;
+        let chord = p1 - p0;
         let w2 = h * h / 6.0;
+        let used = dv.len();
+        debug_assert!(used <= k);
         let (dt0, dt1, dt_end) = (
-            &dt[i * k..(i + 1) * k],
-            &dt[(i + 1) * k..(i + 2) * k],
-            &dt[(n - 1) * k..n * k],
+            &dt[i * k..][..used],
+            &dt[(i + 1) * k..][..used],
+            &dt[(n - 1) * k..][..used],
         );
-        let (dp0, dp1) = (&dp[i * k..(i + 1) * k], &dp[(i + 1) * k..(i + 2) * k]);
-        let (dm0, dm1) = (&dm[i * k..(i + 1) * k], &dm[(i + 1) * k..(i + 2) * k]);
-        for j in 0..k {
-            let (dt0, dt1) = (dt0[j], dt1[j]);
-            let dh = dt1 - dt0;
-            let dxj = f * dt_end[j];
-            let db = (dxj - dt0 - b * dh) / h;
-            let da = -db;
-            dv[j] = dp0[j] * a
-                + dp1[j] * b
-                + (p1 - p0) * db
-                + (dm0[j] * ca + dm1[j] * cb + m0 * (sa * da) + m1 * (sb * db)) * w2
-                + curve * (h * dh / 3.0);
-        }
+        let ((dp0x, dp0y), (dp1x, dp1y)) = (dp.rows(i * k, used), dp.rows((i + 1) * k, used));
+        let ((dm0x, dm0y), (dm1x, dm1y)) = (dm.rows(i * k, used), dm.rows((i + 1) * k, used));
+        let weights = ValueWeights {
+            f,
+            h,
+            a,
+            b,
+            ca,
+            cb,
+            sa,
+            sb,
+            w2,
+        };
+        value_tangents(
+            &weights,
+            [chord, m0, m1, curve],
+            [dt0, dt1, dt_end],
+            [dp0x, dp0y, dp1x, dp1y, dm0x, dm0y, dm1x, dm1y],
+            dv,
+        );
     }
 
     /// Index of the interval `[t_i, t_{i+1}]` holding `x` (clamped to the ends).
@@ -412,10 +518,23 @@ impl Spline {
         (i, h, (t1 - x) / h, (x - t0) / h)
     }
 
+    /// Where `x` falls among the knots, for [`Spline::eval_at`]: valid while
+    /// the knots stay as they are (e.g. the fixed knots of the camber).
+    pub fn locate_at(&self, x: f64) -> Located {
+        let (i, h, a, b) = self.locate(x);
+        Located { i, h, a, b }
+    }
+
     /// Value, first and second derivative at `x` (clamped to the knot range).
     /// At a knot the value is the knot's datum exactly.
     pub fn eval(&self, x: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
-        let (i, h, a, b) = self.locate(x);
+        self.eval_at(self.locate_at(x))
+    }
+
+    /// [`Spline::eval`] at a point located once ([`Spline::locate_at`]),
+    /// the same bits.
+    pub fn eval_at(&self, at: Located) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+        let Located { i, h, a, b } = at;
         let (p0, p1) = (self.p[i], self.p[i + 1]);
         let (m0, m1) = (self.m[i], self.m[i + 1]);
         let value = p0 * a + p1 * b + (m0 * (a * a * a - a) + m1 * (b * b * b - b)) * (h * h / 6.0);
@@ -436,6 +555,176 @@ impl Spline {
     /// Last knot.
     pub fn t_end(&self) -> f64 {
         self.t[self.t.len() - 1]
+    }
+}
+
+/// The weights of [`Spline::value_tangent_at_fraction`]'s interval.
+struct ValueWeights {
+    f: f64,
+    h: f64,
+    a: f64,
+    b: f64,
+    ca: f64,
+    cb: f64,
+    sa: f64,
+    sb: f64,
+    w2: f64,
+}
+
+// The loops over the directions below take the slices they write as
+// parameters: the compiler then knows those overlap nothing else (a
+// function's `&mut` slice aliases none of its other pointers, also once
+// inlined) and vectorises the loops without run-time overlap checks, which
+// it gives up on beyond a few arrays.
+
+/// One direction of [`Spline::fit_tangent_chord`]'s interval with the unit
+/// slope `û` and `1 / h`, from the data tangents `[∂p0x, ∂p0y, ∂p1x, ∂p1y]`:
+/// `(∂h, ∂slope x, y)` with `∂h = û·∂Δ`, `∂slope = (∂Δ − û ∂h) / h`.
+#[inline(always)]
+fn chord_tangent(
+    slope: Vector2<f64>,
+    inv_h: f64,
+    [p0x, p0y, p1x, p1y]: [f64; 4],
+) -> (f64, f64, f64) {
+    let (delta_x, delta_y) = (p1x - p0x, p1y - p0y);
+    let dh = slope.x * delta_x + slope.y * delta_y;
+    (
+        dh,
+        (delta_x - slope.x * dh) * inv_h,
+        (delta_y - slope.y * dh) * inv_h,
+    )
+}
+
+/// One direction of an interior row of [`Spline::solve_tangent`]'s forward
+/// sweep, one coordinate: `(6 (∂s_c − ∂s_a) − (M_{i−1} ∂h_a + 2 M_i (∂h_a +
+/// ∂h_c) + M_{i+1} ∂h_c) − sub · prev) / den`.
+#[inline(always)]
+fn sweep_entry(
+    [mp, mi, mn]: [f64; 3],
+    sub: f64,
+    inv: f64,
+    [da, dc, dsa, dsc, prev]: [f64; 5],
+) -> f64 {
+    let r = (dsc - dsa) * 6.0 - (mp * da + mi * (2.0 * (da + dc)) + mn * dc);
+    (r - prev * sub) * inv
+}
+
+/// An interior row of the forward sweep, one coordinate, from
+/// `[∂h_a, ∂h_c, ∂s_a, ∂s_c, prev]`.
+#[inline(always)]
+fn sweep_row(
+    m: [f64; 3],
+    sub: f64,
+    inv: f64,
+    [dha, dhc, dsa, dsc, prev]: [&[f64]; 5],
+    row: &mut [f64],
+) {
+    let k = row.len();
+    let (dha, dhc, dsa, dsc, prev) = (&dha[..k], &dhc[..k], &dsa[..k], &dsc[..k], &prev[..k]);
+    for j in 0..k {
+        row[j] = sweep_entry(m, sub, inv, [dha[j], dhc[j], dsa[j], dsc[j], prev[j]]);
+    }
+}
+
+/// Row `i` of the chord form's forward sweep with its interval `i` formed in
+/// the same loop: from the interval's `(1 / h, û)`, the row's `(M_{i−1},
+/// M_i, M_{i+1})`, sub-diagonal and `1 / den`, the data `[∂p_i x, y, ∂p_{i+1}
+/// x, y, ∂t_i]` and the previous interval and row `[∂h, ∂s x, ∂s y, prev x,
+/// prev y]`, it writes interval `i`'s `∂h`, `∂t_{i+1}`, `∂s` x and y and the
+/// row's x and y. The same operations as `chord_interval` then `sweep_row`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn chord_sweep_row(
+    (inv_h, slope): (f64, Vector2<f64>),
+    (m, sub, inv): ([Vector2<f64>; 3], f64, f64),
+    [p0x, p0y, p1x, p1y, t0]: [&[f64]; 5],
+    [dha, dsax, dsay, prev_x, prev_y]: [&[f64]; 5],
+    dh: &mut [f64],
+    t1: &mut [f64],
+    dsx: &mut [f64],
+    dsy: &mut [f64],
+    row_x: &mut [f64],
+    row_y: &mut [f64],
+) {
+    let k = row_x.len();
+    let (p0x, p0y, p1x, p1y, t0) = (&p0x[..k], &p0y[..k], &p1x[..k], &p1y[..k], &t0[..k]);
+    let (dha, dsax, dsay) = (&dha[..k], &dsax[..k], &dsay[..k]);
+    let (prev_x, prev_y) = (&prev_x[..k], &prev_y[..k]);
+    let (dh, t1, dsx, dsy, row_y) = (
+        &mut dh[..k],
+        &mut t1[..k],
+        &mut dsx[..k],
+        &mut dsy[..k],
+        &mut row_y[..k],
+    );
+    let (m_x, m_y) = (m.map(|v| v.x), m.map(|v| v.y));
+    for j in 0..k {
+        let (dc, scx, scy) = chord_tangent(slope, inv_h, [p0x[j], p0y[j], p1x[j], p1y[j]]);
+        dh[j] = dc;
+        t1[j] = t0[j] + dc;
+        dsx[j] = scx;
+        dsy[j] = scy;
+        let da = dha[j];
+        row_x[j] = sweep_entry(m_x, sub, inv, [da, dc, dsax[j], scx, prev_x[j]]);
+        row_y[j] = sweep_entry(m_y, sub, inv, [da, dc, dsay[j], scy, prev_y[j]]);
+    }
+}
+
+/// One row of the back substitution, both coordinates: `row −= c · next`.
+#[inline(always)]
+fn back_row(c: f64, [next_x, next_y]: [&[f64]; 2], row_x: &mut [f64], row_y: &mut [f64]) {
+    let k = next_x.len();
+    let (next_y, row_x, row_y) = (&next_y[..k], &mut row_x[..k], &mut row_y[..k]);
+    for j in 0..k {
+        row_x[j] -= next_x[j] * c;
+        row_y[j] -= next_y[j] * c;
+    }
+}
+
+/// [`Spline::value_tangent_at_fraction`]'s loop over the directions, from
+/// `[p1 − p0, M_i, M_{i+1}, curve]`, the knots' `[∂t_i, ∂t_{i+1}, ∂t_end]` and
+/// `[∂p_i x, y, ∂p_{i+1} x, y, ∂M_i x, y, ∂M_{i+1} x, y]`.
+#[inline(always)]
+fn value_tangents(
+    w: &ValueWeights,
+    [chord, m0, m1, curve]: [Vector2<f64>; 4],
+    [dt0, dt1, dt_end]: [&[f64]; 3],
+    [dp0x, dp0y, dp1x, dp1y, dm0x, dm0y, dm1x, dm1y]: [&[f64]; 8],
+    dv: &mut [Vector2<f64>],
+) {
+    let k = dv.len();
+    let (dt0, dt1, dt_end) = (&dt0[..k], &dt1[..k], &dt_end[..k]);
+    let (dp0x, dp0y, dp1x, dp1y) = (&dp0x[..k], &dp0y[..k], &dp1x[..k], &dp1y[..k]);
+    let (dm0x, dm0y, dm1x, dm1y) = (&dm0x[..k], &dm0y[..k], &dm1x[..k], &dm1y[..k]);
+    let ValueWeights {
+        f,
+        h,
+        a,
+        b,
+        ca,
+        cb,
+        sa,
+        sb,
+        w2,
+    } = *w;
+    for j in 0..k {
+        let (dt0, dt1) = (dt0[j], dt1[j]);
+        let dh = dt1 - dt0;
+        let dxj = f * dt_end[j];
+        let db = (dxj - dt0 - b * dh) / h;
+        let da = -db;
+        let stretch = h * dh / 3.0;
+        let x = dp0x[j] * a
+            + dp1x[j] * b
+            + chord.x * db
+            + (dm0x[j] * ca + dm1x[j] * cb + m0.x * (sa * da) + m1.x * (sb * db)) * w2
+            + curve.x * stretch;
+        let y = dp0y[j] * a
+            + dp1y[j] * b
+            + chord.y * db
+            + (dm0y[j] * ca + dm1y[j] * cb + m0.y * (sa * da) + m1.y * (sb * db)) * w2
+            + curve.y * stretch;
+        dv[j] = Vector2::new(x, y);
     }
 }
 
@@ -516,8 +805,13 @@ mod tests {
         };
         let mut fitted = base.clone();
         let mut dm = Vec::new();
-        let d0 = [Vector2::new(1.0, 0.0), Vector2::zeros()];
-        fitted.fit_tangent(&d, EndTangent::Clamped(&d0), EndTangent::Natural, &mut dm);
+        let d0 = lanes(&[Vector2::new(1.0, 0.0), Vector2::zeros()]);
+        fitted.fit_tangent(
+            &d,
+            EndTangent::Clamped(&d0.x, &d0.y),
+            EndTangent::Natural,
+            &mut dm,
+        );
         let (mut dv, mut dd1) = ([Vector2::zeros(); 2], [Vector2::zeros(); 2]);
         fitted.eval_tangent(x_at(0.0), Some(&[0.0, 0.8]), &d, &dm, &mut dv, &mut dd1);
         let h = 1e-5;
@@ -552,11 +846,11 @@ mod tests {
         let dp: Vec<Vector2<f64>> = (0..9 * k)
             .map(|e| Vector2::new((e as f64 * 0.7).sin(), (e as f64 * 0.4).cos()))
             .collect();
-        let d0 = [
+        let d0 = lanes(&[
             Vector2::new(0.1, 0.2),
             Vector2::new(-0.3, 0.0),
             Vector2::zeros(),
-        ];
+        ]);
         let mut dt = vec![0.0; 9 * k];
         for i in 1..9 {
             let u = (sp.p[i] - sp.p[i - 1]).normalize();
@@ -569,22 +863,25 @@ mod tests {
             t: Some(&dt),
             p: &dp,
         };
-        let (mut general, mut chord, mut dt_chord) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut general, mut chord_lanes, mut dt_chord) =
+            (Vec::new(), Lanes::default(), Vec::new());
         let mut other = sp.clone();
         sp.fit_tangent(
             &d,
-            EndTangent::Clamped(&d0),
+            EndTangent::Clamped(&d0.x, &d0.y),
             EndTangent::Natural,
             &mut general,
         );
+        let dp_lanes = lanes(&dp);
         other.fit_tangent_chord(
             k,
-            &dp,
-            EndTangent::Clamped(&d0),
+            &dp_lanes,
+            EndTangent::Clamped(&d0.x, &d0.y),
             EndTangent::Natural,
             &mut dt_chord,
-            &mut chord,
+            &mut chord_lanes,
         );
+        let chord = points(&chord_lanes);
         for (a, b) in dt.iter().zip(&dt_chord) {
             assert!((a - b).abs() < 1e-14, "{a} vs {b}");
         }
@@ -610,8 +907,28 @@ mod tests {
                 &mut want,
                 &mut dd1,
             );
-            other.value_tangent_at_fraction(f, k, &dt_chord, &dp, &chord, &mut dv);
+            other.value_tangent_at_fraction(f, k, &dt_chord, &dp_lanes, &chord_lanes, &mut dv);
             assert_eq!(dv, want, "f = {f}");
+            // Fewer directions than the stride: the leading ones, the same bits.
+            let mut lead = vec![Vector2::zeros(); k - 1];
+            other.value_tangent_at_fraction(f, k, &dt_chord, &dp_lanes, &chord_lanes, &mut lead);
+            assert_eq!(lead[..], want[..k - 1], "f = {f}");
         }
+    }
+
+    /// Point-major vectors as x and y lanes.
+    fn lanes(v: &[Vector2<f64>]) -> Lanes {
+        Lanes {
+            x: v.iter().map(|p| p.x).collect(),
+            y: v.iter().map(|p| p.y).collect(),
+        }
+    }
+
+    /// Lanes back as vectors.
+    fn points(l: &Lanes) -> Vec<Vector2<f64>> {
+        l.x.iter()
+            .zip(&l.y)
+            .map(|(&x, &y)| Vector2::new(x, y))
+            .collect()
     }
 }

@@ -2,6 +2,7 @@
 //! numbers. Rows are flushed as they are written, so a run that stops early
 //! keeps everything written up to then.
 
+use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -13,6 +14,8 @@ pub struct CsvWriter {
     path: PathBuf,
     out: BufWriter<File>,
     columns: usize,
+    /// The row being formatted, kept between rows.
+    line: String,
 }
 
 impl CsvWriter {
@@ -26,9 +29,15 @@ impl CsvWriter {
             path: path.to_path_buf(),
             out: BufWriter::new(file),
             columns: header.len(),
+            line: String::new(),
         };
-        let line: Vec<&str> = header.iter().map(AsRef::as_ref).collect();
-        writer.write_line(&line.join(","))?;
+        for (i, name) in header.iter().enumerate() {
+            if i > 0 {
+                writer.line.push(',');
+            }
+            writer.line.push_str(name.as_ref());
+        }
+        writer.write_line()?;
         Ok(writer)
     }
 
@@ -44,12 +53,23 @@ impl CsvWriter {
                 ),
             });
         }
-        let line: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
-        self.write_line(&line.join(","))
+        // Each number as `format!("{v}")` writes it, into one buffer: no
+        // string a value.
+        self.line.clear();
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                self.line.push(',');
+            }
+            write!(self.line, "{v}").expect("formatting into a String cannot fail");
+        }
+        self.write_line()
     }
 
-    fn write_line(&mut self, line: &str) -> Result<(), IoError> {
-        writeln!(self.out, "{line}")
+    /// Writes the buffered line and its newline, and flushes.
+    fn write_line(&mut self) -> Result<(), IoError> {
+        self.line.push('\n');
+        self.out
+            .write_all(self.line.as_bytes())
             .and_then(|_| self.out.flush())
             .map_err(|e| file_error(&self.path, e))
     }
