@@ -11,6 +11,7 @@ mod vehicle;
 
 pub use error::BodyError;
 pub use link::{BaseBody, Link};
+pub(crate) use stage::stage_with_extra;
 pub use stage::vehicle_stage;
 pub use tail::{flat_plate_added_mass, tail_modes_in_water, TailModes};
 pub use vehicle::{Vehicle, VehicleSpec, DEFAULT_TAIL_DAMPING, DEFAULT_TAIL_STIFFNESS};

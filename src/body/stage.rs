@@ -54,20 +54,38 @@ pub fn vehicle_stage(
     added_mass: Option<&DMatrix<f64>>,
 ) -> Result<HybridSolution, DynamicsError> {
     let n = vehicle.n_coords();
-    let prescribed: Vec<(usize, f64)> = vehicle
-        .actuated_coords()
-        .zip(spine_qdd.iter().copied())
-        .collect();
+    let mut extra = std::mem::take(&mut ws.extra_mass);
+    match added_mass {
+        Some(m) if m.shape() == extra.shape() => extra.copy_from(m),
+        Some(m) => extra = m.clone(),
+        None if extra.shape() == (n, n) => extra.fill(0.0),
+        None => extra = DMatrix::zeros(n, n),
+    }
+    let result = stage_with_extra(vehicle, model, ws, stage, spine_qdd, f_ext, &mut extra);
+    ws.extra_mass = extra;
+    result
+}
+
+/// [`vehicle_stage`] with the added mass already in `extra` (n × n; the
+/// implicit tail terms are added to it), so a time loop keeps the matrix
+/// in its workspace instead of copying it each stage.
+pub(crate) fn stage_with_extra(
+    vehicle: &Vehicle,
+    model: &PlanarModel,
+    ws: &mut Workspace,
+    stage: &Stage,
+    spine_qdd: &[f64; N_ACTUATED],
+    f_ext: &DVector<f64>,
+    extra: &mut DMatrix<f64>,
+) -> Result<HybridSolution, DynamicsError> {
+    let prescribed: [(usize, f64); N_ACTUATED] =
+        std::array::from_fn(|i| (vehicle.actuated_coords().start + i, spine_qdd[i]));
     let mut applied = vehicle.passive_torques(stage.q.as_slice(), stage.qd.as_slice());
-    let mut extra = match added_mass {
-        Some(m) => m.clone(),
-        None => DMatrix::zeros(n, n),
-    };
     if let Some(imp) = &stage.implicit {
         imp.apply(
             &vehicle.stiffness_diagonal(),
             &vehicle.damping_diagonal(),
-            &mut extra,
+            extra,
             &mut applied,
         );
     }
@@ -79,6 +97,6 @@ pub fn vehicle_stage(
         &prescribed,
         &applied,
         f_ext,
-        Some(&extra),
+        Some(extra),
     )
 }

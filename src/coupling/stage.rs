@@ -2,13 +2,13 @@
 //! and added mass put on the vehicle's hybrid dynamics
 //! ([`crate::body::vehicle_stage`]).
 
-use nalgebra::{DVector, Vector2};
+use nalgebra::{DMatrix, DVector, Vector2};
 
 use super::drag::friction_load;
 use super::drive::{Prescribed, SpineDrive};
 use super::stepper::{dynamics_error, Buffers, Current};
 use super::{CouplingError, CouplingScheme, SimConfig};
-use crate::body::{vehicle_stage, Vehicle};
+use crate::body::{stage_with_extra, Vehicle};
 use crate::dynamics::{momentum, HybridSolution, Stage};
 use crate::geometry::{N_ACTUATED, N_BASE};
 
@@ -43,14 +43,28 @@ pub(super) fn accelerations(
     ) {
         Prescribed::Accelerations(qdd) | Prescribed::Kinematics((_, _, qdd)) => qdd,
     };
-    let mut added_mass = None;
+    // The stage's extra mass: the fluid's added mass (implicit coupling) or
+    // zero, in the workspace's kept matrix.
+    let mut extra = std::mem::take(&mut buffers.ws.extra_mass);
+    if extra.shape() != (n, n) {
+        extra = DMatrix::zeros(n, n);
+    }
+    extra.fill(0.0);
     let mut f_ext = DVector::zeros(n);
     let mut friction = None;
     if let Some(sol) = &body.sol {
         let span = config.span;
         f_ext += span * &sol.load_rest;
         match config.coupling {
-            CouplingScheme::AddedMassImplicit => added_mass = Some(span * &sol.added_mass),
+            CouplingScheme::AddedMassImplicit => {
+                // Entry by entry, the same products as `span * &sol.added_mass`
+                // (a wrong shape goes on to the dynamics' dimension error).
+                if sol.added_mass.shape() == extra.shape() {
+                    extra.zip_apply(&sol.added_mass, |e, a| *e = span * a);
+                } else {
+                    extra = span * &sol.added_mass;
+                }
+            }
             CouplingScheme::Explicit => f_ext -= span * (&sol.added_mass * ctx.qdd_last),
         }
         // Friction acts on the motion through the water.
@@ -74,16 +88,17 @@ pub(super) fn accelerations(
             f_ext += span * load;
         }
     }
-    let hybrid = vehicle_stage(
+    let hybrid = stage_with_extra(
         ctx.vehicle,
         &buffers.model,
         &mut buffers.ws,
         stage,
         &spine_qdd,
         &f_ext,
-        added_mass.as_ref(),
-    )
-    .map_err(|e| dynamics_error(stage.t, e))?;
+        &mut extra,
+    );
+    buffers.ws.extra_mass = extra;
+    let hybrid = hybrid.map_err(|e| dynamics_error(stage.t, e))?;
     Ok((hybrid, friction))
 }
 

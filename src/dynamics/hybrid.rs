@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use super::crba::crba_into;
 use super::model::{PlanarModel, Workspace};
-use super::rnea::rnea_unchecked;
+use super::rnea::rnea_on_positions;
 use super::DynamicsError;
 
 /// Result of [`hybrid_dynamics`].
@@ -97,7 +97,8 @@ pub fn hybrid_dynamics(
         }
         s.zero.clear();
         s.zero.resize(n, 0.0);
-        let h = rnea_unchecked(model, ws, q, qd, &s.zero);
+        // `crba_into` ran the position pass for this `q`.
+        let h = rnea_on_positions(model, ws, qd, &s.zero);
         s.free.clear();
         s.free.extend((0..n).filter(|&i| !is_prescribed[i]));
         let free = &s.free;

@@ -199,6 +199,9 @@ pub struct Workspace {
     pub(crate) comp: Vec<Matrix3<f64>>,
     /// The hybrid dynamics' matrices and index lists, kept between calls.
     pub(crate) hybrid: HybridScratch,
+    /// A stage's extra mass (the fluid's added mass and the implicit tail
+    /// terms, [`crate::body::vehicle_stage`]), kept between calls.
+    pub(crate) extra_mass: DMatrix<f64>,
 }
 
 /// Buffers of [`super::hybrid_dynamics`], sized on first use, so a time loop
@@ -231,6 +234,7 @@ impl Workspace {
             force: vec![Force::zeros(); n],
             comp: vec![Matrix3::zeros(); n],
             hybrid: HybridScratch::default(),
+            extra_mass: DMatrix::zeros(0, 0),
         }
     }
 
@@ -299,6 +303,12 @@ fn prismatic_direction(kind: JointKind) -> Vector2<f64> {
 /// Position and velocity pass: also body velocities and `v ×ₘ S q̇`.
 pub(crate) fn velocities(model: &PlanarModel, ws: &mut Workspace, q: &[f64], qd: &[f64]) {
     positions(model, ws, q);
+    velocity_pass(model, ws, qd);
+}
+
+/// The velocity part of [`velocities`], on the frames of the last
+/// [`positions`] pass (which the caller ran for the same `q`).
+pub(crate) fn velocity_pass(model: &PlanarModel, ws: &mut Workspace, qd: &[f64]) {
     let mut v = Motion::zeros();
     for (k, &qdk) in qd.iter().enumerate().take(model.n_coords()) {
         let s = ws.axis[k] * qdk;

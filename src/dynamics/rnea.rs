@@ -14,7 +14,9 @@
 
 use nalgebra::DVector;
 
-use super::model::{root_acceleration, to_dvector, velocities, PlanarModel, Workspace};
+use super::model::{
+    root_acceleration, to_dvector, velocities, velocity_pass, PlanarModel, Workspace,
+};
 use super::spatial::cross_force;
 use super::DynamicsError;
 
@@ -59,8 +61,26 @@ pub(crate) fn rnea_unchecked(
     qd: &[f64],
     qdd: &[f64],
 ) -> DVector<f64> {
-    let n = model.n_coords();
     velocities(model, ws, q, qd);
+    rnea_pass(model, ws, qdd)
+}
+
+/// [`rnea_unchecked`] on the frames of the last position pass, which the
+/// caller ran for the same `q` (e.g. [`super::crba::crba_into`] just
+/// before): the same numbers without repeating it.
+pub(crate) fn rnea_on_positions(
+    model: &PlanarModel,
+    ws: &mut Workspace,
+    qd: &[f64],
+    qdd: &[f64],
+) -> DVector<f64> {
+    velocity_pass(model, ws, qd);
+    rnea_pass(model, ws, qdd)
+}
+
+/// The acceleration and force passes of the RNEA after the velocities.
+fn rnea_pass(model: &PlanarModel, ws: &mut Workspace, qdd: &[f64]) -> DVector<f64> {
+    let n = model.n_coords();
     let mut a = root_acceleration(model);
     for (k, &qddk) in qdd.iter().enumerate().take(n) {
         a += ws.axis[k] * qddk + ws.cor[k];

@@ -38,28 +38,35 @@ pub(crate) fn segments_meet(
 /// `nodes` (last node == first) that meet, if any.
 pub(crate) fn first_crossing(nodes: &[Vector2<f64>]) -> Option<(usize, usize)> {
     let n = nodes.len().saturating_sub(1);
-    // Each edge's bounding box [x_min, x_max, y_min, y_max]: closed segments
-    // that share a point have overlapping closed boxes, so a pair whose boxes
-    // are apart is skipped without the four orientation tests (most pairs of
-    // a smooth outline).
-    let boxes: Vec<[f64; 4]> = nodes
-        .windows(2)
-        .map(|w| {
-            let (a, b) = (w[0], w[1]);
-            [a.x.min(b.x), a.x.max(b.x), a.y.min(b.y), a.y.max(b.y)]
-        })
-        .collect();
-    let apart =
-        |a: &[f64; 4], b: &[f64; 4]| a[1] < b[0] || b[1] < a[0] || a[3] < b[2] || b[3] < a[2];
+    // Each edge's bounding box, x_min, x_max, y_min, y_max as four arrays:
+    // closed segments that share a point have overlapping closed boxes, so a
+    // pair whose boxes are apart is skipped without the four orientation
+    // tests (most pairs of a smooth outline). The four comparisons are
+    // combined without short-circuiting, so the scan over `j` is a few
+    // instructions a pair with one branch.
+    let mut boxes = vec![0.0; 4 * n];
+    let (x0, rest) = boxes.split_at_mut(n);
+    let (x1, rest) = rest.split_at_mut(n);
+    let (y0, y1) = rest.split_at_mut(n);
+    for (k, w) in nodes.windows(2).enumerate() {
+        let (a, b) = (w[0], w[1]);
+        (x0[k], x1[k], y0[k], y1[k]) = (a.x.min(b.x), a.x.max(b.x), a.y.min(b.y), a.y.max(b.y));
+    }
     for i in 0..n {
-        for j in i + 2..n {
-            if i == 0 && j == n - 1 {
-                continue; // the last edge is adjacent to the first
-            }
-            if apart(&boxes[i], &boxes[j]) {
-                continue;
-            }
-            if segments_meet(nodes[i], nodes[i + 1], nodes[j], nodes[j + 1]) {
+        // The last edge is adjacent to the first.
+        let end = if i == 0 { n.saturating_sub(1) } else { n };
+        if i + 2 >= end {
+            continue;
+        }
+        let (ax0, ax1, ay0, ay1) = (x0[i], x1[i], y0[i], y1[i]);
+        let others = x0[i + 2..end]
+            .iter()
+            .zip(&x1[i + 2..end])
+            .zip(y0[i + 2..end].iter().zip(&y1[i + 2..end]));
+        for (o, ((&bx0, &bx1), (&by0, &by1))) in others.enumerate() {
+            let apart = (ax1 < bx0) | (bx1 < ax0) | (ay1 < by0) | (by1 < ay0);
+            let j = i + 2 + o;
+            if !apart && segments_meet(nodes[i], nodes[i + 1], nodes[j], nodes[j + 1]) {
                 return Some((i, j));
             }
         }

@@ -515,23 +515,42 @@ impl SkinBuilder {
             (tan.pivot.x[j], tan.pivot.y[j]) = (p.x, p.y);
         }
         let d_end = self.end_dir;
+        tan.le_normal.resize(k);
+        tan.le_tangent.resize(k);
         let [lower, upper] = &mut tan.stations;
-        for i in 0..m {
-            let t = self.station_t[i];
-            let inv_speed = 1.0 / self.station_speed[i];
-            let yt = self.half[i] * length;
-            let (ev, es) = (d_end * w.end_value[i], d_end * w.end_slope[i]);
-            // Σ_{k>j+1} W_ik p_k and the same for the slope, from the tail.
-            let (wv, ws) = (
-                &w.value[i * points + 2..(i + 1) * points],
-                &w.slope[i * points + 2..(i + 1) * points],
+        // Station by station, every per-station array walked in step.
+        let stations = self
+            .station_t
+            .iter()
+            .zip(&self.station_speed)
+            .zip(self.half.iter().zip(w.end_value.iter().zip(&w.end_slope)))
+            .zip(
+                w.value
+                    .chunks_exact(points)
+                    .zip(w.slope.chunks_exact(points)),
+            )
+            .zip(
+                w.suffix_value
+                    .chunks_exact(k)
+                    .zip(w.suffix_slope.chunks_exact(k)),
             );
+        let sides = lower
+            .x
+            .chunks_exact_mut(k)
+            .zip(lower.y.chunks_exact_mut(k))
+            .zip(upper.x.chunks_exact_mut(k).zip(upper.y.chunks_exact_mut(k)));
+        for (i, (station, ((lx, ly), (ux, uy)))) in stations.zip(sides).enumerate() {
+            let ((((t, speed), (half, (end_v, end_s))), (wv, ws)), (sv, ss)) = station;
+            let inv_speed = 1.0 / speed;
+            let yt = half * length;
+            let (ev, es) = (d_end * *end_v, d_end * *end_s);
+            // Σ_{k>j+1} W_ik p_k and the same for the slope, from the tail.
             let (mut acc_v, mut acc_s) = (Vector2::zeros(), Vector2::zeros());
             for (((value, slope), pk), (&wv, &ws)) in tan.value[..dirs]
                 .iter_mut()
                 .zip(&mut tan.slope[..dirs])
                 .zip(&joints[2..points])
-                .zip(wv.iter().zip(ws))
+                .zip(wv[2..].iter().zip(&ws[2..]))
                 .rev()
             {
                 acc_v += pk * wv;
@@ -542,23 +561,15 @@ impl SkinBuilder {
                 value: &tan.value[..k],
                 slope: &tan.slope[..k],
                 pivot: (&tan.pivot.x[..k], &tan.pivot.y[..k]),
-                suffix: (&w.suffix_value[i * k..][..k], &w.suffix_slope[i * k..][..k]),
+                suffix: (sv, ss),
                 ev,
                 es,
-                t,
+                t: *t,
                 inv_speed,
             };
-            station.sides(
-                yt,
-                &mut lower.x[i * k..][..k],
-                &mut lower.y[i * k..][..k],
-                &mut upper.x[i * k..][..k],
-                &mut upper.y[i * k..][..k],
-            );
+            station.sides(yt, lx, ly, ux, uy);
             if i == 0 {
                 // The normal's tangent at the nose: the sides' clamped ends.
-                tan.le_normal.resize(k);
-                tan.le_tangent.resize(k);
                 for j in 0..k {
                     let (_, dn) = station.at(j);
                     (tan.le_normal.x[j], tan.le_normal.y[j]) = (dn.x, dn.y);
@@ -595,8 +606,11 @@ impl SkinBuilder {
                     }
                     continue;
                 }
-                // Node `f σ_end` moves with the knots and its abscissa.
-                side.value_tangent_at_fraction(f, k, &tan.knots, dp, &tan.side_m, out);
+                // Node `f σ_end` moves with the knots and its abscissa (every
+                // lane, the padding's too, so the loop has no remainder).
+                tan.node.resize(k, Vector2::zeros());
+                side.value_tangent_at_fraction(f, k, &tan.knots, dp, &tan.side_m, &mut tan.node);
+                out.copy_from_slice(&tan.node[..dirs]);
             }
         }
     }
@@ -688,6 +702,8 @@ struct SkinTangents {
     pivot: Lanes,
     knots: Vec<f64>,
     side_m: Lanes,
+    /// One node's tangents.
+    node: Vec<Vector2<f64>>,
     le_normal: Lanes,
     le_tangent: Lanes,
 }

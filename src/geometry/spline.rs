@@ -235,17 +235,19 @@ impl Spline {
         let n = self.t.len();
         let k = dirs;
         debug_assert!(dp.x.len() == n * k && dp.y.len() == n * k);
-        self.dh.resize((n - 1) * k, 0.0);
-        self.ds.resize((n - 1) * k);
+        // One interval's ∂h and ∂slope at a time: interval i replaces
+        // interval i − 1 in row i of the solve's sweep, which reads both.
+        self.dh.resize(k, 0.0);
+        self.ds.resize(k);
         dt.resize(n * k, 0.0);
         dt[..k].fill(0.0);
-        // Interval 0 here; interval i with row i of the solve's sweep.
         self.chord_interval(0, k, dp, dt);
         self.solve_tangent(k, start, end, dm, Some((dp, dt)));
     }
 
     /// Interval `i` of [`Spline::fit_tangent_chord`] on its own: its `∂h`,
-    /// `∂slope` and the knot tangent `∂t_{i+1}`.
+    /// `∂slope` (into the one-interval buffers) and the knot tangent
+    /// `∂t_{i+1}`.
     fn chord_interval(&mut self, i: usize, k: usize, dp: &Lanes, dt: &mut [f64]) {
         let (inv_h, slope) = self.chord_slope(i);
         let (p0x, p0y) = dp.rows(i * k, k);
@@ -253,9 +255,9 @@ impl Spline {
         let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
         for j in 0..k {
             let (dh, dsx, dsy) = chord_tangent(slope, inv_h, [p0x[j], p0y[j], p1x[j], p1y[j]]);
-            self.dh[i * k + j] = dh;
+            self.dh[j] = dh;
             t1[j] = t0[j] + dh;
-            (self.ds.x[i * k + j], self.ds.y[i * k + j]) = (dsx, dsy);
+            (self.ds.x[j], self.ds.y[j]) = (dsx, dsy);
         }
     }
 
@@ -270,8 +272,9 @@ impl Spline {
     /// on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`. Each coordinate gets
     /// the operations of the vector form in the same order. With `chord`
     /// (the data tangents and the knot tangents of
-    /// [`Spline::fit_tangent_chord`], interval 0 done), interval `i` is formed
-    /// in row `i`'s loop, where the row uses it.
+    /// [`Spline::fit_tangent_chord`], interval 0 in the buffers), interval
+    /// `i` is formed in row `i`'s loop, where the row uses it, in place of
+    /// interval `i − 1`.
     fn solve_tangent(
         &mut self,
         k: usize,
@@ -282,6 +285,10 @@ impl Spline {
     ) {
         let n = self.t.len();
         dm.resize(n * k);
+        // Where interval i's ∂h and ∂slope are: one buffer for the chord
+        // form, every interval's otherwise.
+        let fused = chord.is_some();
+        let at = |i: usize| if fused { 0 } else { i * k };
         // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
         match start {
             EndTangent::Clamped(ddx, ddy) => {
@@ -313,26 +320,16 @@ impl Spline {
             if let Some((dp, dt)) = chord.as_mut() {
                 let (inv_h, slope) = self.chord_slope(i);
                 let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
-                let (before, now) = self.dh.split_at_mut(i * k);
-                let (before_x, now_x) = self.ds.x.split_at_mut(i * k);
-                let (before_y, now_y) = self.ds.y.split_at_mut(i * k);
                 let (p0x, p0y) = dp.rows(i * k, k);
                 let (p1x, p1y) = dp.rows((i + 1) * k, k);
                 chord_sweep_row(
                     (inv_h, slope),
                     (row_m, sub, inv),
-                    [p0x, p0y, p1x, p1y, t0],
-                    [
-                        &before[(i - 1) * k..],
-                        &before_x[(i - 1) * k..],
-                        &before_y[(i - 1) * k..],
-                        prev[0],
-                        prev[1],
-                    ],
-                    &mut now[..k],
+                    [p0x, p0y, p1x, p1y, t0, prev[0], prev[1]],
+                    &mut self.dh,
                     t1,
-                    &mut now_x[..k],
-                    &mut now_y[..k],
+                    &mut self.ds.x,
+                    &mut self.ds.y,
                     row.0,
                     row.1,
                 );
@@ -351,7 +348,7 @@ impl Spline {
             EndTangent::Clamped(ddx, ddy) => {
                 let (i, inv, sub) = (n - 1, 1.0 / self.den[n - 1], self.sub[n - 1]);
                 let w = m[n - 2] + m[n - 1] * 2.0;
-                let (dh, (dsx, dsy)) = (&dh[(n - 2) * k..][..k], ds.rows((n - 2) * k, k));
+                let (dh, (dsx, dsy)) = (&dh[at(n - 2)..][..k], ds.rows(at(n - 2), k));
                 let (ddx, ddy) = (&ddx[..k], &ddy[..k]);
                 let (done_x, last_x) = dm.x.split_at_mut(i * k);
                 let (done_y, last_y) = dm.y.split_at_mut(i * k);
@@ -629,16 +626,16 @@ fn sweep_row(
 /// Row `i` of the chord form's forward sweep with its interval `i` formed in
 /// the same loop: from the interval's `(1 / h, û)`, the row's `(M_{i−1},
 /// M_i, M_{i+1})`, sub-diagonal and `1 / den`, the data `[∂p_i x, y, ∂p_{i+1}
-/// x, y, ∂t_i]` and the previous interval and row `[∂h, ∂s x, ∂s y, prev x,
-/// prev y]`, it writes interval `i`'s `∂h`, `∂t_{i+1}`, `∂s` x and y and the
-/// row's x and y. The same operations as `chord_interval` then `sweep_row`.
+/// x, y, ∂t_i]` and the previous row `[prev x, prev y]`, it reads interval
+/// `i − 1`'s `∂h`, `∂s` x and y and replaces them by interval `i`'s, writes
+/// `∂t_{i+1}` and the row's x and y. The same operations as
+/// `chord_interval` then `sweep_row`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn chord_sweep_row(
     (inv_h, slope): (f64, Vector2<f64>),
     (m, sub, inv): ([Vector2<f64>; 3], f64, f64),
-    [p0x, p0y, p1x, p1y, t0]: [&[f64]; 5],
-    [dha, dsax, dsay, prev_x, prev_y]: [&[f64]; 5],
+    [p0x, p0y, p1x, p1y, t0, prev_x, prev_y]: [&[f64]; 7],
     dh: &mut [f64],
     t1: &mut [f64],
     dsx: &mut [f64],
@@ -648,7 +645,6 @@ fn chord_sweep_row(
 ) {
     let k = row_x.len();
     let (p0x, p0y, p1x, p1y, t0) = (&p0x[..k], &p0y[..k], &p1x[..k], &p1y[..k], &t0[..k]);
-    let (dha, dsax, dsay) = (&dha[..k], &dsax[..k], &dsay[..k]);
     let (prev_x, prev_y) = (&prev_x[..k], &prev_y[..k]);
     let (dh, t1, dsx, dsy, row_y) = (
         &mut dh[..k],
@@ -660,13 +656,13 @@ fn chord_sweep_row(
     let (m_x, m_y) = (m.map(|v| v.x), m.map(|v| v.y));
     for j in 0..k {
         let (dc, scx, scy) = chord_tangent(slope, inv_h, [p0x[j], p0y[j], p1x[j], p1y[j]]);
+        let (da, sax, say) = (dh[j], dsx[j], dsy[j]);
         dh[j] = dc;
         t1[j] = t0[j] + dc;
         dsx[j] = scx;
         dsy[j] = scy;
-        let da = dha[j];
-        row_x[j] = sweep_entry(m_x, sub, inv, [da, dc, dsax[j], scx, prev_x[j]]);
-        row_y[j] = sweep_entry(m_y, sub, inv, [da, dc, dsay[j], scy, prev_y[j]]);
+        row_x[j] = sweep_entry(m_x, sub, inv, [da, dc, sax, scx, prev_x[j]]);
+        row_y[j] = sweep_entry(m_y, sub, inv, [da, dc, say, scy, prev_y[j]]);
     }
 }
 
