@@ -29,10 +29,9 @@ use biofish::mission::fly;
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 
 /// The schemes compared: the default first.
-const SCHEMES: [Integrator; 3] = [
+const SCHEMES: [Integrator; 2] = [
     Integrator::LinearlyImplicitMidpoint,
-    Integrator::LinearlyImplicitEuler,
-    Integrator::LinearlyImplicitMidpointStart,
+    Integrator::PredictedMidpoint,
 ];
 
 /// A study case: a shipped mission and its duration, s.

@@ -27,19 +27,26 @@ fn free_pendulum(
     let e0 = energy(&q, &qd);
     let mut drift = 0.0f64;
     let steps = (t_end / dt).round() as usize;
+    // The last stage's acceleration, the prediction of the next step (none
+    // before the first), as the coupled step carries it.
+    let mut last: Option<DVector<f64>> = None;
     for k in 0..steps {
+        let mut stage_qdd = None;
         (q, qd) = integ
-            .step(k as f64 * dt, dt, &q, &qd, |s| {
-                forward_dynamics(
+            .step_predicted(k as f64 * dt, dt, &q, &qd, last.as_ref(), |s| {
+                let qdd = forward_dynamics(
                     &model,
                     &mut ws,
                     s.q.as_slice(),
                     s.qd.as_slice(),
                     &[0.0; 2],
                     None,
-                )
+                )?;
+                stage_qdd = Some(qdd.clone());
+                Ok::<_, biofish::dynamics::DynamicsError>(qdd)
             })
             .unwrap();
+        last = stage_qdd;
         drift = drift.max((energy(&q, &qd) - e0).abs());
     }
     (q, qd, drift)
@@ -105,6 +112,9 @@ fn energy_drift_of_the_free_double_pendulum() {
     // Second order: micro-joules; fourth order: round-off level.
     assert!(drift(Integrator::Heun, 1e-3, 20.0) < 1e-5);
     assert!(drift(Integrator::LinearlyImplicitMidpoint, 1e-3, 20.0) < 1e-6);
+    // The predicted midpoint places its stage with the last step's
+    // acceleration, O(Δt) off: still second order, ~35 times the drift.
+    assert!(drift(Integrator::PredictedMidpoint, 1e-3, 20.0) < 2e-6);
     assert!(drift(Integrator::Rk4, 1e-3, 20.0) < 1e-10);
 }
 

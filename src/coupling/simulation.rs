@@ -320,6 +320,36 @@ mod tests {
         }
     }
 
+    /// The predicted midpoint: the default's two stages on the first step,
+    /// then one stage placed with the last step's acceleration, so two skin
+    /// builds and two solves a step; a restored state keeps its prediction
+    /// and continues bit for bit.
+    #[test]
+    fn a_predicted_midpoint_step_builds_the_skin_and_solves_the_flow_twice() {
+        let mut sim = Simulation::new(SimConfig {
+            dt: 0.01,
+            integrator: crate::dynamics::Integrator::PredictedMidpoint,
+            ..SimConfig::default()
+        })
+        .unwrap();
+        let counts = |sim: &Simulation| {
+            let c = sim.work.counts();
+            (c.skin_builds, c.flow_solves)
+        };
+        sim.step().unwrap();
+        assert_eq!(counts(&sim), (4, 4), "the first step has two stages");
+        for n in 1..=3 {
+            sim.step().unwrap();
+            assert_eq!(counts(&sim), (4 + 2 * n, 4 + 2 * n), "after {n} more steps");
+        }
+        let mut restored = Simulation::load_state(&sim.save_state()).unwrap();
+        restored.step().unwrap();
+        assert_eq!(counts(&restored), (3, 3));
+        sim.step().unwrap();
+        assert_eq!(restored.state.q, sim.state.q);
+        assert_eq!(restored.state.qd, sim.state.qd);
+    }
+
     #[test]
     fn a_non_finite_state_stops_the_run_at_the_time_it_happened() {
         // Nothing a user sets reaches a NaN before the geometry or the flow

@@ -164,9 +164,15 @@ pub(super) fn advance(
     let flow = state.flow.as_ref();
     let ambient = state.current;
     let mut qdd_last = state.qdd_last.clone();
-    let (mut q, mut qd) = config
-        .integrator
-        .step(t, dt, &state.q, &state.qd, |stage: &Stage| {
+    // The last step's acceleration (none before the first step).
+    let prediction = (state.t > 0.0).then_some(&state.qdd_last);
+    let (mut q, mut qd) = config.integrator.step_predicted(
+        t,
+        dt,
+        &state.q,
+        &state.qd,
+        prediction,
+        |stage: &Stage| {
             check_finite(stage.t, stage.q, stage.qd)?;
             let tau = stage.t - t;
             let solved;
@@ -199,7 +205,8 @@ pub(super) fn advance(
             let (hybrid, _) = accelerations(&ctx, buffers, stage, body)?;
             qdd_last.copy_from(&hybrid.qdd);
             Ok::<_, CouplingError>(hybrid.qdd)
-        })?;
+        },
+    )?;
     // Prescribed kinematics hold exactly at the end of the step.
     let a = N_BASE..N_BASE + N_ACTUATED;
     check_finite(t + dt, &q, &qd)?;

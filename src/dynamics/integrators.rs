@@ -91,6 +91,10 @@ pub enum Integrator {
     /// The implicit midpoint rule on the tail springs and dampers, every other force
     /// at the start of the step (one stage, first order).
     LinearlyImplicitMidpointStart,
+    /// The linearly implicit midpoint rule with one stage: the default's second
+    /// stage, placed with the last step's acceleration instead of a first stage
+    /// (second order; without a prediction, the two stages of the default).
+    PredictedMidpoint,
 }
 
 /// Weights of the implicit linear part at one stage: the closure must solve
@@ -145,7 +149,7 @@ pub struct Stage<'a> {
 
 impl Integrator {
     /// Every scheme.
-    pub const ALL: [Integrator; 7] = [
+    pub const ALL: [Integrator; 8] = [
         Integrator::ExplicitEuler,
         Integrator::SemiImplicitEuler,
         Integrator::Heun,
@@ -153,6 +157,7 @@ impl Integrator {
         Integrator::LinearlyImplicitMidpoint,
         Integrator::LinearlyImplicitEuler,
         Integrator::LinearlyImplicitMidpointStart,
+        Integrator::PredictedMidpoint,
     ];
 
     /// Global order of accuracy.
@@ -162,7 +167,9 @@ impl Integrator {
             | Integrator::SemiImplicitEuler
             | Integrator::LinearlyImplicitEuler
             | Integrator::LinearlyImplicitMidpointStart => 1,
-            Integrator::Heun | Integrator::LinearlyImplicitMidpoint => 2,
+            Integrator::Heun
+            | Integrator::LinearlyImplicitMidpoint
+            | Integrator::PredictedMidpoint => 2,
             Integrator::Rk4 => 4,
         }
     }
@@ -173,7 +180,8 @@ impl Integrator {
             Integrator::ExplicitEuler
             | Integrator::SemiImplicitEuler
             | Integrator::LinearlyImplicitEuler
-            | Integrator::LinearlyImplicitMidpointStart => 1,
+            | Integrator::LinearlyImplicitMidpointStart
+            | Integrator::PredictedMidpoint => 1,
             Integrator::Heun | Integrator::LinearlyImplicitMidpoint => 2,
             Integrator::Rk4 => 4,
         }
@@ -189,6 +197,7 @@ impl Integrator {
             Integrator::LinearlyImplicitMidpoint => "implicit-midpoint",
             Integrator::LinearlyImplicitEuler => "linearly-implicit-euler",
             Integrator::LinearlyImplicitMidpointStart => "implicit-midpoint-start",
+            Integrator::PredictedMidpoint => "predicted-midpoint",
         }
     }
 
@@ -199,6 +208,24 @@ impl Integrator {
         dt: f64,
         q: &DVector<f64>,
         qd: &DVector<f64>,
+        accel: F,
+    ) -> Result<(DVector<f64>, DVector<f64>), E>
+    where
+        F: FnMut(&Stage) -> Result<DVector<f64>, E>,
+    {
+        self.step_predicted(t, dt, q, qd, None, accel)
+    }
+
+    /// [`Integrator::step`] with `prediction`, the acceleration of the last step
+    /// (its last stage's), which [`Integrator::PredictedMidpoint`] places its
+    /// one stage with; the other schemes ignore it.
+    pub fn step_predicted<E, F>(
+        self,
+        t: f64,
+        dt: f64,
+        q: &DVector<f64>,
+        qd: &DVector<f64>,
+        prediction: Option<&DVector<f64>>,
         mut accel: F,
     ) -> Result<(DVector<f64>, DVector<f64>), E>
     where
@@ -243,7 +270,7 @@ impl Integrator {
                 let vn = qd + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * s;
                 Ok((qn, vn))
             }
-            Integrator::LinearlyImplicitMidpoint => {
+            Integrator::LinearlyImplicitMidpoint | Integrator::PredictedMidpoint => {
                 let h = 0.5 * dt;
                 let zero = DVector::zeros(q.len());
                 let weights = |a_ref| Implicit {
@@ -253,12 +280,15 @@ impl Integrator {
                     spring_shift: None,
                 };
                 let q1 = q + qd * h;
-                let a1 = accel(&Stage {
-                    t: t + h,
-                    q: &q1,
-                    qd,
-                    implicit: Some(weights(&zero)),
-                })?;
+                let a1 = match (self, prediction) {
+                    (Integrator::PredictedMidpoint, Some(a)) => a.clone(),
+                    _ => accel(&Stage {
+                        t: t + h,
+                        q: &q1,
+                        qd,
+                        implicit: Some(weights(&zero)),
+                    })?,
+                };
                 let q2 = &q1 + &a1 * (h * h);
                 let v2 = qd + &a1 * h;
                 let a2 = accel(&Stage {
