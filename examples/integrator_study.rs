@@ -1,4 +1,4 @@
-//! The one-stage integrators against the default (the linearly implicit
+//! The one-stage integrators and the predicted midpoint against the default (the linearly implicit
 //! midpoint rule) on the coupled problem: accuracy against the default's own
 //! Δt error, and stability at long steps (docs/performance.md, "One flow solve
 //! a step").
@@ -29,9 +29,11 @@ use biofish::mission::fly;
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 
 /// The schemes compared: the default first.
-const SCHEMES: [Integrator; 2] = [
+const SCHEMES: [Integrator; 4] = [
     Integrator::LinearlyImplicitMidpoint,
     Integrator::PredictedMidpoint,
+    Integrator::LinearlyImplicitEuler,
+    Integrator::LinearlyImplicitMidpointStart,
 ];
 
 /// A study case: a shipped mission and its duration, s.
