@@ -1,5 +1,5 @@
-//! The one-stage integrators and the predicted midpoint against the default (the linearly implicit
-//! midpoint rule) on the coupled problem: accuracy against the default's own
+//! The one-stage integrators and the predicted midpoint against the default
+//! (the linearly implicit midpoint rule) on the coupled problem: accuracy against the default's own
 //! Δt error, and stability at long steps (docs/performance.md, "One flow solve
 //! a step").
 //!
