@@ -96,7 +96,19 @@ pub fn line_chart(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), I
 /// triangle, cross in turn) into an SVG file at `path`, for samples on a grid
 /// (the seed's Fig. 13). Non-finite points are skipped.
 pub fn scatter_chart(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), IoError> {
-    draw(path, chart, series, &[], true).map_err(|e| IoError::Plot {
+    samples_and_lines(path, chart, series, &[])
+}
+
+/// Draws `samples` as unjoined markers (as [`scatter_chart`]) and `lines` as
+/// lines into an SVG file at `path`; sample set i and line i share a colour
+/// (samples with their fit, the seed's Fig. 11). Non-finite points are skipped.
+pub fn samples_and_lines(
+    path: &Path,
+    chart: &Chart,
+    samples: &[Series],
+    lines: &[Series],
+) -> Result<(), IoError> {
+    draw(path, chart, lines, samples, &[]).map_err(|e| IoError::Plot {
         path: path.to_path_buf(),
         message: e.to_string(),
     })
@@ -110,7 +122,7 @@ pub fn figure(
     series: &[Series],
     outlines: &[Outlines],
 ) -> Result<(), IoError> {
-    draw(path, chart, series, outlines, false).map_err(|e| IoError::Plot {
+    draw(path, chart, series, &[], outlines).map_err(|e| IoError::Plot {
         path: path.to_path_buf(),
         message: e.to_string(),
     })
@@ -150,17 +162,19 @@ fn plot_colour(c: Rgb) -> RGBColor {
     RGBColor(c.0, c.1, c.2)
 }
 
+/// Draws `lines` as lines, `samples` as markers and `outlines` as closed shapes.
 fn draw(
     path: &Path,
     chart: &Chart,
-    series: &[Series],
+    lines: &[Series],
+    samples: &[Series],
     outlines: &[Outlines],
-    markers: bool,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
     let all = || {
-        series
+        lines
             .iter()
+            .chain(samples)
             .flat_map(|s| s.points.iter())
             .chain(outlines.iter().flat_map(|o| o.shapes.iter().flatten()))
             .filter(finite)
@@ -183,7 +197,7 @@ fn draw(
     };
     (x0, x1) = pad(x0, x1);
     (y0, y1) = pad(y0, y1);
-    let legend = series.len() + outlines.len() > 1;
+    let legend = lines.len() + samples.len() + outlines.len() > 1;
     if chart.equal_axes {
         ((x0, x1), (y0, y1)) = equal_axes((x0, x1), (y0, y1), plotting_area(legend));
     }
@@ -230,24 +244,23 @@ fn draw(
         }
         entries.push((o.name.to_owned(), colour, true, None));
     }
-    for (i, s) in series.iter().enumerate() {
+    for (i, s) in samples.iter().enumerate() {
         let colour = plot_colour(series_colour(s.name, i));
         let points = s.points.iter().copied().filter(|p| finite(&p));
-        if markers {
-            // Circle, triangle, cross in turn.
-            match i % 3 {
-                0 => ctx.draw_series(points.map(|p| Circle::new(p, MARKER, colour.filled())))?,
-                1 => ctx.draw_series(
-                    points.map(|p| TriangleMarker::new(p, MARKER + 1, colour.filled())),
-                )?,
-                _ => {
-                    ctx.draw_series(points.map(|p| Cross::new(p, MARKER, colour.stroke_width(2))))?
-                }
-            };
-        } else {
-            ctx.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
-        }
-        entries.push((s.name.to_owned(), colour, false, markers.then_some(i)));
+        // Circle, triangle, cross in turn.
+        match i % 3 {
+            0 => ctx.draw_series(points.map(|p| Circle::new(p, MARKER, colour.filled())))?,
+            1 => ctx
+                .draw_series(points.map(|p| TriangleMarker::new(p, MARKER + 1, colour.filled())))?,
+            _ => ctx.draw_series(points.map(|p| Cross::new(p, MARKER, colour.stroke_width(2))))?,
+        };
+        entries.push((s.name.to_owned(), colour, false, Some(i)));
+    }
+    for (i, s) in lines.iter().enumerate() {
+        let colour = plot_colour(series_colour(s.name, i));
+        let points = s.points.iter().copied().filter(|p| finite(&p));
+        ctx.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
+        entries.push((s.name.to_owned(), colour, false, None));
     }
     if legend {
         // The legend in its own strip right of the plot: it covers no data.

@@ -19,7 +19,7 @@ use super::navigation::{
 };
 use super::store::{generate, read_samples, write_atomic, Experiment};
 use super::TrainSettings;
-use crate::io::plot::{figure, line_chart, scatter_chart, series_colour, Chart, Outlines, Series};
+use crate::io::plot::{line_chart, samples_and_lines, scatter_chart, Chart, Series};
 use crate::mission::{run_mission, RunOptions};
 use crate::scripting::{shipped, MissionSource, ModuleRoot, Pilot};
 
@@ -278,29 +278,9 @@ struct Fig11Set {
     line: (f64, f64),
 }
 
-/// Fig. 11 as the seed draws it: every sample a point (a small diamond, one
-/// colour per ΔT), with its least-squares line.
+/// Fig. 11 as the seed draws it: every sample a point (one colour and marker
+/// per ΔT), with its least-squares line in the same colour.
 fn fig11_figure(out: &Path, sets: &[Fig11Set]) -> crate::Result<()> {
-    let all = || sets.iter().flat_map(|s| s.points.iter());
-    let span = |f: fn(&(f64, f64)) -> f64| {
-        let (lo, hi) = all()
-            .map(f)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |m, v| {
-                (m.0.min(v), m.1.max(v))
-            });
-        (hi - lo).max(1e-9)
-    };
-    // Half-sizes of about 4 pixels on each axis of the 600 × 500 plotting area.
-    let (hx, hy) = (span(|p| p.0) * 0.007, span(|p| p.1) * 0.008);
-    let diamonds: Vec<Vec<Vec<(f64, f64)>>> = sets
-        .iter()
-        .map(|s| {
-            s.points
-                .iter()
-                .map(|&(x, y)| vec![(x - hx, y), (x, y + hy), (x + hx, y), (x, y - hy)])
-                .collect()
-        })
-        .collect();
     let names: Vec<(String, String)> = sets
         .iter()
         .map(|s| {
@@ -311,14 +291,12 @@ fn fig11_figure(out: &Path, sets: &[Fig11Set]) -> crate::Result<()> {
             )
         })
         .collect();
-    let outlines: Vec<Outlines> = sets
+    let samples: Vec<Series> = sets
         .iter()
-        .enumerate()
-        .map(|(i, _)| Outlines {
-            name: &names[i].0,
-            shapes: &diamonds[i],
-            colour: series_colour("", i),
-            labels: &[],
+        .zip(&names)
+        .map(|(s, (name, _))| Series {
+            name,
+            points: &s.points,
         })
         .collect();
     let lines: Vec<Vec<(f64, f64)>> = sets
@@ -334,13 +312,10 @@ fn fig11_figure(out: &Path, sets: &[Fig11Set]) -> crate::Result<()> {
             vec![(lo, a * lo + b), (hi, a * hi + b)]
         })
         .collect();
-    let series: Vec<Series> = lines
+    let fits: Vec<Series> = lines
         .iter()
-        .enumerate()
-        .map(|(i, p)| Series {
-            name: &names[i].1,
-            points: p,
-        })
+        .zip(&names)
+        .map(|(p, (_, name))| Series { name, points: p })
         .collect();
     let chart = Chart {
         title: "Fig. 11: pitch change against the next tail-root deflection",
@@ -348,11 +323,11 @@ fn fig11_figure(out: &Path, sets: &[Fig11Set]) -> crate::Result<()> {
         y_label: "delta theta over dT (deg)",
         equal_axes: false,
     };
-    figure(
+    samples_and_lines(
         &out.join("fig11_pitch_vs_tail_root.svg"),
         &chart,
-        &series,
-        &outlines,
+        &samples,
+        &fits,
     )?;
     Ok(())
 }
@@ -901,6 +876,7 @@ fn write_report(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::io::plot::colours;
 
     /// At a fixed history the fit is exact when Δθ is linear in θ_i+1 with an
     /// offset set by the history, while the pooled line is not.
@@ -955,7 +931,8 @@ mod tests {
         assert!((run.rms_from("joint_torque[6]", 1.85) - 50.0).abs() < 1e-9);
     }
 
-    /// Fig. 11 draws one closed marker per sample and one line per ΔT.
+    /// Fig. 11 draws one marker per sample (circles for the first ΔT, triangles
+    /// for the second) and one line per ΔT, each fit in its samples' colour.
     #[test]
     fn fig11_is_a_scatter_with_its_fit_lines() {
         let dir = std::env::temp_dir().join(format!("biofish-fig11-{}", std::process::id()));
@@ -979,16 +956,14 @@ mod tests {
         };
         fig11_figure(&dir, &[set(0.5, 7), set(1.5, 5)]).unwrap();
         let svg = std::fs::read_to_string(dir.join("fig11_pitch_vs_tail_root.svg")).unwrap();
-        // Markers are closed 5-point paths; the two fit lines and the legend's
-        // four strokes are 2-point paths.
-        let closed = svg
-            .match_indices("<polyline")
-            .filter(|(i, _)| {
-                let end = svg[*i..].find("/>").unwrap();
-                svg[*i..*i + end].matches(',').count() == 5
-            })
-            .count();
-        assert_eq!(closed, 12, "{svg}");
+        // Seven circles and five triangles, and a legend marker of each.
+        assert_eq!(svg.matches("<circle").count(), 8, "{svg}");
+        assert_eq!(svg.matches("<polygon").count(), 6, "{svg}");
+        // Two fit lines in the first two colours of the cycle.
+        for c in &colours::CYCLE[..2] {
+            let stroke = format!("stroke=\"{}\"", c.hex());
+            assert!(svg.to_lowercase().contains(&stroke), "{stroke}");
+        }
         assert!(
             svg.contains("ΔT = 0.5 s") && svg.contains("fit 0.55 x"),
             "{svg}"
