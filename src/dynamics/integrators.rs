@@ -29,6 +29,12 @@
 //!   stage at `t`, first order (second order on the linear part only), A-stable but
 //!   not L-stable. Kept as the alternative the study of docs/performance.md
 //!   compares.
+//! - [`Integrator::PredictedMidpoint`]: the linearly implicit midpoint step's
+//!   stage 2 alone, placed with the last step's acceleration (the `prediction` of
+//!   [`Integrator::step_predicted`]) instead of stage 1's; second order, one stage at
+//!   `t + Δt/2`, so a coupled step costs two skin builds and two flow solves instead
+//!   of three (docs/performance.md, "Two flow solves a step"). Without a prediction
+//!   (a run's first step, or [`Integrator::step`]) it takes both stages.
 //!
 //! ## The linearly implicit midpoint step
 //! With `W = (Δt/2) D + (Δt²/4) K`, each stage solves `(M + W) a = F(q̃, ṽ) + W a_ref`:
@@ -40,7 +46,10 @@
 //! closure receives `W`'s weights in [`Stage::implicit`] and is responsible for adding
 //! `W` to the mass matrix (e.g. as part of `extra_mass` in
 //! [`hybrid_dynamics`](super::hybrid_dynamics)) and `W a_ref` to the applied force;
-//! [`Implicit::apply`] does both for diagonal `K`, `D`.
+//! [`Implicit::apply`] does both for diagonal `K`, `D`. The predicted midpoint
+//! takes the last step's `a₂` for `a₁`: O(Δt) off, which moves stage 2's velocity
+//! by O(Δt²) and its position by O(Δt³), so the step stays second order; on the
+//! linear part stage 2 is the implicit midpoint rule whatever `a₁` is.
 //!
 //! ## The one-stage linearly implicit steps
 //! Both solve one stage at the start, `(q, q̇)` at `t`, with the springs taken at a
