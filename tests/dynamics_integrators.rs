@@ -164,6 +164,24 @@ fn tail_in_water(integ: Integrator, dt: f64, t_end: f64) -> Result<DVector<f64>,
     Ok(q)
 }
 
+/// The largest |tail joint angle| of the vehicle's coordinates `q`, rad.
+fn largest_tail_angle(q: &DVector<f64>) -> f64 {
+    let v = Vehicle::default();
+    v.tail_coords().map(|i| q[i].abs()).fold(0.0, f64::max)
+}
+
+/// The stiff-tail run's final error with `integ` at Δt = 2.5, 1.25 and
+/// 0.625 ms (largest |coordinate| difference) against the default integrator
+/// at a sixteenth of 2.5 ms.
+fn tail_errors(integ: Integrator) -> Vec<f64> {
+    let reference =
+        tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025 / 16.0, 1.0).unwrap();
+    [0.0025, 0.00125, 0.000625]
+        .iter()
+        .map(|&dt| (tail_in_water(integ, dt, 1.0).unwrap() - &reference).amax())
+        .collect()
+}
+
 #[test]
 fn implicit_midpoint_is_stable_on_the_stiff_tail_where_rk4_diverges() {
     // RK4's stability limit |λΔt| ≲ 2.8 is far below the tail's ≈ 1 kHz modes at
@@ -177,19 +195,10 @@ fn implicit_midpoint_is_stable_on_the_stiff_tail_where_rk4_diverges() {
     }
     let q = tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025, 1.0).unwrap();
     // The tail follows its root: bounded joint angles of the order of the 30° command.
-    let v = Vehicle::default();
-    let tail_max = v.tail_coords().map(|i| q[i].abs()).fold(0.0, f64::max);
+    let tail_max = largest_tail_angle(&q);
     assert!(tail_max < 0.5, "{tail_max}");
     // And second-order convergence on this stiff problem.
-    let reference =
-        tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025 / 16.0, 1.0).unwrap();
-    let e: Vec<f64> = [0.0025, 0.00125, 0.000625]
-        .iter()
-        .map(|&dt| {
-            (tail_in_water(Integrator::LinearlyImplicitMidpoint, dt, 1.0).unwrap() - &reference)
-                .amax()
-        })
-        .collect();
+    let e = tail_errors(Integrator::LinearlyImplicitMidpoint);
     let order = (e[1] / e[2]).log2();
     eprintln!("stiff tail, implicit midpoint: errors {e:?}, order {order:.2}");
     assert!(order > 1.7, "observed order {order}");
@@ -365,18 +374,10 @@ fn linearly_implicit_euler_is_l_stable_on_a_stiff_spring() {
 #[test]
 fn linearly_implicit_euler_is_stable_on_the_stiff_tail_and_first_order() {
     let q = tail_in_water(Integrator::LinearlyImplicitEuler, 0.0025, 1.0).unwrap();
-    let v = Vehicle::default();
-    let tail_max = v.tail_coords().map(|i| q[i].abs()).fold(0.0, f64::max);
+    let tail_max = largest_tail_angle(&q);
     assert!(tail_max < 0.5, "{tail_max}");
     // Against the default at a sixteenth of the step: first order.
-    let reference =
-        tail_in_water(Integrator::LinearlyImplicitMidpoint, 0.0025 / 16.0, 1.0).unwrap();
-    let e: Vec<f64> = [0.0025, 0.00125, 0.000625]
-        .iter()
-        .map(|&dt| {
-            (tail_in_water(Integrator::LinearlyImplicitEuler, dt, 1.0).unwrap() - &reference).amax()
-        })
-        .collect();
+    let e = tail_errors(Integrator::LinearlyImplicitEuler);
     let order = (e[1] / e[2]).log2();
     eprintln!("stiff tail, linearly implicit Euler: errors {e:?}, order {order:.2}");
     // Measured: 4.7e-5, 1.8e-5, 7.4e-6 rad, ratios 2.7 and 2.4: at least first
