@@ -23,6 +23,11 @@ pub(super) struct Buffers {
     pub solver: FlowSolver,
     /// The body and its flow at the current time (not yet committed).
     pub current: Option<Current>,
+    /// The last committed step's body and flow, kept as the buffers the next
+    /// state's are built into, and the integrator stages' body and flow:
+    /// refilled in place, so a step allocates no body and no solution.
+    spare: Option<Current>,
+    stage_body: Current,
     /// Skin builds (each with its Jacobian) and flow solves since the
     /// buffers were made: the cost model of a step, checked by the tests.
     pub counts: WorkCounts,
@@ -36,6 +41,7 @@ pub(super) struct WorkCounts {
 }
 
 /// The body at one instant and the flow about it (`None` in vacuum).
+#[derive(Default)]
 pub(super) struct Current {
     pub geom: BodyGeometry,
     pub sol: Option<FlowSolution>,
@@ -65,33 +71,38 @@ impl Work {
                 skin,
                 solver: FlowSolver::new(),
                 current: None,
+                spare: None,
+                stage_body: Current::default(),
                 counts: WorkCounts::default(),
             });
         }
         let buffers = self.0.as_mut().expect("built above");
         if buffers.current.is_none() {
             buffers.counts.skin_builds += 1;
-            let geom = buffers
+            let mut body = buffers.spare.take().unwrap_or_default();
+            buffers
                 .skin
-                .build(state.q.as_slice())
+                .build_into(state.q.as_slice(), &mut body.geom)
                 .map_err(|e| geometry_error(state.t, e))?;
-            let sol = match &state.flow {
-                Some(flow) => Some({
+            match &state.flow {
+                Some(flow) => {
                     buffers.counts.flow_solves += 1;
+                    let Current { geom, sol } = &mut body;
                     buffers
                         .solver
-                        .solve_in_current(
+                        .solve_in_current_into(
                             flow,
-                            &geom,
+                            geom,
                             state.qd.as_slice(),
                             state.flow_dt,
                             state.current.now,
+                            sol.get_or_insert_with(FlowSolution::default),
                         )
-                        .map_err(|e| hydro_error(state.t, e))?
-                }),
-                None => None,
-            };
-            buffers.current = Some(Current { geom, sol });
+                        .map_err(|e| hydro_error(state.t, e))?;
+                }
+                None => body.sol = None,
+            }
+            buffers.current = Some(body);
         }
         Ok(())
     }
@@ -175,34 +186,36 @@ pub(super) fn advance(
         |stage: &Stage| {
             check_finite(stage.t, stage.q, stage.qd)?;
             let tau = stage.t - t;
-            let solved;
-            let body = match flow {
-                Some(flow) if tau > 1e-12 * dt => {
-                    buffers.counts.skin_builds += 1;
-                    buffers.counts.flow_solves += 1;
-                    let geom = buffers
-                        .skin
-                        .build(stage.q.as_slice())
-                        .map_err(|e| geometry_error(stage.t, e))?;
-                    let sol = buffers
-                        .solver
-                        .solve_in_current(
-                            flow,
-                            &geom,
-                            stage.qd.as_slice(),
-                            tau,
-                            ambient.at(tau / dt),
-                        )
-                        .map_err(|e| hydro_error(stage.t, e))?;
-                    solved = Current {
+            // A stage after t solves the flow about its own body, in the
+            // buffers' stage body; a stage at t reuses the current one.
+            let mut solved = None;
+            if let Some(flow) = flow.filter(|_| tau > 1e-12 * dt) {
+                buffers.counts.skin_builds += 1;
+                buffers.counts.flow_solves += 1;
+                let mut body = std::mem::take(&mut buffers.stage_body);
+                let Current { geom, sol } = &mut body;
+                buffers
+                    .skin
+                    .build_into(stage.q.as_slice(), geom)
+                    .map_err(|e| geometry_error(stage.t, e))?;
+                buffers
+                    .solver
+                    .solve_in_current_into(
+                        flow,
                         geom,
-                        sol: Some(sol),
-                    };
-                    &solved
-                }
-                _ => &current,
-            };
-            let (hybrid, _) = accelerations(&ctx, buffers, stage, body)?;
+                        stage.qd.as_slice(),
+                        tau,
+                        ambient.at(tau / dt),
+                        sol.get_or_insert_with(FlowSolution::default),
+                    )
+                    .map_err(|e| hydro_error(stage.t, e))?;
+                solved = Some(body);
+            }
+            let result = accelerations(&ctx, buffers, stage, solved.as_ref().unwrap_or(&current));
+            if let Some(body) = solved {
+                buffers.stage_body = body;
+            }
+            let (hybrid, _) = result?;
             qdd_last.copy_from(&hybrid.qdd);
             Ok::<_, CouplingError>(hybrid.qdd)
         },
@@ -242,6 +255,8 @@ pub(super) fn advance(
         .map(|(f, w)| (f * w).abs())
         .sum();
     state.energy += dt * actuator_power;
+    // The committed body and flow become the buffers of the next state's.
+    buffers.spare = Some(current);
     state.q = q;
     state.qd = qd;
     state.qdd_last = qdd_last;

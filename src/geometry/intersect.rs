@@ -37,6 +37,15 @@ pub(crate) fn segments_meet(
 /// The first pair of non-adjacent edges `(i, j)`, `i < j`, of the closed loop
 /// `nodes` (last node == first) that meet, if any.
 pub(crate) fn first_crossing(nodes: &[Vector2<f64>]) -> Option<(usize, usize)> {
+    first_crossing_in(nodes, &mut Vec::new())
+}
+
+/// [`first_crossing`] with the edges' boxes in `boxes` (resized), so that a
+/// caller testing body after body keeps one buffer.
+pub(crate) fn first_crossing_in(
+    nodes: &[Vector2<f64>],
+    boxes: &mut Vec<f64>,
+) -> Option<(usize, usize)> {
     let n = nodes.len().saturating_sub(1);
     // Each edge's bounding box, x_min, x_max, y_min, y_max as four arrays:
     // closed segments that share a point have overlapping closed boxes, so a
@@ -44,7 +53,8 @@ pub(crate) fn first_crossing(nodes: &[Vector2<f64>]) -> Option<(usize, usize)> {
     // tests (most pairs of a smooth outline). The four comparisons are
     // combined without short-circuiting, so the scan over `j` is a few
     // instructions a pair with one branch.
-    let mut boxes = vec![0.0; 4 * n];
+    boxes.clear();
+    boxes.resize(4 * n, 0.0);
     let (x0, rest) = boxes.split_at_mut(n);
     let (x1, rest) = rest.split_at_mut(n);
     let (y0, y1) = rest.split_at_mut(n);

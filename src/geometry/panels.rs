@@ -11,7 +11,9 @@ use crate::check::InvalidParameter;
 /// from the trailing edge along the lower surface to the leading edge and back
 /// along the upper surface (TE → LE → TE). The last node equals the first, so
 /// `nodes.len() == n_panels + 1`. Normals point out of the body into the fluid.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+/// `Default` is the empty body (no nodes), a buffer for
+/// [`super::SkinBuilder::build_into`] to fill.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct BodyGeometry {
     /// Panel end points, clockwise, the last equal to the first.
     pub nodes: Vec<Vector2<f64>>,
@@ -58,6 +60,26 @@ impl BodyGeometry {
         node_jacobian: Vec<Vec<Vector2<f64>>>,
         link_of_panel: Vec<usize>,
     ) -> Result<Self, GeometryError> {
+        let mut geom = Self {
+            nodes,
+            node_jacobian,
+            link_of_panel,
+            ..Self::default()
+        };
+        geom.update_panels()?;
+        Ok(geom)
+    }
+
+    /// Recomputes the panels (control points, normals, tangents, lengths and
+    /// the control points' Jacobian) from `nodes` and `node_jacobian` in
+    /// place, reusing the vectors' storage, so that a builder refilling one
+    /// body step after step does not allocate; the checks and the arithmetic
+    /// are those of [`BodyGeometry::from_nodes`], which calls it. Clears the
+    /// crossing check's mark.
+    pub(crate) fn update_panels(&mut self) -> Result<(), GeometryError> {
+        self.simple = None;
+        let nodes = &self.nodes;
+        let node_jacobian = &self.node_jacobian;
         let n = nodes.len().saturating_sub(1);
         let invalid = |limit: String| -> GeometryError {
             InvalidParameter::new("nodes", format_args!("{} nodes", nodes.len()), limit).into()
@@ -74,13 +96,18 @@ impl BodyGeometry {
         if nodes.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
             return Err(invalid("every node must be finite".into()));
         }
-        let mut control_points = Vec::with_capacity(n);
-        let mut normals = Vec::with_capacity(n);
-        let mut tangents = Vec::with_capacity(n);
-        let mut lengths = Vec::with_capacity(n);
-        let mut jacobian = Vec::with_capacity(n);
+        let control_points = &mut self.control_points;
+        let normals = &mut self.normals;
+        let tangents = &mut self.tangents;
+        let lengths = &mut self.lengths;
+        control_points.clear();
+        normals.clear();
+        tangents.clear();
+        lengths.clear();
+        // The rows are kept and overwritten: no allocation once sized.
+        self.jacobian.resize_with(n, Vec::new);
         let mut signed_area = 0.0;
-        for k in 0..n {
+        for (k, row) in self.jacobian.iter_mut().enumerate() {
             let (a, b) = (nodes[k], nodes[k + 1]);
             let d = b - a;
             let l = d.norm();
@@ -93,12 +120,12 @@ impl BodyGeometry {
             // Clockwise loop: the outward normal is the tangent turned by +90°.
             normals.push(Vector2::new(-t.y, t.x));
             lengths.push(l);
-            jacobian.push(
+            row.clear();
+            row.extend(
                 node_jacobian[k]
                     .iter()
                     .zip(&node_jacobian[k + 1])
-                    .map(|(ja, jb)| 0.5 * (ja + jb))
-                    .collect(),
+                    .map(|(ja, jb)| 0.5 * (ja + jb)),
             );
             signed_area += a.x * b.y - b.x * a.y;
         }
@@ -107,17 +134,7 @@ impl BodyGeometry {
                 "nodes must run clockwise (TE → lower → LE → upper → TE)".into(),
             ));
         }
-        Ok(Self {
-            nodes,
-            control_points,
-            normals,
-            tangents,
-            lengths,
-            node_jacobian,
-            jacobian,
-            link_of_panel,
-            simple: None,
-        })
+        Ok(())
     }
 
     /// Records that the caller has checked the nodes as they are now for

@@ -53,7 +53,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::intersect::first_crossing;
+use super::intersect::first_crossing_in;
 use super::spline::{End, EndTangent, Lanes, Located, Spline};
 use super::{BodyGeometry, GeometryError, LinkChain, NacaSection, N_BASE};
 use crate::check::{self, InvalidParameter};
@@ -167,6 +167,10 @@ pub struct SkinBuilder {
     weights: CamberWeights,
     /// Forward-mode buffers of the joint columns of the Jacobian.
     tan: SkinTangents,
+    /// The crossing test's edge boxes and the nodes' chord fractions, kept
+    /// so that a build allocates nothing.
+    boxes: Vec<f64>,
+    node_xi: Vec<f64>,
 }
 
 /// The camber spline has fixed knots, so its value and slope at a fixed
@@ -282,6 +286,8 @@ impl SkinBuilder {
             end_dir: Vector2::zeros(),
             weights,
             tan: SkinTangents::default(),
+            boxes: Vec::new(),
+            node_xi: Vec::new(),
         })
     }
 
@@ -292,6 +298,16 @@ impl SkinBuilder {
 
     /// The skin for `Q`, with its Jacobian and the link carrying each panel.
     pub fn build(&mut self, q: &[f64]) -> Result<BodyGeometry, GeometryError> {
+        let mut geom = BodyGeometry::default();
+        self.build_into(q, &mut geom)?;
+        Ok(geom)
+    }
+
+    /// [`SkinBuilder::build`] into `geom`, reusing its vectors: once `geom`
+    /// holds a body of this builder, a build allocates nothing (a time loop
+    /// keeps one body per stage and refills it). The bits are those of
+    /// `build`. On an error `geom` is left partly written.
+    pub fn build_into(&mut self, q: &[f64], geom: &mut BodyGeometry) -> Result<(), GeometryError> {
         let nc = self.chain.n_coords();
         if q.len() != nc {
             return Err(InvalidParameter::new(
@@ -307,17 +323,18 @@ impl SkinBuilder {
         check::finite_slice("Q", q)?;
         self.shape(q);
         self.check_valid()?;
-        let nodes = self.nodes.clone();
-        let link_of_panel = self.link_of_panel();
-        let node_jacobian = self.jacobian(q);
-        let mut geom = BodyGeometry::from_nodes(nodes, node_jacobian, link_of_panel)?;
+        geom.nodes.clear();
+        geom.nodes.extend_from_slice(&self.nodes);
+        self.link_of_panel(&mut geom.link_of_panel);
+        self.jacobian(q, &mut geom.node_jacobian);
+        geom.update_panels()?;
         // `check_valid` ran the crossing test on exactly these nodes.
         geom.mark_simple();
-        Ok(geom)
+        Ok(())
     }
 
     /// Fold and crossing checks on the last shape.
-    fn check_valid(&self) -> Result<(), GeometryError> {
+    fn check_valid(&mut self) -> Result<(), GeometryError> {
         let (fold, at) = self.max_fold;
         if fold.is_nan() || fold >= 1.0 {
             return Err(GeometryError::SelfIntersection {
@@ -327,7 +344,7 @@ impl SkinBuilder {
                 ),
             });
         }
-        if let Some((i, j)) = first_crossing(&self.nodes) {
+        if let Some((i, j)) = first_crossing_in(&self.nodes, &mut self.boxes) {
             return Err(GeometryError::SelfIntersection {
                 detail: format!("panels {i} and {j} meet"),
             });
@@ -408,33 +425,32 @@ impl SkinBuilder {
 
     /// Link carrying each panel's control point, from the chord fraction of
     /// its two nodes (interpolated linearly in σ between stations).
-    fn link_of_panel(&self) -> Vec<usize> {
+    fn link_of_panel(&mut self, links: &mut Vec<usize>) {
         let half_n = self.params.panels / 2;
+        let xi = &self.xi;
         let xi_of = |side: &Spline, f: f64| -> f64 {
             let sigma = f * side.t_end();
             let i = side.t[1..side.t.len() - 1].partition_point(|&t| t <= sigma);
             let w = ((sigma - side.t[i]) / (side.t[i + 1] - side.t[i])).clamp(0.0, 1.0);
-            self.xi[i] + w * (self.xi[i + 1] - self.xi[i])
+            xi[i] + w * (xi[i + 1] - xi[i])
         };
-        let node_xi: Vec<f64> = (0..=self.params.panels)
-            .map(|k| {
-                if k <= half_n {
-                    xi_of(&self.sides[0], self.node_frac[half_n - k])
-                } else {
-                    xi_of(&self.sides[1], self.node_frac[k - half_n])
-                }
-            })
-            .collect();
+        let node_xi = &mut self.node_xi;
+        node_xi.clear();
+        node_xi.extend((0..=self.params.panels).map(|k| {
+            if k <= half_n {
+                xi_of(&self.sides[0], self.node_frac[half_n - k])
+            } else {
+                xi_of(&self.sides[1], self.node_frac[k - half_n])
+            }
+        }));
         let joints = &self.camber.t;
         let length = self.camber.t_end();
         let n_links = self.chain.n_links();
-        node_xi
-            .windows(2)
-            .map(|w| {
-                let s = 0.5 * (w[0] + w[1]) * length;
-                joints[1..n_links].partition_point(|&sj| sj <= s)
-            })
-            .collect()
+        links.clear();
+        links.extend(node_xi.windows(2).map(|w| {
+            let s = 0.5 * (w[0] + w[1]) * length;
+            joints[1..n_links].partition_point(|&sj| sj <= s)
+        }));
     }
 
     /// `∂node_k/∂Q_j`, analytic. The base columns follow from the
@@ -442,28 +458,25 @@ impl SkinBuilder {
     /// columns of joints 2…n are the forward-mode derivative of
     /// [`SkinBuilder::shape`] (see [`Self::joint_tangents`]). Call after
     /// `shape(q)`.
-    fn jacobian(&mut self, q: &[f64]) -> Vec<Vec<Vector2<f64>>> {
+    fn jacobian(&mut self, q: &[f64], jac: &mut Vec<Vec<Vector2<f64>>>) {
         let nc = q.len();
         let nose = Vector2::new(q[0], q[1]);
-        let mut jac: Vec<Vec<Vector2<f64>>> = self
-            .nodes
-            .iter()
-            .map(|p| {
-                let mut row = vec![Vector2::zeros(); nc];
-                row[0] = Vector2::x();
-                row[1] = Vector2::y();
-                let r = p - nose;
-                row[2] = Vector2::new(-r.y, r.x);
-                // θ and q1 enter the shape only through their sum θ + q1 (the
-                // head link's inertial angle), so the q1 column is θ's, exactly.
-                row[N_BASE] = row[2];
-                row
-            })
-            .collect();
-        if nc > N_BASE + 1 {
-            self.joint_tangents(&mut jac);
+        // The rows are kept and overwritten: no allocation once sized.
+        jac.resize_with(self.nodes.len(), Vec::new);
+        for (p, row) in self.nodes.iter().zip(jac.iter_mut()) {
+            row.clear();
+            row.resize(nc, Vector2::zeros());
+            row[0] = Vector2::x();
+            row[1] = Vector2::y();
+            let r = p - nose;
+            row[2] = Vector2::new(-r.y, r.x);
+            // θ and q1 enter the shape only through their sum θ + q1 (the
+            // head link's inertial angle), so the q1 column is θ's, exactly.
+            row[N_BASE] = row[2];
         }
-        jac
+        if nc > N_BASE + 1 {
+            self.joint_tangents(jac);
+        }
     }
 
     /// The node tangents along joints 2…n (direction `j` is joint `j + 2`,

@@ -55,6 +55,35 @@ pub struct FlowSolution {
     pub(crate) steady: bool,
 }
 
+/// The empty solution (no panels), a buffer for
+/// [`super::FlowSolver::solve_in_current_into`] to fill.
+impl Default for FlowSolution {
+    fn default() -> Self {
+        Self {
+            added_mass: DMatrix::zeros(0, 0),
+            unit_potentials: DMatrix::zeros(0, 0),
+            pressure_rest: Vec::new(),
+            load_rest: DVector::zeros(0),
+            gamma_bound: 0.0,
+            potential: Vec::new(),
+            circulatory_potential: Vec::new(),
+            source_strength: Vec::new(),
+            surface_velocity: Vec::new(),
+            fluid_velocity: Vec::new(),
+            shed_gamma: 0.0,
+            shed_position: Vector2::zeros(),
+            wake_doublet: 0.0,
+            added_mass_asymmetry: 0.0,
+            current: Vector2::zeros(),
+            current_potential: Vec::new(),
+            density: 0.0,
+            dt: 0.0,
+            n_wake: 0,
+            steady: false,
+        }
+    }
+}
+
 impl FlowSolution {
     /// Full pressure for generalised accelerations `qddot`:
     /// p = p_rest − ρ Σ_j Q̈_j φ_j.

@@ -59,6 +59,13 @@ pub struct FlowSolver {
     kutta: Vec<f64>,
     rhs: Vec<f64>,
     arc: Vec<f64>,
+    /// dφ/dt at the control points of the last solve.
+    dphi: Vec<f64>,
+    /// The added-mass matrix before symmetrisation, its transpose and their
+    /// difference, nQ × nQ, kept between solves.
+    m: DMatrix<f64>,
+    m_t: DMatrix<f64>,
+    m_diff: DMatrix<f64>,
     /// For a rigid body ([`FlowSolver::for_rigid_body`]): its nodes in its own
     /// frame and the solution operators kept from them.
     rigid: Option<RigidBody>,
@@ -252,6 +259,25 @@ impl FlowSolver {
         dt: f64,
         current: Vector2<f64>,
     ) -> Result<FlowSolution, HydroError> {
+        let mut sol = FlowSolution::default();
+        self.solve_in_current_into(flow, geom, qdot, dt, current, &mut sol)?;
+        Ok(sol)
+    }
+
+    /// [`FlowSolver::solve_in_current`] into `sol`, reusing its vectors and
+    /// matrices: once `sol` holds a solution of this body's size, a solve of a
+    /// deforming body allocates nothing in the solver (a time loop keeps one
+    /// solution per stage and refills it). The bits are those of
+    /// `solve_in_current`. On an error `sol` is left partly written.
+    pub fn solve_in_current_into(
+        &mut self,
+        flow: &Flow,
+        geom: &BodyGeometry,
+        qdot: &[f64],
+        dt: f64,
+        current: Vector2<f64>,
+        sol: &mut FlowSolution,
+    ) -> Result<(), HydroError> {
         check::positive("dt", dt)?;
         check::finite("current.x", current.x)?;
         check::finite("current.y", current.y)?;
@@ -299,6 +325,7 @@ impl FlowSolver {
             qdot,
             WakeMode::Unsteady { flow, shed, dt },
             ambient,
+            sol,
         )
     }
 
@@ -328,13 +355,16 @@ impl FlowSolver {
             velocity: Vector2::zeros(),
             rate: Vector2::zeros(),
         };
+        let mut sol = FlowSolution::default();
         self.run(
             params,
             geom,
             qdot,
             WakeMode::Steady { dir: -v / v.norm() },
             still,
-        )
+            &mut sol,
+        )?;
+        Ok(sol)
     }
 
     fn run(
@@ -344,7 +374,8 @@ impl FlowSolver {
         qdot: &[f64],
         mode: WakeMode<'_>,
         ambient: Ambient,
-    ) -> Result<FlowSolution, HydroError> {
+        out: &mut FlowSolution,
+    ) -> Result<(), HydroError> {
         let current = ambient.velocity;
         let n = geom.n_panels();
         let nq = geom.n_coords();
@@ -360,15 +391,18 @@ impl FlowSolver {
             }
         }
         // σ = n·(v_s − U): the body sees the flow relative to the current.
-        let sigma: Vec<f64> = self
-            .normal_jac
-            .chunks_exact(nq)
-            .zip(&geom.normals)
-            .map(|(nj, normal)| {
-                let v: f64 = nj.iter().zip(qdot).map(|(a, q)| a * q).sum();
-                v - normal.dot(&current)
-            })
-            .collect();
+        let sigma = &mut out.source_strength;
+        sigma.clear();
+        sigma.extend(
+            self.normal_jac
+                .chunks_exact(nq)
+                .zip(&geom.normals)
+                .map(|(nj, normal)| {
+                    let v: f64 = nj.iter().zip(qdot).map(|(a, q)| a * q).sum();
+                    v - normal.dot(&current)
+                }),
+        );
+        let sigma = &out.source_strength[..];
 
         // Kirchhoff potentials: D Φ_j = −S (n·J_j), no circulation, no wake;
         // the right-hand sides −S (n·J) as one n × nq block (the columns in
@@ -439,7 +473,7 @@ impl FlowSolver {
             Some(rigid) => rigid.solve(
                 geom,
                 &self.normal_jac,
-                &sigma,
+                sigma,
                 &self.rhs,
                 &self.kutta,
                 &mut self.block,
@@ -454,14 +488,25 @@ impl FlowSolver {
             }
         }
         let block = &self.block;
-        let unit = DMatrix::from_fn(n, nq, |i, j| block[i * w + j]);
+        let unit = &mut out.unit_potentials;
+        if unit.shape() != (n, nq) {
+            *unit = DMatrix::zeros(n, nq);
+        }
+        for (j, col) in unit.as_mut_slice().chunks_exact_mut(n).enumerate() {
+            for (i, u) in col.iter_mut().enumerate() {
+                *u = block[i * w + j];
+            }
+        }
+        let unit = &out.unit_potentials;
         // The current's potential about the body, φ_U = −U·(φ_X, φ_Y).
-        let mut current_potential = Vec::with_capacity(n);
+        let current_potential = &mut out.current_potential;
+        current_potential.clear();
         for (i, row) in block.chunks_exact(w).enumerate() {
             self.rhs[i] = row[nq];
             self.kutta[i] = row[nq + 1];
             current_potential.push(-(current.x * row[nq + 2] + current.y * row[nq + 3]));
         }
+        let current_potential = &out.current_potential[..];
         // Row i of the unit potentials, contiguous.
         let unit_row = |i: usize| &block[i * w..i * w + nq];
         let e_y = self.rhs[n - 1] - self.rhs[0];
@@ -473,12 +518,15 @@ impl FlowSolver {
             ));
         }
         let factor = e_y / denom;
-        let mu: Vec<f64> = self
-            .rhs
-            .iter()
-            .zip(&self.kutta)
-            .map(|(y, z)| y - z * factor)
-            .collect();
+        let mu = &mut out.potential;
+        mu.clear();
+        mu.extend(
+            self.rhs
+                .iter()
+                .zip(&self.kutta)
+                .map(|(y, z)| y - z * factor),
+        );
+        let mu = &out.potential[..];
         let wake_doublet = mu[n - 1] - mu[0];
         let gamma_bound = -wake_doublet;
         let shed_gamma = match &mode {
@@ -488,47 +536,51 @@ impl FlowSolver {
 
         // Circulatory potential (neither the body's motion nor the current's)
         // and the surface velocity of the fluid.
-        let circ: Vec<f64> = (0..n)
-            .map(|i| {
-                let motion: f64 = unit_row(i).iter().zip(qdot).map(|(u, q)| u * q).sum();
-                mu[i] - motion - current_potential[i]
-            })
-            .collect();
-        let fluid: Vec<Vector2<f64>> = (0..n)
-            .map(|i| {
-                let dmu = surface_derivative(&self.arc, &mu, i);
-                dmu * geom.tangents[i] + sigma[i] * geom.normals[i]
-            })
-            .collect();
-        let vs: Vec<Vector2<f64>> = (0..n)
-            .map(|k| geom.control_point_velocity(k, qdot))
-            .collect();
+        let circ = &mut out.circulatory_potential;
+        circ.clear();
+        circ.extend((0..n).map(|i| {
+            let motion: f64 = unit_row(i).iter().zip(qdot).map(|(u, q)| u * q).sum();
+            mu[i] - motion - current_potential[i]
+        }));
+        let circ = &out.circulatory_potential[..];
+        let fluid = &mut out.fluid_velocity;
+        fluid.clear();
+        fluid.extend((0..n).map(|i| {
+            let dmu = surface_derivative(&self.arc, mu, i);
+            dmu * geom.tangents[i] + sigma[i] * geom.normals[i]
+        }));
+        let fluid = &out.fluid_velocity[..];
+        let vs = &mut out.surface_velocity;
+        vs.clear();
+        vs.extend((0..n).map(|k| geom.control_point_velocity(k, qdot)));
+        let vs = &out.surface_velocity[..];
 
         // dφ/dt following each control point, without the Σ Q̈_j φ_j part.
-        let dphi: Vec<f64> = match &mode {
-            WakeMode::Steady { .. } => vec![0.0; n],
+        let dphi = &mut self.dphi;
+        dphi.clear();
+        match &mode {
+            WakeMode::Steady { .. } => dphi.resize(n, 0.0),
             WakeMode::Unsteady { flow, dt, .. } => match flow.previous() {
-                Some(prev) => (0..n)
-                    .map(|i| {
-                        // Row i of the previous unit potentials (column-major).
-                        let prev_row = prev.unit_potentials.as_slice()[i..].iter().step_by(n);
-                        let geo: f64 = unit_row(i)
-                            .iter()
-                            .zip(qdot)
-                            .zip(prev_row)
-                            .map(|((u, q), p)| q * (u - p))
-                            .sum();
-                        let old = prev.current_potential.get(i).copied().unwrap_or(0.0);
-                        let cur = current_potential[i] - old;
-                        (geo + cur + circ[i] - prev.circulatory[i]) / dt
-                    })
-                    .collect(),
+                Some(prev) => dphi.extend((0..n).map(|i| {
+                    // Row i of the previous unit potentials (column-major).
+                    let prev_row = prev.unit_potentials.as_slice()[i..].iter().step_by(n);
+                    let geo: f64 = unit_row(i)
+                        .iter()
+                        .zip(qdot)
+                        .zip(prev_row)
+                        .map(|((u, q), p)| q * (u - p))
+                        .sum();
+                    let old = prev.current_potential.get(i).copied().unwrap_or(0.0);
+                    let cur = current_potential[i] - old;
+                    (geo + cur + circ[i] - prev.circulatory[i]) / dt
+                })),
                 // From rest: the unit potentials had no history to change from,
                 // the current's flow is established (steady so far), the
                 // circulatory potential rises from zero.
-                None => circ.iter().map(|c| c / dt).collect(),
+                None => dphi.extend(circ.iter().map(|c| c / dt)),
             },
-        };
+        }
+        let dphi = &self.dphi[..];
         // p/ρ = −a·(x − x̄) − dφ/dt + (v_s − U)·∇φ − ½|∇φ|²: the first term is
         // the ambient pressure of an accelerating current (−ρa its gradient;
         // its reference, p = 0, the mean control point x̄, so that it moves
@@ -538,13 +590,14 @@ impl FlowSolver {
             .iter()
             .fold(Vector2::zeros(), |s, c| s + c)
             / n as f64;
-        let pressure_rest: Vec<f64> = (0..n)
-            .map(|i| {
-                let g = fluid[i];
-                let ambient_rate = ambient.rate.dot(&(geom.control_points[i] - centre));
-                -rho * (dphi[i] + ambient_rate - (vs[i] - current).dot(&g) + 0.5 * g.norm_squared())
-            })
-            .collect();
+        let pressure_rest = &mut out.pressure_rest;
+        pressure_rest.clear();
+        pressure_rest.extend((0..n).map(|i| {
+            let g = fluid[i];
+            let ambient_rate = ambient.rate.dot(&(geom.control_points[i] - centre));
+            -rho * (dphi[i] + ambient_rate - (vs[i] - current).dot(&g) + 0.5 * g.norm_squared())
+        }));
+        let pressure_rest = &out.pressure_rest[..];
 
         // Added mass M_jk = −ρ Σ_i φ_j,i (n·J_k)_i l_i, then symmetrised.
         // Summed over i in order for every entry, as one sum each would be:
@@ -556,17 +609,45 @@ impl FlowSolver {
             let coef = phi.iter().zip(&geom.lengths).map(|(u, l)| (*u, *l));
             blocked_sums(coef, &self.normal_jac, nq, row, |(u, l), v| u * v * l);
         }
-        // M row by row, and its transpose by reading the same entries in
-        // column order.
-        let m = DMatrix::from_row_iterator(nq, nq, self.mass.iter().map(|v| -rho * v));
-        let m_t = DMatrix::from_iterator(nq, nq, self.mass.iter().map(|v| -rho * v));
+        // M and its transpose, both read from the same sums (M's entry (j, k)
+        // is sum j·nq + k), in matrices kept between solves.
+        for m in [&mut self.m, &mut self.m_t, &mut self.m_diff] {
+            if m.shape() != (nq, nq) {
+                *m = DMatrix::zeros(nq, nq);
+            }
+        }
+        for (c, (col, col_t)) in self
+            .m
+            .as_mut_slice()
+            .chunks_exact_mut(nq)
+            .zip(self.m_t.as_mut_slice().chunks_exact_mut(nq))
+            .enumerate()
+        {
+            for (r, (v, v_t)) in col.iter_mut().zip(col_t).enumerate() {
+                *v = -rho * self.mass[r * nq + c];
+                *v_t = -rho * self.mass[c * nq + r];
+            }
+        }
+        let (m, m_t) = (&self.m, &self.m_t);
         let norm = m.norm();
         let asym = if norm > 0.0 {
-            (&m - &m_t).norm() / norm
+            let diff = self.m_diff.as_mut_slice().iter_mut();
+            for (d, (a, b)) in diff.zip(m.as_slice().iter().zip(m_t.as_slice())) {
+                *d = a - b;
+            }
+            self.m_diff.norm() / norm
         } else {
             0.0
         };
-        let added_mass = 0.5 * (&m + &m_t);
+        // 0.5 (M + Mᵀ), entry by entry.
+        let added_mass = &mut out.added_mass;
+        if added_mass.shape() != (nq, nq) {
+            *added_mass = DMatrix::zeros(nq, nq);
+        }
+        let sums = m.as_slice().iter().zip(m_t.as_slice());
+        for (o, (a, b)) in added_mass.as_mut_slice().iter_mut().zip(sums) {
+            *o = 0.5 * (a + b);
+        }
         // F_j = −Σ_k p_k l_k (n·J)_kj, summed over k in order.
         let coef = pressure_rest
             .iter()
@@ -576,35 +657,30 @@ impl FlowSolver {
         blocked_sums(coef, &self.normal_jac, nq, &mut self.load, |(p, l), v| {
             p * l * v
         });
-        let load_rest = DVector::from_iterator(nq, self.load.iter().map(|f| -f));
+        let load_rest = &mut out.load_rest;
+        if load_rest.len() != nq {
+            *load_rest = DVector::zeros(nq);
+        }
+        for (o, f) in load_rest.iter_mut().zip(&self.load) {
+            *o = -f;
+        }
 
-        if mu.iter().chain(&pressure_rest).any(|v| !v.is_finite()) {
+        if mu.iter().chain(pressure_rest).any(|v| !v.is_finite()) {
             return Err(HydroError::NonFinite {
                 what: "surface potential or pressure",
             });
         }
-        Ok(FlowSolution {
-            added_mass,
-            unit_potentials: unit,
-            pressure_rest,
-            load_rest,
-            gamma_bound,
-            potential: mu,
-            circulatory_potential: circ,
-            source_strength: sigma,
-            surface_velocity: vs,
-            fluid_velocity: fluid,
-            shed_gamma,
-            shed_position: shed,
-            wake_doublet,
-            added_mass_asymmetry: asym,
-            current,
-            current_potential,
-            density: rho,
-            dt,
-            n_wake,
-            steady: matches!(mode, WakeMode::Steady { .. }),
-        })
+        out.gamma_bound = gamma_bound;
+        out.shed_gamma = shed_gamma;
+        out.shed_position = shed;
+        out.wake_doublet = wake_doublet;
+        out.added_mass_asymmetry = asym;
+        out.current = current;
+        out.density = rho;
+        out.dt = dt;
+        out.n_wake = n_wake;
+        out.steady = matches!(mode, WakeMode::Steady { .. });
+        Ok(())
     }
 
     /// Builds the doublet (factorised) and source influence matrices and the
