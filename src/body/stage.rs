@@ -4,7 +4,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::Vehicle;
 use crate::dynamics::{
-    hybrid_dynamics, DynamicsError, HybridSolution, PlanarModel, Stage, Workspace,
+    hybrid_dynamics_into, DynamicsError, HybridSolution, PlanarModel, Stage, Workspace,
 };
 use crate::geometry::N_ACTUATED;
 
@@ -61,14 +61,19 @@ pub fn vehicle_stage(
         None if extra.shape() == (n, n) => extra.fill(0.0),
         None => extra = DMatrix::zeros(n, n),
     }
-    let result = stage_with_extra(vehicle, model, ws, stage, spine_qdd, f_ext, &mut extra);
+    let mut out = HybridSolution::default();
+    let result = stage_with_extra(
+        vehicle, model, ws, stage, spine_qdd, f_ext, &mut extra, &mut out,
+    );
     ws.extra_mass = extra;
-    result
+    result.map(|()| out)
 }
 
 /// [`vehicle_stage`] with the added mass already in `extra` (n × n; the
 /// implicit tail terms are added to it), so a time loop keeps the matrix
-/// in its workspace instead of copying it each stage.
+/// in its workspace instead of copying it each stage, and the solution in
+/// `out` (reused: with the workspace sized, a stage allocates nothing).
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn stage_with_extra(
     vehicle: &Vehicle,
     model: &PlanarModel,
@@ -77,26 +82,30 @@ pub(crate) fn stage_with_extra(
     spine_qdd: &[f64; N_ACTUATED],
     f_ext: &DVector<f64>,
     extra: &mut DMatrix<f64>,
-) -> Result<HybridSolution, DynamicsError> {
+    out: &mut HybridSolution,
+) -> Result<(), DynamicsError> {
     let prescribed: [(usize, f64); N_ACTUATED] =
         std::array::from_fn(|i| (vehicle.actuated_coords().start + i, spine_qdd[i]));
-    let mut applied = vehicle.passive_torques(stage.q.as_slice(), stage.qd.as_slice());
+    // The stage's buffers, out of the workspace while it is lent below.
+    let mut scratch = std::mem::take(&mut ws.stage);
+    let applied = &mut scratch.applied;
+    vehicle.passive_torques_into(stage.q.as_slice(), stage.qd.as_slice(), applied);
     if let Some(imp) = &stage.implicit {
-        imp.apply(
-            &vehicle.stiffness_diagonal(),
-            &vehicle.damping_diagonal(),
-            extra,
-            &mut applied,
-        );
+        vehicle.stiffness_diagonal_into(&mut scratch.stiffness);
+        vehicle.damping_diagonal_into(&mut scratch.damping);
+        imp.apply(&scratch.stiffness, &scratch.damping, extra, applied);
     }
-    hybrid_dynamics(
+    let result = hybrid_dynamics_into(
         model,
         ws,
         stage.q.as_slice(),
         stage.qd.as_slice(),
         &prescribed,
-        &applied,
+        &scratch.applied,
         f_ext,
         Some(extra),
-    )
+        out,
+    );
+    ws.stage = scratch;
+    result
 }

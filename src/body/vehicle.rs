@@ -259,13 +259,34 @@ impl Vehicle {
 
     /// World centres of mass of the links, nose first.
     pub fn link_com_positions(&self, q: &[f64]) -> Vec<Vector2<f64>> {
-        let points = self.chain.joint_points(q);
-        let angles = self.chain.link_angles(q);
-        self.links
-            .iter()
-            .zip(points.iter().zip(&angles))
-            .map(|(l, (p, a))| p + l.com * Vector2::new(a.cos(), a.sin()))
-            .collect()
+        self.link_coms(q).map(|(_, c)| c).collect()
+    }
+
+    /// [`Vehicle::link_com_positions`] into `out`, reusing its storage.
+    pub fn link_com_positions_into(&self, q: &[f64], out: &mut Vec<Vector2<f64>>) {
+        out.clear();
+        out.extend(self.link_coms(q).map(|(_, c)| c));
+    }
+
+    /// Each link with its world centre of mass, nose first, without
+    /// collecting the joint points and angles: the same operations as
+    /// [`LinkChain::joint_points`] and [`LinkChain::link_angles`] in the
+    /// same order, so the same bits.
+    fn link_coms<'a>(
+        &'a self,
+        q: &'a [f64],
+    ) -> impl Iterator<Item = (&'a Link, Vector2<f64>)> + 'a {
+        assert_eq!(q.len(), self.chain.n_coords(), "Q has the wrong length");
+        let mut angle = q[2];
+        let mut p = Vector2::new(q[0], q[1]);
+        let steps = self.chain.lengths.iter().zip(&q[N_BASE..]);
+        self.links.iter().zip(steps).map(move |(l, (length, qi))| {
+            angle += qi;
+            let e = Vector2::new(angle.cos(), angle.sin());
+            let c = p + l.com * e;
+            p += *length * e;
+            (l, c)
+        })
     }
 
     /// World centre of mass of the base body.
@@ -278,7 +299,7 @@ impl Vehicle {
     /// Centre of mass of the whole vehicle (the seed's Eqs. 6–7, base body included).
     pub fn centre_of_mass(&self, q: &[f64]) -> Vector2<f64> {
         let mut first = self.base.mass * self.base_com_position(q);
-        for (l, c) in self.links.iter().zip(self.link_com_positions(q)) {
+        for (l, c) in self.link_coms(q) {
             first += l.mass * c;
         }
         first / self.total_mass()
@@ -329,21 +350,51 @@ impl Vehicle {
         self.tail_diagonal(&self.tail_damping)
     }
 
+    /// [`Vehicle::stiffness_diagonal`] into `d` (resized), reusing its storage.
+    pub fn stiffness_diagonal_into(&self, d: &mut DVector<f64>) {
+        self.tail_diagonal_into(&self.tail_stiffness, d);
+    }
+
+    /// [`Vehicle::damping_diagonal`] into `d` (resized), reusing its storage.
+    pub fn damping_diagonal_into(&self, d: &mut DVector<f64>) {
+        self.tail_diagonal_into(&self.tail_damping, d);
+    }
+
     fn tail_diagonal(&self, values: &[f64]) -> DVector<f64> {
         let mut d = DVector::zeros(self.n_coords());
+        self.tail_diagonal_into(values, &mut d);
+        d
+    }
+
+    fn tail_diagonal_into(&self, values: &[f64], d: &mut DVector<f64>) {
+        zeroed(d, self.n_coords());
         for (k, i) in self.tail_coords().enumerate() {
             d[i] = values[k];
         }
-        d
     }
 
     /// Spring and damper generalised forces of the tail, `τ_i = −K_i q_i − D_i q̇_i`
     /// on the tail rows, zero elsewhere.
     pub fn passive_torques(&self, q: &[f64], qd: &[f64]) -> DVector<f64> {
         let mut tau = DVector::zeros(self.n_coords());
+        self.passive_torques_into(q, qd, &mut tau);
+        tau
+    }
+
+    /// [`Vehicle::passive_torques`] into `tau` (resized), reusing its storage.
+    pub fn passive_torques_into(&self, q: &[f64], qd: &[f64], tau: &mut DVector<f64>) {
+        zeroed(tau, self.n_coords());
         for (k, i) in self.tail_coords().enumerate() {
             tau[i] = -self.tail_stiffness[k] * q[i] - self.tail_damping[k] * qd[i];
         }
-        tau
+    }
+}
+
+/// `v` set to n zeros, reallocated only when its length differs.
+fn zeroed(v: &mut DVector<f64>, n: usize) {
+    if v.len() == n {
+        v.fill(0.0);
+    } else {
+        *v = DVector::zeros(n);
     }
 }

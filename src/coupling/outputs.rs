@@ -6,12 +6,12 @@ use serde::{Deserialize, Serialize};
 
 use super::stage::{accelerations, com_velocity, Context};
 use super::state::{State, HEADING_OFFSET};
-use super::stepper::{hydro_error, Current, Work};
+use super::stepper::{hydro_error, Buffers, Current, Work};
 use super::{CouplingError, SimConfig};
 use crate::body::Vehicle;
 use crate::dynamics::Stage;
 use crate::geometry::{N_ACTUATED, N_BASE};
-use crate::hydro::integrate_loads;
+use crate::hydro::integrate_loads_into;
 
 /// Everything a user reads after a step. Pose `x`, `y` is the vehicle's centre
 /// of mass in the inertial frame; `theta` is the heading (the seed's body pitch).
@@ -88,18 +88,27 @@ pub(super) fn compute(
     };
     let result = accelerations(&ctx, buffers, &stage, &current);
     buffers.current = Some(current);
-    let (hybrid, friction) = result?;
+    let friction = result?;
     let v = com_velocity(vehicle, buffers, &state.q, &state.qd, state.t)?;
-    let Current { geom, sol } = buffers.current.as_ref().expect("restored above");
+    let Buffers {
+        hybrid,
+        current,
+        pressure,
+        link_points,
+        loads,
+        ..
+    } = buffers;
+    let Current { geom, sol } = current.as_ref().expect("restored above");
     let q = state.q.as_slice();
     let qd = state.qd.as_slice();
     let span = config.span;
     let com = vehicle.centre_of_mass(q);
     let (mut force, mut moment) = (Vector2::zeros(), 0.0);
     if let Some(sol) = sol {
-        let pressure = sol.pressure(hybrid.qdd.as_slice());
-        let link_points = vehicle.link_com_positions(q);
-        let loads = integrate_loads(geom, &pressure, qd, &link_points, com)
+        // Into the buffers' vectors: reading the outputs allocates nothing.
+        sol.pressure_into(hybrid.qdd.as_slice(), pressure);
+        vehicle.link_com_positions_into(q, link_points);
+        integrate_loads_into(geom, pressure, qd, link_points, com, loads)
             .map_err(|e| hydro_error(state.t, e))?;
         force = span * loads.force;
         moment = span * loads.moment;

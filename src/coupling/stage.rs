@@ -9,7 +9,7 @@ use super::drive::{Prescribed, SpineDrive};
 use super::stepper::{dynamics_error, Buffers, Current};
 use super::{CouplingError, CouplingScheme, SimConfig};
 use crate::body::{stage_with_extra, Vehicle};
-use crate::dynamics::{momentum, HybridSolution, Stage};
+use crate::dynamics::{momentum, Stage};
 use crate::geometry::{N_ACTUATED, N_BASE};
 
 /// The fixed parts of the problem a stage needs.
@@ -20,18 +20,19 @@ pub(super) struct Context<'a> {
     pub qdd_last: &'a DVector<f64>,
 }
 
-/// The hybrid dynamics and the friction force (per unit span) of one stage.
-pub(super) type StageResult = (HybridSolution, Option<(DVector<f64>, Vector2<f64>)>);
+/// The friction load and force (per unit span) of one stage, if a drag model is on.
+pub(super) type StageFriction = Option<(DVector<f64>, Vector2<f64>)>;
 
 /// The hybrid dynamics at one stage: the prescribed spine, the tail springs and
-/// dampers, the fluid (added mass implicit or lagged) and friction. Returns the
-/// solution and the friction force (per unit span) if a drag model is on.
+/// dampers, the fluid (added mass implicit or lagged) and friction. The
+/// solution goes into `buffers.hybrid`; returns the friction force (per unit
+/// span) if a drag model is on.
 pub(super) fn accelerations(
     ctx: &Context,
     buffers: &mut Buffers,
     stage: &Stage,
     body: &Current,
-) -> Result<StageResult, CouplingError> {
+) -> Result<StageFriction, CouplingError> {
     let n = stage.q.len();
     let config = ctx.config;
     let a = N_BASE..N_BASE + N_ACTUATED;
@@ -50,11 +51,22 @@ pub(super) fn accelerations(
         extra = DMatrix::zeros(n, n);
     }
     extra.fill(0.0);
-    let mut f_ext = DVector::zeros(n);
+    let mut f_ext = std::mem::take(&mut buffers.f_ext);
+    if f_ext.len() == n {
+        f_ext.fill(0.0);
+    } else {
+        f_ext = DVector::zeros(n);
+    }
     let mut friction = None;
     if let Some(sol) = &body.sol {
         let span = config.span;
-        f_ext += span * &sol.load_rest;
+        // Entry by entry, the sums of `f_ext += span * &sol.load_rest` (a
+        // wrong length goes on to the dynamics' dimension error).
+        if sol.load_rest.len() == n {
+            f_ext.zip_apply(&sol.load_rest, |f, l| *f += span * l);
+        } else {
+            f_ext = span * &sol.load_rest;
+        }
         match config.coupling {
             CouplingScheme::AddedMassImplicit => {
                 // Entry by entry, the same products as `span * &sol.added_mass`
@@ -70,11 +82,9 @@ pub(super) fn accelerations(
         // Friction acts on the motion through the water.
         let com = com_velocity(ctx.vehicle, buffers, stage.q, stage.qd, stage.t)?;
         let speed = (com - sol.current).norm();
-        let relative: Vec<Vector2<f64>> = sol
-            .surface_velocity
-            .iter()
-            .map(|v| v - sol.current)
-            .collect();
+        let relative = &mut buffers.relative;
+        relative.clear();
+        relative.extend(sol.surface_velocity.iter().map(|v| v - sol.current));
         friction = friction_load(
             &config.drag,
             config.fluid_density,
@@ -82,7 +92,7 @@ pub(super) fn accelerations(
             speed,
             &body.geom,
             &sol.fluid_velocity,
-            &relative,
+            relative,
         );
         if let Some((load, _)) = &friction {
             f_ext += span * load;
@@ -96,10 +106,12 @@ pub(super) fn accelerations(
         &spine_qdd,
         &f_ext,
         &mut extra,
+        &mut buffers.hybrid,
     );
     buffers.ws.extra_mass = extra;
-    let hybrid = hybrid.map_err(|e| dynamics_error(stage.t, e))?;
-    Ok((hybrid, friction))
+    buffers.f_ext = f_ext;
+    hybrid.map_err(|e| dynamics_error(stage.t, e))?;
+    Ok(friction)
 }
 
 /// Velocity of the centre of mass, the linear momentum over the mass, on the

@@ -1,16 +1,18 @@
 //! The coupled step (see [`super::Simulation`] for the scheme) and the buffers
 //! it reuses from step to step.
 
-use nalgebra::DVector;
+use nalgebra::{DVector, Vector2};
 
 use super::drive::Prescribed;
 use super::stage::{accelerations, Context};
 use super::state::State;
 use super::{CouplingError, SimConfig};
 use crate::body::Vehicle;
-use crate::dynamics::{impose_rates, DynamicsError, PlanarModel, Stage, Workspace};
+use crate::dynamics::{
+    impose_rates, DynamicsError, HybridSolution, PlanarModel, Stage, StepBuffers, Workspace,
+};
 use crate::geometry::{BodyGeometry, GeometryError, SkinBuilder, SkinParams, N_ACTUATED, N_BASE};
-use crate::hydro::{FlowSolution, FlowSolver, HydroError};
+use crate::hydro::{FlowSolution, FlowSolver, HydroError, Loads};
 
 /// Scratch space of the time loop.
 #[derive(Default)]
@@ -28,6 +30,18 @@ pub(super) struct Buffers {
     /// refilled in place, so a step allocates no body and no solution.
     spare: Option<Current>,
     stage_body: Current,
+    /// The integrator's vectors, the last stage's acceleration and a
+    /// stage's hybrid solution, external force and relative surface
+    /// velocities (`stage::accelerations`), kept between steps.
+    step: StepBuffers,
+    qdd_next: DVector<f64>,
+    pub hybrid: HybridSolution,
+    pub f_ext: DVector<f64>,
+    pub relative: Vec<Vector2<f64>>,
+    /// The outputs' pressure, link centres and loads (`outputs::compute`).
+    pub pressure: Vec<f64>,
+    pub link_points: Vec<Vector2<f64>>,
+    pub loads: Loads,
     /// Skin builds (each with its Jacobian) and flow solves since the
     /// buffers were made: the cost model of a step, checked by the tests.
     pub counts: WorkCounts,
@@ -73,6 +87,14 @@ impl Work {
                 current: None,
                 spare: None,
                 stage_body: Current::default(),
+                step: StepBuffers::default(),
+                qdd_next: DVector::zeros(0),
+                hybrid: HybridSolution::default(),
+                f_ext: DVector::zeros(0),
+                relative: Vec::new(),
+                pressure: Vec::new(),
+                link_points: Vec::new(),
+                loads: Loads::default(),
                 counts: WorkCounts::default(),
             });
         }
@@ -174,16 +196,23 @@ pub(super) fn advance(
     };
     let flow = state.flow.as_ref();
     let ambient = state.current;
-    let mut qdd_last = state.qdd_last.clone();
+    // The last stage's acceleration, in a kept vector swapped into the state
+    // at the end of the step.
+    if buffers.qdd_next.len() != state.qdd_last.len() {
+        buffers.qdd_next = DVector::zeros(state.qdd_last.len());
+    }
+    buffers.qdd_next.copy_from(&state.qdd_last);
     // The last step's acceleration (none before the first step).
     let prediction = (state.t > 0.0).then_some(&state.qdd_last);
-    let (mut q, mut qd) = config.integrator.step_predicted(
+    let mut step = std::mem::take(&mut buffers.step);
+    config.integrator.step_predicted_into(
         t,
         dt,
         &state.q,
         &state.qd,
         prediction,
-        |stage: &Stage| {
+        &mut step,
+        |stage: &Stage, qdd: &mut DVector<f64>| {
             check_finite(stage.t, stage.q, stage.qd)?;
             let tau = stage.t - t;
             // A stage after t solves the flow about its own body, in the
@@ -215,14 +244,16 @@ pub(super) fn advance(
             if let Some(body) = solved {
                 buffers.stage_body = body;
             }
-            let (hybrid, _) = result?;
-            qdd_last.copy_from(&hybrid.qdd);
-            Ok::<_, CouplingError>(hybrid.qdd)
+            result?;
+            buffers.qdd_next.copy_from(&buffers.hybrid.qdd);
+            qdd.copy_from(&buffers.hybrid.qdd);
+            Ok::<_, CouplingError>(())
         },
     )?;
+    let StepBuffers { q, qd, .. } = &mut step;
     // Prescribed kinematics hold exactly at the end of the step.
     let a = N_BASE..N_BASE + N_ACTUATED;
-    check_finite(t + dt, &q, &qd)?;
+    check_finite(t + dt, q, qd)?;
     // The spine's rates are imposed by an impulse that leaves the momentum of
     // the free coordinates unchanged, so imposing them does not push the body.
     if let Prescribed::Kinematics((qa, qda, _)) = state.drive.eval(
@@ -242,7 +273,7 @@ pub(super) fn advance(
             &buffers.model,
             &mut buffers.ws,
             q.as_slice(),
-            &mut qd,
+            qd,
             &rates,
             None,
         )
@@ -257,9 +288,11 @@ pub(super) fn advance(
     state.energy += dt * actuator_power;
     // The committed body and flow become the buffers of the next state's.
     buffers.spare = Some(current);
-    state.q = q;
-    state.qd = qd;
-    state.qdd_last = qdd_last;
+    // The new state by swapping vectors: the old ones are the next step's buffers.
+    std::mem::swap(&mut state.q, q);
+    std::mem::swap(&mut state.qd, qd);
+    std::mem::swap(&mut state.qdd_last, &mut buffers.qdd_next);
+    buffers.step = step;
     state.t = t + dt;
     state.flow_dt = dt;
     state.current.now = state.current.next;

@@ -19,7 +19,7 @@
 //! R. Featherstone, *Rigid Body Dynamics Algorithms*, Springer 2008, §9.2.
 //! Galls & Rediniotis, AIAA J. 45(5) 2007, Eqs. 8–21 (actuated), 22–34 (tail).
 
-use nalgebra::{Cholesky, DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector, RowDVector};
 use serde::{Deserialize, Serialize};
 
 use super::crba::crba_into;
@@ -27,8 +27,9 @@ use super::model::{PlanarModel, Workspace};
 use super::rnea::rnea_on_positions;
 use super::DynamicsError;
 
-/// Result of [`hybrid_dynamics`].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// Result of [`hybrid_dynamics`] (`Default`: empty, a buffer for
+/// [`hybrid_dynamics_into`]).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct HybridSolution {
     /// Accelerations of every coordinate (the prescribed ones as given).
     pub qdd: DVector<f64>,
@@ -51,6 +52,37 @@ pub fn hybrid_dynamics(
     f_ext: &DVector<f64>,
     extra_mass: Option<&DMatrix<f64>>,
 ) -> Result<HybridSolution, DynamicsError> {
+    let mut out = HybridSolution::default();
+    hybrid_dynamics_into(
+        model,
+        ws,
+        q,
+        qd,
+        prescribed_qdd,
+        tau_free,
+        f_ext,
+        extra_mass,
+        &mut out,
+    )?;
+    Ok(out)
+}
+
+/// [`hybrid_dynamics`] into `out`, reusing its vectors: with the workspace's
+/// buffers sized, a call allocates nothing (a time loop keeps one solution).
+/// The bits are those of `hybrid_dynamics`. On an error `out` is left
+/// partly written.
+#[allow(clippy::too_many_arguments)]
+pub fn hybrid_dynamics_into(
+    model: &PlanarModel,
+    ws: &mut Workspace,
+    q: &[f64],
+    qd: &[f64],
+    prescribed_qdd: &[(usize, f64)],
+    tau_free: &DVector<f64>,
+    f_ext: &DVector<f64>,
+    extra_mass: Option<&DMatrix<f64>>,
+    out: &mut HybridSolution,
+) -> Result<(), DynamicsError> {
     model.check("q", q)?;
     model.check("qd", qd)?;
     model.check("tau_free", tau_free.as_slice())?;
@@ -98,11 +130,17 @@ pub fn hybrid_dynamics(
         s.zero.clear();
         s.zero.resize(n, 0.0);
         // `crba_into` ran the position pass for this `q`.
-        let h = rnea_on_positions(model, ws, qd, &s.zero);
+        rnea_on_positions(model, ws, qd, &s.zero, &mut s.bias);
+        let h = &s.bias;
         s.free.clear();
         s.free.extend((0..n).filter(|&i| !is_prescribed[i]));
         let free = &s.free;
-        let mut qdd = DVector::zeros(n);
+        let qdd = &mut out.qdd;
+        if qdd.len() == n {
+            qdd.fill(0.0);
+        } else {
+            *qdd = DVector::zeros(n);
+        }
         for &(i, a) in prescribed_qdd {
             qdd[i] = a;
         }
@@ -132,11 +170,20 @@ pub fn hybrid_dynamics(
             }
             s.mff = chol.unpack_dirty();
         }
-        let torques = prescribed_qdd
-            .iter()
-            .map(|&(i, _)| m.row(i).dot(&qdd.transpose()) + h[i] - f_ext[i] - tau_free[i])
-            .collect();
-        Ok(HybridSolution { qdd, torques })
+        // q̈ as a row, kept: the dot products of `m.row(i)` with it are those
+        // with `qdd.transpose()`, without a transposed copy each.
+        let row = &mut s.qdd_row;
+        if row.len() != n {
+            *row = RowDVector::zeros(n);
+        }
+        row.iter_mut().zip(qdd.iter()).for_each(|(r, v)| *r = *v);
+        out.torques.clear();
+        out.torques.extend(
+            prescribed_qdd
+                .iter()
+                .map(|&(i, _)| m.row(i).dot(&*row) + h[i] - f_ext[i] - tau_free[i]),
+        );
+        Ok(())
     })();
     ws.hybrid = scratch;
     result

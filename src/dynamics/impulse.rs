@@ -1,9 +1,9 @@
 //! Imposing prescribed joint velocities by an impulse.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector};
 
-use super::crba::mass_matrix;
-use super::model::{PlanarModel, Workspace};
+use super::crba::crba_into;
+use super::model::{PlanarModel, StageScratch, Workspace};
 use super::DynamicsError;
 
 /// Sets the prescribed coordinates' rates to `prescribed` (index, q̇) and lets the
@@ -20,12 +20,41 @@ pub fn impose_rates(
     extra_mass: Option<&DMatrix<f64>>,
 ) -> Result<(), DynamicsError> {
     let n = model.n_coords();
-    let mut m = mass_matrix(model, ws, q)?;
+    model.check("q", q)?;
+    // The matrices, vectors and lists live in the workspace between calls;
+    // the arithmetic is that of `mass_matrix`, `from_fn`, `cholesky` and
+    // `solve` on fresh ones.
+    let mut scratch = std::mem::take(&mut ws.stage);
+    let result = impose_on(model, ws, q, qd, prescribed, extra_mass, n, &mut scratch);
+    ws.stage = scratch;
+    result
+}
+
+#[allow(clippy::too_many_arguments)]
+fn impose_on(
+    model: &PlanarModel,
+    ws: &mut Workspace,
+    q: &[f64],
+    qd: &mut DVector<f64>,
+    prescribed: &[(usize, f64)],
+    extra_mass: Option<&DMatrix<f64>>,
+    n: usize,
+    s: &mut StageScratch,
+) -> Result<(), DynamicsError> {
+    crba_into(model, ws, q, &mut s.mass);
+    let m = &mut s.mass;
     if let Some(extra) = extra_mass {
-        m += extra;
+        *m += extra;
     }
-    let mut is_prescribed = vec![false; n];
-    let mut jump = DVector::zeros(n);
+    let is_prescribed = &mut s.is_prescribed;
+    is_prescribed.clear();
+    is_prescribed.resize(n, false);
+    let jump = &mut s.jump;
+    if jump.len() == n {
+        jump.fill(0.0);
+    } else {
+        *jump = DVector::zeros(n);
+    }
     for &(i, v) in prescribed {
         if i >= n || is_prescribed[i] {
             return Err(DynamicsError::BadPrescribed { index: i, n });
@@ -33,17 +62,32 @@ pub fn impose_rates(
         is_prescribed[i] = true;
         jump[i] = v - qd[i];
     }
-    let free: Vec<usize> = (0..n).filter(|&i| !is_prescribed[i]).collect();
-    let mff = DMatrix::from_fn(free.len(), free.len(), |a, b| m[(free[a], free[b])]);
-    let rhs = DVector::from_fn(free.len(), |a, _| {
-        -(0..n).map(|j| m[(free[a], j)] * jump[j]).sum::<f64>()
-    });
-    let dv = mff
-        .cholesky()
-        .ok_or(DynamicsError::NotPositiveDefinite {
-            what: "free-coordinate",
-        })?
-        .solve(&rhs);
+    s.free.clear();
+    s.free.extend((0..n).filter(|&i| !is_prescribed[i]));
+    let free = &s.free;
+    let nf = free.len();
+    let mut mff = std::mem::replace(&mut s.mff, DMatrix::zeros(0, 0));
+    if mff.shape() != (nf, nf) {
+        mff = DMatrix::zeros(nf, nf);
+    }
+    for (b, col) in mff.as_mut_slice().chunks_exact_mut(nf.max(1)).enumerate() {
+        for (a, v) in col.iter_mut().enumerate() {
+            *v = m[(free[a], free[b])];
+        }
+    }
+    let rhs = &mut s.rhs;
+    if rhs.len() != nf {
+        *rhs = DVector::zeros(nf);
+    }
+    for (a, r) in rhs.iter_mut().enumerate() {
+        *r = -(0..n).map(|j| m[(free[a], j)] * jump[j]).sum::<f64>();
+    }
+    let chol = Cholesky::new(mff).ok_or(DynamicsError::NotPositiveDefinite {
+        what: "free-coordinate",
+    })?;
+    chol.solve_mut(rhs);
+    s.mff = chol.unpack_dirty();
+    let dv = &s.rhs;
     for (a, &i) in free.iter().enumerate() {
         qd[i] += dv[a];
     }

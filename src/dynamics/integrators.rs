@@ -321,6 +321,133 @@ impl Integrator {
     }
 }
 
+/// The vectors of [`Integrator::step_predicted_into`], kept by a time loop so
+/// that a step of the midpoint schemes allocates nothing: the stage points,
+/// the stage accelerations and the step's result.
+#[derive(Clone, Debug, Default)]
+pub struct StepBuffers {
+    /// The result of the last step: `q` and `q̇` at `t + dt`.
+    pub q: DVector<f64>,
+    /// See [`StepBuffers::q`].
+    pub qd: DVector<f64>,
+    zero: DVector<f64>,
+    q1: DVector<f64>,
+    a1: DVector<f64>,
+    q2: DVector<f64>,
+    v2: DVector<f64>,
+    a2: DVector<f64>,
+}
+
+impl StepBuffers {
+    /// Every vector n long (reallocated only when its length differs).
+    fn size(&mut self, n: usize) {
+        for v in [
+            &mut self.q,
+            &mut self.qd,
+            &mut self.zero,
+            &mut self.q1,
+            &mut self.a1,
+            &mut self.q2,
+            &mut self.v2,
+            &mut self.a2,
+        ] {
+            if v.len() != n {
+                *v = DVector::zeros(n);
+            }
+        }
+    }
+}
+
+impl Integrator {
+    /// [`Integrator::step_predicted`] into `buffers` (the result in
+    /// `buffers.q`, `buffers.qd`), with `accel(stage, qdd)` writing `q̈` into
+    /// `qdd` (n long) instead of returning it. For the two midpoint schemes
+    /// (the default and the predicted midpoint) the stage points and
+    /// accelerations live in `buffers`, so a step allocates nothing; the
+    /// other schemes go through `step_predicted`. The bits are those of
+    /// `step_predicted`: every entry gets the same operations in the same
+    /// order.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_predicted_into<E, F>(
+        self,
+        t: f64,
+        dt: f64,
+        q: &DVector<f64>,
+        qd: &DVector<f64>,
+        prediction: Option<&DVector<f64>>,
+        buffers: &mut StepBuffers,
+        mut accel: F,
+    ) -> Result<(), E>
+    where
+        F: FnMut(&Stage, &mut DVector<f64>) -> Result<(), E>,
+    {
+        let n = q.len();
+        buffers.size(n);
+        let b = buffers;
+        match self {
+            Integrator::LinearlyImplicitMidpoint | Integrator::PredictedMidpoint => {
+                let h = 0.5 * dt;
+                let weights = |a_ref| Implicit {
+                    damping_weight: h,
+                    stiffness_weight: h * h,
+                    a_ref,
+                    spring_shift: None,
+                };
+                b.zero.fill(0.0);
+                // q1 = q + q̇ h
+                for ((o, x), v) in b.q1.iter_mut().zip(q.iter()).zip(qd.iter()) {
+                    *o = x + v * h;
+                }
+                match (self, prediction) {
+                    (Integrator::PredictedMidpoint, Some(a)) => b.a1.copy_from(a),
+                    _ => accel(
+                        &Stage {
+                            t: t + h,
+                            q: &b.q1,
+                            qd,
+                            implicit: Some(weights(&b.zero)),
+                        },
+                        &mut b.a1,
+                    )?,
+                }
+                // q2 = q1 + a1 h², v2 = q̇ + a1 h
+                let stage_1 = b.q1.iter().zip(qd.iter()).zip(b.a1.iter());
+                for ((o, w), ((x, v), a)) in b.q2.iter_mut().zip(b.v2.iter_mut()).zip(stage_1) {
+                    *o = x + a * (h * h);
+                    *w = v + a * h;
+                }
+                accel(
+                    &Stage {
+                        t: t + h,
+                        q: &b.q2,
+                        qd: &b.v2,
+                        implicit: Some(weights(&b.a1)),
+                    },
+                    &mut b.a2,
+                )?;
+                // q + q̇ Δt + a2 Δt²/2, q̇ + a2 Δt
+                let c = 0.5 * dt * dt;
+                let start = q.iter().zip(qd.iter()).zip(b.a2.iter());
+                for ((o, w), ((x, v), a)) in b.q.iter_mut().zip(b.qd.iter_mut()).zip(start) {
+                    *o = x + v * dt + a * c;
+                    *w = v + a * dt;
+                }
+                Ok(())
+            }
+            _ => {
+                let (qn, vn) = self.step_predicted(t, dt, q, qd, prediction, |stage| {
+                    let mut a = DVector::zeros(n);
+                    accel(stage, &mut a)?;
+                    Ok(a)
+                })?;
+                b.q = qn;
+                b.qd = vn;
+                Ok(())
+            }
+        }
+    }
+}
+
 /// The one stage of the one-stage linearly implicit schemes: `(M + c D + c² K) a
 /// = F(q, q̇) − c K q̇` at the start of the step (module docs).
 fn one_stage<E, F>(

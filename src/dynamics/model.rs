@@ -8,7 +8,7 @@
 //! joint `k`, so the model covers `Q = [x0, y0, θ, q1..q16]` of
 //! `geometry::chain` exactly.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix3, RowDVector, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::spatial::{self, Force, Motion};
@@ -202,6 +202,8 @@ pub struct Workspace {
     /// A stage's extra mass (the fluid's added mass and the implicit tail
     /// terms, [`crate::body::vehicle_stage`]), kept between calls.
     pub(crate) extra_mass: DMatrix<f64>,
+    /// A vehicle stage's and the rate impulse's buffers.
+    pub(crate) stage: StageScratch,
 }
 
 /// Buffers of [`super::hybrid_dynamics`], sized on first use, so a time loop
@@ -216,6 +218,28 @@ pub(crate) struct HybridScratch {
     /// The free block M_FF (factorised in place) and its right-hand side.
     pub mff: DMatrix<f64>,
     pub rhs: DVector<f64>,
+    /// The bias forces h and q̈ as a row (for the torques' dot products).
+    pub bias: Vec<f64>,
+    pub qdd_row: RowDVector<f64>,
+}
+
+/// Buffers of an integrator stage of a vehicle ([`crate::body::vehicle_stage`])
+/// and of [`super::impose_rates`], sized on first use.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct StageScratch {
+    /// The applied generalised force (springs, dampers, implicit terms).
+    pub applied: DVector<f64>,
+    /// The tail's stiffness and damping diagonals (`Q`-length).
+    pub stiffness: DVector<f64>,
+    pub damping: DVector<f64>,
+    /// The impulse's mass matrix, its free block and right-hand side, the
+    /// rate jumps and the index lists.
+    pub mass: DMatrix<f64>,
+    pub mff: DMatrix<f64>,
+    pub rhs: DVector<f64>,
+    pub jump: DVector<f64>,
+    pub is_prescribed: Vec<bool>,
+    pub free: Vec<usize>,
 }
 
 impl Workspace {
@@ -235,6 +259,7 @@ impl Workspace {
             comp: vec![Matrix3::zeros(); n],
             hybrid: HybridScratch::default(),
             extra_mass: DMatrix::zeros(0, 0),
+            stage: StageScratch::default(),
         }
     }
 

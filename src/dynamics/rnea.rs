@@ -68,18 +68,28 @@ pub(crate) fn rnea_unchecked(
 /// [`rnea_unchecked`] on the frames of the last position pass, which the
 /// caller ran for the same `q` (e.g. [`super::crba::crba_into`] just
 /// before): the same numbers without repeating it.
+/// The generalised forces go into `tau` (resized to n), so that a caller
+/// keeping the vector allocates nothing.
 pub(crate) fn rnea_on_positions(
     model: &PlanarModel,
     ws: &mut Workspace,
     qd: &[f64],
     qdd: &[f64],
-) -> DVector<f64> {
+    tau: &mut Vec<f64>,
+) {
     velocity_pass(model, ws, qd);
-    rnea_pass(model, ws, qdd)
+    rnea_pass_into(model, ws, qdd, tau);
 }
 
 /// The acceleration and force passes of the RNEA after the velocities.
 fn rnea_pass(model: &PlanarModel, ws: &mut Workspace, qdd: &[f64]) -> DVector<f64> {
+    let mut tau = Vec::new();
+    rnea_pass_into(model, ws, qdd, &mut tau);
+    to_dvector(&tau)
+}
+
+/// [`rnea_pass`] into `tau` (resized to n; every entry written).
+fn rnea_pass_into(model: &PlanarModel, ws: &mut Workspace, qdd: &[f64], tau: &mut Vec<f64>) {
     let n = model.n_coords();
     let mut a = root_acceleration(model);
     for (k, &qddk) in qdd.iter().enumerate().take(n) {
@@ -88,7 +98,8 @@ fn rnea_pass(model: &PlanarModel, ws: &mut Workspace, qdd: &[f64]) -> DVector<f6
         let iv = ws.inertia[k] * ws.vel[k];
         ws.force[k] = ws.inertia[k] * a + cross_force(&ws.vel[k], &iv);
     }
-    let mut tau = vec![0.0; n];
+    tau.clear();
+    tau.resize(n, 0.0);
     for k in (0..n).rev() {
         tau[k] = ws.axis[k].dot(&ws.force[k]);
         if k > 0 {
@@ -96,5 +107,4 @@ fn rnea_pass(model: &PlanarModel, ws: &mut Workspace, qdd: &[f64]) -> DVector<f6
             ws.force[k - 1] += f;
         }
     }
-    to_dvector(&tau)
 }

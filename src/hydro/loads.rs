@@ -36,6 +36,22 @@ pub fn integrate_loads(
     link_points: &[Vector2<f64>],
     moment_point: Vector2<f64>,
 ) -> Result<Loads, HydroError> {
+    let mut loads = Loads::default();
+    integrate_loads_into(geom, pressure, qdot, link_points, moment_point, &mut loads)?;
+    Ok(loads)
+}
+
+/// [`integrate_loads`] into `loads`, reusing its vectors (a time loop keeps
+/// one); the same sums in the same order. On an error `loads` is left
+/// partly written.
+pub fn integrate_loads_into(
+    geom: &BodyGeometry,
+    pressure: &[f64],
+    qdot: &[f64],
+    link_points: &[Vector2<f64>],
+    moment_point: Vector2<f64>,
+    loads: &mut Loads,
+) -> Result<(), HydroError> {
     let n = geom.n_panels();
     if pressure.len() != n {
         return Err(InvalidParameter::new(
@@ -66,11 +82,11 @@ pub fn integrate_loads(
         .into());
     }
     let n_links = link_points.len();
-    let mut loads = Loads {
-        link_forces: vec![Vector2::zeros(); n_links],
-        link_moments: vec![0.0; n_links],
-        ..Loads::default()
-    };
+    loads.link_forces.clear();
+    loads.link_forces.resize(n_links, Vector2::zeros());
+    loads.link_moments.clear();
+    loads.link_moments.resize(n_links, 0.0);
+    (loads.force, loads.moment, loads.power) = (Vector2::zeros(), 0.0, 0.0);
     for (k, p) in pressure.iter().enumerate() {
         let c = geom.control_points[k];
         let f = -p * geom.lengths[k] * geom.normals[k];
@@ -92,7 +108,7 @@ pub fn integrate_loads(
             loads.link_moments[link] += cross(&(c - link_points[link]), &f);
         }
     }
-    Ok(loads)
+    Ok(())
 }
 
 #[cfg(test)]

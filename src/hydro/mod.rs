@@ -128,7 +128,7 @@ mod wake;
 pub use amalgamation::{setting as amalgamation_setting, Amalgamation};
 pub use error::HydroError;
 pub use flow::{Flow, PointVortex};
-pub use loads::{integrate_loads, Loads};
+pub use loads::{integrate_loads, integrate_loads_into, Loads};
 pub use near_body::{NearBody, NearBodyEvent, NearBodyStage};
 pub use params::FlowParams;
 pub use solution::FlowSolution;

@@ -91,23 +91,30 @@ impl FlowSolution {
     /// # Panics
     /// If `qddot.len()` differs from the number of generalised coordinates.
     pub fn pressure(&self, qddot: &[f64]) -> Vec<f64> {
+        let mut p = Vec::new();
+        self.pressure_into(qddot, &mut p);
+        p
+    }
+
+    /// [`FlowSolution::pressure`] into `out`, reusing its storage.
+    ///
+    /// # Panics
+    /// As [`FlowSolution::pressure`].
+    pub fn pressure_into(&self, qddot: &[f64], out: &mut Vec<f64>) {
         assert_eq!(
             qddot.len(),
             self.unit_potentials.ncols(),
             "qddot must have one entry per generalised coordinate"
         );
-        self.pressure_rest
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let acc: f64 = qddot
-                    .iter()
-                    .enumerate()
-                    .map(|(j, a)| a * self.unit_potentials[(i, j)])
-                    .sum();
-                p - self.density * acc
-            })
-            .collect()
+        out.clear();
+        out.extend(self.pressure_rest.iter().enumerate().map(|(i, p)| {
+            let acc: f64 = qddot
+                .iter()
+                .enumerate()
+                .map(|(j, a)| a * self.unit_potentials[(i, j)])
+                .sum();
+            p - self.density * acc
+        }));
     }
 
     /// Whether this is a steady solution (which cannot be committed to a wake).
