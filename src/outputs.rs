@@ -199,9 +199,18 @@ impl Record {
 
     /// One row, matching [`columns`](Self::columns).
     pub fn row(self, sample: &Sample) -> Vec<f64> {
-        self.specs()
-            .flat_map(|s| (0..s.len).map(move |i| (s.get)(sample, i)))
-            .collect()
+        let mut row = Vec::new();
+        self.row_into(sample, &mut row);
+        row
+    }
+
+    /// [`Record::row`] into `row`, reusing its storage (a writer keeps one).
+    pub fn row_into(self, sample: &Sample, row: &mut Vec<f64>) {
+        row.clear();
+        row.extend(
+            self.specs()
+                .flat_map(|s| (0..s.len).map(move |i| (s.get)(sample, i))),
+        );
     }
 }
 

@@ -11,6 +11,8 @@ use crate::outputs::{Progress, Record, Sample};
 pub struct TrajectoryCsv {
     record: Record,
     out: CsvWriter,
+    /// The row's values, kept: writing a row allocates nothing.
+    row: Vec<f64>,
 }
 
 impl TrajectoryCsv {
@@ -19,12 +21,14 @@ impl TrajectoryCsv {
         Ok(Self {
             record,
             out: CsvWriter::create(path, &record.columns())?,
+            row: Vec::new(),
         })
     }
 
     /// Writes one row; `progress` is the mission's (ignored by [`Record::Vehicle`]).
     pub fn write(&mut self, outputs: &Outputs, progress: Option<&Progress>) -> Result<(), IoError> {
-        self.out
-            .row(&self.record.row(&Sample::new(outputs, progress)))
+        self.record
+            .row_into(&Sample::new(outputs, progress), &mut self.row);
+        self.out.row(&self.row)
     }
 }

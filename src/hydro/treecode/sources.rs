@@ -174,6 +174,8 @@ pub struct SourceGroups {
     re: Vec<f64>,
     im: Vec<f64>,
     panels: Vec<SourcePanels>,
+    /// One group's expansion, kept so that a build allocates nothing.
+    expansion: SourceExpansion,
 }
 
 impl SourceGroups {
@@ -188,7 +190,7 @@ impl SourceGroups {
         self.im.clear();
         self.re.resize(count * LOCAL_MAX_ORDER, 0.0);
         self.im.resize(count * LOCAL_MAX_ORDER, 0.0);
-        let mut expansion = SourceExpansion::default();
+        let expansion = &mut self.expansion;
         for g in 0..count {
             let (k0, k1) = (g * SOURCE_GROUP, ((g + 1) * SOURCE_GROUP).min(n));
             let (nodes, sigma) = (&nodes[k0..=k1], &sigma[k0..k1]);
