@@ -204,6 +204,52 @@ pub struct Workspace {
     pub(crate) extra_mass: DMatrix<f64>,
     /// A vehicle stage's and the rate impulse's buffers.
     pub(crate) stage: StageScratch,
+    /// The model and the `q` of the last position pass, bit for bit: a pass
+    /// for the same model and `q` (a stage's momentum, mass matrix and bias
+    /// forces; the impulse and the outputs at the state reached) finds its
+    /// frames already there.
+    positions_of: PositionsKey,
+}
+
+/// What a position pass depends on: the model's joints and root and `q`.
+#[derive(Clone, Debug, Default)]
+struct PositionsKey {
+    valid: bool,
+    joints: Vec<Joint>,
+    root: (Vector2<f64>, f64),
+    q: Vec<f64>,
+}
+
+impl PositionsKey {
+    /// Whether the last pass was for `model` and `q`, every number compared
+    /// by its bits (so −0.0 and 0.0 differ and a NaN matches only itself).
+    fn matches(&self, model: &PlanarModel, q: &[f64]) -> bool {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let same2 = |a: &Vector2<f64>, b: &Vector2<f64>| same(a.x, b.x) && same(a.y, b.y);
+        self.valid
+            && self.q.len() == q.len()
+            && self.q.iter().zip(q).all(|(a, b)| same(*a, *b))
+            && same2(&self.root.0, &model.root_origin)
+            && same(self.root.1, model.root_angle)
+            && self.joints.len() == model.joints.len()
+            && self.joints.iter().zip(&model.joints).all(|(a, b)| {
+                a.kind == b.kind
+                    && same2(&a.offset, &b.offset)
+                    && same(a.body.mass, b.body.mass)
+                    && same2(&a.body.com, &b.body.com)
+                    && same(a.body.inertia, b.body.inertia)
+            })
+    }
+
+    /// Records `model` and `q` (reusing the vectors' storage).
+    fn set(&mut self, model: &PlanarModel, q: &[f64]) {
+        self.joints.clear();
+        self.joints.extend_from_slice(&model.joints);
+        self.root = (model.root_origin, model.root_angle);
+        self.q.clear();
+        self.q.extend_from_slice(q);
+        self.valid = true;
+    }
 }
 
 /// Buffers of [`super::hybrid_dynamics`], sized on first use, so a time loop
@@ -260,6 +306,7 @@ impl Workspace {
             hybrid: HybridScratch::default(),
             extra_mass: DMatrix::zeros(0, 0),
             stage: StageScratch::default(),
+            positions_of: PositionsKey::default(),
         }
     }
 
@@ -279,8 +326,19 @@ pub(crate) fn rotate(angle: f64, v: &Vector2<f64>) -> Vector2<f64> {
     Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
 }
 
-/// Position pass: frames, joint axes and world inertias from `q`.
+/// Position pass: frames, joint axes and world inertias from `q`; nothing
+/// to do when the last pass was for the same model and `q` (only this pass
+/// writes the frames, axes and inertias).
 pub(crate) fn positions(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) {
+    if ws.positions_of.matches(model, q) {
+        return;
+    }
+    position_pass(model, ws, q);
+    ws.positions_of.set(model, q);
+}
+
+/// [`positions`] without the check.
+fn position_pass(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) {
     // The reference point: the first revolute joint's position.
     let mut origin = model.root_origin;
     let angle = model.root_angle;
@@ -350,4 +408,56 @@ pub(crate) fn root_acceleration(model: &PlanarModel) -> Motion {
 
 pub(crate) fn to_dvector(v: &[f64]) -> DVector<f64> {
     DVector::from_column_slice(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The frames, axes and inertias of a pass, as bits.
+    fn frames(ws: &Workspace) -> Vec<u64> {
+        let mut bits = vec![ws.reference.x.to_bits(), ws.reference.y.to_bits()];
+        for k in 0..ws.angle.len() {
+            bits.push(ws.angle[k].to_bits());
+            bits.extend(ws.origin[k].iter().map(|v| v.to_bits()));
+            bits.extend(ws.axis[k].iter().map(|v| v.to_bits()));
+            bits.extend(ws.inertia[k].iter().map(|v| v.to_bits()));
+        }
+        bits
+    }
+
+    #[test]
+    fn a_repeated_position_pass_keeps_the_frames_of_a_fresh_one() {
+        let body = RigidBody {
+            mass: 1.5,
+            com: Vector2::new(0.2, 0.01),
+            inertia: 0.03,
+        };
+        let chain = |offset: f64| {
+            PlanarModel::fixed_chain(0.1, &[0.0, offset, 0.4], &[body; 3], Vector2::zeros())
+                .unwrap()
+        };
+        let (model, other) = (chain(0.4), chain(0.5));
+        let (a, b) = ([0.3, -0.2, 0.7], [0.3, -0.2, 0.70001]);
+        let fresh = |m: &PlanarModel, q: &[f64]| {
+            let mut ws = Workspace::new(m);
+            positions(m, &mut ws, q);
+            frames(&ws)
+        };
+        let mut ws = Workspace::new(&model);
+        positions(&model, &mut ws, &a);
+        assert_eq!(frames(&ws), fresh(&model, &a));
+        // Another q, the same q again, another model: each as a fresh pass.
+        positions(&model, &mut ws, &b);
+        assert_eq!(frames(&ws), fresh(&model, &b));
+        assert_ne!(frames(&ws), fresh(&model, &a));
+        positions(&model, &mut ws, &b);
+        assert_eq!(frames(&ws), fresh(&model, &b));
+        positions(&other, &mut ws, &b);
+        assert_eq!(frames(&ws), fresh(&other, &b));
+        assert_ne!(frames(&ws), fresh(&model, &b));
+        // −0.0 is not 0.0 to the key: the pass runs again (same frames here).
+        positions(&other, &mut ws, &[-0.0, -0.2, 0.7]);
+        assert_eq!(frames(&ws), fresh(&other, &[0.0, -0.2, 0.7]));
+    }
 }
