@@ -280,33 +280,14 @@ impl Integrator {
                 Ok((qn, vn))
             }
             Integrator::LinearlyImplicitMidpoint | Integrator::PredictedMidpoint => {
-                let h = 0.5 * dt;
-                let zero = DVector::zeros(q.len());
-                let weights = |a_ref| Implicit {
-                    damping_weight: h,
-                    stiffness_weight: h * h,
-                    a_ref,
-                    spring_shift: None,
-                };
-                let q1 = q + qd * h;
-                let a1 = match (self, prediction) {
-                    (Integrator::PredictedMidpoint, Some(a)) => a.clone(),
-                    _ => accel(&Stage {
-                        t: t + h,
-                        q: &q1,
-                        qd,
-                        implicit: Some(weights(&zero)),
-                    })?,
-                };
-                let q2 = &q1 + &a1 * (h * h);
-                let v2 = qd + &a1 * h;
-                let a2 = accel(&Stage {
-                    t: t + h,
-                    q: &q2,
-                    qd: &v2,
-                    implicit: Some(weights(&a1)),
+                // The one implementation of the midpoint schemes, on fresh buffers.
+                let mut b = StepBuffers::default();
+                b.size(q.len());
+                self.midpoint_into(t, dt, q, qd, prediction, &mut b, |stage, out| {
+                    out.copy_from(&accel(stage)?);
+                    Ok(())
                 })?;
-                Ok((q + qd * dt + &a2 * (0.5 * dt * dt), qd + a2 * dt))
+                Ok((b.q, b.qd))
             }
             Integrator::LinearlyImplicitEuler => {
                 let a = one_stage(t, dt, q, qd, &mut accel)?;
@@ -383,56 +364,9 @@ impl Integrator {
     {
         let n = q.len();
         buffers.size(n);
-        let b = buffers;
         match self {
             Integrator::LinearlyImplicitMidpoint | Integrator::PredictedMidpoint => {
-                let h = 0.5 * dt;
-                let weights = |a_ref| Implicit {
-                    damping_weight: h,
-                    stiffness_weight: h * h,
-                    a_ref,
-                    spring_shift: None,
-                };
-                b.zero.fill(0.0);
-                // q1 = q + q̇ h
-                for ((o, x), v) in b.q1.iter_mut().zip(q.iter()).zip(qd.iter()) {
-                    *o = x + v * h;
-                }
-                match (self, prediction) {
-                    (Integrator::PredictedMidpoint, Some(a)) => b.a1.copy_from(a),
-                    _ => accel(
-                        &Stage {
-                            t: t + h,
-                            q: &b.q1,
-                            qd,
-                            implicit: Some(weights(&b.zero)),
-                        },
-                        &mut b.a1,
-                    )?,
-                }
-                // q2 = q1 + a1 h², v2 = q̇ + a1 h
-                let stage_1 = b.q1.iter().zip(qd.iter()).zip(b.a1.iter());
-                for ((o, w), ((x, v), a)) in b.q2.iter_mut().zip(b.v2.iter_mut()).zip(stage_1) {
-                    *o = x + a * (h * h);
-                    *w = v + a * h;
-                }
-                accel(
-                    &Stage {
-                        t: t + h,
-                        q: &b.q2,
-                        qd: &b.v2,
-                        implicit: Some(weights(&b.a1)),
-                    },
-                    &mut b.a2,
-                )?;
-                // q + q̇ Δt + a2 Δt²/2, q̇ + a2 Δt
-                let c = 0.5 * dt * dt;
-                let start = q.iter().zip(qd.iter()).zip(b.a2.iter());
-                for ((o, w), ((x, v), a)) in b.q.iter_mut().zip(b.qd.iter_mut()).zip(start) {
-                    *o = x + v * dt + a * c;
-                    *w = v + a * dt;
-                }
-                Ok(())
+                self.midpoint_into(t, dt, q, qd, prediction, buffers, accel)
             }
             _ => {
                 let (qn, vn) = self.step_predicted(t, dt, q, qd, prediction, |stage| {
@@ -440,11 +374,77 @@ impl Integrator {
                     accel(stage, &mut a)?;
                     Ok(a)
                 })?;
-                b.q = qn;
-                b.qd = vn;
+                buffers.q = qn;
+                buffers.qd = vn;
                 Ok(())
             }
         }
+    }
+
+    /// The linearly implicit and the predicted midpoint step into `b`
+    /// (sized), the one implementation of both for
+    /// [`Integrator::step_predicted`] and [`Integrator::step_predicted_into`].
+    #[allow(clippy::too_many_arguments)]
+    fn midpoint_into<E, F>(
+        self,
+        t: f64,
+        dt: f64,
+        q: &DVector<f64>,
+        qd: &DVector<f64>,
+        prediction: Option<&DVector<f64>>,
+        b: &mut StepBuffers,
+        mut accel: F,
+    ) -> Result<(), E>
+    where
+        F: FnMut(&Stage, &mut DVector<f64>) -> Result<(), E>,
+    {
+        let h = 0.5 * dt;
+        let weights = |a_ref| Implicit {
+            damping_weight: h,
+            stiffness_weight: h * h,
+            a_ref,
+            spring_shift: None,
+        };
+        b.zero.fill(0.0);
+        // q1 = q + q̇ h
+        for ((o, x), v) in b.q1.iter_mut().zip(q.iter()).zip(qd.iter()) {
+            *o = x + v * h;
+        }
+        match (self, prediction) {
+            (Integrator::PredictedMidpoint, Some(a)) => b.a1.copy_from(a),
+            _ => accel(
+                &Stage {
+                    t: t + h,
+                    q: &b.q1,
+                    qd,
+                    implicit: Some(weights(&b.zero)),
+                },
+                &mut b.a1,
+            )?,
+        }
+        // q2 = q1 + a1 h², v2 = q̇ + a1 h
+        let stage_1 = b.q1.iter().zip(qd.iter()).zip(b.a1.iter());
+        for ((o, w), ((x, v), a)) in b.q2.iter_mut().zip(b.v2.iter_mut()).zip(stage_1) {
+            *o = x + a * (h * h);
+            *w = v + a * h;
+        }
+        accel(
+            &Stage {
+                t: t + h,
+                q: &b.q2,
+                qd: &b.v2,
+                implicit: Some(weights(&b.a1)),
+            },
+            &mut b.a2,
+        )?;
+        // q + q̇ Δt + a2 Δt²/2, q̇ + a2 Δt
+        let c = 0.5 * dt * dt;
+        let start = q.iter().zip(qd.iter()).zip(b.a2.iter());
+        for ((o, w), ((x, v), a)) in b.q.iter_mut().zip(b.qd.iter_mut()).zip(start) {
+            *o = x + v * dt + a * c;
+            *w = v + a * dt;
+        }
+        Ok(())
     }
 }
 
