@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use biofish::mission::csv_columns;
 
-/// Rows to wait for before the kill (the default mission writes 2001).
+/// Rows to wait for before the kill (the default mission writes 8001).
 const ROWS_BEFORE_KILL: usize = 40;
 /// A run that has not written them after this long is broken.
 const PATIENCE: Duration = Duration::from_secs(300);
@@ -66,5 +66,5 @@ fn a_killed_run_leaves_every_complete_row_readable() {
     }
     // The run was killed mid-way: no summary, and fewer rows than a whole run.
     assert!(!out.join("summary.json").exists());
-    assert!(complete.len() < 2001);
+    assert!(complete.len() < 8001);
 }

@@ -13,7 +13,7 @@ end
 return {
   name = "controller",
   fmus = {
-    { name = "fish", path = "../../target/fmu/BioFish.fmu", parameters = { dt = 0.01 } },
+    { name = "fish", path = "../../target/fmu/BioFish.fmu", parameters = { dt = 0.0025 } },
     {
       name = "sea",
       path = "../../target/fmu/CurrentModel.fmu",

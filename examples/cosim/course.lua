@@ -9,7 +9,7 @@ return {
     {
       name = "fish",
       path = "../../target/fmu/BioFish.fmu",
-      parameters = { dt = 0.01, mission_script = "lua/missions/square_los.lua" },
+      parameters = { dt = 0.0025, mission_script = "lua/missions/square_los.lua" },
     },
     {
       name = "sea",

@@ -3,9 +3,10 @@
 -- velocities back, every 0.1 s (guidance still samples every 0.5 s, the
 -- mission's sample time). The same course as `biofish run
 -- lua/missions/default.lua`, up to the sample and hold at the communication
--- points (docs/fmu.md, "BioFishPilot.fmu"). At a 0.5 s step the held
--- setpoints jerk the spine hard enough that the wake enters the body at
--- t = 19.5 s (fmi2Discard); at 0.1 s the 20 s course completes.
+-- points (docs/fmu.md, "BioFishPilot.fmu"). The fish steps at the mission's
+-- dt, the seed's 2.5 ms. At a 0.5 s step the held setpoints jerk the spine
+-- (the tail root ends at its 60° limit, 1.4 m off the last leg); at 0.1 s
+-- the fish ends 0.016 m off it.
 -- CurrentModel.fmu is the sea, as in course.lua: a uniform current with a tide,
 -- a cross-current zone 2 m < y < 4 m, and a battery drawing the fish's power.
 -- Runs in `biofish cosim` and, exported with `--export-ssp`, in libcosim
@@ -32,7 +33,7 @@ return {
     {
       name = "fish",
       path = "../../target/fmu/BioFish.fmu",
-      parameters = { dt = 0.01, initial_speed = 1.14 },
+      parameters = { dt = 0.0025, initial_speed = 1.14 },
     },
     {
       name = "pilot",

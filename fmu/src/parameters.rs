@@ -50,18 +50,13 @@ pub struct Parameters {
     pub snapshot_file: String,
 }
 
-/// The FMU's default internal step, s. Four times the library's (the seed's
-/// 2.5 ms): the direct wake sum costs O(steps²), so the 20 s default experiment
-/// takes seconds instead of minutes, and guidance-scale results agree to
-/// millimetres. Set `dt` = 0.0025 to reproduce the seed's step.
-pub const DEFAULT_DT: f64 = 0.01;
-
 impl Default for Parameters {
+    /// The library's defaults throughout, the internal step included: the seed's
+    /// Δt = 2.5 ms. With the far wake amalgamated its cost stays bounded, so the
+    /// 20 s default experiment takes seconds of CPU at this step
+    /// (docs/performance.md, "Defaults"); `dt` = 0.01 is for quick plumbing runs.
     fn default() -> Self {
-        let config = SimConfig {
-            dt: DEFAULT_DT,
-            ..SimConfig::default()
-        };
+        let config = SimConfig::default();
         let (drag_model, drag_form_factor, drag_kinematic_viscosity) = match config.drag {
             DragModel::Paper => (DRAG_PAPER, 1.25, 1.0e-6),
             DragModel::Ittc57 {
@@ -154,14 +149,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn defaults_give_the_library_defaults_but_the_time_step() {
-        assert_eq!(
-            Parameters::default().to_config().unwrap(),
-            SimConfig {
-                dt: DEFAULT_DT,
-                ..SimConfig::default()
-            }
-        );
+    fn defaults_give_the_library_defaults_and_the_seeds_time_step() {
+        let config = Parameters::default().to_config().unwrap();
+        assert_eq!(config, SimConfig::default());
+        assert_eq!(config.dt, 0.0025);
     }
 
     #[test]

@@ -17,8 +17,8 @@
 pub const ABSORB: f64 = 1e-6;
 
 /// The most internal steps one communication step may take. A longer step is
-/// refused rather than run for days (10⁷ steps of the default Δt = 0.01 s are
-/// 28 hours of simulated time), or forever once t/Δt passes 2⁵² and t + Δt
+/// refused rather than run for days (10⁷ steps of the default Δt = 2.5 ms are
+/// 7 hours of simulated time), or forever once t/Δt passes 2⁵² and t + Δt
 /// rounds to t; the importer can split it into shorter communication steps.
 pub const MAX_SUBSTEPS: f64 = 1e7;
 

@@ -32,6 +32,9 @@ use common::{c, Log};
 const OK: i32 = 0;
 const ERROR: i32 = 3;
 const FATAL: i32 = 4;
+/// `dt`'s start value (the seed's step), which an instance has after
+/// fmi2Instantiate and fmi2Reset; the legal start sets 0.01 for quick steps.
+const START_DT: f64 = 0.0025;
 
 /// Seeded SplitMix64: the same seed gives the same sequences on every machine.
 struct Rng(u64);
@@ -61,6 +64,7 @@ struct Slot {
     log: Box<Log>,
     /// The communication point a legal doStep continues from.
     time: f64,
+    /// The instance's internal step, as last set (legal steps are multiples of it).
     dt: f64,
     /// The stop time of the last accepted fmi2SetupExperiment.
     stop: Option<f64>,
@@ -255,7 +259,7 @@ impl Env {
             comp,
             log,
             time: 0.0,
-            dt: 0.01,
+            dt: START_DT,
             stop: None,
             fatal: false,
         })
@@ -450,7 +454,7 @@ fn run_op(env: &mut Env, seq: &mut Sequence, rng: &mut Rng, op: Op) {
             let s = call!(fmi2Reset(comp));
             if let Some(slot) = target.and_then(|i| seq.slots[i].as_mut()) {
                 slot.time = 0.0;
-                slot.dt = 0.01;
+                slot.dt = START_DT;
                 slot.stop = None;
             }
             s

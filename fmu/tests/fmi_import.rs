@@ -65,10 +65,17 @@ fn refs(import: &Fmi2Import) -> Refs {
     }
 }
 
-fn start(import: &Fmi2Import, name: &str) -> InstanceCS {
+/// The internal step of the tests that check the API rather than the physics:
+/// a quarter of the steps of the default (the seed's 2.5 ms).
+const QUICK_DT: f64 = 0.01;
+
+/// An initialized instance at internal step `dt` (`None`: the FMU's default).
+fn start(import: &Fmi2Import, name: &str, dt: Option<f64>) -> InstanceCS {
     let mut inst = import.instantiate_cs(name, false, false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.set_real(&[vr(import, "dt")], &[0.01]).unwrap();
+    if let Some(dt) = dt {
+        inst.set_real(&[vr(import, "dt")], &[dt]).unwrap();
+    }
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     inst
@@ -93,7 +100,8 @@ fn packaged_fmu_matches_this_source_and_swims_under_the_fmi_crate() {
         path.display()
     );
     let r = refs(&import);
-    let mut inst = start(&import, "fmi-crate");
+    // At the FMU's default internal step: this importer's run at the seed's step.
+    let mut inst = start(&import, "fmi-crate", None);
     let (h, n) = (0.05, 40);
     let mut first = Vec::new();
     let mut last = Vec::new();
@@ -106,8 +114,9 @@ fn packaged_fmu_matches_this_source_and_swims_under_the_fmi_crate() {
     }
     // From t = 0.05 to 2 s after a start at 1.14 m/s: inviscid (no drag model),
     // the spine wave can only speed the vehicle up, so it covers at least 90 % of
-    // 1.14 m/s × 1.95 s = 2.0 m. Measured 2.8 m (through fmpy; a regression value
-    // from this code, docs/references.md); the upper bound is twice that.
+    // 1.14 m/s × 1.95 s = 2.0 m. Measured 2.78 m at the FMU's default dt = 2.5 ms
+    // (a regression value from this code, docs/references.md); the upper bound is
+    // twice that.
     let travelled = (last[0] - first[0]).hypot(last[1] - first[1]);
     println!("travelled {travelled:.4} m");
     assert!((2.0..5.6).contains(&travelled), "travelled {travelled} m");
@@ -120,7 +129,7 @@ fn serialized_state_continues_identically_in_a_second_instance() {
     let path = packaged_fmu();
     let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
     let r = refs(&import);
-    let mut a = start(&import, "a");
+    let mut a = start(&import, "a", Some(QUICK_DT));
     let h = 0.05;
     for k in 0..10 {
         step(&mut a, &r, k as f64 * h, h);
@@ -142,7 +151,7 @@ fn serialized_state_continues_identically_in_a_second_instance() {
 fn start_mission(import: &Fmi2Import, name: &str) -> InstanceCS {
     let mut inst = import.instantiate_cs(name, false, false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.set_real(&[vr(import, "dt")], &[0.01]).unwrap();
+    inst.set_real(&[vr(import, "dt")], &[QUICK_DT]).unwrap();
     let script = std::ffi::CString::new("lua/missions/square_los.lua").unwrap();
     inst.set_string(&[vr(import, "mission_script")], &[script])
         .unwrap();
@@ -213,13 +222,13 @@ fn current_inputs_move_the_vehicle_as_the_library_run_in_the_same_current() {
     let current = [vr(&import, "current_u"), vr(&import, "current_v")];
     let mut inst = import.instantiate_cs("current", false, false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.set_real(&[vr(&import, "dt")], &[0.01]).unwrap();
+    inst.set_real(&[vr(&import, "dt")], &[QUICK_DT]).unwrap();
     inst.enter_initialization_mode().unwrap();
     // The current at the start: the vehicle starts at its speed through the water.
     inst.set_real(&current, &[0.2, -0.1]).unwrap();
     inst.exit_initialization_mode().unwrap();
     let mut sim = Simulation::new(SimConfig {
-        dt: 0.01,
+        dt: QUICK_DT,
         current_u: 0.2,
         current_v: -0.1,
         ..SimConfig::default()
@@ -227,7 +236,7 @@ fn current_inputs_move_the_vehicle_as_the_library_run_in_the_same_current() {
     .unwrap();
     let flow = |t: f64| [0.2 + 0.3 * (1.5 * t).sin(), -0.1 + 0.2 * t];
     let (h, n) = (0.05, 30);
-    let mut still = start(&import, "still");
+    let mut still = start(&import, "still", Some(QUICK_DT));
     let mut apart: f64 = 0.0;
     for k in 0..n {
         let t = k as f64 * h;
@@ -240,7 +249,7 @@ fn current_inputs_move_the_vehicle_as_the_library_run_in_the_same_current() {
         sim.set_current(u[0], u[1]).unwrap();
         // The FMU's sub-steps: whole dt, the last one landing on t + h.
         let target = t + h;
-        while let Some(dt) = biofish_fmu::stepping::next_substep(target - sim.time(), 0.01) {
+        while let Some(dt) = biofish_fmu::stepping::next_substep(target - sim.time(), QUICK_DT) {
             sim.step_by(dt).unwrap();
         }
         let o = sim.outputs();

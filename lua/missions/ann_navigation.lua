@@ -2,7 +2,7 @@
 -- every dT4 = 0.5 s.
 return {
   name = "ann_navigation",
-  dt = 0.01, -- s; see default.lua for why
+  dt = 0.0025, -- s, the seed's step; see default.lua
   duration = 20.0,
   sample_time = 0.5,
   initial_speed = 1.14,

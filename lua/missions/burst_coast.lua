@@ -2,7 +2,7 @@
 -- vehicle falls 0.1 m/s below 1.2 m/s, line-of-sight steering in between.
 return {
   name = "burst_coast",
-  dt = 0.01, -- s; see default.lua for why
+  dt = 0.0025, -- s, the seed's step; see default.lua
   duration = 20.0,
   sample_time = 0.5,
   initial_speed = 0.8,

@@ -1,7 +1,7 @@
 -- Line-of-sight guidance round a 6 m square, switching waypoints along track.
 return {
   name = "square_los",
-  dt = 0.01, -- s; see default.lua for why
+  dt = 0.0025, -- s, the seed's step; see default.lua
   duration = 40.0,
   sample_time = 0.5,
   initial_speed = 1.14,

@@ -117,7 +117,7 @@ def test_rejected_parameter_names_the_parameter_and_keeps_the_value(slaves, vr):
     assert raw(s, "fmi2SetInteger", s.component, vrs(vr["panels"]), 1, (ctypes.c_int * 1)(3)) == ERROR
     assert raw(s, "fmi2SetInteger", s.component, vrs(vr["drag_model"]), 1, (ctypes.c_int * 1)(9)) == ERROR
     s.enterInitializationMode()
-    assert s.getReal([vr["mass"], vr["dt"], vr["com_fraction"]]) == [10.0, 0.01, 0.12]
+    assert s.getReal([vr["mass"], vr["dt"], vr["com_fraction"]]) == [10.0, 0.0025, 0.12]
     assert s.getInteger([vr["panels"], vr["drag_model"]]) == [40, 1]
     s.exitInitializationMode()
     # Parameters are fixed after initialization.

@@ -20,8 +20,9 @@ from conftest import ERROR, OK, ROOT, Log, fmu_file, raw
 
 BIN = os.environ.get("BIOFISH_BIN", str(ROOT / "target" / "release" / "biofish"))
 MISSION = "lua/missions/default.lua"
-# lua/missions/default.lua: sample_time 0.5 s, dt 0.01 s, initial speed 1.14 m/s.
-SAMPLE, DT, SPEED = 0.5, 0.01, 1.14
+# lua/missions/default.lua: sample_time 0.5 s, dt 2.5 ms (the seed's, also
+# BioFish.fmu's default), initial speed 1.14 m/s.
+SAMPLE, DT, SPEED = 0.5, 0.0025, 1.14
 # Through the first turn (at about 6.5 s the tail root goes to -60 degrees).
 STOP = 12.0
 INPUTS = ["x", "y", "theta", "u", "v", "omega", "speed", "tail_root_angle"]
@@ -139,16 +140,17 @@ def reference_run(tmp_path):
 
 
 # Largest distance between the pair's and `biofish run`'s centre of mass at the
-# communication points over STOP s, by communication step: measured 0.833 m at
-# h = 0.5 s (the mission's sample time), 0.180 m at 0.1 s, 0.135 m at 0.05 s and
-# 0.096 m at 0.01 s. The bounds are twice the measured values. The gap is
+# communication points over STOP s, by communication step, at dt = 2.5 ms:
+# measured 0.788 m at h = 0.5 s (the mission's sample time), 0.193 m at 0.1 s,
+# 0.157 m at 0.05 s and 0.117 m at h = dt (at dt = 0.01 s they were 0.833,
+# 0.180, 0.135 and 0.096 m). The bounds are twice the measured values. The gap is
 # sample and hold: the pilot sees the vehicle only at communication points, so
 # a command decided at t reaches the fish as the setpoint held over
 # [t + h, t + 2h], a staircase of the exact ramp `biofish run` imposes; and
 # the fish follows setpoints with its servo (servo_frequency) where `biofish
 # run` prescribes the kinematics exactly; at h = dt the servo lag and a one-dt
 # delay remain (not measured separately).
-MEASURED = {0.5: 0.833, 0.1: 0.180}
+MEASURED = {0.5: 0.788, 0.1: 0.193}
 
 
 @pytest.mark.parametrize("h", sorted(MEASURED, reverse=True))

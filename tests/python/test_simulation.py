@@ -12,7 +12,7 @@ from fmpy import simulate_fmu
 
 from conftest import OK, raw, start
 
-DT = 0.01  # a coarse internal step keeps the importer tests quick
+DT = 0.01  # a quarter of the default steps keeps the API tests quick
 H = 0.05
 
 
@@ -55,18 +55,19 @@ def test_spine_wave_for_five_seconds_gives_finite_outputs_and_motion(fmu_path):
         signal[f"joint_angle[{i}]"] = [wave(s, i) for s in t]
     outputs = ["x", "y", "theta", "u", "v", "omega", "speed", "force_x", "force_y", "moment",
                "power", "tail_root_angle", "wake_vortices"] + [f"tail_angle[{i}]" for i in range(1, 11)]
-    r = simulate_fmu(fmu_path, stop_time=5.0, output_interval=H, input=signal,
-                     start_values={"dt": DT}, output=outputs)
+    # At the FMU's default internal step (the seed's 2.5 ms), as the README's example.
+    r = simulate_fmu(fmu_path, stop_time=5.0, output_interval=H, input=signal, output=outputs)
     assert r["time"][-1] == pytest.approx(5.0)
     for name in outputs:
         assert np.all(np.isfinite(r[name])), name
     # The vehicle swims: it starts at 1.14 m/s and, inviscid (no drag model), the
     # spine wave can only speed it up, so over 5 s it covers at least 90 % of
-    # 1.14 m/s x 5 s = 5.1 m. Measured 9.20 m (a regression value from this code,
-    # docs/references.md); the upper bound is twice that.
+    # 1.14 m/s x 5 s = 5.1 m. Measured 8.98 m at the default dt = 2.5 ms (9.20 m at
+    # 0.01 s; a regression value from this code, docs/references.md); the upper
+    # bound is twice that.
     travelled = math.hypot(r["x"][-1] - r["x"][0], r["y"][-1] - r["y"][0])
     print(f"travelled {travelled:.4f} m in 5 s")
-    assert 5.1 < travelled < 18.4, travelled
+    assert 5.1 < travelled < 18.0, travelled
     # The spine follows the wave: the six 0.2 rad joints add up, with their phase
     # lags, to a tail-root swing of 0.2·|Σ e^{-0.6ik}| ≈ 0.66 rad amplitude; the
     # servo lag and the fluid reduce it, but not below a quarter.
@@ -139,7 +140,7 @@ def test_reset_then_rerun_is_identical(slaves, md, vr):
     s.reset()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    assert s.getReal([vr["dt"], vr["mass"]]) == [0.01, 10.0]
+    assert s.getReal([vr["dt"], vr["mass"]]) == [0.0025, 10.0]
 
 
 def test_variable_communication_steps_land_on_their_points(slaves, md, vr):
