@@ -113,6 +113,8 @@ fn fmu(file: &PathBuf) -> BTreeMap<String, f64> {
     .unwrap();
     let script = file.to_str().unwrap();
     assert_eq!(inst.setup_experiment(0.0, None), Status::Ok);
+    // The mission's dt is the vehicle's business: the FMU's parameter sets it.
+    assert_eq!(inst.set_real(&[vr_of("dt").unwrap()], &[0.01]), Status::Ok);
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
     assert_eq!(
         inst.set_string(&[vr_of("mission_script").unwrap()], &[script]),
