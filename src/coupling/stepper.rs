@@ -1,16 +1,18 @@
 //! The coupled step (see [`super::Simulation`] for the scheme) and the buffers
 //! it reuses from step to step.
 
-use nalgebra::DVector;
+use nalgebra::{DVector, Vector2};
 
 use super::drive::Prescribed;
 use super::stage::{accelerations, Context};
 use super::state::State;
 use super::{CouplingError, SimConfig};
 use crate::body::Vehicle;
-use crate::dynamics::{impose_rates, DynamicsError, PlanarModel, Stage, Workspace};
+use crate::dynamics::{
+    impose_rates, DynamicsError, HybridSolution, PlanarModel, Stage, StepBuffers, Workspace,
+};
 use crate::geometry::{BodyGeometry, GeometryError, SkinBuilder, SkinParams, N_ACTUATED, N_BASE};
-use crate::hydro::{FlowSolution, FlowSolver, HydroError};
+use crate::hydro::{FlowSolution, FlowSolver, HydroError, Loads};
 
 /// Scratch space of the time loop.
 #[derive(Default)]
@@ -23,6 +25,23 @@ pub(super) struct Buffers {
     pub solver: FlowSolver,
     /// The body and its flow at the current time (not yet committed).
     pub current: Option<Current>,
+    /// The last committed step's body and flow, kept as the buffers the next
+    /// state's are built into, and the integrator stages' body and flow:
+    /// refilled in place, so a step allocates no body and no solution.
+    spare: Option<Current>,
+    stage_body: Current,
+    /// The integrator's vectors, the last stage's acceleration and a
+    /// stage's hybrid solution, external force and relative surface
+    /// velocities (`stage::accelerations`), kept between steps.
+    step: StepBuffers,
+    qdd_next: DVector<f64>,
+    pub hybrid: HybridSolution,
+    pub f_ext: DVector<f64>,
+    pub relative: Vec<Vector2<f64>>,
+    /// The outputs' pressure, link centres and loads (`outputs::compute`).
+    pub pressure: Vec<f64>,
+    pub link_points: Vec<Vector2<f64>>,
+    pub loads: Loads,
     /// Skin builds (each with its Jacobian) and flow solves since the
     /// buffers were made: the cost model of a step, checked by the tests.
     pub counts: WorkCounts,
@@ -36,6 +55,7 @@ pub(super) struct WorkCounts {
 }
 
 /// The body at one instant and the flow about it (`None` in vacuum).
+#[derive(Default)]
 pub(super) struct Current {
     pub geom: BodyGeometry,
     pub sol: Option<FlowSolution>,
@@ -65,33 +85,46 @@ impl Work {
                 skin,
                 solver: FlowSolver::new(),
                 current: None,
+                spare: None,
+                stage_body: Current::default(),
+                step: StepBuffers::default(),
+                qdd_next: DVector::zeros(0),
+                hybrid: HybridSolution::default(),
+                f_ext: DVector::zeros(0),
+                relative: Vec::new(),
+                pressure: Vec::new(),
+                link_points: Vec::new(),
+                loads: Loads::default(),
                 counts: WorkCounts::default(),
             });
         }
         let buffers = self.0.as_mut().expect("built above");
         if buffers.current.is_none() {
             buffers.counts.skin_builds += 1;
-            let geom = buffers
+            let mut body = buffers.spare.take().unwrap_or_default();
+            buffers
                 .skin
-                .build(state.q.as_slice())
+                .build_into(state.q.as_slice(), &mut body.geom)
                 .map_err(|e| geometry_error(state.t, e))?;
-            let sol = match &state.flow {
-                Some(flow) => Some({
+            match &state.flow {
+                Some(flow) => {
                     buffers.counts.flow_solves += 1;
+                    let Current { geom, sol } = &mut body;
                     buffers
                         .solver
-                        .solve_in_current(
+                        .solve_in_current_into(
                             flow,
-                            &geom,
+                            geom,
                             state.qd.as_slice(),
                             state.flow_dt,
                             state.current.now,
+                            sol.get_or_insert_with(FlowSolution::default),
                         )
-                        .map_err(|e| hydro_error(state.t, e))?
-                }),
-                None => None,
-            };
-            buffers.current = Some(Current { geom, sol });
+                        .map_err(|e| hydro_error(state.t, e))?;
+                }
+                None => body.sol = None,
+            }
+            buffers.current = Some(body);
         }
         Ok(())
     }
@@ -163,53 +196,64 @@ pub(super) fn advance(
     };
     let flow = state.flow.as_ref();
     let ambient = state.current;
-    let mut qdd_last = state.qdd_last.clone();
+    // The last stage's acceleration, in a kept vector swapped into the state
+    // at the end of the step.
+    if buffers.qdd_next.len() != state.qdd_last.len() {
+        buffers.qdd_next = DVector::zeros(state.qdd_last.len());
+    }
+    buffers.qdd_next.copy_from(&state.qdd_last);
     // The last step's acceleration (none before the first step).
     let prediction = (state.t > 0.0).then_some(&state.qdd_last);
-    let (mut q, mut qd) = config.integrator.step_predicted(
+    let mut step = std::mem::take(&mut buffers.step);
+    config.integrator.step_predicted_into(
         t,
         dt,
         &state.q,
         &state.qd,
         prediction,
-        |stage: &Stage| {
+        &mut step,
+        |stage: &Stage, qdd: &mut DVector<f64>| {
             check_finite(stage.t, stage.q, stage.qd)?;
             let tau = stage.t - t;
-            let solved;
-            let body = match flow {
-                Some(flow) if tau > 1e-12 * dt => {
-                    buffers.counts.skin_builds += 1;
-                    buffers.counts.flow_solves += 1;
-                    let geom = buffers
-                        .skin
-                        .build(stage.q.as_slice())
-                        .map_err(|e| geometry_error(stage.t, e))?;
-                    let sol = buffers
-                        .solver
-                        .solve_in_current(
-                            flow,
-                            &geom,
-                            stage.qd.as_slice(),
-                            tau,
-                            ambient.at(tau / dt),
-                        )
-                        .map_err(|e| hydro_error(stage.t, e))?;
-                    solved = Current {
+            // A stage after t solves the flow about its own body, in the
+            // buffers' stage body; a stage at t reuses the current one.
+            let mut solved = None;
+            if let Some(flow) = flow.filter(|_| tau > 1e-12 * dt) {
+                buffers.counts.skin_builds += 1;
+                buffers.counts.flow_solves += 1;
+                let mut body = std::mem::take(&mut buffers.stage_body);
+                let Current { geom, sol } = &mut body;
+                buffers
+                    .skin
+                    .build_into(stage.q.as_slice(), geom)
+                    .map_err(|e| geometry_error(stage.t, e))?;
+                buffers
+                    .solver
+                    .solve_in_current_into(
+                        flow,
                         geom,
-                        sol: Some(sol),
-                    };
-                    &solved
-                }
-                _ => &current,
-            };
-            let (hybrid, _) = accelerations(&ctx, buffers, stage, body)?;
-            qdd_last.copy_from(&hybrid.qdd);
-            Ok::<_, CouplingError>(hybrid.qdd)
+                        stage.qd.as_slice(),
+                        tau,
+                        ambient.at(tau / dt),
+                        sol.get_or_insert_with(FlowSolution::default),
+                    )
+                    .map_err(|e| hydro_error(stage.t, e))?;
+                solved = Some(body);
+            }
+            let result = accelerations(&ctx, buffers, stage, solved.as_ref().unwrap_or(&current));
+            if let Some(body) = solved {
+                buffers.stage_body = body;
+            }
+            result?;
+            buffers.qdd_next.copy_from(&buffers.hybrid.qdd);
+            qdd.copy_from(&buffers.hybrid.qdd);
+            Ok::<_, CouplingError>(())
         },
     )?;
+    let StepBuffers { q, qd, .. } = &mut step;
     // Prescribed kinematics hold exactly at the end of the step.
     let a = N_BASE..N_BASE + N_ACTUATED;
-    check_finite(t + dt, &q, &qd)?;
+    check_finite(t + dt, q, qd)?;
     // The spine's rates are imposed by an impulse that leaves the momentum of
     // the free coordinates unchanged, so imposing them does not push the body.
     if let Prescribed::Kinematics((qa, qda, _)) = state.drive.eval(
@@ -229,7 +273,7 @@ pub(super) fn advance(
             &buffers.model,
             &mut buffers.ws,
             q.as_slice(),
-            &mut qd,
+            qd,
             &rates,
             None,
         )
@@ -242,9 +286,13 @@ pub(super) fn advance(
         .map(|(f, w)| (f * w).abs())
         .sum();
     state.energy += dt * actuator_power;
-    state.q = q;
-    state.qd = qd;
-    state.qdd_last = qdd_last;
+    // The committed body and flow become the buffers of the next state's.
+    buffers.spare = Some(current);
+    // The new state by swapping vectors: the old ones are the next step's buffers.
+    std::mem::swap(&mut state.q, q);
+    std::mem::swap(&mut state.qd, qd);
+    std::mem::swap(&mut state.qdd_last, &mut buffers.qdd_next);
+    buffers.step = step;
     state.t = t + dt;
     state.flow_dt = dt;
     state.current.now = state.current.next;
