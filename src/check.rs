@@ -41,16 +41,18 @@ impl InvalidParameter {
 }
 
 /// `Ok(())` when `ok`, otherwise `name` = `value` breaks `requirement`.
+/// The requirement is formatted only on failure, so a `format_args!` one
+/// costs a passing check nothing (no allocation in a time loop's checks).
 pub fn ensure(
     ok: bool,
     name: impl Into<String>,
     value: impl Display,
-    requirement: impl Into<String>,
+    requirement: impl Display,
 ) -> Result<(), InvalidParameter> {
     if ok {
         Ok(())
     } else {
-        Err(InvalidParameter::new(name, value, requirement))
+        Err(InvalidParameter::new(name, value, requirement.to_string()))
     }
 }
 

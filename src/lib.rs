@@ -25,6 +25,7 @@
 #![deny(missing_docs)]
 
 pub mod body;
+mod buffer;
 pub mod check;
 pub mod control;
 pub mod coupling;

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::distribution::scaled_distribution;
 use super::link::{BaseBody, Link};
 use super::BodyError;
+use crate::buffer::zeroed;
 use crate::check::{self, InvalidParameter};
 use crate::dynamics::{Joint, JointKind, PlanarModel, RigidBody};
 use crate::geometry::{LinkChain, N_ACTUATED, N_BASE};
@@ -387,14 +388,5 @@ impl Vehicle {
         for (k, i) in self.tail_coords().enumerate() {
             tau[i] = -self.tail_stiffness[k] * q[i] - self.tail_damping[k] * qd[i];
         }
-    }
-}
-
-/// `v` set to n zeros, reallocated only when its length differs.
-fn zeroed(v: &mut DVector<f64>, n: usize) {
-    if v.len() == n {
-        v.fill(0.0);
-    } else {
-        *v = DVector::zeros(n);
     }
 }

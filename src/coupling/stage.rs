@@ -2,13 +2,14 @@
 //! and added mass put on the vehicle's hybrid dynamics
 //! ([`crate::body::vehicle_stage`]).
 
-use nalgebra::{DMatrix, DVector, Vector2};
+use nalgebra::{DVector, Vector2};
 
 use super::drag::friction_load;
 use super::drive::{Prescribed, SpineDrive};
 use super::stepper::{dynamics_error, Buffers, Current};
 use super::{CouplingError, CouplingScheme, SimConfig};
 use crate::body::{stage_with_extra, Vehicle};
+use crate::buffer::{sized_matrix, zeroed};
 use crate::dynamics::{momentum, Stage};
 use crate::geometry::{N_ACTUATED, N_BASE};
 
@@ -47,16 +48,10 @@ pub(super) fn accelerations(
     // The stage's extra mass: the fluid's added mass (implicit coupling) or
     // zero, in the workspace's kept matrix.
     let mut extra = std::mem::take(&mut buffers.ws.extra_mass);
-    if extra.shape() != (n, n) {
-        extra = DMatrix::zeros(n, n);
-    }
+    sized_matrix(&mut extra, n, n);
     extra.fill(0.0);
     let mut f_ext = std::mem::take(&mut buffers.f_ext);
-    if f_ext.len() == n {
-        f_ext.fill(0.0);
-    } else {
-        f_ext = DVector::zeros(n);
-    }
+    zeroed(&mut f_ext, n);
     let mut friction = None;
     if let Some(sol) = &body.sol {
         let span = config.span;

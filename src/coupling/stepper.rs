@@ -8,6 +8,7 @@ use super::stage::{accelerations, Context};
 use super::state::State;
 use super::{CouplingError, SimConfig};
 use crate::body::Vehicle;
+use crate::buffer::sized;
 use crate::dynamics::{
     impose_rates, DynamicsError, HybridSolution, PlanarModel, Stage, StepBuffers, Workspace,
 };
@@ -198,9 +199,7 @@ pub(super) fn advance(
     let ambient = state.current;
     // The last stage's acceleration, in a kept vector swapped into the state
     // at the end of the step.
-    if buffers.qdd_next.len() != state.qdd_last.len() {
-        buffers.qdd_next = DVector::zeros(state.qdd_last.len());
-    }
+    sized(&mut buffers.qdd_next, state.qdd_last.len());
     buffers.qdd_next.copy_from(&state.qdd_last);
     // The last step's acceleration (none before the first step).
     let prediction = (state.t > 0.0).then_some(&state.qdd_last);

@@ -12,6 +12,7 @@ use nalgebra::DMatrix;
 
 use super::model::{positions, PlanarModel, Workspace};
 use super::DynamicsError;
+use crate::buffer::sized_matrix;
 
 /// The symmetric positive definite mass matrix `M(q)`.
 pub fn mass_matrix(
@@ -34,9 +35,7 @@ pub(crate) fn crba_unchecked(model: &PlanarModel, ws: &mut Workspace, q: &[f64])
 /// is written).
 pub(crate) fn crba_into(model: &PlanarModel, ws: &mut Workspace, q: &[f64], m: &mut DMatrix<f64>) {
     let n = model.n_coords();
-    if m.shape() != (n, n) {
-        *m = DMatrix::zeros(n, n);
-    }
+    sized_matrix(m, n, n);
     positions(model, ws, q);
     let mut composite = nalgebra::Matrix3::zeros();
     for k in (0..n).rev() {

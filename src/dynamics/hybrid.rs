@@ -26,6 +26,7 @@ use super::crba::crba_into;
 use super::model::{PlanarModel, Workspace};
 use super::rnea::rnea_on_positions;
 use super::DynamicsError;
+use crate::buffer::{sized, sized_matrix, zeroed};
 
 /// Result of [`hybrid_dynamics`] (`Default`: empty, a buffer for
 /// [`hybrid_dynamics_into`]).
@@ -136,24 +137,16 @@ pub fn hybrid_dynamics_into(
         s.free.extend((0..n).filter(|&i| !is_prescribed[i]));
         let free = &s.free;
         let qdd = &mut out.qdd;
-        if qdd.len() == n {
-            qdd.fill(0.0);
-        } else {
-            *qdd = DVector::zeros(n);
-        }
+        zeroed(qdd, n);
         for &(i, a) in prescribed_qdd {
             qdd[i] = a;
         }
         if !free.is_empty() {
             let nf = free.len();
             let mut mff = std::mem::replace(&mut s.mff, DMatrix::zeros(0, 0));
-            if mff.shape() != (nf, nf) {
-                mff = DMatrix::zeros(nf, nf);
-            }
+            sized_matrix(&mut mff, nf, nf);
             let rhs = &mut s.rhs;
-            if rhs.len() != nf {
-                *rhs = DVector::zeros(nf);
-            }
+            sized(rhs, nf);
             for (a, &i) in free.iter().enumerate() {
                 for (b, &j) in free.iter().enumerate() {
                     mff[(a, b)] = m[(i, j)];

@@ -5,6 +5,7 @@ use nalgebra::{Cholesky, DMatrix, DVector};
 use super::crba::crba_into;
 use super::model::{PlanarModel, StageScratch, Workspace};
 use super::DynamicsError;
+use crate::buffer::{sized, sized_matrix, zeroed};
 
 /// Sets the prescribed coordinates' rates to `prescribed` (index, q̇) and lets the
 /// free coordinates respond as to an actuator impulse: M Δq̇ = Sᵀλ, so the free
@@ -50,11 +51,7 @@ fn impose_on(
     is_prescribed.clear();
     is_prescribed.resize(n, false);
     let jump = &mut s.jump;
-    if jump.len() == n {
-        jump.fill(0.0);
-    } else {
-        *jump = DVector::zeros(n);
-    }
+    zeroed(jump, n);
     for &(i, v) in prescribed {
         if i >= n || is_prescribed[i] {
             return Err(DynamicsError::BadPrescribed { index: i, n });
@@ -67,18 +64,14 @@ fn impose_on(
     let free = &s.free;
     let nf = free.len();
     let mut mff = std::mem::replace(&mut s.mff, DMatrix::zeros(0, 0));
-    if mff.shape() != (nf, nf) {
-        mff = DMatrix::zeros(nf, nf);
-    }
+    sized_matrix(&mut mff, nf, nf);
     for (b, col) in mff.as_mut_slice().chunks_exact_mut(nf.max(1)).enumerate() {
         for (a, v) in col.iter_mut().enumerate() {
             *v = m[(free[a], free[b])];
         }
     }
     let rhs = &mut s.rhs;
-    if rhs.len() != nf {
-        *rhs = DVector::zeros(nf);
-    }
+    sized(rhs, nf);
     for (a, r) in rhs.iter_mut().enumerate() {
         *r = -(0..n).map(|j| m[(free[a], j)] * jump[j]).sum::<f64>();
     }

@@ -79,6 +79,8 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
+use crate::buffer::sized;
+
 /// A one-step scheme for second-order systems.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -332,9 +334,7 @@ impl StepBuffers {
             &mut self.v2,
             &mut self.a2,
         ] {
-            if v.len() != n {
-                *v = DVector::zeros(n);
-            }
+            sized(v, n);
         }
     }
 }

@@ -3,13 +3,14 @@
 //! and unsteady Bernoulli pressures. See the module documentation of
 //! [`crate::hydro`] for the formulation.
 
-use nalgebra::{DMatrix, DVector, Vector2};
+use nalgebra::{DMatrix, Vector2};
 
 use super::influence::{cross, linear_doublet_potential, source_entry, PanelFrame, INV_2PI};
 use super::lu::{blocked_sums, row_times_block, Lu};
 use super::treecode::kernels::{fast_atan2, fast_ln};
 use super::wake::WakeBuffers;
 use super::{Flow, FlowParams, FlowSolution, HydroError};
+use crate::buffer::{sized, sized_matrix};
 use crate::check::{self, InvalidParameter};
 use crate::geometry::BodyGeometry;
 
@@ -489,9 +490,7 @@ impl FlowSolver {
         }
         let block = &self.block;
         let unit = &mut out.unit_potentials;
-        if unit.shape() != (n, nq) {
-            *unit = DMatrix::zeros(n, nq);
-        }
+        sized_matrix(unit, n, nq);
         for (j, col) in unit.as_mut_slice().chunks_exact_mut(n).enumerate() {
             for (i, u) in col.iter_mut().enumerate() {
                 *u = block[i * w + j];
@@ -612,9 +611,7 @@ impl FlowSolver {
         // M and its transpose, both read from the same sums (M's entry (j, k)
         // is sum j·nq + k), in matrices kept between solves.
         for m in [&mut self.m, &mut self.m_t, &mut self.m_diff] {
-            if m.shape() != (nq, nq) {
-                *m = DMatrix::zeros(nq, nq);
-            }
+            sized_matrix(m, nq, nq);
         }
         for (c, (col, col_t)) in self
             .m
@@ -641,9 +638,7 @@ impl FlowSolver {
         };
         // 0.5 (M + Mᵀ), entry by entry.
         let added_mass = &mut out.added_mass;
-        if added_mass.shape() != (nq, nq) {
-            *added_mass = DMatrix::zeros(nq, nq);
-        }
+        sized_matrix(added_mass, nq, nq);
         let sums = m.as_slice().iter().zip(m_t.as_slice());
         for (o, (a, b)) in added_mass.as_mut_slice().iter_mut().zip(sums) {
             *o = 0.5 * (a + b);
@@ -658,9 +653,7 @@ impl FlowSolver {
             p * l * v
         });
         let load_rest = &mut out.load_rest;
-        if load_rest.len() != nq {
-            *load_rest = DVector::zeros(nq);
-        }
+        sized(load_rest, nq);
         for (o, f) in load_rest.iter_mut().zip(&self.load) {
             *o = -f;
         }

@@ -67,15 +67,12 @@ impl Default for TreecodeParams {
 impl TreecodeParams {
     /// Checks every field; the error names the field and its limit.
     pub fn validate(&self) -> Result<(), HydroError> {
-        // The message only on failure: a valid check allocates nothing.
-        if !(1..=MAX_ORDER).contains(&self.order) {
-            check::ensure(
-                false,
-                "treecode.order",
-                self.order,
-                format!("must lie in 1..={MAX_ORDER}"),
-            )?;
-        }
+        check::ensure(
+            (1..=MAX_ORDER).contains(&self.order),
+            "treecode.order",
+            self.order,
+            format_args!("must lie in 1..={MAX_ORDER}"),
+        )?;
         check::ensure(
             self.theta > 0.0 && self.theta < 1.0,
             "treecode.theta",
