@@ -149,10 +149,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn defaults_give_the_library_defaults_and_the_seeds_time_step() {
-        let config = Parameters::default().to_config().unwrap();
+    fn defaults_give_the_library_defaults_and_the_seeds_time_step() -> Result<(), FmuError> {
+        let config = Parameters::default().to_config()?;
         assert_eq!(config, SimConfig::default());
         assert_eq!(config.dt, 0.0025);
+        Ok(())
     }
 
     #[test]
