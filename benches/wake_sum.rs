@@ -9,7 +9,7 @@
 //! `groups`). Divide a direct time by the number of
 //! pairs for the cost of one kernel evaluation.
 
-use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, SourcePanels, LANES};
+use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, BlobPairs, SourcePanels, LANES};
 use biofish::hydro::treecode::samples::karman_street;
 use biofish::hydro::treecode::{
     direct_velocities, BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceGroups,
@@ -34,7 +34,8 @@ fn velocities(c: &mut Criterion) {
     let mut group = c.benchmark_group("wake_velocity");
     group.sample_size(10);
     let params = TreecodeParams::default();
-    for n in [100, 1_000, 4_000, 8_000, 20_000] {
+    let mut pairs = BlobPairs::default();
+    for n in [100, 300, 1_000, 2_000, 4_000, 8_000, 20_000] {
         let w = karman_street(n);
         let targets = w.points();
         let mut out = vec![Vector2::zeros(); n];
@@ -42,6 +43,12 @@ fn velocities(c: &mut Criterion) {
             group.throughput(Throughput::Elements((n * n) as u64));
             group.bench_with_input(BenchmarkId::new("direct", n), &n, |b, _| {
                 b.iter(|| direct_velocities(&w.x, &w.y, &w.gamma, DELTA2, &targets, &mut out))
+            });
+            group.bench_with_input(BenchmarkId::new("pairs", n), &n, |b, _| {
+                b.iter(|| {
+                    pairs.sum(&w.x, &w.y, &w.gamma, DELTA2);
+                    pairs.u()[0]
+                })
             });
         }
         group.throughput(Throughput::Elements(n as u64));

@@ -59,25 +59,31 @@ fn treecode_follows_the_direct_sum_in_a_fast_start() {
     assert!(d.position < 1e-5 && d.heading < 1e-5, "{d:?}");
 }
 
+/// The treecode at every size, and the default settings (below
+/// `direct_below` the wake's vortices summed on each other pair by pair,
+/// sequentially, beside the parallel sums of the body's sources).
 #[test]
 fn treecode_runs_are_bit_identical_for_one_and_two_threads() {
-    let run_in = |threads: usize| {
+    let run_in = |threads: usize, wake: WakeSummation| {
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .unwrap()
             .install(|| {
                 let a = Some(Amalgamation::default());
-                run(Maneuver::Turn, treecode(), a, 1.0)
+                run(Maneuver::Turn, wake, a, 1.0)
             })
     };
-    let (one, two, again) = (run_in(1), run_in(2), run_in(2));
     let bits = |h: &[Outputs]| -> Vec<u64> {
         h.iter()
             .flat_map(|o| [o.x, o.y, o.theta, o.force_x, o.force_y, o.moment])
             .map(f64::to_bits)
             .collect()
     };
-    assert_eq!(bits(&one), bits(&two));
-    assert_eq!(bits(&two), bits(&again));
+    for wake in [treecode(), WakeSummation::default()] {
+        let (one, two, again) = (run_in(1, wake), run_in(2, wake), run_in(2, wake));
+        assert!(one.last().unwrap().n_wake > 100);
+        assert_eq!(bits(&one), bits(&two), "{wake:?}");
+        assert_eq!(bits(&two), bits(&again), "{wake:?}");
+    }
 }

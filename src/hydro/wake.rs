@@ -40,7 +40,7 @@ use rayon::prelude::*;
 use super::flow::SurfaceHistory;
 use super::influence::INV_2PI;
 use super::near_body::{self, Outline, CLEARANCE};
-use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, SourcePanels, LANES};
+use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, BlobPairs, SourcePanels, LANES};
 use super::treecode::{
     BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceExpansion, SourceGroups,
 };
@@ -88,8 +88,11 @@ pub(crate) struct WakeBuffers {
     ty: Vec<f64>,
     /// Fluid velocity at the targets.
     target_vel: Vec<Vector2<f64>>,
-    /// The vortices that induce it: wake, newborn vortex, body node vortices.
+    /// The vortices that induce it: wake, newborn vortex, body node vortices
+    /// (the first `targets.len()` of them are the targets themselves).
     sources: VortexSet,
+    /// The direct sum of the targets' vortices on each other, each pair once.
+    pairs: BlobPairs,
     /// Corrected wake positions.
     new_pos: Vec<Vector2<f64>>,
     /// Treecodes of the vortices' velocity and of the body's sources.
@@ -288,13 +291,25 @@ impl WakeBuffers {
         self.ty.clear();
         self.tx.extend(self.targets.iter().map(|p| p.x));
         self.ty.extend(self.targets.iter().map(|p| p.y));
-        let (s, blobs, body, panels, groups) = (
+        // Directly, the targets' own vortices on each other pair by pair
+        // (sequential: half the divisions and squares of a one-sided sum),
+        // then the body's node vortices on the targets one-sided below.
+        let nt = self.targets.len();
+        debug_assert!(self.sources.x.len() >= nt);
+        if !tree {
+            let s = &self.sources;
+            self.pairs
+                .sum(&s.x[..nt], &s.y[..nt], &s.gamma[..nt], delta2);
+        }
+        let (s, blobs, body, panels, groups, pairs) = (
             &self.sources,
             &self.blobs,
             &self.body_sources,
             &self.panels,
             &self.groups,
+            &self.pairs,
         );
+        let (node_x, node_y, node_g) = (&s.x[nt..], &s.y[nt..], &s.gamma[nt..]);
         self.target_vel.clear();
         self.target_vel.resize(self.targets.len(), Vector2::zeros());
         // Parallel over blocks of targets; within a block, lanes of targets.
@@ -303,13 +318,20 @@ impl WakeBuffers {
             .par_chunks_mut(BLOCK)
             .zip(self.tx.par_chunks(BLOCK))
             .zip(self.ty.par_chunks(BLOCK))
-            .for_each(|((out, tx), ty)| {
+            .enumerate()
+            .for_each(|(b, ((out, tx), ty))| {
                 for_lanes(tx, ty, |i, bx, by| {
                     let m = (tx.len() - i).min(LANES);
                     let (mut u, mut v) = if tree {
                         blobs.velocity4(bx, by)
                     } else {
-                        blob_sum4(bx, by, &s.x, &s.y, &s.gamma, delta2)
+                        let (mut u, mut v) = blob_sum4(bx, by, node_x, node_y, node_g, delta2);
+                        let k = b * BLOCK + i;
+                        for l in 0..m {
+                            u[l] = pairs.u()[k + l] + u[l];
+                            v[l] = pairs.v()[k + l] + v[l];
+                        }
+                        (u, v)
                     };
                     // The body's multipole when every target of the batch
                     // is far from it (a short batch's padding copies its

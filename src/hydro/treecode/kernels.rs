@@ -156,6 +156,115 @@ pub fn blob_sum4(
     (u, v)
 }
 
+/// Vortices a batch of [`BlobPairs::sum`] takes against each later vortex:
+/// two lane batches, so that one later vortex's load and its accumulator's
+/// update serve eight pairs.
+const PAIR_BATCH: usize = 2 * LANES;
+
+/// The Krasny-blob velocity every vortex of a set induces on every other, each
+/// pair evaluated once: the pair (i, j) gives i the term Γ_j (−Δy, Δx) f and j
+/// the term −Γ_i (−Δy, Δx) f with the same f = 1/(Δx² + Δy² + δ²),
+/// (Δx, Δy) = x_i − x_j, so one division and one |Δ|² serve both (a one-sided
+/// sum computes them twice). The sums are kept between steps, so that a
+/// steady step allocates nothing.
+///
+/// The vortices run in batches of [`PAIR_BATCH`] consecutive ones (the
+/// targets i, two lane batches); each batch sums its own vortices by
+/// [`blob_sum4`] and then every later vortex j in order, its half of each pair
+/// going to the batch's lanes in registers and the other half to j's
+/// accumulator, one partial sum per lane (the two lane batches' terms added
+/// first), so no lane is reduced inside the loop. A vortex's velocity is then
+/// its batch's sum plus its accumulator's lanes in order. The order of every
+/// addition depends only on the number of vortices, so the result is the same,
+/// bit for bit, on any thread count (the sum is sequential). Against
+/// [`blob_sum4`] over all the vortices it differs by round-off only (the same
+/// terms in another order, and Γ_j·(Δy·(1/r²)) for Δy·(Γ_j/r²)).
+#[derive(Clone, Debug, Default)]
+pub struct BlobPairs {
+    /// Per vortex, the lanes' partial sums of the earlier batches' side (u in
+    /// the first four, v in the last four).
+    acc: Vec<[f64; 2 * LANES]>,
+    u: Vec<f64>,
+    v: Vec<f64>,
+}
+
+impl BlobPairs {
+    /// Sums Σ_(k≠i) Γ_k (−(y_i − y_k), x_i − x_k) / (|x_i − x_k|² + δ²) (without
+    /// the 1/2π) at every vortex i of (`x`, `y`, `g`), into [`BlobPairs::u`]
+    /// and [`BlobPairs::v`].
+    pub fn sum(&mut self, x: &[f64], y: &[f64], g: &[f64], delta2: f64) {
+        let n = x.len();
+        debug_assert!(y.len() == n && g.len() == n);
+        self.acc.clear();
+        self.acc.resize(n, [0.0; 2 * LANES]);
+        self.u.clear();
+        self.u.resize(n, 0.0);
+        self.v.clear();
+        self.v.resize(n, 0.0);
+        let mut i0 = 0;
+        while i0 < n {
+            let m = (n - i0).min(PAIR_BATCH);
+            let end = i0 + m;
+            // A short last batch: padded with its first vortex at zero
+            // strength (it has no later vortex, so the padding adds nothing).
+            let mut bx = [[x[i0]; LANES]; 2];
+            let mut by = [[y[i0]; LANES]; 2];
+            let mut bg = [[0.0; LANES]; 2];
+            for k in 0..m {
+                let (h, l) = (k / LANES, k % LANES);
+                bx[h][l] = x[i0 + k];
+                by[h][l] = y[i0 + k];
+                bg[h][l] = g[i0 + k];
+            }
+            // The batch on itself (each self term is exactly zero).
+            let (mut u, mut v) = ([[0.0; LANES]; 2], [[0.0; LANES]; 2]);
+            for h in 0..2 {
+                let own = (&x[i0..end], &y[i0..end], &g[i0..end]);
+                (u[h], v[h]) = blob_sum4(&bx[h], &by[h], own.0, own.1, own.2, delta2);
+            }
+            let later = x[end..].iter().zip(&y[end..]).zip(&g[end..]);
+            for (((xj, yj), gj), a) in later.zip(&mut self.acc[end..]) {
+                let (mut hu, mut hv) = ([[0.0; LANES]; 2], [[0.0; LANES]; 2]);
+                for h in 0..2 {
+                    for l in 0..LANES {
+                        let dx = bx[h][l] - xj;
+                        let dy = by[h][l] - yj;
+                        let f = 1.0 / (dx * dx + dy * dy + delta2);
+                        let (fy, fx) = (dy * f, dx * f);
+                        u[h][l] -= gj * fy;
+                        v[h][l] += gj * fx;
+                        hu[h][l] = bg[h][l] * fy;
+                        hv[h][l] = bg[h][l] * fx;
+                    }
+                }
+                for l in 0..LANES {
+                    a[l] += hu[0][l] + hu[1][l];
+                    a[LANES + l] -= hv[0][l] + hv[1][l];
+                }
+            }
+            for k in 0..m {
+                let (h, l) = (k / LANES, k % LANES);
+                let a = &self.acc[i0 + k];
+                let au = (a[0] + a[1]) + (a[2] + a[3]);
+                let av = (a[4] + a[5]) + (a[6] + a[7]);
+                self.u[i0 + k] = u[h][l] + au;
+                self.v[i0 + k] = v[h][l] + av;
+            }
+            i0 = end;
+        }
+    }
+
+    /// The first component of the last [`BlobPairs::sum`], per vortex.
+    pub fn u(&self) -> &[f64] {
+        &self.u
+    }
+
+    /// The second component of the last [`BlobPairs::sum`], per vortex.
+    pub fn v(&self) -> &[f64] {
+        &self.v
+    }
+}
+
 /// Calls `f` with every target of (`x`, `y`) in lane batches: the batch's
 /// first index and its coordinates (a short last batch is padded with copies
 /// of its first target, whose lanes the caller ignores).
@@ -454,6 +563,48 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The pairwise sum against the one-sided lane kernel over all the
+    /// vortices, on random clouds of every size about the batch lengths (0 to
+    /// 4 vortices, odd sizes, short last batches) and larger ones, with a few
+    /// coincident vortices: the same terms in another order, so round-off
+    /// (measured ≤ 1.1e-15 relative RMS; asserted 1e-13).
+    #[test]
+    fn pair_sum_matches_the_one_sided_sum() {
+        let mut s = 13;
+        let mut pairs = BlobPairs::default();
+        let delta2 = 0.02 * 0.02;
+        let mut worst: f64 = 0.0;
+        for n in (0..=19).chain([31, 100, 301, 1000]) {
+            let mut x: Vec<f64> = (0..n).map(|_| 2.0 * lcg(&mut s) - 1.0).collect();
+            let mut y: Vec<f64> = (0..n).map(|_| 0.2 * lcg(&mut s) - 0.1).collect();
+            let g: Vec<f64> = (0..n).map(|_| 0.02 * (lcg(&mut s) - 0.5)).collect();
+            if n > 5 {
+                // Two vortices at one point: their pair's term is zero.
+                (x[3], y[3]) = (x[1], y[1]);
+            }
+            pairs.sum(&x, &y, &g, delta2);
+            assert_eq!((pairs.u().len(), pairs.v().len()), (n, n));
+            let (mut err2, mut ref2) = (0.0, 0.0);
+            for_lanes(&x, &y, |i, bx, by| {
+                let (u, v) = blob_sum4(bx, by, &x, &y, &g, delta2);
+                for l in 0..(n - i).min(LANES) {
+                    let (du, dv) = (pairs.u()[i + l] - u[l], pairs.v()[i + l] - v[l]);
+                    err2 += du * du + dv * dv;
+                    ref2 += u[l] * u[l] + v[l] * v[l];
+                }
+            });
+            if n == 1 {
+                assert_eq!((pairs.u()[0], pairs.v()[0]), (0.0, 0.0));
+            }
+            if n > 1 {
+                let e = (err2 / ref2).sqrt();
+                assert!(e < 1e-13, "{n} vortices: {e:e}");
+                worst = worst.max(e);
+            }
+        }
+        println!("pairs against one-sided: worst relative RMS {worst:e}");
     }
 
     #[test]
