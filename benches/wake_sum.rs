@@ -1,6 +1,8 @@
 //! The wake's sums against the wake size N_w, on a rolled-up Kármán street:
-//! the direct Krasny-blob sum (lane kernel) and the treecode (build +
-//! evaluation) at the default order, θ and leaf size, for all targets; the
+//! the direct Krasny-blob sum (one-sided lane kernel, `direct`; the vortices
+//! on each other pair by pair, `pairs`, the default's below `direct_below`)
+//! and the treecode (build + evaluation) at the default order, θ and leaf
+//! size, for all targets; the
 //! doublet chain's potential at 40 body points (direct lane kernel, and the
 //! treecode's build + evaluation, and the local expansion about the body with
 //! its near panels direct, build + evaluation, and with its near panels in

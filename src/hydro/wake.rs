@@ -30,6 +30,17 @@
 //! all parallel over targets, each target's sum sequential. After the
 //! commit the far wake may be amalgamated ([`super::Amalgamation`]).
 //!
+//! Below `direct_below` (and always with [`WakeSummation::Direct`], which
+//! is still the exact direct sum, the treecodes' oracle) the wake's vortices
+//! and the newborn one act on each other pair by pair
+//! ([`super::treecode::kernels::BlobPairs`]): the pair (i, j) shares its
+//! 1/(r² + δ²) between i and j, so a step computes half the divisions and
+//! squared distances of a one-sided sum, and only the body's node vortices,
+//! which are not targets, stay one-sided. That sum is sequential (its
+//! additions in an order fixed by the wake's size, so the same bits on any
+//! thread count), runs beside the parallel sums of the body at the wake
+//! (`rayon::join`) and differs from the one-sided sum by round-off.
+//!
 //! ## Reference
 //! Krasny, R., "Desingularization of periodic vortex sheet roll-up",
 //! J. Comput. Phys. 65 (1986); Katz & Plotkin, *Low-Speed Aerodynamics*, §13.8.
@@ -88,6 +99,9 @@ pub(crate) struct WakeBuffers {
     ty: Vec<f64>,
     /// Fluid velocity at the targets.
     target_vel: Vec<Vector2<f64>>,
+    /// Below the treecode's size, the body's part of it times 2π (the node
+    /// vortices and the source panels near the body), before the pair sum.
+    scaled_vel: Vec<Vector2<f64>>,
     /// The vortices that induce it: wake, newborn vortex, body node vortices
     /// (the first `targets.len()` of them are the targets themselves).
     sources: VortexSet,
@@ -291,72 +305,89 @@ impl WakeBuffers {
         self.ty.clear();
         self.tx.extend(self.targets.iter().map(|p| p.x));
         self.ty.extend(self.targets.iter().map(|p| p.y));
-        // Directly, the targets' own vortices on each other pair by pair
-        // (sequential: half the divisions and squares of a one-sided sum),
-        // then the body's node vortices on the targets one-sided below.
+        // Below the treecode's size the targets' own vortices act on each
+        // other pair by pair (half the divisions and squares of a one-sided
+        // sum), a sequential sum that runs beside the parallel one of the
+        // body's node vortices and source panels at the targets; the two
+        // are added at the end, in a fixed order.
         let nt = self.targets.len();
         debug_assert!(self.sources.x.len() >= nt);
-        if !tree {
-            let s = &self.sources;
-            self.pairs
-                .sum(&s.x[..nt], &s.y[..nt], &s.gamma[..nt], delta2);
-        }
-        let (s, blobs, body, panels, groups, pairs) = (
+        let (s, blobs, body, panels, groups) = (
             &self.sources,
             &self.blobs,
             &self.body_sources,
             &self.panels,
             &self.groups,
-            &self.pairs,
         );
         let (node_x, node_y, node_g) = (&s.x[nt..], &s.y[nt..], &s.gamma[nt..]);
-        self.target_vel.clear();
-        self.target_vel.resize(self.targets.len(), Vector2::zeros());
+        let (out, scaled, tx, ty, pairs) = (
+            &mut self.target_vel,
+            &mut self.scaled_vel,
+            &self.tx,
+            &self.ty,
+            &mut self.pairs,
+        );
+        out.clear();
+        out.resize(nt, Vector2::zeros());
+        scaled.clear();
+        scaled.resize(nt, Vector2::zeros());
         // Parallel over blocks of targets; within a block, lanes of targets.
+        // `out` gets the velocity (the treecode) or the body's far
+        // multipole (else zero), `scaled` the rest times 2π.
         const BLOCK: usize = 16 * LANES;
-        self.target_vel
-            .par_chunks_mut(BLOCK)
-            .zip(self.tx.par_chunks(BLOCK))
-            .zip(self.ty.par_chunks(BLOCK))
-            .enumerate()
-            .for_each(|(b, ((out, tx), ty))| {
-                for_lanes(tx, ty, |i, bx, by| {
-                    let m = (tx.len() - i).min(LANES);
-                    let (mut u, mut v) = if tree {
-                        blobs.velocity4(bx, by)
-                    } else {
-                        let (mut u, mut v) = blob_sum4(bx, by, node_x, node_y, node_g, delta2);
-                        let k = b * BLOCK + i;
+        let mut others = || {
+            out.par_chunks_mut(BLOCK)
+                .zip(scaled.par_chunks_mut(BLOCK))
+                .zip(tx.par_chunks(BLOCK))
+                .zip(ty.par_chunks(BLOCK))
+                .for_each(|(((out, scaled), tx), ty)| {
+                    for_lanes(tx, ty, |i, bx, by| {
+                        let m = (tx.len() - i).min(LANES);
+                        let (mut u, mut v) = if tree {
+                            blobs.velocity4(bx, by)
+                        } else {
+                            blob_sum4(bx, by, node_x, node_y, node_g, delta2)
+                        };
+                        // The body's multipole when every target of the batch
+                        // is far from it (a short batch's padding copies its
+                        // first target), else its groups (the panels directly
+                        // with `WakeSummation::Direct`).
+                        let far = body_theta.and_then(|theta| body.velocity4(bx, by, theta));
+                        if far.is_none() {
+                            let (a, b) = match body_theta {
+                                Some(_) => groups.velocity4(bx, by, panels),
+                                None => panels.velocity4(bx, by),
+                            };
+                            for l in 0..LANES {
+                                u[l] += a[l];
+                                v[l] += b[l];
+                            }
+                        }
                         for l in 0..m {
-                            u[l] = pairs.u()[k + l] + u[l];
-                            v[l] = pairs.v()[k + l] + v[l];
+                            let far =
+                                far.map_or(Vector2::zeros(), |(fu, fv)| Vector2::new(fu[l], fv[l]));
+                            let w = Vector2::new(u[l], v[l]);
+                            if tree {
+                                out[i + l] = w * INV_2PI + far;
+                            } else {
+                                (out[i + l], scaled[i + l]) = (far, w);
+                            }
                         }
-                        (u, v)
-                    };
-                    // The body's multipole when every target of the batch
-                    // is far from it (a short batch's padding copies its
-                    // first target), else its groups (the panels directly
-                    // with `WakeSummation::Direct`).
-                    let far = body_theta.and_then(|theta| body.velocity4(bx, by, theta));
-                    if far.is_none() {
-                        let (a, b) = match body_theta {
-                            Some(_) => groups.velocity4(bx, by, panels),
-                            None => panels.velocity4(bx, by),
-                        };
-                        for l in 0..LANES {
-                            u[l] += a[l];
-                            v[l] += b[l];
-                        }
-                    }
-                    for l in 0..m {
-                        let w = Vector2::new(u[l], v[l]) * INV_2PI;
-                        out[i + l] = match far {
-                            Some((fu, fv)) => w + Vector2::new(fu[l], fv[l]),
-                            None => w,
-                        };
-                    }
+                    });
                 });
-            });
+        };
+        if tree {
+            others();
+            return;
+        }
+        rayon::join(
+            || pairs.sum(&s.x[..nt], &s.y[..nt], &s.gamma[..nt], delta2),
+            others,
+        );
+        for (k, (o, w)) in out.iter_mut().zip(scaled.iter()).enumerate() {
+            let w = Vector2::new(pairs.u()[k] + w.x, pairs.v()[k] + w.y);
+            *o += w * INV_2PI;
+        }
     }
 }
 

@@ -48,7 +48,8 @@ pub struct TreecodeParams {
     pub leaf: usize,
     /// Sums over fewer sources than this are direct, where the treecode's
     /// build and expansions cost more than they save against the lane
-    /// kernels (default 4000, the measured crossover of a panel step,
+    /// kernels and the pair-by-pair sum of the wake on itself (default 6000,
+    /// below the measured crossover of a panel step near 8 000,
     /// docs/performance.md).
     pub direct_below: usize,
 }
@@ -59,7 +60,7 @@ impl Default for TreecodeParams {
             order: 12,
             theta: 0.4,
             leaf: 32,
-            direct_below: 4000,
+            direct_below: 6000,
         }
     }
 }
