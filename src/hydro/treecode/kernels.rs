@@ -39,9 +39,10 @@ const ATAN_POLY: [f64; 12] = [
     1.0,
 ];
 
-/// atanh(√u)/√u on u ∈ [0, ((√2 − 1)/(√2 + 1))²], degree 7 (truncation
-/// error 1.2e-18), highest first.
-const ATANH_POLY: [f64; 8] = [
+/// (atanh(√u)/√u − 1)/u on u ∈ [0, ((√2 − 1)/(√2 + 1))²], degree 6 (the
+/// degree-7 fit of atanh(√u)/√u, truncation error 1.2e-18, without its
+/// constant 1), highest first.
+const ATANH_TAIL: [f64; 7] = [
     0.074_048_551_803_276_38,
     0.076_562_640_741_820_95,
     0.090_918_158_401_146_64,
@@ -49,7 +50,6 @@ const ATANH_POLY: [f64; 8] = [
     0.142_857_143_803_208_4,
     0.199_999_999_996_511_7,
     0.333_333_333_333_338_26,
-    1.0,
 ];
 
 const LN2_HI: f64 = 0.693_147_180_559_945_3;
@@ -70,15 +70,15 @@ fn estrin12(c: &[f64; 12], t: f64) -> f64 {
     (q0 + q1 * t4) + q2 * t8
 }
 
-/// Horner's scheme for the polynomial `c` (highest first) at t (the short
-/// polynomial of `fast_ln`, where it rounds better than Estrin's).
+/// Estrin's scheme for the degree-6 polynomial `c` (highest first) at u:
+/// dependency depth 3.
 #[inline(always)]
-fn horner<const N: usize>(c: &[f64; N], t: f64) -> f64 {
-    let mut acc = c[0];
-    for k in &c[1..] {
-        acc = acc * t + k;
-    }
-    acc
+fn estrin7(c: &[f64; 7], u: f64) -> f64 {
+    let u2 = u * u;
+    let u4 = u2 * u2;
+    let q0 = (c[6] + c[5] * u) + (c[4] + c[3] * u) * u2;
+    let q1 = (c[2] + c[1] * u) + c[0] * u2;
+    q0 + q1 * u4
 }
 
 #[inline(always)]
@@ -90,26 +90,55 @@ fn select(c: bool, a: f64, b: f64) -> f64 {
     }
 }
 
+/// The IEEE sign bit of an f64.
+const SIGN: u64 = 0x8000_0000_0000_0000;
+
+/// The smallest positive subnormal: `if hi > TINY { hi } else { TINY }` is
+/// `hi` for every positive `hi` and keeps 0/0 out of [`fast_atan2`].
+const TINY: f64 = 4.940_656_458_412_465e-324;
+
 /// atan2(y, x) in [−π, π] without a branch or a library call: the octant
 /// reduction q = min/max (shifted to (min − max)/(min + max) above tan(π/8), one
 /// division either way) and a polynomial in q². For finite arguments its
 /// absolute error is below 2e-15 (a few units in the last place of π; checked
 /// against `f64::atan2` in the tests); atan2(±0, ±0) gives ±0, where `std`
 /// gives ±π for x = −0.
+///
+/// Written for a short dependency chain, which is what bounds the lane loops
+/// (their iterations are independent, but a chain of ~75 cycles fills the
+/// out-of-order window long before the arithmetic units): the shift is
+/// tested on |x| and |y| beside the min and max and enters the division's
+/// operands as a masked term (lo − (hi if shifted), hi + (lo if shifted)),
+/// and the three reflections of the reduced angle p (by π/4, π/2 − ·, π − ·)
+/// are folded into one constant K = kπ/4, k ∈ 0 … 4, and one sign, computed
+/// from the comparisons beside the division, so that after the polynomial
+/// only K ± p (one rounding where there were three) and the sign of y remain.
 #[inline(always)]
 pub fn fast_atan2(y: f64, x: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
     let swap = ay > ax;
     let lo = select(swap, ax, ay);
     let hi = select(swap, ay, ax);
-    let shift = lo > TAN_PI_8 * hi;
-    let num = select(shift, lo - hi, lo);
-    let den = select(shift, lo + hi, hi);
-    let q = num / select(den > 0.0, den, 1.0);
-    let a = q * estrin12(&ATAN_POLY, q * q) + select(shift, FRAC_PI_4, 0.0);
-    let a = select(swap, FRAC_PI_2 - a, a);
-    let a = select(x < 0.0, PI - a, a);
-    a.copysign(y)
+    // lo > tan(π/8)·hi, from |x| and |y| beside the min and max (the other
+    // comparison always holds when this one does).
+    let shift = (ax > TAN_PI_8 * ay) & (ay > TAN_PI_8 * ax);
+    // lo > 0 when shifted, so there hi ≥ lo > 0 and the guard changes nothing.
+    let num = lo - select(shift, hi, 0.0);
+    let den = select(hi > TINY, hi, TINY) + select(shift, lo, 0.0);
+    let q = num / den;
+    let p = q * estrin12(&ATAN_POLY, q * q);
+    // |atan2| = c + σ(b + p), b = π/4 if shifted, then σ₁ = −1, c = π/2 if
+    // swapped, then σ₂ = −1, c = π − c if x < 0: K + σ₁σ₂ p with
+    // K = c + σ₁σ₂ b ≥ 0, never below |p| (K = 0 only with σ₁σ₂ = +1).
+    let neg = x < 0.0;
+    let flip = swap != neg;
+    let c = select(swap, FRAC_PI_2, select(neg, PI, 0.0));
+    let b = select(shift, FRAC_PI_4, 0.0);
+    let k = c + select(flip, -b, b);
+    let flip_bit = if flip { SIGN } else { 0 };
+    let a = k + f64::from_bits(p.to_bits() ^ flip_bit);
+    // a ≥ +0, so its sign bit is clear: y's is or-ed in.
+    f64::from_bits(a.to_bits() | (y.to_bits() & SIGN))
 }
 
 /// ln x for a positive normal x without a library call: x = m 2ᵉ with
@@ -117,20 +146,32 @@ pub fn fast_atan2(y: f64, x: f64) -> f64 {
 /// below 2 ulp of the result plus 1e-17 |e| (checked against `f64::ln` in the
 /// tests). Zero, subnormal, negative and non-finite x give garbage: the callers
 /// clamp to `f64::MIN_POSITIVE`.
+///
+/// Written for a short dependency chain (see [`fast_atan2`]): m and e come
+/// from one integer addition to the bits (the carry out of the mantissa is
+/// the m > √2 test), and the polynomial runs as 2s + 2s·u·R(u), u = s², with
+/// R by Estrin's scheme, so that the 1 of 2s·P(u) is added once, last.
 #[inline(always)]
 pub fn fast_ln(x: f64) -> f64 {
-    let bits = x.to_bits();
+    // Adding 2⁵² − (√2's mantissa) + 1 carries into the exponent exactly when
+    // the mantissa is above √2's: then m = f/2 and e + 1.
+    let bits = x.to_bits().wrapping_add(LN_CARRY);
     // The biased exponent as a float: 2⁵² + e_b read back and offset.
     let e =
         f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - (4_503_599_627_370_496.0 + 1023.0);
-    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
-    let big = m > std::f64::consts::SQRT_2;
-    let m = select(big, 0.5 * m, m);
-    let e = select(big, e + 1.0, e);
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff).wrapping_add(LN_MANTISSA));
     let s = (m - 1.0) / (m + 1.0);
-    let t = 2.0 * s * horner(&ATANH_POLY, s * s);
+    let u = s * s;
+    let s2 = s + s;
+    let t = s2 + (s2 * u) * estrin7(&ATANH_TAIL, u);
     e * LN2_HI + (e * LN2_LO + t)
 }
+
+/// [`fast_ln`]'s bit offsets: `LN_CARRY` + `LN_MANTISSA` is 1.0's bits, and
+/// `LN_MANTISSA` is √2's (`f64::consts::SQRT_2`, 0x3ff6a09e667f3bcd) one
+/// above, shifted to the exponent of [½, 1).
+const LN_MANTISSA: u64 = 0x3fe6_a09e_667f_3bce;
+const LN_CARRY: u64 = 0x3ff0_0000_0000_0000 - LN_MANTISSA;
 
 /// Σ_k Γ_k (−(y − y_k), x − x_k) / (|x − x_k|² + δ²) at four targets (without
 /// the 1/2π). Each lane's sum runs over the sources in order.
@@ -384,6 +425,7 @@ mod tests {
         ] {
             worst = worst.max((fast_atan2(y, x) - f64::atan2(y, x)).abs());
         }
+        println!("fast_atan2: worst absolute error {worst:e}");
         assert!(worst < 2e-15, "{worst:e}");
         // The ±π side of the cut follows the sign of y, as in std.
         assert_eq!(fast_atan2(-0.0, -1.0), -PI);
@@ -470,6 +512,7 @@ mod tests {
             let (f, e) = (fast_ln(x), x.ln());
             worst = worst.max((f - e).abs() / (f64::EPSILON * e.abs()).max(f64::MIN_POSITIVE));
         }
+        println!("fast_ln: worst error {worst} ulp");
         assert!(worst <= 2.0, "{worst} ulp");
         assert_eq!(fast_ln(1.0), 0.0);
         assert!((fast_ln(f64::MIN_POSITIVE) - f64::MIN_POSITIVE.ln()).abs() < 1e-13);
