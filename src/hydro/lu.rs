@@ -251,8 +251,9 @@ pub(crate) fn row_times_block(l: &[f64], b: &[f64], cols: usize, out: &mut [f64]
 /// out_c = Σ_j term(c_j, b_jc) for the `cols` columns of the row-major block
 /// `b`, one coefficient c_j a row (the rows beyond the coefficients are not
 /// read), each sum from −0.0 over j in order, as one `Iterator::sum` a
-/// column. The columns go in register blocks of 16 and one of the 1 … 15
-/// left, so that the partial sums stay in registers over j.
+/// column. Up to [`ONE_BLOCK`] columns go in one register block, so that a
+/// row of `b` is read in one pass with all its partial sums in registers;
+/// wider blocks in register blocks of 16 and one of the 1 … 15 left.
 #[inline(always)]
 pub(crate) fn blocked_sums<T, I, F>(coef: I, b: &[f64], cols: usize, out: &mut [f64], term: F)
 where
@@ -261,22 +262,33 @@ where
     T: Copy,
 {
     debug_assert_eq!(out.len(), cols);
+    // One block of width `$w` from column `$c0`, for the widths listed.
+    macro_rules! block_of {
+        ($width:expr, $c0:expr; $($w:literal)*) => {
+            match $width {
+                $($w => columns::<$w, _, _, _>(coef, b, cols, $c0, out, term),)*
+                _ => {}
+            }
+        };
+    }
+    if cols <= ONE_BLOCK {
+        block_of!(cols, 0; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24);
+        return;
+    }
     let mut c0 = 0;
     while c0 + 16 <= cols {
         columns::<16, _, _, _>(coef.clone(), b, cols, c0, out, term);
         c0 += 16;
     }
-    // The last 1 … 15 columns in one block of their own width.
-    macro_rules! last_block {
-        ($($w:literal)*) => {
-            match cols - c0 {
-                $($w => columns::<$w, _, _, _>(coef, b, cols, c0, out, term),)*
-                _ => {}
-            }
-        };
-    }
-    last_block!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    block_of!(cols - c0, c0; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
 }
+
+/// The widest block [`blocked_sums`] runs in one pass: 12 SSE2 registers of
+/// partial sums, with the coefficient's and a product's room left of 16.
+/// A solve's right-hand sides (nQ + 4 = 22 on the vehicle) and the added
+/// mass's nQ = 18 columns fit, where 16 and the rest took two passes over the
+/// rows, the second with too few sums to hide the additions' latency.
+const ONE_BLOCK: usize = 24;
 
 /// [`blocked_sums`] for the W columns from c0.
 #[inline(always)]
