@@ -52,7 +52,8 @@ const ATANH_TAIL: [f64; 7] = [
     0.333_333_333_333_338_26,
 ];
 
-const LN2_HI: f64 = 0.693_147_180_559_945_3;
+/// ln 2 split for the exponent's term: `LN_2` (its double) and the rest.
+const LN2_HI: f64 = std::f64::consts::LN_2;
 const LN2_LO: f64 = 2.319_046_813_846_299_6e-17;
 
 /// Estrin's scheme for the degree-11 polynomial `c` (highest first) at t:
@@ -95,7 +96,7 @@ const SIGN: u64 = 0x8000_0000_0000_0000;
 
 /// The smallest positive subnormal: `if hi > TINY { hi } else { TINY }` is
 /// `hi` for every positive `hi` and keeps 0/0 out of [`fast_atan2`].
-const TINY: f64 = 4.940_656_458_412_465e-324;
+const TINY: f64 = f64::from_bits(1);
 
 /// atan2(y, x) in [−π, π] without a branch or a library call: the octant
 /// reduction q = min/max (shifted to (min − max)/(min + max) above tan(π/8), one
