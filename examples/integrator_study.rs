@@ -4,7 +4,7 @@
 //! a step").
 //!
 //! ```sh
-//! RAYON_NUM_THREADS=1 cargo run --release --example integrator_study -- accuracy [CASE ...]
+//! RAYON_NUM_THREADS=1 cargo run --release --example integrator_study -- accuracy [CASE ...] [--schemes=a,b]
 //! RAYON_NUM_THREADS=1 cargo run --release --example integrator_study -- stability
 //! ```
 //!
@@ -29,12 +29,36 @@ use biofish::mission::fly;
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 
 /// The schemes compared: the default first.
-const SCHEMES: [Integrator; 4] = [
+const SCHEMES: [Integrator; 5] = [
     Integrator::LinearlyImplicitMidpoint,
     Integrator::PredictedMidpoint,
+    Integrator::ExtrapolatedMidpoint,
     Integrator::LinearlyImplicitEuler,
     Integrator::LinearlyImplicitMidpointStart,
 ];
+
+/// The schemes named by `--schemes=a,b` among `args` (the default always
+/// first, as the reference), else all of them; the other arguments.
+fn schemes(args: &[String]) -> (Vec<Integrator>, Vec<String>) {
+    let mut rest = Vec::new();
+    let mut chosen = None;
+    for a in args {
+        match a.strip_prefix("--schemes=") {
+            Some(list) => {
+                let mut v = vec![Integrator::default()];
+                for name in list.split(',') {
+                    let i: Integrator = name.parse().unwrap_or_else(|e| panic!("{e}"));
+                    if !v.contains(&i) {
+                        v.push(i);
+                    }
+                }
+                chosen = Some(v);
+            }
+            None => rest.push(a.clone()),
+        }
+    }
+    (chosen.unwrap_or_else(|| SCHEMES.to_vec()), rest)
+}
 
 /// A study case: a shipped mission and its duration, s.
 struct Case {
@@ -123,7 +147,8 @@ fn row(label: &str, run: &[Outputs], reference: &[Outputs]) {
     );
 }
 
-fn accuracy(names: &[String]) {
+fn accuracy(args: &[String]) {
+    let (schemes, names) = schemes(args);
     for case in CASES
         .iter()
         .filter(|c| names.is_empty() || names.iter().any(|n| n == c.name))
@@ -133,7 +158,7 @@ fn accuracy(names: &[String]) {
             case.name, case.file, case.duration
         );
         let mut runs = Vec::new();
-        for integrator in SCHEMES {
+        for &integrator in &schemes {
             for dt in [0.0025, 0.00125] {
                 let r = run(case.file, case.duration, |c| {
                     c.dt = dt;
@@ -187,7 +212,7 @@ fn accuracy(names: &[String]) {
         println!("\nAgainst the reference (the default at 1.25 ms), at the 2.5 ms samples:\n");
         println!("| run | force RMS | moment RMS | final position (mm) | heading (°) | energy |");
         println!("|---|---|---|---|---|---|");
-        for i in SCHEMES {
+        for &i in &schemes {
             for dt in [0.0025, 0.00125] {
                 if i == Integrator::default() && dt < 0.002 {
                     continue;
@@ -203,7 +228,7 @@ fn accuracy(names: &[String]) {
         println!("| run | force RMS | moment RMS | final position (mm) | heading (°) | energy |");
         println!("|---|---|---|---|---|---|");
         let default = get(Integrator::default(), 0.0025);
-        for i in &SCHEMES[1..] {
+        for i in &schemes[1..] {
             row(
                 &format!("{} at 2.5 ms", i.name()),
                 &get(*i, 0.0025),
@@ -214,7 +239,8 @@ fn accuracy(names: &[String]) {
     }
 }
 
-fn stability() {
+fn stability(args: &[String]) {
+    let (schemes, _) = schemes(args);
     let tails = [
         ("default tail (K 80, D 2.6)", 80.0, 2.6),
         ("lightly damped (K 80, D 0.26)", 80.0, 0.26),
@@ -224,7 +250,7 @@ fn stability() {
     println!("| tail | integrator | dt (ms) | result | max tail angle (°) | final x (m) |");
     println!("|---|---|---|---|---|---|");
     for (label, k, d) in tails {
-        for integrator in SCHEMES {
+        for &integrator in &schemes {
             for dt in [0.0025, 0.005, 0.01] {
                 let r = run("seed_acceleration_1_swim.lua", 5.0, |c| {
                     c.dt = dt;
@@ -257,9 +283,12 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("accuracy") => accuracy(&args[1..]),
-        Some("stability") => stability(),
+        Some("stability") => stability(&args[1..]),
         _ => {
-            eprintln!("usage: integrator_study accuracy [default|swim|cstart ...] | stability");
+            eprintln!(
+                "usage: integrator_study accuracy [default|swim|cstart ...] [--schemes=a,b] \
+                 | stability [--schemes=a,b]"
+            );
             std::process::exit(2);
         }
     }

@@ -98,6 +98,7 @@ fn a_steady_step_allocates_nothing() {
     for integrator in [
         Integrator::LinearlyImplicitMidpoint,
         Integrator::PredictedMidpoint,
+        Integrator::ExtrapolatedMidpoint,
     ] {
         let counts = pool.install(|| count_steps(integrator, 60, 340));
         let total: u64 = counts.iter().map(|c| c.0).sum();

@@ -15,7 +15,7 @@ pub const DRAG_ITTC57: i32 = 2;
 pub const COUPLING_ADDED_MASS_IMPLICIT: i32 = 1;
 pub const COUPLING_EXPLICIT: i32 = 2;
 /// Enumeration values of `integrator`, in the order of [`INTEGRATORS`] (from 1).
-pub const INTEGRATORS: [Integrator; 8] = [
+pub const INTEGRATORS: [Integrator; 9] = [
     Integrator::ExplicitEuler,
     Integrator::SemiImplicitEuler,
     Integrator::Heun,
@@ -24,6 +24,7 @@ pub const INTEGRATORS: [Integrator; 8] = [
     Integrator::LinearlyImplicitEuler,
     Integrator::LinearlyImplicitMidpointStart,
     Integrator::PredictedMidpoint,
+    Integrator::ExtrapolatedMidpoint,
 ];
 
 /// Every parameter value of one instance.

@@ -75,6 +75,10 @@ pub static INTEGRATOR: EnumType = EnumType {
             "predicted_midpoint",
             "Linearly implicit midpoint with one stage placed by the last step's acceleration: two flow solves a step (second order)",
         ),
+        (
+            "extrapolated_midpoint",
+            "The predicted midpoint with its stage's fluid loads extrapolated from the last two flow solves: one flow solve a step",
+        ),
     ],
 };
 
@@ -313,12 +317,12 @@ static PARAMETERS: &[Variable] = &[
     var("coupling", "", "Fluid-structure coupling scheme", EnumParameter(&COUPLING_SCHEME, |p| p.coupling, |p, v| p.coupling = v)),
     var("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", RealParameter(|p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v)),
     var("mission_script", "", "Lua mission script under resources/ (\"\" for none)", StringParameter(|p| &p.mission_script, |p, v| p.mission_script = v.to_owned())),
-    var("integrator", "", "Time integrator of the structure; only the linearly implicit ones (the default midpoint rule, its predicted one-stage form and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
+    var("integrator", "", "Time integrator of the structure; only the linearly implicit ones (the default midpoint rule, its predicted and extrapolated one-stage forms and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
     // The three enumerations again as Integers, for importers that ignore
     // Enumeration variables (libcosim): the same parameter, the same values.
     var("drag_model_code", "", "drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57", IntegerParameter(|p| p.drag_model, |p, v| p.drag_model = v)),
     var("coupling_code", "", "coupling as an Integer (for libcosim): 1 = added_mass_implicit, 2 = explicit", IntegerParameter(|p| p.coupling, |p, v| p.coupling = v)),
-    var("integrator_code", "", "integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint, 6 = linearly_implicit_euler, 7 = linearly_implicit_midpoint_start, 8 = predicted_midpoint", IntegerParameter(|p| p.integrator, |p, v| p.integrator = v)),
+    var("integrator_code", "", "integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint, 6 = linearly_implicit_euler, 7 = linearly_implicit_midpoint_start, 8 = predicted_midpoint, 9 = extrapolated_midpoint", IntegerParameter(|p| p.integrator, |p, v| p.integrator = v)),
 ];
 
 /// The snapshot parameters (docs/fmu.md, "Snapshots"), appended after the

@@ -7,6 +7,7 @@ mod config;
 mod drag;
 mod drive;
 mod error;
+mod extrapolation;
 mod outputs;
 mod simulation;
 mod snapshot;

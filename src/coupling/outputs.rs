@@ -4,7 +4,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::stage::{accelerations, com_velocity, Context};
+use super::stage::{accelerations, com_velocity, Context, StageFluid};
 use super::state::{State, HEADING_OFFSET};
 use super::stepper::{hydro_error, Buffers, Current, Work};
 use super::{CouplingError, SimConfig};
@@ -86,7 +86,7 @@ pub(super) fn compute(
         qd: &state.qd,
         implicit: None,
     };
-    let result = accelerations(&ctx, buffers, &stage, &current);
+    let result = accelerations(&ctx, buffers, &stage, StageFluid::Solved(&current));
     buffers.current = Some(current);
     let friction = result?;
     let v = com_velocity(vehicle, buffers, &state.q, &state.qd, state.t)?;

@@ -350,6 +350,48 @@ mod tests {
         assert_eq!(restored.state.qd, sim.state.qd);
     }
 
+    /// The extrapolated midpoint: the default's two stages on the first
+    /// step, the predicted midpoint's solved stage on the second (the first
+    /// solve's ∂φ/∂t was from rest, so there are not yet two records to
+    /// extrapolate from), then one skin build and one solve a step; a restored
+    /// state keeps its record and continues bit for bit, and a clone too.
+    #[test]
+    fn an_extrapolated_midpoint_step_builds_the_skin_and_solves_the_flow_once() {
+        let mut sim = Simulation::new(SimConfig {
+            dt: 0.01,
+            integrator: crate::dynamics::Integrator::ExtrapolatedMidpoint,
+            ..SimConfig::default()
+        })
+        .unwrap();
+        let counts = |sim: &Simulation| {
+            let c = sim.work.counts();
+            (c.skin_builds, c.flow_solves)
+        };
+        sim.step().unwrap();
+        assert_eq!(counts(&sim), (4, 4), "the first step has two stages");
+        sim.step().unwrap();
+        assert_eq!(counts(&sim), (6, 6), "the second step solves its stage");
+        for n in 1..=3 {
+            sim.step().unwrap();
+            assert_eq!(counts(&sim), (6 + n, 6 + n), "after {n} more steps");
+        }
+        assert!(sim.state.committed.is_some());
+        let mut restored = Simulation::load_state(&sim.save_state()).unwrap();
+        let mut cloned = sim.clone();
+        restored.step().unwrap();
+        cloned.step().unwrap();
+        assert_eq!(
+            counts(&restored),
+            (2, 2),
+            "one solve restoring, one stepping"
+        );
+        sim.step().unwrap();
+        for other in [&restored, &cloned] {
+            assert_eq!(other.state.q, sim.state.q);
+            assert_eq!(other.state.qd, sim.state.qd);
+        }
+    }
+
     #[test]
     fn a_non_finite_state_stops_the_run_at_the_time_it_happened() {
         // Nothing a user sets reaches a NaN before the geometry or the flow

@@ -2,12 +2,12 @@
 //! and added mass put on the vehicle's hybrid dynamics
 //! ([`crate::body::vehicle_stage`]).
 
-use nalgebra::{DVector, Vector2};
+use nalgebra::{DMatrix, DVector, Vector2};
 
 use super::drag::friction_load;
 use super::drive::{Prescribed, SpineDrive};
 use super::stepper::{dynamics_error, Buffers, Current};
-use super::{CouplingError, CouplingScheme, SimConfig};
+use super::{CouplingError, CouplingScheme, DragModel, SimConfig};
 use crate::body::{stage_with_extra, Vehicle};
 use crate::buffer::{sized_matrix, zeroed};
 use crate::dynamics::{momentum, Stage};
@@ -24,15 +24,28 @@ pub(super) struct Context<'a> {
 /// The friction load and force (per unit span) of one stage, if a drag model is on.
 pub(super) type StageFriction = Option<(DVector<f64>, Vector2<f64>)>;
 
+/// The fluid a stage feels.
+#[derive(Clone, Copy)]
+pub(super) enum StageFluid<'a> {
+    /// The flow solved about the stage's own body (none in vacuum).
+    Solved(&'a Current),
+    /// The generalised load and added mass per unit span extrapolated from
+    /// committed solves (friction included: [`super::extrapolation`]).
+    Extrapolated {
+        load: &'a DVector<f64>,
+        added_mass: &'a DMatrix<f64>,
+    },
+}
+
 /// The hybrid dynamics at one stage: the prescribed spine, the tail springs and
 /// dampers, the fluid (added mass implicit or lagged) and friction. The
 /// solution goes into `buffers.hybrid`; returns the friction force (per unit
-/// span) if a drag model is on.
+/// span) if a drag model is on and the flow was solved about the stage.
 pub(super) fn accelerations(
     ctx: &Context,
     buffers: &mut Buffers,
     stage: &Stage,
-    body: &Current,
+    fluid: StageFluid,
 ) -> Result<StageFriction, CouplingError> {
     let n = stage.q.len();
     let config = ctx.config;
@@ -53,42 +66,34 @@ pub(super) fn accelerations(
     let mut f_ext = std::mem::take(&mut buffers.f_ext);
     zeroed(&mut f_ext, n);
     let mut friction = None;
-    if let Some(sol) = &body.sol {
-        let span = config.span;
-        // Entry by entry, the sums of `f_ext += span * &sol.load_rest` (a
-        // wrong length goes on to the dynamics' dimension error).
-        if sol.load_rest.len() == n {
-            f_ext.zip_apply(&sol.load_rest, |f, l| *f += span * l);
+    let span = config.span;
+    let loads = match fluid {
+        StageFluid::Solved(body) => body.sol.as_ref().map(|s| (&s.load_rest, &s.added_mass)),
+        StageFluid::Extrapolated { load, added_mass } => Some((load, added_mass)),
+    };
+    if let Some((load, added_mass)) = loads {
+        // Entry by entry, the sums of `f_ext += span * load` (a wrong length
+        // goes on to the dynamics' dimension error).
+        if load.len() == n {
+            f_ext.zip_apply(load, |f, l| *f += span * l);
         } else {
-            f_ext = span * &sol.load_rest;
+            f_ext = span * load;
         }
         match config.coupling {
             CouplingScheme::AddedMassImplicit => {
-                // Entry by entry, the same products as `span * &sol.added_mass`
+                // Entry by entry, the same products as `span * added_mass`
                 // (a wrong shape goes on to the dynamics' dimension error).
-                if sol.added_mass.shape() == extra.shape() {
-                    extra.zip_apply(&sol.added_mass, |e, a| *e = span * a);
+                if added_mass.shape() == extra.shape() {
+                    extra.zip_apply(added_mass, |e, a| *e = span * a);
                 } else {
-                    extra = span * &sol.added_mass;
+                    extra = span * added_mass;
                 }
             }
-            CouplingScheme::Explicit => f_ext -= span * (&sol.added_mass * ctx.qdd_last),
+            CouplingScheme::Explicit => f_ext -= span * (added_mass * ctx.qdd_last),
         }
-        // Friction acts on the motion through the water.
-        let com = com_velocity(ctx.vehicle, buffers, stage.q, stage.qd, stage.t)?;
-        let speed = (com - sol.current).norm();
-        let relative = &mut buffers.relative;
-        relative.clear();
-        relative.extend(sol.surface_velocity.iter().map(|v| v - sol.current));
-        friction = friction_load(
-            &config.drag,
-            config.fluid_density,
-            config.chord,
-            speed,
-            &body.geom,
-            &sol.fluid_velocity,
-            relative,
-        );
+    }
+    if let StageFluid::Solved(body) = fluid {
+        friction = friction_at(ctx, buffers, stage, body)?;
         if let Some((load, _)) = &friction {
             f_ext += span * load;
         }
@@ -107,6 +112,35 @@ pub(super) fn accelerations(
     buffers.f_ext = f_ext;
     hybrid.map_err(|e| dynamics_error(stage.t, e))?;
     Ok(friction)
+}
+
+/// The skin friction's load and force (per unit span) on `body` moving with
+/// `stage`, if a drag model is on and `body` has a flow.
+pub(super) fn friction_at(
+    ctx: &Context,
+    buffers: &mut Buffers,
+    stage: &Stage,
+    body: &Current,
+) -> Result<StageFriction, CouplingError> {
+    let (Some(sol), false) = (&body.sol, matches!(ctx.config.drag, DragModel::Paper)) else {
+        return Ok(None);
+    };
+    let config = ctx.config;
+    // Friction acts on the motion through the water.
+    let com = com_velocity(ctx.vehicle, buffers, stage.q, stage.qd, stage.t)?;
+    let speed = (com - sol.current).norm();
+    let relative = &mut buffers.relative;
+    relative.clear();
+    relative.extend(sol.surface_velocity.iter().map(|v| v - sol.current));
+    Ok(friction_load(
+        &config.drag,
+        config.fluid_density,
+        config.chord,
+        speed,
+        &body.geom,
+        &sol.fluid_velocity,
+        relative,
+    ))
 }
 
 /// Velocity of the centre of mass, the linear momentum over the mass, on the

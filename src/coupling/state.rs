@@ -6,9 +6,13 @@ use nalgebra::{DVector, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::drive::SpineDrive;
+use super::extrapolation::CommittedLoads;
 use super::{CouplingError, SimConfig};
 use crate::body::Vehicle;
 use crate::hydro::{Flow, FlowParams};
+
+#[cfg(doc)]
+use crate::dynamics::Integrator;
 
 /// The chain's frame (`Q[2]`) points from the nose to the tail; the body frame
 /// points forward, from the tail to the nose: heading = `Q[2]` − π.
@@ -37,6 +41,11 @@ pub(crate) struct State {
     /// The ambient current (zero in states saved without it).
     #[serde(default)]
     pub current: AmbientCurrent,
+    /// The loads of the last committed flow solve with a backward difference
+    /// behind it, kept by [`Integrator::ExtrapolatedMidpoint`] to extrapolate
+    /// its stage from (`None` for the other schemes, and before such a solve).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub committed: Option<CommittedLoads>,
 }
 
 /// The uniform ambient current (inertial frame, m/s) over the next step: `now`
@@ -100,6 +109,7 @@ impl State {
             qdd_last: DVector::zeros(n),
             energy: 0.0,
             current: AmbientCurrent::steady(current),
+            committed: None,
         })
     }
 }

@@ -1,16 +1,18 @@
 //! The coupled step (see [`super::Simulation`] for the scheme) and the buffers
 //! it reuses from step to step.
 
-use nalgebra::{DVector, Vector2};
+use nalgebra::{DMatrix, DVector, Vector2};
 
 use super::drive::Prescribed;
-use super::stage::{accelerations, Context};
+use super::extrapolation::{extrapolate_into, CommittedLoads};
+use super::stage::{accelerations, friction_at, Context, StageFluid};
 use super::state::State;
 use super::{CouplingError, SimConfig};
 use crate::body::Vehicle;
 use crate::buffer::sized;
 use crate::dynamics::{
-    impose_rates, DynamicsError, HybridSolution, PlanarModel, Stage, StepBuffers, Workspace,
+    impose_rates, DynamicsError, HybridSolution, Integrator, PlanarModel, Stage, StepBuffers,
+    Workspace,
 };
 use crate::geometry::{BodyGeometry, GeometryError, SkinBuilder, SkinParams, N_ACTUATED, N_BASE};
 use crate::hydro::{FlowSolution, FlowSolver, HydroError, Loads};
@@ -43,6 +45,11 @@ pub(super) struct Buffers {
     pub pressure: Vec<f64>,
     pub link_points: Vec<Vector2<f64>>,
     pub loads: Loads,
+    /// The extrapolated midpoint's record of the solve being committed (the
+    /// state keeps the last one), and its stage's load and added mass.
+    record: Option<CommittedLoads>,
+    stage_load: DVector<f64>,
+    stage_mass: DMatrix<f64>,
     /// Skin builds (each with its Jacobian) and flow solves since the
     /// buffers were made: the cost model of a step, checked by the tests.
     pub counts: WorkCounts,
@@ -96,6 +103,9 @@ impl Work {
                 pressure: Vec::new(),
                 link_points: Vec::new(),
                 loads: Loads::default(),
+                record: None,
+                stage_load: DVector::zeros(0),
+                stage_mass: DMatrix::zeros(0, 0),
                 counts: WorkCounts::default(),
             });
         }
@@ -183,18 +193,41 @@ pub(super) fn advance(
     let t = state.t;
     work.ensure_current(config, vehicle, state)?;
     let (buffers, current) = work.take_current();
-    if let (Some(flow), Some(sol)) = (state.flow.as_mut(), current.sol.as_ref()) {
-        buffers
-            .solver
-            .advance(flow, &current.geom, sol, state.flow_dt)
-            .map_err(|e| hydro_error(t, e))?;
-    }
     let ctx = Context {
         config,
         vehicle,
         drive: &state.drive,
         qdd_last: &state.qdd_last,
     };
+    // The extrapolated midpoint keeps the loads of the solve it commits, if a
+    // backward difference stands behind it (module docs of `extrapolation`).
+    let record = match (&state.flow, &current.sol) {
+        (Some(flow), Some(sol)) if config.integrator == Integrator::ExtrapolatedMidpoint => {
+            let now = Stage {
+                t,
+                q: &state.q,
+                qd: &state.qd,
+                implicit: None,
+            };
+            let friction = friction_at(&ctx, buffers, &now, &current)?;
+            let mut record = buffers.record.take().unwrap_or_default();
+            let friction = friction.as_ref().map(|(load, _)| load);
+            let qd = state.qd.as_slice();
+            if record.fill(t, state.flow_dt, flow, &current.geom, qd, sol, friction) {
+                Some(record)
+            } else {
+                buffers.record = Some(record);
+                None
+            }
+        }
+        _ => None,
+    };
+    if let (Some(flow), Some(sol)) = (state.flow.as_mut(), current.sol.as_ref()) {
+        buffers
+            .solver
+            .advance(flow, &current.geom, sol, state.flow_dt)
+            .map_err(|e| hydro_error(t, e))?;
+    }
     let flow = state.flow.as_ref();
     let ambient = state.current;
     // The last stage's acceleration, in a kept vector swapped into the state
@@ -203,8 +236,17 @@ pub(super) fn advance(
     buffers.qdd_next.copy_from(&state.qdd_last);
     // The last step's acceleration (none before the first step).
     let prediction = (state.t > 0.0).then_some(&state.qdd_last);
+    // The last two solves' records, when the stage may be extrapolated from them.
+    let records = match (&state.committed, &record) {
+        (Some(prev), Some(cur)) if prediction.is_some() => Some((prev, cur)),
+        _ => None,
+    };
+    let (mut stage_load, mut stage_mass) = (
+        std::mem::take(&mut buffers.stage_load),
+        std::mem::take(&mut buffers.stage_mass),
+    );
     let mut step = std::mem::take(&mut buffers.step);
-    config.integrator.step_predicted_into(
+    let stepped = config.integrator.step_predicted_into(
         t,
         dt,
         &state.q,
@@ -214,10 +256,15 @@ pub(super) fn advance(
         |stage: &Stage, qdd: &mut DVector<f64>| {
             check_finite(stage.t, stage.q, stage.qd)?;
             let tau = stage.t - t;
+            let extrapolated = records.is_some_and(|(prev, cur)| {
+                let qd = stage.qd.as_slice();
+                extrapolate_into(prev, cur, stage.t, qd, &mut stage_load, &mut stage_mass)
+            });
             // A stage after t solves the flow about its own body, in the
-            // buffers' stage body; a stage at t reuses the current one.
+            // buffers' stage body, unless its loads were extrapolated; a
+            // stage at t reuses the current one.
             let mut solved = None;
-            if let Some(flow) = flow.filter(|_| tau > 1e-12 * dt) {
+            if let Some(flow) = flow.filter(|_| tau > 1e-12 * dt && !extrapolated) {
                 buffers.counts.skin_builds += 1;
                 buffers.counts.flow_solves += 1;
                 let mut body = std::mem::take(&mut buffers.stage_body);
@@ -239,7 +286,15 @@ pub(super) fn advance(
                     .map_err(|e| hydro_error(stage.t, e))?;
                 solved = Some(body);
             }
-            let result = accelerations(&ctx, buffers, stage, solved.as_ref().unwrap_or(&current));
+            let fluid = match &solved {
+                Some(body) => StageFluid::Solved(body),
+                None if extrapolated => StageFluid::Extrapolated {
+                    load: &stage_load,
+                    added_mass: &stage_mass,
+                },
+                None => StageFluid::Solved(&current),
+            };
+            let result = accelerations(&ctx, buffers, stage, fluid);
             if let Some(body) = solved {
                 buffers.stage_body = body;
             }
@@ -248,7 +303,10 @@ pub(super) fn advance(
             qdd.copy_from(&buffers.hybrid.qdd);
             Ok::<_, CouplingError>(())
         },
-    )?;
+    );
+    buffers.stage_load = stage_load;
+    buffers.stage_mass = stage_mass;
+    stepped?;
     let StepBuffers { q, qd, .. } = &mut step;
     // Prescribed kinematics hold exactly at the end of the step.
     let a = N_BASE..N_BASE + N_ACTUATED;
@@ -295,6 +353,9 @@ pub(super) fn advance(
     state.t = t + dt;
     state.flow_dt = dt;
     state.current.now = state.current.next;
+    // The committed solve's loads become the last record; a step whose solve
+    // had no backward difference clears it.
+    buffers.record = std::mem::replace(&mut state.committed, record);
     Ok(())
 }
 

@@ -35,6 +35,13 @@
 //!   `t + Δt/2`, so a coupled step costs two skin builds and two flow solves instead
 //!   of three (docs/performance.md, "Two flow solves a step"). Without a prediction
 //!   (a run's first step, or [`Integrator::step`]) it takes both stages.
+//! - [`Integrator::ExtrapolatedMidpoint`]: on an ODE given by its acceleration
+//!   closure, the predicted midpoint step exactly. The coupled loop
+//!   ([`crate::coupling`]) gives its one stage the fluid's loads and added mass
+//!   extrapolated from the last two committed flow solves instead of a flow
+//!   solved about the stage's body, so a coupled step costs one skin build and
+//!   one flow solve (docs/performance.md, "One flow solve a step, second
+//!   order").
 //!
 //! ## The linearly implicit midpoint step
 //! With `W = (Δt/2) D + (Δt²/4) K`, each stage solves `(M + W) a = F(q̃, ṽ) + W a_ref`:
@@ -106,6 +113,10 @@ pub enum Integrator {
     /// stage, placed with the last step's acceleration instead of a first stage
     /// (second order; without a prediction, the two stages of the default).
     PredictedMidpoint,
+    /// The predicted midpoint step, its stage's fluid loads extrapolated in
+    /// time from the committed flow solves in the coupled loop (second order,
+    /// one flow solve a step).
+    ExtrapolatedMidpoint,
 }
 
 /// Weights of the implicit linear part at one stage: the closure must solve
@@ -160,7 +171,7 @@ pub struct Stage<'a> {
 
 impl Integrator {
     /// Every scheme.
-    pub const ALL: [Integrator; 8] = [
+    pub const ALL: [Integrator; 9] = [
         Integrator::ExplicitEuler,
         Integrator::SemiImplicitEuler,
         Integrator::Heun,
@@ -169,6 +180,7 @@ impl Integrator {
         Integrator::LinearlyImplicitEuler,
         Integrator::LinearlyImplicitMidpointStart,
         Integrator::PredictedMidpoint,
+        Integrator::ExtrapolatedMidpoint,
     ];
 
     /// Global order of accuracy.
@@ -180,7 +192,8 @@ impl Integrator {
             | Integrator::LinearlyImplicitMidpointStart => 1,
             Integrator::Heun
             | Integrator::LinearlyImplicitMidpoint
-            | Integrator::PredictedMidpoint => 2,
+            | Integrator::PredictedMidpoint
+            | Integrator::ExtrapolatedMidpoint => 2,
             Integrator::Rk4 => 4,
         }
     }
@@ -192,7 +205,8 @@ impl Integrator {
             | Integrator::SemiImplicitEuler
             | Integrator::LinearlyImplicitEuler
             | Integrator::LinearlyImplicitMidpointStart
-            | Integrator::PredictedMidpoint => 1,
+            | Integrator::PredictedMidpoint
+            | Integrator::ExtrapolatedMidpoint => 1,
             Integrator::Heun | Integrator::LinearlyImplicitMidpoint => 2,
             Integrator::Rk4 => 4,
         }
@@ -209,6 +223,7 @@ impl Integrator {
             Integrator::LinearlyImplicitEuler => "linearly-implicit-euler",
             Integrator::LinearlyImplicitMidpointStart => "implicit-midpoint-start",
             Integrator::PredictedMidpoint => "predicted-midpoint",
+            Integrator::ExtrapolatedMidpoint => "extrapolated-midpoint",
         }
     }
 
@@ -281,7 +296,9 @@ impl Integrator {
                 let vn = qd + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * s;
                 Ok((qn, vn))
             }
-            Integrator::LinearlyImplicitMidpoint | Integrator::PredictedMidpoint => {
+            Integrator::LinearlyImplicitMidpoint
+            | Integrator::PredictedMidpoint
+            | Integrator::ExtrapolatedMidpoint => {
                 // The one implementation of the midpoint schemes, on fresh buffers.
                 let mut b = StepBuffers::default();
                 b.size(q.len());
@@ -365,7 +382,9 @@ impl Integrator {
         let n = q.len();
         buffers.size(n);
         match self {
-            Integrator::LinearlyImplicitMidpoint | Integrator::PredictedMidpoint => {
+            Integrator::LinearlyImplicitMidpoint
+            | Integrator::PredictedMidpoint
+            | Integrator::ExtrapolatedMidpoint => {
                 self.midpoint_into(t, dt, q, qd, prediction, buffers, accel)
             }
             _ => {
@@ -411,7 +430,9 @@ impl Integrator {
             *o = x + v * h;
         }
         match (self, prediction) {
-            (Integrator::PredictedMidpoint, Some(a)) => b.a1.copy_from(a),
+            (Integrator::PredictedMidpoint | Integrator::ExtrapolatedMidpoint, Some(a)) => {
+                b.a1.copy_from(a)
+            }
             _ => accel(
                 &Stage {
                     t: t + h,

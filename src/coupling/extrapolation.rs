@@ -1,0 +1,384 @@
+//! The stage loads of [`Integrator::ExtrapolatedMidpoint`]: the fluid's
+//! generalised load and added mass at the stage, extrapolated in time from the
+//! last two committed flow solves instead of solved about the stage's body.
+//!
+//! # Why two parts
+//! The predicted midpoint's stage sits at t + h, h = Δt/2, and solves the flow
+//! there; the committed solve at tₙ₊₁ is needed anyway (it sheds the wake and
+//! gives the outputs), so a step costs two skin builds and two flow solves.
+//! Linear extrapolation of the stage's loads from the solves at tₙ₋₁ and tₙ is
+//! O(Δt²) off, which keeps the step second order (the stage's acceleration may
+//! be O(Δt²) off, as for the predicted stage), but only if every part of the
+//! load is extrapolated from the time it belongs to. A solve's ∂φ/∂t is the
+//! backward difference over the step that ended at it, a value at tₙ − Δt/2,
+//! and so is the ambient current's rate; the rest of the load (the velocity
+//! terms of Bernoulli's equation and the geometry they act on) and the added
+//! mass are values at tₙ. Extrapolating the whole load from tₙ would leave it
+//! half a step late: first order (docs/performance.md measured 0.12 m on the
+//! fast start at Δt = 2.5 ms that way). So each solve's
+//! [`FlowSolution::load_unsteady`] is kept apart, and
+//!
+//! ```text
+//! F(t) = R(tₙ) + α (R(tₙ) − R(tₙ₋₁)) + U(cₙ) + β (U(cₙ) − U(cₙ₋₁)),
+//! α = (t − tₙ)/(tₙ − tₙ₋₁),  β = (t − cₙ)/(cₙ − cₙ₋₁),  cₖ = tₖ − Δtₖ/2,
+//! M_a(t) = M_a(tₙ) + α (M_a(tₙ) − M_a(tₙ₋₁)),
+//! ```
+//!
+//! with R = load_rest − load_unsteady (plus the skin friction's load when a
+//! drag model is on) and U = load_unsteady. At a constant Δt, α = 1/2 and
+//! β = 1. The added mass stays implicit in the stage (extrapolated, it is
+//! still symmetric).
+//!
+//! # When it is not used
+//! The stage is solved as the predicted midpoint's instead when the two
+//! records are not both proper (a run's first two solves: the first has no
+//! backward difference, ∂φ/∂t from rest), and when the step is longer than
+//! the last one allows (α > 1 or β > 2: a short last sub-step of a
+//! communication step followed by a full one), where extrapolation would
+//! amplify the records' differences.
+
+use nalgebra::{DMatrix, DVector, Vector2};
+use serde::{Deserialize, Serialize};
+
+use crate::buffer::{sized, sized_matrix};
+use crate::geometry::BodyGeometry;
+use crate::hydro::{Flow, FlowSolution};
+
+#[cfg(doc)]
+use crate::dynamics::Integrator;
+
+/// Largest extrapolation factors: the values at most one last interval
+/// ahead, the rates at most two.
+const MAX_ALPHA: f64 = 1.0;
+const MAX_BETA: f64 = 2.0;
+
+/// The fluid's loads of one committed flow solve, per unit span, with the
+/// pressure's rate terms as the pieces the stage recombines.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub(crate) struct CommittedLoads {
+    /// Time of the solve, s.
+    pub t: f64,
+    /// Time its rates belong to: the solve's time less half the step their
+    /// backward differences span.
+    pub t_rates: f64,
+    /// The generalised load without the rate terms (friction included).
+    pub rest: DVector<f64>,
+    /// The unit potentials' rates, (φ_j − φ_j,prev)/Δt, N × nQ.
+    pub unit_rates: DMatrix<f64>,
+    /// The rest of ∂φ/∂t at the control points (the circulatory and the
+    /// current's potentials' rates) and the current's acceleration term.
+    pub other_rates: DVector<f64>,
+    /// The load's weights l_k n_k·J_kj, N × nQ.
+    pub weights: DMatrix<f64>,
+    /// The added-mass matrix.
+    pub added_mass: DMatrix<f64>,
+    /// Fluid density, kg/m³.
+    pub density: f64,
+}
+
+impl Default for CommittedLoads {
+    fn default() -> Self {
+        Self {
+            t: 0.0,
+            t_rates: 0.0,
+            rest: DVector::zeros(0),
+            unit_rates: DMatrix::zeros(0, 0),
+            other_rates: DVector::zeros(0),
+            weights: DMatrix::zeros(0, 0),
+            added_mass: DMatrix::zeros(0, 0),
+            density: 0.0,
+        }
+    }
+}
+
+impl CommittedLoads {
+    /// Refills `self` from the solve `sol` about `geom` moving with `qd` at
+    /// `t`, in `flow` before the solve is committed (its last committed step
+    /// the solve's backward differences start from), `dt` after it, with the
+    /// friction load `friction` (per unit span) if a drag model is on.
+    /// `false` (and `self` partly written) if the flow has no committed step
+    /// yet: the solve's ∂φ/∂t was taken from rest.
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill(
+        &mut self,
+        t: f64,
+        dt: f64,
+        flow: &Flow,
+        geom: &BodyGeometry,
+        qd: &[f64],
+        sol: &FlowSolution,
+        friction: Option<&DVector<f64>>,
+    ) -> bool {
+        let Some(prev) = flow.previous() else {
+            return false;
+        };
+        let (n, nq) = sol.unit_potentials.shape();
+        self.t = t;
+        self.t_rates = t - 0.5 * dt;
+        self.density = sol.density;
+        sized_matrix(&mut self.unit_rates, n, nq);
+        sized_matrix(&mut self.weights, n, nq);
+        sized(&mut self.other_rates, n);
+        // The same terms as the solve's ∂φ/∂t and its current's acceleration.
+        let rate = (sol.current - prev.current) / dt;
+        let centre = geom
+            .control_points
+            .iter()
+            .fold(Vector2::zeros(), |s, c| s + c)
+            / n as f64;
+        for k in 0..n {
+            for j in 0..nq {
+                self.unit_rates[(k, j)] =
+                    (sol.unit_potentials[(k, j)] - prev.unit_potentials[(k, j)]) / dt;
+                self.weights[(k, j)] = geom.lengths[k] * geom.normals[k].dot(&geom.jacobian[k][j]);
+            }
+            let old = prev.current_potential.get(k).copied().unwrap_or(0.0);
+            let potentials = (sol.current_potential[k] - old)
+                + (sol.circulatory_potential[k] - prev.circulatory[k]);
+            self.other_rates[k] = potentials / dt + rate.dot(&(geom.control_points[k] - centre));
+        }
+        // The rest: the solve's load less the rate terms at its own velocity.
+        sized(&mut self.rest, nq);
+        self.rest.fill(0.0);
+        let mut rates = std::mem::take(&mut self.rest);
+        let none = Ahead {
+            values: 0.0,
+            unit_rates: 0.0,
+            other_rates: 0.0,
+        };
+        add_rates_load(self, self, none, qd, &mut rates);
+        for j in 0..nq {
+            rates[j] = (sol.load_rest[j] - rates[j]) + friction.map_or(0.0, |f| f[j]);
+        }
+        self.rest = rates;
+        sized_matrix(&mut self.added_mass, nq, nq);
+        self.added_mass.copy_from(&sol.added_mass);
+        true
+    }
+}
+
+/// How far past `cur` (from `prev`) each part of a record is taken: the
+/// fraction of the last interval between the two records' times.
+#[derive(Clone, Copy)]
+struct Ahead {
+    /// The values at tₙ: the rest of the load, the weights, the added mass.
+    values: f64,
+    /// The unit potentials' rates.
+    unit_rates: f64,
+    /// The other rates.
+    other_rates: f64,
+}
+
+/// `a` taken `f` of the way past itself from `b`.
+#[inline]
+fn ahead(a: f64, b: f64, f: f64) -> f64 {
+    a + f * (a - b)
+}
+
+/// Adds the rate terms' load ρ Σ_k (Σ_j q̇_j D_kj + C_k) W_kj at the
+/// velocities `qd` to `load`, with D, C and W taken `by` past `cur` from
+/// `prev` (the same record twice: `cur`'s own).
+fn add_rates_load(
+    prev: &CommittedLoads,
+    cur: &CommittedLoads,
+    by: Ahead,
+    qd: &[f64],
+    load: &mut DVector<f64>,
+) {
+    let (n, nq) = cur.unit_rates.shape();
+    for k in 0..n {
+        let mut dphi = ahead(cur.other_rates[k], prev.other_rates[k], by.other_rates);
+        for (j, v) in qd.iter().enumerate() {
+            let d = ahead(
+                cur.unit_rates[(k, j)],
+                prev.unit_rates[(k, j)],
+                by.unit_rates,
+            );
+            dphi += v * d;
+        }
+        for j in 0..nq {
+            let w = ahead(cur.weights[(k, j)], prev.weights[(k, j)], by.values);
+            load[j] += cur.density * dphi * w;
+        }
+    }
+}
+
+/// The load and added mass at the stage at `t` moving with `qd`, from the
+/// records `prev` and `cur` (module docs), into `load` and `added_mass`;
+/// `false` (and nothing written) when the factors are out of bounds or the
+/// records' sizes differ.
+pub(crate) fn extrapolate_into(
+    prev: &CommittedLoads,
+    cur: &CommittedLoads,
+    t: f64,
+    qd: &[f64],
+    load: &mut DVector<f64>,
+    added_mass: &mut DMatrix<f64>,
+) -> bool {
+    let alpha = (t - cur.t) / (cur.t - prev.t);
+    // The unit potentials' rates at the stage's time (module docs), the
+    // other rates half way to it.
+    let rates_at = |target: f64| (target - cur.t_rates) / (cur.t_rates - prev.t_rates);
+    let by = Ahead {
+        values: alpha,
+        unit_rates: rates_at(t),
+        other_rates: rates_at(cur.t + 0.5 * (t - cur.t)),
+    };
+    let in_range = |f: f64, max: f64| (0.0..=max).contains(&f);
+    if !(in_range(by.values, MAX_ALPHA)
+        && in_range(by.unit_rates, MAX_BETA)
+        && in_range(by.other_rates, MAX_BETA))
+        || prev.rest.len() != cur.rest.len()
+        || prev.unit_rates.shape() != cur.unit_rates.shape()
+        || prev.added_mass.shape() != cur.added_mass.shape()
+        || qd.len() != cur.rest.len()
+    {
+        return false;
+    }
+    let n = cur.rest.len();
+    sized(load, n);
+    for i in 0..n {
+        load[i] = ahead(cur.rest[i], prev.rest[i], alpha);
+    }
+    add_rates_load(prev, cur, by, qd, load);
+    let (r, c) = cur.added_mass.shape();
+    sized_matrix(added_mass, r, c);
+    let entries = cur.added_mass.iter().zip(prev.added_mass.iter());
+    for (o, (a, b)) in added_mass.iter_mut().zip(entries) {
+        *o = a + alpha * (a - b);
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RHO: f64 = 1000.0;
+
+    /// A record whose parts are linear in time: the rest, the weights and
+    /// the added mass at `t`, the rates at their centre c = t − dt/2.
+    fn linear(t: f64, dt: f64) -> CommittedLoads {
+        let c = t - 0.5 * dt;
+        CommittedLoads {
+            t,
+            t_rates: c,
+            rest: DVector::from_vec(vec![1.0 + 2.0 * t, -3.0 + 0.5 * t]),
+            unit_rates: DMatrix::from_row_slice(
+                3,
+                2,
+                &[
+                    1.0 + c,
+                    2.0 - 3.0 * c,
+                    0.5 * c,
+                    -1.0,
+                    4.0 - 2.0 * c,
+                    3.0 * c,
+                ],
+            ),
+            other_rates: DVector::from_vec(vec![4.0 - 7.0 * c, 0.25 * c, 1.0 + c]),
+            weights: DMatrix::from_row_slice(
+                3,
+                2,
+                &[0.1 + t, 0.2, -0.3 * t, 0.4 + 0.1 * t, 0.5, -0.6 + t],
+            ),
+            added_mass: DMatrix::from_row_slice(2, 2, &[5.0 + t, 1.0 - t, 1.0 - t, 2.0 + 3.0 * t]),
+            density: RHO,
+        }
+    }
+
+    /// ρ Σ_k (Σ_j q̇_j D_kj + C_k) W_kj with D at `t_unit`, C at `t_other`
+    /// and W at `t`, from the linear parts' closed forms.
+    fn rates_at(t: f64, t_unit: f64, t_other: f64, qd: &[f64]) -> DVector<f64> {
+        // `linear(x, 0)` holds every part at x.
+        let (w, d, c) = (linear(t, 0.0), linear(t_unit, 0.0), linear(t_other, 0.0));
+        let mut load = DVector::zeros(2);
+        for k in 0..3 {
+            let dphi =
+                c.other_rates[k] + qd[0] * d.unit_rates[(k, 0)] + qd[1] * d.unit_rates[(k, 1)];
+            for j in 0..2 {
+                load[j] += RHO * dphi * w.weights[(k, j)];
+            }
+        }
+        load
+    }
+
+    /// Parts linear in time are extrapolated exactly, at equal and unequal
+    /// steps, each from its own time and to its own target: the values and
+    /// the unit potentials' rates to the stage, the other rates half way to
+    /// it (module docs). The unit potentials' rates taken half way would be
+    /// a different load.
+    #[test]
+    fn linear_parts_are_extrapolated_exactly_each_to_its_own_time() {
+        let qd = [0.7, -1.3];
+        for (t0, dt0, dt1) in [
+            (0.5, 0.01, 0.01),
+            (1.0, 0.004, 0.0025),
+            (2.0, 0.0025, 0.002),
+        ] {
+            let prev = linear(t0, dt0);
+            let cur = linear(t0 + dt1, dt1);
+            let t = cur.t + 0.5 * dt1;
+            let (mut load, mut mass) = (DVector::zeros(0), DMatrix::zeros(0, 0));
+            assert!(extrapolate_into(&prev, &cur, t, &qd, &mut load, &mut mass));
+            let at_stage = linear(t, 0.0);
+            let expected = &at_stage.rest + rates_at(t, t, 0.5 * (cur.t + t), &qd);
+            let scale = expected.amax();
+            assert!(
+                (&load - &expected).amax() < 1e-12 * scale,
+                "{load} vs {expected}"
+            );
+            assert!((&mass - &at_stage.added_mass).amax() < 1e-12);
+            assert_eq!(
+                mass,
+                mass.transpose(),
+                "a symmetric added mass stays symmetric"
+            );
+            let half = &at_stage.rest + rates_at(t, 0.5 * (cur.t + t), 0.5 * (cur.t + t), &qd);
+            assert!((&load - &half).amax() > 1e-6 * scale);
+        }
+    }
+
+    /// A record's own rates at its own velocity, added back to its rest,
+    /// give the rest plus the rates' load at the record's times.
+    #[test]
+    fn a_record_adds_its_own_rates_at_their_own_times() {
+        let cur = linear(1.0, 0.0025);
+        let qd = [0.3, 0.9];
+        let none = Ahead {
+            values: 0.0,
+            unit_rates: 0.0,
+            other_rates: 0.0,
+        };
+        let mut load = cur.rest.clone();
+        add_rates_load(&cur, &cur, none, &qd, &mut load);
+        let expected = &cur.rest + rates_at(1.0, 1.0 - 0.00125, 1.0 - 0.00125, &qd);
+        assert!((&load - &expected).amax() < 1e-12 * expected.amax());
+    }
+
+    /// A step longer than the records allow, records out of order, and
+    /// records or velocities of different sizes are refused and write nothing.
+    #[test]
+    fn extrapolation_far_beyond_the_records_is_refused() {
+        let qd = [0.0, 0.0];
+        let prev = linear(1.0, 0.0025);
+        let cur = linear(1.0005, 0.0005);
+        let (mut load, mut mass) = (DVector::zeros(0), DMatrix::zeros(0, 0));
+        let mut try_at = |prev: &CommittedLoads, cur: &CommittedLoads, t: f64, qd: &[f64]| {
+            extrapolate_into(prev, cur, t, qd, &mut load, &mut mass)
+        };
+        // A full step after a short one: α = 0.00125/0.0005 = 2.5.
+        assert!(!try_at(&prev, &cur, 1.0005 + 0.00125, &qd));
+        assert!(!try_at(&cur, &prev, 1.002, &qd));
+        let mut other = linear(1.0025, 0.0025);
+        other.rest = DVector::zeros(3);
+        assert!(!try_at(&prev, &other, 1.00375, &qd));
+        assert!(!try_at(&prev, &linear(1.0025, 0.0025), 1.00375, &[0.0]));
+        assert_eq!((load.len(), mass.shape()), (0, (0, 0)));
+        // The same step after an equal one is accepted.
+        let mut try_at = |prev: &CommittedLoads, cur: &CommittedLoads, t: f64, qd: &[f64]| {
+            extrapolate_into(prev, cur, t, qd, &mut load, &mut mass)
+        };
+        assert!(try_at(&prev, &linear(1.0025, 0.0025), 1.00375, &qd));
+    }
+}
