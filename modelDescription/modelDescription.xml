@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{95d9aee1-caa0-d2d4-5061-5351789e35a5}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{ce7f9588-bb15-4ee8-8490-55452d1eed9f}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -71,6 +71,7 @@
         <Item name="linearly_implicit_euler" value="6" description="Linearly implicit Euler: stiff tail springs implicit, one flow solve a step (first order)"/>
         <Item name="linearly_implicit_midpoint_start" value="7" description="Implicit midpoint on the tail springs, loads at the step&apos;s start: one flow solve a step (first order)"/>
         <Item name="predicted_midpoint" value="8" description="Linearly implicit midpoint with one stage placed by the last step&apos;s acceleration: two flow solves a step (second order)"/>
+        <Item name="extrapolated_midpoint" value="9" description="The predicted midpoint with its stage&apos;s fluid loads extrapolated from the last two flow solves: one flow solve a step"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -258,7 +259,7 @@
     <ScalarVariable name="mission_script" valueReference="57" description="Lua mission script under resources/ (&quot;&quot; for none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure; only the linearly implicit ones (the default midpoint rule, its predicted one-stage form and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure; only the linearly implicit ones (the default midpoint rule, its predicted and extrapolated one-stage forms and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Integrator" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="drag_model_code" valueReference="59" description="drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57" causality="parameter" variability="fixed" initial="exact">
@@ -267,7 +268,7 @@
     <ScalarVariable name="coupling_code" valueReference="60" description="coupling as an Integer (for libcosim): 1 = added_mass_implicit, 2 = explicit" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="integrator_code" valueReference="61" description="integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint, 6 = linearly_implicit_euler, 7 = linearly_implicit_midpoint_start, 8 = predicted_midpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator_code" valueReference="61" description="integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint, 6 = linearly_implicit_euler, 7 = linearly_implicit_midpoint_start, 8 = predicted_midpoint, 9 = extrapolated_midpoint" causality="parameter" variability="fixed" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
     <ScalarVariable name="current_u" valueReference="62" description="Ambient current, inertial x: uniform; a new value is reached linearly over the next internal step, then held" causality="input" variability="continuous">

@@ -2,40 +2,44 @@
 //! generalised load and added mass at the stage, extrapolated in time from the
 //! last two committed flow solves instead of solved about the stage's body.
 //!
-//! # Why two parts
+//! # Why pieces
 //! The predicted midpoint's stage sits at t + h, h = Δt/2, and solves the flow
 //! there; the committed solve at tₙ₊₁ is needed anyway (it sheds the wake and
 //! gives the outputs), so a step costs two skin builds and two flow solves.
-//! Linear extrapolation of the stage's loads from the solves at tₙ₋₁ and tₙ is
-//! O(Δt²) off, which keeps the step second order (the stage's acceleration may
-//! be O(Δt²) off, as for the predicted stage), but only if every part of the
-//! load is extrapolated from the time it belongs to. A solve's ∂φ/∂t is the
-//! backward difference over the step that ended at it, a value at tₙ − Δt/2,
-//! and so is the ambient current's rate; the rest of the load (the velocity
-//! terms of Bernoulli's equation and the geometry they act on) and the added
-//! mass are values at tₙ. Extrapolating the whole load from tₙ would leave it
-//! half a step late: first order (docs/performance.md measured 0.12 m on the
-//! fast start at Δt = 2.5 ms that way). So each solve's
-//! [`FlowSolution::load_unsteady`] is kept apart, and
+//! Extrapolating the stage's load linearly from the solves at tₙ₋₁ and tₙ
+//! saves one of each, but the load is not one function of time. Bernoulli's
+//! ∂φ/∂t is a backward difference over the step that ended at the solve, a
+//! value at cₙ = tₙ − Δt/2, multiplied by the load's weights (panel length,
+//! normal and Jacobian) at tₙ, and its unit potentials' part by the velocity
+//! at tₙ: extrapolating that product carries one factor's half-step lag, a
+//! first-order error (docs/performance.md measured 71 mm over 12 s of the
+//! default mission at Δt = 2.5 ms). So a record ([`CommittedLoads`]) keeps
+//! the pieces, and the stage recombines them at its own velocity q̇:
 //!
 //! ```text
-//! F(t) = R(tₙ) + α (R(tₙ) − R(tₙ₋₁)) + U(cₙ) + β (U(cₙ) − U(cₙ₋₁)),
-//! α = (t − tₙ)/(tₙ − tₙ₋₁),  β = (t − cₙ)/(cₙ − cₙ₋₁),  cₖ = tₖ − Δtₖ/2,
-//! M_a(t) = M_a(tₙ) + α (M_a(tₙ) − M_a(tₙ₋₁)),
+//! F = R + ρ Σ_k (Σ_j q̇_j D_kj + C_k) W_kj
+//! R   the load without the rate terms (friction included), at tₙ
+//! W   the weights l_k n_k·J_kj, at tₙ; the added mass M_a, at tₙ
+//! D   the unit potentials' rates (φ_j − φ_j,prev)/Δt, at cₙ
+//! C   the other rates (circulatory, the current's potential, the current's
+//!     acceleration term), at cₙ
 //! ```
 //!
-//! with R = load_rest − load_unsteady (plus the skin friction's load when a
-//! drag model is on) and U = load_unsteady. At a constant Δt, α = 1/2 and
-//! β = 1. The added mass stays implicit in the stage (extrapolated, it is
-//! still symmetric).
+//! each taken linearly past its own time, `x + f (x − x_prev)`: R, W and M_a
+//! to the stage (f = α = h/(tₙ − tₙ₋₁), ½ at a constant step), D to the stage
+//! too (D q̇ is ∂φ_j/∂q q̇, the rate at the stage's velocity; β = 1 at a
+//! constant step), C half way to the stage, which is what a backward
+//! difference from tₙ to the stage gives (β = ¾). The measured alternatives
+//! and the convergence are in docs/performance.md, "One flow solve a step,
+//! second order". The added mass stays implicit in the stage and symmetric.
 //!
 //! # When it is not used
-//! The stage is solved as the predicted midpoint's instead when the two
-//! records are not both proper (a run's first two solves: the first has no
-//! backward difference, ∂φ/∂t from rest), and when the step is longer than
-//! the last one allows (α > 1 or β > 2: a short last sub-step of a
-//! communication step followed by a full one), where extrapolation would
-//! amplify the records' differences.
+//! The stage is solved as the predicted midpoint's instead when there are not
+//! two records (a run's first two steps: the first solve's ∂φ/∂t was taken
+//! from rest), and when the step is longer than the last one allows (α > 1 or
+//! a rate's factor > 2: a full step after a short last sub-step of a
+//! communication step), where extrapolation would amplify the records'
+//! differences.
 
 use nalgebra::{DMatrix, DVector, Vector2};
 use serde::{Deserialize, Serialize};

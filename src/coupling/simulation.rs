@@ -12,7 +12,10 @@
 //!    tail with the spine prescribed, and returns the actuator torques Q1…Q6
 //!    (the seed's Eq. 21). A stage at tₙ reuses step 1's flow; a stage at a later
 //!    time solves the flow again about the stage's body (not committed), so every
-//!    stage sees loads consistent with its own state;
+//!    stage sees loads consistent with its own state, except with
+//!    [`crate::dynamics::Integrator::ExtrapolatedMidpoint`], whose stage takes the
+//!    loads and the added mass extrapolated in time from the solves at tₙ₋₁ and tₙ
+//!    (`extrapolation.rs`);
 //! 4. solve the flow about the new state at tₙ₊₁ for the outputs and the next step.
 //!
 //! Only the circulatory and velocity-dependent parts of the load (the wake, dΓ/dt,

@@ -109,7 +109,9 @@ pub struct Args {
     #[arg(long)]
     amalgamation: Option<bool>,
     /// Time integrator of the structure: implicit-midpoint (the default),
-    /// linearly-implicit-euler (one flow solve a step, first order), or the
+    /// predicted-midpoint (two flow solves a step), extrapolated-midpoint
+    /// (one flow solve a step, second order), linearly-implicit-euler (one
+    /// flow solve a step, first order), or the
     /// explicit ones (explicit-euler, semi-implicit-euler, heun, rk4, unstable
     /// with the default tail) [default: implicit-midpoint].
     #[arg(long)]
