@@ -1,6 +1,8 @@
 //! The wake's sums against the wake size N_w, on a rolled-up Kármán street:
-//! the direct Krasny-blob sum (lane kernel) and the treecode (build +
-//! evaluation) at the default order, θ and leaf size, for all targets; the
+//! the direct Krasny-blob sum (one-sided lane kernel, `direct`; the vortices
+//! on each other pair by pair, `pairs`, the default's below `direct_below`)
+//! and the treecode (build + evaluation) at the default order, θ and leaf
+//! size, for all targets; the
 //! doublet chain's potential at 40 body points (direct lane kernel, and the
 //! treecode's build + evaluation, and the local expansion about the body with
 //! its near panels direct, build + evaluation, and with its near panels in
@@ -9,7 +11,7 @@
 //! `groups`). Divide a direct time by the number of
 //! pairs for the cost of one kernel evaluation.
 
-use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, SourcePanels, LANES};
+use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, BlobPairs, SourcePanels, LANES};
 use biofish::hydro::treecode::samples::karman_street;
 use biofish::hydro::treecode::{
     direct_velocities, BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceGroups,
@@ -34,7 +36,8 @@ fn velocities(c: &mut Criterion) {
     let mut group = c.benchmark_group("wake_velocity");
     group.sample_size(10);
     let params = TreecodeParams::default();
-    for n in [100, 1_000, 4_000, 8_000, 20_000] {
+    let mut pairs = BlobPairs::default();
+    for n in [100, 300, 1_000, 2_000, 4_000, 8_000, 20_000] {
         let w = karman_street(n);
         let targets = w.points();
         let mut out = vec![Vector2::zeros(); n];
@@ -42,6 +45,12 @@ fn velocities(c: &mut Criterion) {
             group.throughput(Throughput::Elements((n * n) as u64));
             group.bench_with_input(BenchmarkId::new("direct", n), &n, |b, _| {
                 b.iter(|| direct_velocities(&w.x, &w.y, &w.gamma, DELTA2, &targets, &mut out))
+            });
+            group.bench_with_input(BenchmarkId::new("pairs", n), &n, |b, _| {
+                b.iter(|| {
+                    pairs.sum(&w.x, &w.y, &w.gamma, DELTA2);
+                    pairs.u()[0]
+                })
             });
         }
         group.throughput(Throughput::Elements(n as u64));
