@@ -205,3 +205,50 @@ fn the_cli_runs_the_default_mission_and_exits_non_zero_after_a_fault() {
         "results written before exiting"
     );
 }
+
+/// Every shipped mission (`lua/missions/*.lua`) loads and flies its first
+/// second at its own Δt through the mission runner, with its own guidance and
+/// networks: no script fault, no simulation error, a step per Δt and the
+/// vehicle swimming. A mission that only loaded (a bad `require`, a network file
+/// renamed, a guidance that errors on its first call) fails here.
+#[test]
+fn every_shipped_mission_flies_its_first_second() {
+    use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("lua/missions");
+    let mut files: Vec<_> = std::fs::read_dir(&root)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "lua"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 12, "{files:?}");
+    let dir = temp_dir("run-shipped");
+    for file in files {
+        let name = file.file_stem().unwrap().to_string_lossy().into_owned();
+        let (mut mission, mut pilot) = Pilot::load_with(
+            MissionSource::File(file.clone()),
+            vec![ModuleRoot::Shipped],
+            Default::default(),
+        )
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+        mission.duration = 1.0;
+        let options = RunOptions {
+            out_dir: dir.join(&name),
+            plots: false,
+            snapshots: None,
+        };
+        let report = run_mission(&mission, &mut pilot, &options, &mut ())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let s = &report.summary;
+        assert_eq!(s.script_fault, None, "{name}");
+        assert_eq!(s.simulation_error, None, "{name}");
+        let steps = (1.0 / mission.config.dt).round() as u64;
+        assert_eq!(s.steps, steps, "{name}");
+        assert!(
+            s.final_speed > 0.05 && s.energy.is_finite(),
+            "{name}: {} m/s, {} J",
+            s.final_speed,
+            s.energy
+        );
+    }
+}
