@@ -1,7 +1,9 @@
-//! The one-stage integrators on the coupled problem (docs/performance.md, "One
-//! flow solve a step"): on the first second of the fast start they converge at
-//! first order towards the default, and at the seed's Δt their force and moment
-//! histories differ from it by over ten times the default's own Δt error.
+//! The integrators with one flow solve a step on the coupled problem, on the
+//! first second of the fast start. The one-stage schemes (docs/performance.md,
+//! "One flow solve a step") converge at first order towards the default, and at
+//! the seed's Δt their force and moment histories differ from it by over ten
+//! times the default's own Δt error; the extrapolated midpoint ("One flow solve
+//! a step, second order") stays within a small factor of that error.
 
 use biofish::coupling::{Deviation, Maneuver, Outputs, SimConfig};
 use biofish::dynamics::Integrator;
@@ -56,4 +58,44 @@ fn one_stage_schemes_converge_at_first_order_towards_the_default() {
             integrator.name()
         );
     }
+}
+
+#[test]
+fn the_extrapolated_midpoint_is_as_accurate_as_the_default_and_converges() {
+    let reference = thin(run(Integrator::LinearlyImplicitMidpoint, 0.00125));
+    let own = Deviation::between(
+        &run(Integrator::LinearlyImplicitMidpoint, 0.0025),
+        &reference,
+    );
+    let coarse = Deviation::between(&run(Integrator::ExtrapolatedMidpoint, 0.0025), &reference);
+    let fine = Deviation::between(
+        &thin(run(Integrator::ExtrapolatedMidpoint, 0.00125)),
+        &reference,
+    );
+    eprintln!("default at 2.5 ms: {own:?}");
+    eprintln!("extrapolated midpoint: 2.5 ms {coarse:?}, 1.25 ms {fine:?}");
+    // Within a small factor of the default's own Δt error in the force and
+    // moment histories and the final position (measured 1.74, 0.84 and 1.73
+    // times it; the one-stage schemes are 23–28 times off in force).
+    for (what, ours, default) in [
+        ("force", coarse.force, own.force),
+        ("moment", coarse.moment, own.moment),
+        ("position", coarse.position, own.position),
+    ] {
+        assert!(
+            ours < 3.5 * default,
+            "{what}: {ours:e} against the default's {default:e}"
+        );
+    }
+    // Halving Δt brings it closer to the reference (measured 0.43 and 0.56
+    // of the 2.5 ms deviation in force and moment; the reference's own error
+    // bounds how close it can come).
+    assert!(
+        fine.force < 0.6 * coarse.force,
+        "{fine:?} against {coarse:?}"
+    );
+    assert!(
+        fine.moment < 0.8 * coarse.moment,
+        "{fine:?} against {coarse:?}"
+    );
 }

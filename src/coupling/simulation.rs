@@ -237,6 +237,23 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::Integrator;
+
+    /// Skin builds and flow solves of `sim` so far.
+    fn counts(sim: &Simulation) -> (u64, u64) {
+        let c = sim.work.counts();
+        (c.skin_builds, c.flow_solves)
+    }
+
+    /// A simulation at the default settings with `integrator`, at Δt = 0.01 s.
+    fn quick(integrator: Integrator) -> Simulation {
+        Simulation::new(SimConfig {
+            dt: 0.01,
+            integrator,
+            ..SimConfig::default()
+        })
+        .unwrap()
+    }
 
     /// The cost model of a step of the default integrator (two stages, both at
     /// t + Δt/2): three skin builds (each with its Jacobian) and three flow
@@ -245,15 +262,7 @@ mod tests {
     /// anywhere (outputs, energy, a command, a restored state) fails this.
     #[test]
     fn a_step_builds_the_skin_and_solves_the_flow_three_times() {
-        let mut sim = Simulation::new(SimConfig {
-            dt: 0.01,
-            ..SimConfig::default()
-        })
-        .unwrap();
-        let counts = |sim: &Simulation| {
-            let c = sim.work.counts();
-            (c.skin_builds, c.flow_solves)
-        };
+        let mut sim = quick(Integrator::default());
         assert_eq!(counts(&sim), (1, 1), "the initial state is solved once");
         for n in 1..=4 {
             sim.step().unwrap();
@@ -293,21 +302,11 @@ mod tests {
     /// step, the one about the state reached.
     #[test]
     fn a_one_stage_step_builds_the_skin_and_solves_the_flow_once() {
-        use crate::dynamics::Integrator;
         for integrator in [
             Integrator::LinearlyImplicitEuler,
             Integrator::LinearlyImplicitMidpointStart,
         ] {
-            let mut sim = Simulation::new(SimConfig {
-                dt: 0.01,
-                integrator,
-                ..SimConfig::default()
-            })
-            .unwrap();
-            let counts = |sim: &Simulation| {
-                let c = sim.work.counts();
-                (c.skin_builds, c.flow_solves)
-            };
+            let mut sim = quick(integrator);
             assert_eq!(counts(&sim), (1, 1));
             for n in 1..=4 {
                 sim.step().unwrap();
@@ -329,16 +328,7 @@ mod tests {
     /// and continues bit for bit.
     #[test]
     fn a_predicted_midpoint_step_builds_the_skin_and_solves_the_flow_twice() {
-        let mut sim = Simulation::new(SimConfig {
-            dt: 0.01,
-            integrator: crate::dynamics::Integrator::PredictedMidpoint,
-            ..SimConfig::default()
-        })
-        .unwrap();
-        let counts = |sim: &Simulation| {
-            let c = sim.work.counts();
-            (c.skin_builds, c.flow_solves)
-        };
+        let mut sim = quick(Integrator::PredictedMidpoint);
         sim.step().unwrap();
         assert_eq!(counts(&sim), (4, 4), "the first step has two stages");
         for n in 1..=3 {
@@ -360,16 +350,7 @@ mod tests {
     /// state keeps its record and continues bit for bit, and a clone too.
     #[test]
     fn an_extrapolated_midpoint_step_builds_the_skin_and_solves_the_flow_once() {
-        let mut sim = Simulation::new(SimConfig {
-            dt: 0.01,
-            integrator: crate::dynamics::Integrator::ExtrapolatedMidpoint,
-            ..SimConfig::default()
-        })
-        .unwrap();
-        let counts = |sim: &Simulation| {
-            let c = sim.work.counts();
-            (c.skin_builds, c.flow_solves)
-        };
+        let mut sim = quick(Integrator::ExtrapolatedMidpoint);
         sim.step().unwrap();
         assert_eq!(counts(&sim), (4, 4), "the first step has two stages");
         sim.step().unwrap();
