@@ -199,29 +199,7 @@ pub(super) fn advance(
         drive: &state.drive,
         qdd_last: &state.qdd_last,
     };
-    // The extrapolated midpoint keeps the loads of the solve it commits, if a
-    // backward difference stands behind it (module docs of `extrapolation`).
-    let record = match (&state.flow, &current.sol) {
-        (Some(flow), Some(sol)) if config.integrator == Integrator::ExtrapolatedMidpoint => {
-            let now = Stage {
-                t,
-                q: &state.q,
-                qd: &state.qd,
-                implicit: None,
-            };
-            let friction = friction_at(&ctx, buffers, &now, &current)?;
-            let mut record = buffers.record.take().unwrap_or_default();
-            let friction = friction.as_ref().map(|(load, _)| load);
-            let qd = state.qd.as_slice();
-            if record.fill(t, state.flow_dt, flow, &current.geom, qd, sol, friction) {
-                Some(record)
-            } else {
-                buffers.record = Some(record);
-                None
-            }
-        }
-        _ => None,
-    };
+    let record = committed_record(&ctx, buffers, state, &current)?;
     if let (Some(flow), Some(sol)) = (state.flow.as_mut(), current.sol.as_ref()) {
         buffers
             .solver
@@ -357,6 +335,47 @@ pub(super) fn advance(
     // had no backward difference clears it.
     buffers.record = std::mem::replace(&mut state.committed, record);
     Ok(())
+}
+
+/// The extrapolated midpoint's record of the solve about `state` that the step
+/// commits, if a backward difference stands behind it (module docs of
+/// `extrapolation`); `None` for the other schemes and in vacuum.
+fn committed_record(
+    ctx: &Context,
+    buffers: &mut Buffers,
+    state: &State,
+    current: &Current,
+) -> Result<Option<CommittedLoads>, CouplingError> {
+    let (Some(flow), Some(sol)) = (&state.flow, &current.sol) else {
+        return Ok(None);
+    };
+    if ctx.config.integrator != Integrator::ExtrapolatedMidpoint {
+        return Ok(None);
+    }
+    let now = Stage {
+        t: state.t,
+        q: &state.q,
+        qd: &state.qd,
+        implicit: None,
+    };
+    let friction = friction_at(ctx, buffers, &now, current)?;
+    let friction = friction.as_ref().map(|(load, _)| load);
+    let mut record = buffers.record.take().unwrap_or_default();
+    let qd = state.qd.as_slice();
+    if record.fill(
+        state.t,
+        state.flow_dt,
+        flow,
+        &current.geom,
+        qd,
+        sol,
+        friction,
+    ) {
+        Ok(Some(record))
+    } else {
+        buffers.record = Some(record);
+        Ok(None)
+    }
 }
 
 /// A non-finite coordinate or rate stops the run at `t`.
