@@ -41,7 +41,7 @@
 //! communication step), where extrapolation would amplify the records'
 //! differences.
 
-use nalgebra::{DMatrix, DVector, Vector2};
+use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use crate::buffer::{sized, sized_matrix};
@@ -125,11 +125,7 @@ impl CommittedLoads {
         sized(&mut self.other_rates, n);
         // The same terms as the solve's ∂φ/∂t and its current's acceleration.
         let rate = (sol.current - prev.current) / dt;
-        let centre = geom
-            .control_points
-            .iter()
-            .fold(Vector2::zeros(), |s, c| s + c)
-            / n as f64;
+        let centre = geom.mean_control_point();
         for k in 0..n {
             for j in 0..nq {
                 self.unit_rates[(k, j)] =
@@ -145,12 +141,7 @@ impl CommittedLoads {
         sized(&mut self.rest, nq);
         self.rest.fill(0.0);
         let mut rates = std::mem::take(&mut self.rest);
-        let none = Ahead {
-            values: 0.0,
-            unit_rates: 0.0,
-            other_rates: 0.0,
-        };
-        add_rates_load(self, self, none, qd, &mut rates);
+        add_rates_load(self, self, Ahead::AT_RECORD, qd, &mut rates);
         for j in 0..nq {
             rates[j] = (sol.load_rest[j] - rates[j]) + friction.map_or(0.0, |f| f[j]);
         }
@@ -171,6 +162,15 @@ struct Ahead {
     unit_rates: f64,
     /// The other rates.
     other_rates: f64,
+}
+
+impl Ahead {
+    /// Every piece at the record's own times.
+    const AT_RECORD: Ahead = Ahead {
+        values: 0.0,
+        unit_rates: 0.0,
+        other_rates: 0.0,
+    };
 }
 
 /// `a` taken `f` of the way past itself from `b`.
@@ -349,13 +349,8 @@ mod tests {
     fn a_record_adds_its_own_rates_at_their_own_times() {
         let cur = linear(1.0, 0.0025);
         let qd = [0.3, 0.9];
-        let none = Ahead {
-            values: 0.0,
-            unit_rates: 0.0,
-            other_rates: 0.0,
-        };
         let mut load = cur.rest.clone();
-        add_rates_load(&cur, &cur, none, &qd, &mut load);
+        add_rates_load(&cur, &cur, Ahead::AT_RECORD, &qd, &mut load);
         let expected = &cur.rest + rates_at(1.0, 1.0 - 0.00125, 1.0 - 0.00125, &qd);
         assert!((&load - &expected).amax() < 1e-12 * expected.amax());
     }

@@ -159,6 +159,16 @@ impl BodyGeometry {
         self.lengths.len()
     }
 
+    /// The mean of the control points: the reference (p = 0) of the ambient
+    /// pressure of an accelerating current, which moves with the body.
+    pub(crate) fn mean_control_point(&self) -> Vector2<f64> {
+        let n = self.control_points.len();
+        self.control_points
+            .iter()
+            .fold(Vector2::zeros(), |s, c| s + c)
+            / n as f64
+    }
+
     /// Number of generalised coordinates the Jacobian spans.
     pub fn n_coords(&self) -> usize {
         self.node_jacobian.first().map_or(0, Vec::len)

@@ -584,11 +584,7 @@ impl FlowSolver {
         // the ambient pressure of an accelerating current (−ρa its gradient;
         // its reference, p = 0, the mean control point x̄, so that it moves
         // with the body as the still-water gauge p∞ = 0 does).
-        let centre = geom
-            .control_points
-            .iter()
-            .fold(Vector2::zeros(), |s, c| s + c)
-            / n as f64;
+        let centre = geom.mean_control_point();
         let pressure_rest = &mut out.pressure_rest;
         pressure_rest.clear();
         pressure_rest.extend((0..n).map(|i| {
