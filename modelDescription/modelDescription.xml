@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{ce7f9588-bb15-4ee8-8490-55452d1eed9f}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{b79f142d-693b-f810-fbca-731ea4f797bf}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -260,7 +260,7 @@
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure; only the linearly implicit ones (the default midpoint rule, its predicted and extrapolated one-stage forms and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Integrator" start="5"/>
+      <Enumeration declaredType="Integrator" start="9"/>
     </ScalarVariable>
     <ScalarVariable name="drag_model_code" valueReference="59" description="drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
@@ -269,7 +269,7 @@
       <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="integrator_code" valueReference="61" description="integrator as an Integer (for libcosim): 1 = explicit_euler, 2 = semi_implicit_euler, 3 = heun, 4 = rk4, 5 = linearly_implicit_midpoint, 6 = linearly_implicit_euler, 7 = linearly_implicit_midpoint_start, 8 = predicted_midpoint, 9 = extrapolated_midpoint" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
+      <Integer start="9"/>
     </ScalarVariable>
     <ScalarVariable name="current_u" valueReference="62" description="Ambient current, inertial x: uniform; a new value is reached linearly over the next internal step, then held" causality="input" variability="continuous">
       <Real unit="m/s" min="-50" max="50" start="0"/>

@@ -9,7 +9,7 @@
 
 use biofish::control::SpineSchedule;
 use biofish::coupling::{SimConfig, Simulation, SpineCommand};
-use biofish::dynamics::{momentum, Workspace};
+use biofish::dynamics::{momentum, Integrator, Workspace};
 use biofish::geometry::{N_ACTUATED, N_BASE};
 use nalgebra::Vector2;
 
@@ -41,11 +41,16 @@ fn momenta(sim: &Simulation) -> (Vector2<f64>, f64) {
     .unwrap()
 }
 
-/// A C-start in vacuum for 1 s at step `dt`: the largest departure of the spine
-/// from its schedule, of the linear and of the angular momentum from their
-/// initial values, and the largest tail-root angle.
-fn vacuum_c_start(dt: f64) -> (f64, f64, f64, f64) {
-    let mut sim = Simulation::new(SimConfig { dt, ..vacuum() }).unwrap();
+/// A C-start in vacuum for 1 s at step `dt` with `integrator`: the largest
+/// departure of the spine from its schedule, of the linear and of the angular
+/// momentum from their initial values, and the largest tail-root angle.
+fn vacuum_c_start(dt: f64, integrator: Integrator) -> (f64, f64, f64, f64) {
+    let mut sim = Simulation::new(SimConfig {
+        dt,
+        integrator,
+        ..vacuum()
+    })
+    .unwrap();
     let vehicle = sim.vehicle().clone();
     let mut schedule = SpineSchedule::straight(&vehicle.chain).unwrap();
     let (p0, l0) = momenta(&sim);
@@ -81,34 +86,47 @@ fn vacuum_c_start(dt: f64) -> (f64, f64, f64, f64) {
         dl = dl.max((l - l0).abs());
         moved = moved.max(o.tail_root.abs());
     }
-    eprintln!("vacuum C-start, dt {dt}: spine error {spine:.2e}, |Δp| {dp:.3e} kg·m/s, |ΔL| {dl:.3e} kg·m²/s, tail root up to {moved:.3} rad");
+    eprintln!("vacuum C-start, {}, dt {dt}: spine error {spine:.2e}, |Δp| {dp:.3e} kg·m/s, |ΔL| {dl:.3e} kg·m²/s, tail root up to {moved:.3} rad", integrator.name());
     (spine, dp, dl, moved)
 }
 
 #[test]
 fn zero_density_is_the_free_multibody_system_in_vacuum() {
-    let (spine, dp1, dl1, moved) = vacuum_c_start(DT);
-    let (_, dp2, dl2, _) = vacuum_c_start(DT / 2.0);
-    assert!(moved > 1.0, "the C-start bent the spine ({moved} rad)");
-    assert!(spine == 0.0, "spine off its schedule by {spine}");
     // The impulse that imposes the spine's rates keeps the momentum, but the
     // integrator keeps it only to its order (the momentum is Q-dependent in
-    // Q̇), so the drift must fall as Δt²: measured |Δp| 1.12e-2 → 2.89e-3 kg·m/s
-    // (order 1.95) and |ΔL| 1.11e-4 → 3.20e-5 kg·m²/s (order 1.80) at
-    // Δt = 5 ms → 2.5 ms, against p = 3 kg·m/s; bounds 2× the 2.5 ms drift.
-    let (op, ol) = ((dp1 / dp2).log2(), (dl1 / dl2).log2());
-    eprintln!("observed orders: linear momentum {op:.2}, angular momentum {ol:.2}");
-    assert!(op > 1.7 && ol > 1.6, "orders {op}, {ol}");
-    assert!(dp2 < 6e-3, "linear momentum drifted by {dp2} of 3 kg·m/s");
-    assert!(dl2 < 6.4e-5, "angular momentum drifted by {dl2} kg·m²/s");
+    // Q̇), so the drift must fall as Δt². Measured at Δt = 5 ms → 2.5 ms,
+    // against p = 3 kg·m/s; bounds 2× the 2.5 ms drift:
+    // - the implicit midpoint: |Δp| 1.12e-2 → 2.89e-3 kg·m/s (order 1.95),
+    //   |ΔL| 1.11e-4 → 3.20e-5 kg·m²/s (order 1.80);
+    // - the extrapolated midpoint (the default; with no fluid, the predicted
+    //   midpoint's step): |Δp| 1.22e-1 → 3.05e-2 (order 2.00), |ΔL| 1.96e-3 →
+    //   5.27e-4 (order 1.90). Its one stage is placed with the last step's
+    //   acceleration, which the C-start's onset makes stale: ten times the
+    //   two-stage drift, in a case without the added mass that slows a body
+    //   in water.
+    for (integrator, dp_max, dl_max) in [
+        (Integrator::LinearlyImplicitMidpoint, 6e-3, 6.4e-5),
+        (Integrator::ExtrapolatedMidpoint, 6.1e-2, 1.1e-3),
+    ] {
+        let (spine, dp1, dl1, moved) = vacuum_c_start(DT, integrator);
+        let (_, dp2, dl2, _) = vacuum_c_start(DT / 2.0, integrator);
+        assert!(moved > 1.0, "the C-start bent the spine ({moved} rad)");
+        assert!(spine == 0.0, "spine off its schedule by {spine}");
+        let (op, ol) = ((dp1 / dp2).log2(), (dl1 / dl2).log2());
+        eprintln!("observed orders: linear momentum {op:.2}, angular momentum {ol:.2}");
+        assert!(op > 1.7 && ol > 1.6, "orders {op}, {ol}");
+        assert!(dp2 < dp_max, "linear momentum drifted by {dp2} of 3 kg·m/s");
+        assert!(dl2 < dl_max, "angular momentum drifted by {dl2} kg·m²/s");
+    }
 }
 
 /// Largest drift of the centre of mass of a vehicle started at rest in vacuum
 /// during a C-start.
-fn com_drift(dt: f64) -> (f64, f64) {
+fn com_drift(dt: f64, integrator: Integrator) -> (f64, f64) {
     let mut sim = Simulation::new(SimConfig {
         initial_speed: 0.0,
         dt,
+        integrator,
         ..vacuum()
     })
     .unwrap();
@@ -136,16 +154,28 @@ fn a_vehicle_started_at_rest_in_vacuum_keeps_its_centre_of_mass() {
     // that only to its own order (the CoM is a nonlinear function of Q, and the
     // spine's exact kinematics are imposed at the end of every step, by an impulse
     // that keeps the momentum), so the drift must fall as Δt² and stay small against
-    // the motion: this violent C-start (1.3 rad in 0.2 s) moves it 0.2 mm at 2.5 ms.
-    let (d1, turned) = com_drift(0.005);
-    let (d2, _) = com_drift(0.0025);
-    eprintln!("CoM drift {d1:.3e} m at dt 0.005, {d2:.3e} m at dt 0.0025");
-    assert!(d2 < 5e-4, "{d2}");
-    assert!(
-        (d1 / d2).log2() > 1.7,
-        "observed order {}",
-        (d1 / d2).log2()
-    );
+    // the motion: this violent C-start (1.3 rad in 0.2 s) moves it 0.2 mm at 2.5 ms
+    // with the implicit midpoint, 1.98 mm with the extrapolated midpoint (7.84 mm
+    // at 5 ms; its stale prediction at the onset, as for the momentum above).
+    let mut turned = 0.0;
+    for (integrator, max) in [
+        (Integrator::LinearlyImplicitMidpoint, 5e-4),
+        (Integrator::ExtrapolatedMidpoint, 4e-3),
+    ] {
+        let (d1, t) = com_drift(0.005, integrator);
+        let (d2, _) = com_drift(0.0025, integrator);
+        turned = t;
+        eprintln!(
+            "{}: CoM drift {d1:.3e} m at dt 0.005, {d2:.3e} m at dt 0.0025",
+            integrator.name()
+        );
+        assert!(d2 < max, "{d2}");
+        assert!(
+            (d1 / d2).log2() > 1.7,
+            "observed order {}",
+            (d1 / d2).log2()
+        );
+    }
     // Shape changes still reorient a free body (zero angular momentum, not zero angle).
     assert!(turned > 0.05, "{turned}");
 }

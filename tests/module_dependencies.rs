@@ -50,6 +50,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "check",
             "control",
             "coupling",
+            "dynamics",
             "io",
             "mission",
             "render",

@@ -140,6 +140,7 @@ fn the_coarse_step_follows_the_seeds_step_through_the_first_turn() {
     println!("Δt 0.01 vs 0.0025 s over 3.5 s: largest track difference {worst:.3e} m over {compared} rows; tail root up to {turned:.3} rad");
     assert!(compared > 300, "{compared} common rows");
     assert!(turned > 0.2, "the first turn has begun ({turned} rad)");
-    // Measured 1.06e-4 m (tail root up to 1.05 rad); bound twice that.
-    assert!(worst < 2.2e-4, "track difference {worst} m");
+    // Measured 3.15e-4 m with the extrapolated midpoint, the default (1.06e-4 m
+    // with the implicit midpoint; tail root up to 1.05 rad); bound twice that.
+    assert!(worst < 6.3e-4, "track difference {worst} m");
 }

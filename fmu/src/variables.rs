@@ -317,7 +317,7 @@ static PARAMETERS: &[Variable] = &[
     var("coupling", "", "Fluid-structure coupling scheme", EnumParameter(&COUPLING_SCHEME, |p| p.coupling, |p, v| p.coupling = v)),
     var("servo_frequency", "rad/s", "Natural frequency of the critically damped joint servo", RealParameter(|p| p.config.servo_frequency, |p, v| p.config.servo_frequency = v)),
     var("mission_script", "", "Lua mission script under resources/ (\"\" for none)", StringParameter(|p| &p.mission_script, |p, v| p.mission_script = v.to_owned())),
-    var("integrator", "", "Time integrator of the structure; only the linearly implicit ones (the default midpoint rule, its predicted and extrapolated one-stage forms and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
+    var("integrator", "", "Time integrator of the structure; only the linearly implicit ones (the midpoint rule, its predicted and extrapolated (the default) one-stage forms and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail", EnumParameter(&INTEGRATOR, |p| p.integrator, |p, v| p.integrator = v)),
     // The three enumerations again as Integers, for importers that ignore
     // Enumeration variables (libcosim): the same parameter, the same values.
     var("drag_model_code", "", "drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57", IntegerParameter(|p| p.drag_model, |p, v| p.drag_model = v)),
@@ -489,7 +489,7 @@ mod tests {
             p.to_config().unwrap().integrator,
             biofish::dynamics::Integrator::Rk4
         );
-        assert_eq!(Parameters::default().integrator, 5);
+        assert_eq!(Parameters::default().integrator, 9);
     }
 
     #[test]

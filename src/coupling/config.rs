@@ -81,8 +81,9 @@ pub struct SimConfig {
     /// Natural frequency of the servo that makes the actuated joints follow
     /// joint-angle setpoints, rad/s (critically damped).
     pub servo_frequency: f64,
-    /// Time integrator of the structure. The default, the linearly implicit
-    /// midpoint rule, treats the stiff tail springs implicitly; the explicit
+    /// Time integrator of the structure. The default, the extrapolated
+    /// midpoint (one flow solve a step, second order), and the other linearly
+    /// implicit schemes treat the stiff tail springs implicitly; the explicit
     /// schemes (explicit and semi-implicit Euler, Heun, RK4) are unstable with the
     /// default tail (modes up to ~600 Hz) at any practical dt and are kept for
     /// soft tails and comparison.

@@ -17,19 +17,25 @@
 //! the pieces, and the stage recombines them at its own velocity q̇:
 //!
 //! ```text
-//! F = R + ρ Σ_k (Σ_j q̇_j D_kj + C_k) W_kj
+//! F = R + ρ Σ_k (Σ_j q̇_j D_kj + U_k + C_k) W_kj
 //! R   the load without the rate terms (friction included), at tₙ
 //! W   the weights l_k n_k·J_kj, at tₙ; the added mass M_a, at tₙ
 //! D   the unit potentials' rates (φ_j − φ_j,prev)/Δt, at cₙ
-//! C   the other rates (circulatory, the current's potential, the current's
-//!     acceleration term), at cₙ
+//! U   the current's potential's rate (φ_U − φ_U,prev)/Δt, at cₙ
+//! C   the other rates (circulatory, the current's acceleration term), at cₙ
 //! ```
 //!
 //! each taken linearly past its own time, `x + f (x − x_prev)`: R, W and M_a
 //! to the stage (f = α = h/(tₙ − tₙ₋₁), ½ at a constant step), D to the stage
 //! too (D q̇ is ∂φ_j/∂q q̇, the rate at the stage's velocity; β = 1 at a
 //! constant step), C half way to the stage, which is what a backward
-//! difference from tₙ to the stage gives (β = ¾). The measured alternatives
+//! difference from tₙ to the stage gives (β = ¾). U goes with D: the
+//! current's potential is φ_U = −U·(φ_X, φ_Y), the unit potentials of the
+//! inertial translations times the current, so in a steady current U + D q̇
+//! is D (q̇ − U), the rates at the velocity through the water. Taken to C's
+//! time instead, a run in a steady current would differ from the same run in
+//! still water seen from a frame moving with the current (by 2e-3 of the
+//! force in `tests/hydro_current.rs`, instead of round-off). The measured alternatives
 //! and the convergence are in docs/performance.md, "One flow solve a step,
 //! second order". The added mass stays implicit in the stage and symmetric.
 //!
@@ -69,8 +75,11 @@ pub(crate) struct CommittedLoads {
     pub rest: DVector<f64>,
     /// The unit potentials' rates, (φ_j − φ_j,prev)/Δt, N × nQ.
     pub unit_rates: DMatrix<f64>,
-    /// The rest of ∂φ/∂t at the control points (the circulatory and the
-    /// current's potentials' rates) and the current's acceleration term.
+    /// The current's potential's rate at the control points,
+    /// (φ_U − φ_U,prev)/Δt.
+    pub current_rates: DVector<f64>,
+    /// The rest of ∂φ/∂t at the control points (the circulatory potential's
+    /// rate) and the current's acceleration term.
     pub other_rates: DVector<f64>,
     /// The load's weights l_k n_k·J_kj, N × nQ.
     pub weights: DMatrix<f64>,
@@ -87,6 +96,7 @@ impl Default for CommittedLoads {
             t_rates: 0.0,
             rest: DVector::zeros(0),
             unit_rates: DMatrix::zeros(0, 0),
+            current_rates: DVector::zeros(0),
             other_rates: DVector::zeros(0),
             weights: DMatrix::zeros(0, 0),
             added_mass: DMatrix::zeros(0, 0),
@@ -122,6 +132,7 @@ impl CommittedLoads {
         self.density = sol.density;
         sized_matrix(&mut self.unit_rates, n, nq);
         sized_matrix(&mut self.weights, n, nq);
+        sized(&mut self.current_rates, n);
         sized(&mut self.other_rates, n);
         // The same terms as the solve's ∂φ/∂t and its current's acceleration.
         let rate = (sol.current - prev.current) / dt;
@@ -133,9 +144,9 @@ impl CommittedLoads {
                 self.weights[(k, j)] = geom.lengths[k] * geom.normals[k].dot(&geom.jacobian[k][j]);
             }
             let old = prev.current_potential.get(k).copied().unwrap_or(0.0);
-            let potentials = (sol.current_potential[k] - old)
-                + (sol.circulatory_potential[k] - prev.circulatory[k]);
-            self.other_rates[k] = potentials / dt + rate.dot(&(geom.control_points[k] - centre));
+            self.current_rates[k] = (sol.current_potential[k] - old) / dt;
+            let circulatory = sol.circulatory_potential[k] - prev.circulatory[k];
+            self.other_rates[k] = circulatory / dt + rate.dot(&(geom.control_points[k] - centre));
         }
         // The rest: the solve's load less the rate terms at its own velocity.
         sized(&mut self.rest, nq);
@@ -158,7 +169,7 @@ impl CommittedLoads {
 struct Ahead {
     /// The values at tₙ: the rest of the load, the weights, the added mass.
     values: f64,
-    /// The unit potentials' rates.
+    /// The unit potentials' and the current's potential's rates.
     unit_rates: f64,
     /// The other rates.
     other_rates: f64,
@@ -179,8 +190,8 @@ fn ahead(a: f64, b: f64, f: f64) -> f64 {
     a + f * (a - b)
 }
 
-/// Adds the rate terms' load ρ Σ_k (Σ_j q̇_j D_kj + C_k) W_kj at the
-/// velocities `qd` to `load`, with D, C and W taken `by` past `cur` from
+/// Adds the rate terms' load ρ Σ_k (Σ_j q̇_j D_kj + U_k + C_k) W_kj at the
+/// velocities `qd` to `load`, with D, U, C and W taken `by` past `cur` from
 /// `prev` (the same record twice: `cur`'s own).
 fn add_rates_load(
     prev: &CommittedLoads,
@@ -191,7 +202,8 @@ fn add_rates_load(
 ) {
     let (n, nq) = cur.unit_rates.shape();
     for k in 0..n {
-        let mut dphi = ahead(cur.other_rates[k], prev.other_rates[k], by.other_rates);
+        let mut dphi = ahead(cur.other_rates[k], prev.other_rates[k], by.other_rates)
+            + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
         for (j, v) in qd.iter().enumerate() {
             let d = ahead(
                 cur.unit_rates[(k, j)],
@@ -280,6 +292,7 @@ mod tests {
                     3.0 * c,
                 ],
             ),
+            current_rates: DVector::from_vec(vec![-2.0 + 5.0 * c, 0.5, 3.0 * c]),
             other_rates: DVector::from_vec(vec![4.0 - 7.0 * c, 0.25 * c, 1.0 + c]),
             weights: DMatrix::from_row_slice(
                 3,
@@ -291,15 +304,17 @@ mod tests {
         }
     }
 
-    /// ρ Σ_k (Σ_j q̇_j D_kj + C_k) W_kj with D at `t_unit`, C at `t_other`
-    /// and W at `t`, from the linear parts' closed forms.
+    /// ρ Σ_k (Σ_j q̇_j D_kj + U_k + C_k) W_kj with D and U at `t_unit`, C at
+    /// `t_other` and W at `t`, from the linear parts' closed forms.
     fn rates_at(t: f64, t_unit: f64, t_other: f64, qd: &[f64]) -> DVector<f64> {
         // `linear(x, 0)` holds every part at x.
         let (w, d, c) = (linear(t, 0.0), linear(t_unit, 0.0), linear(t_other, 0.0));
         let mut load = DVector::zeros(2);
         for k in 0..3 {
-            let dphi =
-                c.other_rates[k] + qd[0] * d.unit_rates[(k, 0)] + qd[1] * d.unit_rates[(k, 1)];
+            let dphi = c.other_rates[k]
+                + d.current_rates[k]
+                + qd[0] * d.unit_rates[(k, 0)]
+                + qd[1] * d.unit_rates[(k, 1)];
             for j in 0..2 {
                 load[j] += RHO * dphi * w.weights[(k, j)];
             }
@@ -308,8 +323,8 @@ mod tests {
     }
 
     /// Parts linear in time are extrapolated exactly, at equal and unequal
-    /// steps, each from its own time and to its own target: the values and
-    /// the unit potentials' rates to the stage, the other rates half way to
+    /// steps, each from its own time and to its own target: the values, the
+    /// unit potentials' and the current's rates to the stage, the other rates half way to
     /// it (module docs). The unit potentials' rates taken half way would be
     /// a different load.
     #[test]

@@ -255,14 +255,14 @@ mod tests {
         .unwrap()
     }
 
-    /// The cost model of a step of the default integrator (two stages, both at
+    /// The cost model of a step of the implicit midpoint (two stages, both at
     /// t + Δt/2): three skin builds (each with its Jacobian) and three flow
     /// solves, two for the stages and one about the state reached, which the
     /// outputs, a command and the next step's commit all reuse. A fourth solve
     /// anywhere (outputs, energy, a command, a restored state) fails this.
     #[test]
     fn a_step_builds_the_skin_and_solves_the_flow_three_times() {
-        let mut sim = quick(Integrator::default());
+        let mut sim = quick(Integrator::LinearlyImplicitMidpoint);
         assert_eq!(counts(&sim), (1, 1), "the initial state is solved once");
         for n in 1..=4 {
             sim.step().unwrap();

@@ -8,7 +8,7 @@ use super::{CouplingError, Simulation};
 
 /// Version of the serialized state layout; bump it whenever `Simulation`'s
 /// serialized form changes.
-pub const STATE_FORMAT_VERSION: u32 = 4;
+pub const STATE_FORMAT_VERSION: u32 = 5;
 
 /// The whole state of `sim` as versioned bytes.
 pub(super) fn save(sim: &Simulation) -> Vec<u8> {

@@ -8,7 +8,7 @@
 //!   velocity. First order, symplectic: the energy error stays bounded.
 //! - [`Integrator::Heun`]: the explicit trapezoidal rule; second order, two stages.
 //! - [`Integrator::Rk4`]: classical Runge–Kutta; fourth order, four stages.
-//! - [`Integrator::LinearlyImplicitMidpoint`] (the default): the implicit midpoint
+//! - [`Integrator::LinearlyImplicitMidpoint`]: the implicit midpoint
 //!   rule for the linear passive forces `−K q − D q̇` of the tail, the rest explicit
 //!   with a predictor–corrector; second order, two stages. The tail is stiff: its ten
 //!   links taper to a trailing-edge joint whose inertia (its added mass included) is
@@ -41,7 +41,9 @@
 //!   extrapolated from the last two committed flow solves instead of a flow
 //!   solved about the stage's body, so a coupled step costs one skin build and
 //!   one flow solve (docs/performance.md, "One flow solve a step, second
-//!   order").
+//!   order"). It is the default: as accurate as the implicit midpoint at the
+//!   seed's Δt (docs/performance.md, "The extrapolated midpoint as the
+//!   default") at about half its cost.
 //!
 //! ## The linearly implicit midpoint step
 //! With `W = (Δt/2) D + (Δt²/4) K`, each stage solves `(M + W) a = F(q̃, ṽ) + W a_ref`:
@@ -100,8 +102,7 @@ pub enum Integrator {
     Heun,
     /// Classical fourth-order Runge–Kutta.
     Rk4,
-    /// The linearly implicit midpoint rule, tail springs and dampers implicit (second order; the default).
-    #[default]
+    /// The linearly implicit midpoint rule, tail springs and dampers implicit (second order).
     LinearlyImplicitMidpoint,
     /// The linearly implicit Euler: backward Euler on the tail springs and dampers,
     /// one stage at the start of the step (first order, L-stable on the linear part).
@@ -109,13 +110,14 @@ pub enum Integrator {
     /// The implicit midpoint rule on the tail springs and dampers, every other force
     /// at the start of the step (one stage, first order).
     LinearlyImplicitMidpointStart,
-    /// The linearly implicit midpoint rule with one stage: the default's second
-    /// stage, placed with the last step's acceleration instead of a first stage
-    /// (second order; without a prediction, the two stages of the default).
+    /// The linearly implicit midpoint rule with one stage: the implicit midpoint's
+    /// second stage, placed with the last step's acceleration instead of a first
+    /// stage (second order; without a prediction, the implicit midpoint's two stages).
     PredictedMidpoint,
     /// The predicted midpoint step, its stage's fluid loads extrapolated in
     /// time from the committed flow solves in the coupled loop (second order,
-    /// one flow solve a step).
+    /// one flow solve a step; the default).
+    #[default]
     ExtrapolatedMidpoint,
 }
 
@@ -360,7 +362,7 @@ impl Integrator {
     /// [`Integrator::step_predicted`] into `buffers` (the result in
     /// `buffers.q`, `buffers.qd`), with `accel(stage, qdd)` writing `q̈` into
     /// `qdd` (n long) instead of returning it. For the two midpoint schemes
-    /// (the default and the predicted midpoint) the stage points and
+    /// (the implicit and the predicted midpoint) the stage points and
     /// accelerations live in `buffers`, so a step allocates nothing; the
     /// other schemes go through `step_predicted`. The bits are those of
     /// `step_predicted`: every entry gets the same operations in the same

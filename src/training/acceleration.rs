@@ -85,6 +85,7 @@ impl AccelerationSettings {
             // The seed keeps every shed vortex: no far-wake amalgamation, so the
             // grids do not change with that default.
             amalgamation: None,
+            integrator: super::GRID_INTEGRATOR,
             ..SimConfig::default()
         }
     }

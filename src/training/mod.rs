@@ -22,6 +22,16 @@ mod navigation;
 mod reproduce;
 mod store;
 
+use crate::dynamics::Integrator;
+
+/// The time integrator of the training grids and the seed's reproduced cases:
+/// the one the committed grids (`docs/reproduction/data/`), the shipped networks
+/// and `docs/reproduction/report.md` were made with, so that regenerating them
+/// gives the committed files again. The library's default integrator since then,
+/// [`Integrator::ExtrapolatedMidpoint`], moves a case's samples by about 1e-3 of
+/// their size (docs/performance.md, "The extrapolated midpoint as the default").
+pub const GRID_INTEGRATOR: Integrator = Integrator::LinearlyImplicitMidpoint;
+
 pub use acceleration::{
     AccelerationGrid, AccelerationRecord, AccelerationSettings, ACCELERATION_COLUMNS,
 };

@@ -96,6 +96,7 @@ impl NavigationSettings {
             // The seed keeps every shed vortex: no far-wake amalgamation, so the
             // grids do not change with that default.
             amalgamation: None,
+            integrator: super::GRID_INTEGRATOR,
             ..SimConfig::default()
         }
     }

@@ -250,6 +250,7 @@ fn run_case(name: &str, lua: &Path, dir: &Path, opts: &ReproduceOptions) -> crat
     let (mut mission, mut pilot) = Pilot::load_with(source, roots, Default::default())?;
     mission.config.dt = opts.dt;
     mission.config.panels = opts.panels;
+    mission.config.integrator = super::GRID_INTEGRATOR;
     let options = RunOptions {
         out_dir: dir.to_path_buf(),
         plots: false,

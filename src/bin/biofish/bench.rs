@@ -35,7 +35,7 @@ pub struct Args {
     /// Simulated time of the default mission, s [default: 20, --quick 0.1].
     #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// Time integrator of the default mission [default: implicit-midpoint].
+    /// Time integrator of the default mission [default: extrapolated-midpoint].
     #[arg(long)]
     pub integrator: Option<Integrator>,
     /// Skip the default mission (the longest table).

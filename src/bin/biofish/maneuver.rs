@@ -108,12 +108,12 @@ pub struct Args {
     /// Far-wake amalgamation at its default parameters [default: true].
     #[arg(long)]
     amalgamation: Option<bool>,
-    /// Time integrator of the structure: implicit-midpoint (the default),
-    /// predicted-midpoint (two flow solves a step), extrapolated-midpoint
-    /// (one flow solve a step, second order), linearly-implicit-euler (one
+    /// Time integrator of the structure: extrapolated-midpoint (the default;
+    /// one flow solve a step, second order), implicit-midpoint (three flow
+    /// solves a step), predicted-midpoint (two), linearly-implicit-euler (one
     /// flow solve a step, first order), or the
     /// explicit ones (explicit-euler, semi-implicit-euler, heun, rk4, unstable
-    /// with the default tail) [default: implicit-midpoint].
+    /// with the default tail) [default: extrapolated-midpoint].
     #[arg(long)]
     integrator: Option<Integrator>,
     /// A JSON (.json) or TOML (.toml) file of simulation parameters (the fields of
