@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{b79f142d-693b-f810-fbca-731ea4f797bf}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BioFish" guid="{05a47a1f-ba08-e7a4-c5a8-36187aba1f9f}" description="Biomimetic fish-like underwater vehicle: six actuated spine joints and a ten-link passive tail in a 2-D unsteady panel-method flow with a free vortex wake (Galls &amp; Rediniotis, AIAA J. 45(5), 2007)" author="biofish" version="0.1.0" license="MIT OR Apache-2.0" generationTool="biofish-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BioFish" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -259,7 +259,7 @@
     <ScalarVariable name="mission_script" valueReference="57" description="Lua mission script under resources/ (&quot;&quot; for none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure; only the linearly implicit ones (the default midpoint rule, its predicted and extrapolated one-stage forms and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator" valueReference="58" description="Time integrator of the structure; only the linearly implicit ones (the midpoint rule, its predicted and extrapolated (the default) one-stage forms and the one-stage linearly implicit Euler and start-evaluated midpoint) are stable with the stiff default tail" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Integrator" start="9"/>
     </ScalarVariable>
     <ScalarVariable name="drag_model_code" valueReference="59" description="drag_model as an Integer (for libcosim): 1 = paper, 2 = ittc57" causality="parameter" variability="fixed" initial="exact">
