@@ -55,7 +55,7 @@ def libcosim_run(fmu_path, vr, integers=None):
 
 def test_libcosim_sets_every_integer_twin_and_each_takes_effect(fmu_path, vr):
     default, codes = libcosim_run(fmu_path, vr)
-    assert codes == {"drag_model_code": 1, "coupling_code": 1, "integrator_code": 5}
+    assert codes == {"drag_model_code": 1, "coupling_code": 1, "integrator_code": 9}
     for code, enumeration, value in TWINS:
         reals, codes = libcosim_run(fmu_path, vr, {code: value})
         assert codes[code] == value, codes

@@ -135,8 +135,10 @@ def test_failing_points_are_recorded_with_their_errors(fmu_path, tmp_path):
     import tomllib
 
     # A rejected parameter (fmi2Error) and a diverging point (fmi2Discard: a tail
-    # with almost no stiffness and no damping, bent 60° from rest, folds the skin
-    # onto itself), then a point whose time limit runs out.
+    # with almost no stiffness and no damping, bent 60° from rest, whips within
+    # 0.05 s: the implicit midpoint folds the skin onto itself at 0.035 s, the
+    # extrapolated midpoint, the default, loses the stage's positive-definite
+    # mass matrix at 0.0425 s), then a point whose time limit runs out.
     sweep = parse(tomllib.loads(FAILING))
     slow = parse(tomllib.loads(SHORT.read_text().replace("stop_time = 0.3", "stop_time = 5.0")
                                .replace("timeout = 60.0", "timeout = 0.2").replace("t = 0.3", "t = 5.0")))
@@ -150,7 +152,8 @@ def test_failing_points_are_recorded_with_their_errors(fmu_path, tmp_path):
     assert "tail_stiffness" in bad["error"] and "fmi2SetReal" in bad["error"], bad["error"]
     diverged = by_k[0.01]
     assert diverged["status"] == "error"
-    assert "status 2 (discard)" in diverged["error"] and "intersects itself" in diverged["error"], diverged["error"]
+    cause = ("intersects itself", "mass matrix is not positive definite")
+    assert "status 2 (discard)" in diverged["error"] and any(c in diverged["error"] for c in cause), diverged["error"]
     for r in rows(tmp_path / slow.name).values():
         assert r["status"] == "timeout" and "time limit" in r["error"], r
         assert r["seconds"] < 30.0
