@@ -9,12 +9,17 @@ use biofish::coupling::{Deviation, Maneuver, Outputs, SimConfig};
 use biofish::dynamics::Integrator;
 
 fn run(integrator: Integrator, dt: f64) -> Vec<Outputs> {
+    run_for(integrator, dt, 1.0)
+}
+
+/// The fast start's first `duration` seconds.
+fn run_for(integrator: Integrator, dt: f64, duration: f64) -> Vec<Outputs> {
     let base = SimConfig {
         dt,
         integrator,
         ..SimConfig::default()
     };
-    Maneuver::FastStart.run(base, 1.0).unwrap()
+    Maneuver::FastStart.run(base, duration).unwrap()
 }
 
 /// Every other sample: the 1.25 ms run at the 2.5 ms run's times.
@@ -98,4 +103,42 @@ fn the_extrapolated_midpoint_is_as_accurate_as_the_default_and_converges() {
         fine.moment < 0.8 * coarse.moment,
         "{fine:?} against {coarse:?}"
     );
+}
+
+/// RMS of the second difference of `f` over the history, relative to the RMS
+/// of `f`: a step-to-step alternation of relative amplitude ε adds 4ε.
+fn roughness(history: &[Outputs], f: impl Fn(&Outputs) -> f64) -> f64 {
+    let v: Vec<f64> = history.iter().map(f).collect();
+    let second: f64 = v
+        .windows(3)
+        .map(|w| (w[2] - 2.0 * w[1] + w[0]).powi(2))
+        .sum();
+    let all: f64 = v.iter().map(|x| x * x).sum();
+    (second / (v.len() - 2) as f64).sqrt() / (all / v.len() as f64).sqrt()
+}
+
+/// The extrapolated midpoint adds no step-to-step alternation to the loads:
+/// its force and moment histories are as smooth as the implicit midpoint's.
+/// Extrapolating the circulatory rates from the last two records themselves
+/// (rather than from their means, module docs of `coupling::extrapolation`)
+/// amplified the solve's own odd–even wobble: 3–4 times the implicit
+/// midpoint's roughness on the fast start's first 3 s (the wobble grows
+/// after the C-start's first half), against 1.0–1.1 times with the means.
+#[test]
+fn the_extrapolated_midpoint_adds_no_step_to_step_alternation() {
+    let implicit = run_for(Integrator::LinearlyImplicitMidpoint, 0.0025, 3.0);
+    let extrapolated = run_for(Integrator::ExtrapolatedMidpoint, 0.0025, 3.0);
+    let parts: [(&str, fn(&Outputs) -> f64); 3] = [
+        ("force_x", |o| o.force_x),
+        ("force_y", |o| o.force_y),
+        ("moment", |o| o.moment),
+    ];
+    for (name, f) in parts {
+        let (ours, reference) = (roughness(&extrapolated, f), roughness(&implicit, f));
+        eprintln!("{name}: roughness {ours:.3e}, the implicit midpoint's {reference:.3e}");
+        assert!(
+            ours < 1.3 * reference,
+            "{name}: {ours:e} against {reference:e}"
+        );
+    }
 }

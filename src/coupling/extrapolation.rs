@@ -35,7 +35,18 @@
 //! is D (q̇ − U), the rates at the velocity through the water. Taken to C's
 //! time instead, a run in a steady current would differ from the same run in
 //! still water seen from a frame moving with the current (by 2e-3 of the
-//! force in `tests/hydro_current.rs`, instead of round-off). The measured alternatives
+//! force in `tests/hydro_current.rs`, instead of round-off).
+//!
+//! C is extrapolated from the means of consecutive records, (Cₙ + Cₙ₋₁)/2
+//! at (cₙ + cₙ₋₁)/2, not from the records themselves. The solve's
+//! circulatory rate carries a small odd–even wobble (the backward difference
+//! of the newest wake element's potential), which extrapolating the records
+//! multiplies by 1 + 2β = 2.5 and the stage feeds back into the next solve:
+//! the force's and moment's step-to-step roughness on the fast start was 3–4
+//! times the implicit midpoint's (`tests/coupling_one_stage.rs`). The mean
+//! cancels a pure alternation and is second order for a smooth C; at a
+//! constant step the stage's C is then 1.25 mean intervals past the last
+//! mean. The measured alternatives
 //! and the convergence are in docs/performance.md, "One flow solve a step,
 //! second order". The added mass stays implicit in the stage and symmetric.
 //!
@@ -81,6 +92,11 @@ pub(crate) struct CommittedLoads {
     /// The rest of ∂φ/∂t at the control points (the circulatory potential's
     /// rate) and the current's acceleration term.
     pub other_rates: DVector<f64>,
+    /// The mean of `other_rates` and the last record's, the piece the stage
+    /// extrapolates (module docs); the record's own when it is the first.
+    pub other_mean: DVector<f64>,
+    /// Time `other_mean` belongs to: the mean of the two records' `t_rates`.
+    pub t_mean: f64,
     /// The load's weights l_k n_k·J_kj, N × nQ.
     pub weights: DMatrix<f64>,
     /// The added-mass matrix.
@@ -98,6 +114,8 @@ impl Default for CommittedLoads {
             unit_rates: DMatrix::zeros(0, 0),
             current_rates: DVector::zeros(0),
             other_rates: DVector::zeros(0),
+            other_mean: DVector::zeros(0),
+            t_mean: 0.0,
             weights: DMatrix::zeros(0, 0),
             added_mass: DMatrix::zeros(0, 0),
             density: 0.0,
@@ -115,6 +133,7 @@ impl CommittedLoads {
     #[allow(clippy::too_many_arguments)]
     pub fn fill(
         &mut self,
+        last: Option<&CommittedLoads>,
         t: f64,
         dt: f64,
         flow: &Flow,
@@ -149,6 +168,19 @@ impl CommittedLoads {
             self.other_rates[k] = circulatory / dt + rate.dot(&(geom.control_points[k] - centre));
         }
         // The rest: the solve's load less the rate terms at its own velocity.
+        sized(&mut self.other_mean, n);
+        match last.filter(|r| r.other_rates.len() == n) {
+            Some(r) => {
+                for k in 0..n {
+                    self.other_mean[k] = 0.5 * (self.other_rates[k] + r.other_rates[k]);
+                }
+                self.t_mean = 0.5 * (self.t_rates + r.t_rates);
+            }
+            None => {
+                self.other_mean.copy_from(&self.other_rates);
+                self.t_mean = self.t_rates;
+            }
+        }
         sized(&mut self.rest, nq);
         self.rest.fill(0.0);
         let mut rates = std::mem::take(&mut self.rest);
@@ -171,8 +203,10 @@ struct Ahead {
     values: f64,
     /// The unit potentials' and the current's potential's rates.
     unit_rates: f64,
-    /// The other rates.
+    /// The other rates (their means when extrapolating, the record's own at it).
     other_rates: f64,
+    /// Whether the other rates are their means.
+    mean: bool,
 }
 
 impl Ahead {
@@ -181,6 +215,7 @@ impl Ahead {
         values: 0.0,
         unit_rates: 0.0,
         other_rates: 0.0,
+        mean: false,
     };
 }
 
@@ -202,7 +237,12 @@ fn add_rates_load(
 ) {
     let (n, nq) = cur.unit_rates.shape();
     for k in 0..n {
-        let mut dphi = ahead(cur.other_rates[k], prev.other_rates[k], by.other_rates)
+        let (c, p) = if by.mean {
+            (cur.other_mean[k], prev.other_mean[k])
+        } else {
+            (cur.other_rates[k], prev.other_rates[k])
+        };
+        let mut dphi = ahead(c, p, by.other_rates)
             + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
         for (j, v) in qd.iter().enumerate() {
             let d = ahead(
@@ -233,12 +273,13 @@ pub(crate) fn extrapolate_into(
 ) -> bool {
     let alpha = (t - cur.t) / (cur.t - prev.t);
     // The unit potentials' rates at the stage's time (module docs), the
-    // other rates half way to it.
+    // other rates' means half way to it.
     let rates_at = |target: f64| (target - cur.t_rates) / (cur.t_rates - prev.t_rates);
     let by = Ahead {
         values: alpha,
         unit_rates: rates_at(t),
-        other_rates: rates_at(cur.t + 0.5 * (t - cur.t)),
+        other_rates: (cur.t + 0.5 * (t - cur.t) - cur.t_mean) / (cur.t_mean - prev.t_mean),
+        mean: true,
     };
     let in_range = |f: f64, max: f64| (0.0..=max).contains(&f);
     if !(in_range(by.values, MAX_ALPHA)
@@ -246,6 +287,7 @@ pub(crate) fn extrapolate_into(
         && in_range(by.other_rates, MAX_BETA))
         || prev.rest.len() != cur.rest.len()
         || prev.unit_rates.shape() != cur.unit_rates.shape()
+        || prev.other_mean.len() != cur.other_mean.len()
         || prev.added_mass.shape() != cur.added_mass.shape()
         || qd.len() != cur.rest.len()
     {
@@ -276,6 +318,7 @@ mod tests {
     /// the added mass at `t`, the rates at their centre c = t − dt/2.
     fn linear(t: f64, dt: f64) -> CommittedLoads {
         let c = t - 0.5 * dt;
+        let other = |c: f64| DVector::from_vec(vec![4.0 - 7.0 * c, 0.25 * c, 1.0 + c]);
         CommittedLoads {
             t,
             t_rates: c,
@@ -293,7 +336,9 @@ mod tests {
                 ],
             ),
             current_rates: DVector::from_vec(vec![-2.0 + 5.0 * c, 0.5, 3.0 * c]),
-            other_rates: DVector::from_vec(vec![4.0 - 7.0 * c, 0.25 * c, 1.0 + c]),
+            other_rates: other(c),
+            other_mean: other(c - 0.5 * dt),
+            t_mean: c - 0.5 * dt,
             weights: DMatrix::from_row_slice(
                 3,
                 2,

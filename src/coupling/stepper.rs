@@ -363,6 +363,7 @@ fn committed_record(
     let mut record = buffers.record.take().unwrap_or_default();
     let qd = state.qd.as_slice();
     if record.fill(
+        state.committed.as_ref(),
         state.t,
         state.flow_dt,
         flow,
