@@ -514,16 +514,23 @@ impl SkinBuilder {
         // The camber at station i along direction j: the points beyond
         // p_{j+1} turn about it, ∂p_k = ẑ × (p_k − p_{j+1}) for k > j + 1, the
         // start slope stays and the end slope turns, ∂d_end = ẑ × d_end, so
-        // ∂c_i = ẑ × (Σ_{k>j+1} W_ik p_k − (Σ_{k>j+1} W_ik) p_{j+1} + F_i d_end)
-        // (the suffix sums accumulated from the tail), and ∂c′_i likewise.
+        // ∂c_i = ẑ × U_ij with U_ij = F_i d_end + Σ_{k>j+1} W_ik p_k
+        // − (Σ_{k>j+1} W_ik) p_{j+1} (the sums accumulated from the tail), and
+        // ∂c′_i = ẑ × U′_ij likewise. The normal needs only U′'s part along
+        // the tangent: in the plane ∂t̂ ⊥ t̂, so ∂t̂ = n (n·∂c′) / |c′| and
+        // ∂n = ẑ × ∂t̂ = −t̂ (t̂·U′) / |c′| (n·(ẑ × U′) = t̂·U′), and
+        // t̂·U′_ij = F′_i (t̂·d_end) + Σ_{k>j+1} W′_ik (t̂·p_k) − (Σ W′_ik) (t̂·p_{j+1})
+        // is a scalar sum: the slope costs one lane where the vector form
+        // took two and the tangent's projection.
         let m = self.xi.len();
         let length = self.camber.t_end();
         for side in &mut tan.stations {
             side.resize(m * k);
         }
         tan.pivot.resize(k);
-        tan.value.resize(k, Vector2::zeros());
-        tan.slope.resize(k, Vector2::zeros());
+        tan.value.resize(k);
+        tan.along.resize(k, 0.0);
+        tan.along_at.resize(points, 0.0);
         for (j, p) in joints[1..=dirs].iter().enumerate() {
             (tan.pivot.x[j], tan.pivot.y[j]) = (p.x, p.y);
         }
@@ -555,38 +562,44 @@ impl SkinBuilder {
         for (i, (station, ((lx, ly), (ux, uy)))) in stations.zip(sides).enumerate() {
             let ((((t, speed), (half, (end_v, end_s))), (wv, ws)), (sv, ss)) = station;
             let inv_speed = 1.0 / speed;
-            let yt = half * length;
-            let (ev, es) = (d_end * *end_v, d_end * *end_s);
-            // Σ_{k>j+1} W_ik p_k and the same for the slope, from the tail.
-            let (mut acc_v, mut acc_s) = (Vector2::zeros(), Vector2::zeros());
-            for (((value, slope), pk), (&wv, &ws)) in tan.value[..dirs]
+            // t̂·p_k of every joint point.
+            for (a, p) in tan.along_at.iter_mut().zip(joints.iter()) {
+                *a = t.x * p.x + t.y * p.y;
+            }
+            // F d_end + Σ_{k>j+1} W_ik p_k and the scalar F′ (t̂·d_end) +
+            // Σ_{k>j+1} W′_ik (t̂·p_k), from the tail.
+            let mut acc_v = d_end * *end_v;
+            let mut acc_s = (t.x * d_end.x + t.y * d_end.y) * *end_s;
+            for ((((vx, vy), s), (pk, ak)), (&wv, &ws)) in tan.value.x[..dirs]
                 .iter_mut()
-                .zip(&mut tan.slope[..dirs])
-                .zip(&joints[2..points])
+                .zip(&mut tan.value.y[..dirs])
+                .zip(&mut tan.along[..dirs])
+                .zip(joints[2..points].iter().zip(&tan.along_at[2..points]))
                 .zip(wv[2..].iter().zip(&ws[2..]))
                 .rev()
             {
                 acc_v += pk * wv;
-                acc_s += pk * ws;
-                (*value, *slope) = (acc_v, acc_s);
+                acc_s += ak * ws;
+                (*vx, *vy, *s) = (acc_v.x, acc_v.y, acc_s);
             }
             let station = StationDirs {
-                value: &tan.value[..k],
-                slope: &tan.slope[..k],
+                value: (&tan.value.x[..k], &tan.value.y[..k]),
+                along: &tan.along[..k],
                 pivot: (&tan.pivot.x[..k], &tan.pivot.y[..k]),
+                pivot_along: &tan.along_at[1..=k],
                 suffix: (sv, ss),
-                ev,
-                es,
                 t: *t,
-                inv_speed,
             };
-            station.sides(yt, lx, ly, ux, uy);
+            // ∂(c ∓ y_t n) = ∂c ± t̂ (t̂·U′) y_t / |c′|.
+            station.sides(half * length * inv_speed, lx, ly, ux, uy);
             if i == 0 {
-                // The normal's tangent at the nose: the sides' clamped ends.
+                // The normal's tangent at the nose, ∂n = −t̂ (t̂·U′) / |c′|:
+                // the sides' clamped ends.
                 for j in 0..k {
-                    let (_, dn) = station.at(j);
-                    (tan.le_normal.x[j], tan.le_normal.y[j]) = (dn.x, dn.y);
-                    (tan.le_tangent.x[j], tan.le_tangent.y[j]) = (-dn.x, -dn.y);
+                    let g = station.along(j) * inv_speed;
+                    let dn = (-(t.x * g), -(t.y * g));
+                    (tan.le_normal.x[j], tan.le_normal.y[j]) = dn;
+                    (tan.le_tangent.x[j], tan.le_tangent.y[j]) = (-dn.0, -dn.1);
                 }
             }
         }
@@ -633,51 +646,35 @@ impl SkinBuilder {
 /// ([`SkinBuilder::joint_tangents`]), lanes over the directions.
 #[derive(Clone, Copy)]
 struct StationDirs<'a> {
-    /// Σ_{k>j+1} W_ik p_k of the value and the slope.
-    value: &'a [Vector2<f64>],
-    slope: &'a [Vector2<f64>],
-    /// The pivot p_{j+1} of each direction.
+    /// F d_end + Σ_{k>j+1} W_ik p_k, x and y.
+    value: (&'a [f64], &'a [f64]),
+    /// F′ (t̂·d_end) + Σ_{k>j+1} W′_ik (t̂·p_k).
+    along: &'a [f64],
+    /// The pivot p_{j+1} of each direction and t̂·p_{j+1}.
     pivot: (&'a [f64], &'a [f64]),
+    pivot_along: &'a [f64],
     /// Σ_{k>j+1} W_ik of the value and the slope.
     suffix: (&'a [f64], &'a [f64]),
-    /// The end slope's terms F_i d_end of the value and the slope.
-    ev: Vector2<f64>,
-    es: Vector2<f64>,
-    /// The camber's unit tangent and 1 / |c′| at the station.
+    /// The camber's unit tangent at the station.
     t: Vector2<f64>,
-    inv_speed: f64,
 }
 
 impl<'a> StationDirs<'a> {
-    /// `(∂c, ∂n)` along direction `j`: the camber's value tangent and the
-    /// normal's, with the operations of the vector form
-    /// `∂c = ẑ × (Σ W p − p_{j+1} Σ W + F d_end)`, `∂c′` likewise,
-    /// `∂n = ẑ × ((∂c′ − t̂ (t̂·∂c′)) / |c′|)`.
+    /// `t̂·U′` along direction `j`: the slope's tangent along the camber's
+    /// tangent, `∂n = −t̂ (t̂·U′) / |c′|`.
     #[inline(always)]
-    fn at(&self, j: usize) -> (Vector2<f64>, Vector2<f64>) {
-        let (px, py) = (self.pivot.0[j], self.pivot.1[j]);
-        let (sv, ss) = (self.suffix.0[j], self.suffix.1[j]);
-        let (value, slope) = (self.value[j], self.slope[j]);
-        let (vx, vy) = (value.x - px * sv + self.ev.x, value.y - py * sv + self.ev.y);
-        let (sx, sy) = (slope.x - px * ss + self.es.x, slope.y - py * ss + self.es.y);
-        // ẑ × (x, y) = (−y, x).
-        let dc = Vector2::new(-vy, vx);
-        let (ddx, ddy) = (-sy, sx);
-        let along = self.t.x * ddx + self.t.y * ddy;
-        let (nx, ny) = (
-            (ddx - self.t.x * along) * self.inv_speed,
-            (ddy - self.t.y * along) * self.inv_speed,
-        );
-        (dc, Vector2::new(-ny, nx))
+    fn along(&self, j: usize) -> f64 {
+        self.along[j] - self.pivot_along[j] * self.suffix.1[j]
     }
 
     /// The tangents of the stations `c ∓ y_t n` of the lower and upper
-    /// side along every direction. The outputs are parameters so that the
+    /// side along every direction, `ẑ × U ± t̂ (t̂·U′) scale` with
+    /// `scale = y_t / |c′|`. The outputs are parameters so that the
     /// compiler knows they overlap nothing and vectorises the loop.
     #[inline(always)]
     fn sides(
         &self,
-        yt: f64,
+        scale: f64,
         lower_x: &mut [f64],
         lower_y: &mut [f64],
         upper_x: &mut [f64],
@@ -686,18 +683,18 @@ impl<'a> StationDirs<'a> {
         let k = lower_x.len();
         let (lower_y, upper_x, upper_y) = (&mut lower_y[..k], &mut upper_x[..k], &mut upper_y[..k]);
         // Every input cut to `k` entries: no bounds checks in the loop.
-        let cut = |(x, y): (&'a [f64], &'a [f64])| (&x[..k], &y[..k]);
-        let station = StationDirs {
-            value: &self.value[..k],
-            slope: &self.slope[..k],
-            pivot: cut(self.pivot),
-            suffix: cut(self.suffix),
-            ..*self
-        };
+        let (vx, vy) = (&self.value.0[..k], &self.value.1[..k]);
+        let (px, py) = (&self.pivot.0[..k], &self.pivot.1[..k]);
+        let (sv, ss) = (&self.suffix.0[..k], &self.suffix.1[..k]);
+        let (along, pivot_along) = (&self.along[..k], &self.pivot_along[..k]);
+        let t = self.t;
         for j in 0..k {
-            let (dc, dn) = station.at(j);
-            (lower_x[j], lower_y[j]) = (dc.x - dn.x * yt, dc.y - dn.y * yt);
-            (upper_x[j], upper_y[j]) = (dc.x + dn.x * yt, dc.y + dn.y * yt);
+            // U = value − p_{j+1} Σ W; ∂c = ẑ × U = (−U_y, U_x).
+            let (ux, uy) = (vx[j] - px[j] * sv[j], vy[j] - py[j] * sv[j]);
+            let g = (along[j] - pivot_along[j] * ss[j]) * scale;
+            let (wx, wy) = (t.x * g, t.y * g);
+            (lower_x[j], lower_y[j]) = (wx - uy, ux + wy);
+            (upper_x[j], upper_y[j]) = (-(uy + wx), ux - wy);
         }
     }
 }
@@ -708,9 +705,12 @@ impl<'a> StationDirs<'a> {
 struct SkinTangents {
     /// Lower and upper stations.
     stations: [Lanes; 2],
-    /// One station's suffix sums Σ_{k>j+1} W_ik p_k of the value and slope.
-    value: Vec<Vector2<f64>>,
-    slope: Vec<Vector2<f64>>,
+    /// One station's sums F d_end + Σ_{k>j+1} W_ik p_k of the value and
+    /// F′ (t̂·d_end) + Σ_{k>j+1} W′_ik (t̂·p_k) of the slope along t̂, and
+    /// t̂·p_k of every joint point.
+    value: Lanes,
+    along: Vec<f64>,
+    along_at: Vec<f64>,
     /// Each direction's pivot joint.
     pivot: Lanes,
     knots: Vec<f64>,

@@ -46,7 +46,9 @@ pub(crate) struct Spline {
     sub: Vec<f64>,
     den: Vec<f64>,
     /// [`Spline::fit_tangent`]'s scratch: ∂h and ∂slope of every interval
-    /// (the slope's x and y apart).
+    /// (the slope's x and y apart); `ds` is also
+    /// [`Spline::fit_tangent_chord`]'s carried `u_{i−1}`.
+    #[cfg(test)]
     dh: Vec<f64>,
     ds: Lanes,
 }
@@ -205,7 +207,7 @@ impl Spline {
             }
         }
         let mut lanes = Lanes::default();
-        self.solve_tangent(k, start, end, &mut lanes, None);
+        self.solve_tangent(k, start, end, &mut lanes);
         dm.clear();
         dm.extend(
             lanes
@@ -223,6 +225,21 @@ impl Spline {
     /// `û_i = Δ_i / h_i` the interval's slope, and are written to `dt` for
     /// [`Spline::value_tangent_at_fraction`]; the slope's tangent is the
     /// normal part, `∂slope_i = (∂Δ_i − û_i ∂h_i) / h_i`.
+    ///
+    /// The right-hand side `∂r − ∂A M` of interior row `i` splits into a part
+    /// of interval `i` and one of interval `i − 1`,
+    ///
+    /// ```text
+    /// q_i = 6 ∂slope_i − ∂h_i (2 M_i + M_{i+1})   = e_i ∂Δ_i − ∂h_i (Û_i + 2 M_i + M_{i+1}),
+    /// u_i = 6 ∂slope_i + ∂h_i (M_i + 2 M_{i+1})   = e_i ∂Δ_i − ∂h_i (Û_i − M_i − 2 M_{i+1}),
+    /// row i:  q_i − u_{i−1},   clamped start: q_0 − 6 ∂d_0,   clamped end: 6 ∂d_n − u_{n−2},
+    /// ```
+    ///
+    /// with `e_i = 6 / h_i` and `Û_i = e_i û_i`: the two vector coefficients
+    /// are made once an interval, and a direction's interval costs two
+    /// products and a difference a coordinate for each part, carried to the
+    /// next row in one buffer. Each interval is formed in the loop of the
+    /// forward sweep's row that first reads it.
     pub fn fit_tangent_chord(
         &mut self,
         dirs: usize,
@@ -234,31 +251,86 @@ impl Spline {
     ) {
         let n = self.t.len();
         let k = dirs;
-        debug_assert!(dp.x.len() == n * k && dp.y.len() == n * k);
-        // One interval's ∂h and ∂slope at a time: interval i replaces
-        // interval i − 1 in row i of the solve's sweep, which reads both.
-        self.dh.resize(k, 0.0);
-        self.ds.resize(k);
+        debug_assert!(n >= 2 && dp.x.len() == n * k && dp.y.len() == n * k);
         dt.resize(n * k, 0.0);
         dt[..k].fill(0.0);
-        self.chord_interval(0, k, dp, dt);
-        self.solve_tangent(k, start, end, dm, Some((dp, dt)));
-    }
-
-    /// Interval `i` of [`Spline::fit_tangent_chord`] on its own: its `∂h`,
-    /// `∂slope` (into the one-interval buffers) and the knot tangent
-    /// `∂t_{i+1}`.
-    fn chord_interval(&mut self, i: usize, k: usize, dp: &Lanes, dt: &mut [f64]) {
-        let (inv_h, slope) = self.chord_slope(i);
-        let (p0x, p0y) = dp.rows(i * k, k);
-        let (p1x, p1y) = dp.rows((i + 1) * k, k);
-        let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
-        for j in 0..k {
-            let (dh, dsx, dsy) = chord_tangent(slope, inv_h, [p0x[j], p0y[j], p1x[j], p1y[j]]);
-            self.dh[j] = dh;
-            t1[j] = t0[j] + dh;
-            (self.ds.x[j], self.ds.y[j]) = (dsx, dsy);
+        dm.resize(n * k);
+        // `carry` holds u_{i−1}: before row 0, 6 ∂d_0 of a clamped start.
+        // (Taken out of `self` for the loop, which reads the spline.)
+        let mut carry = std::mem::take(&mut self.ds);
+        carry.resize(k);
+        let clamped_start = match start {
+            EndTangent::Clamped(ddx, ddy) => {
+                for (c, &d) in carry.x.iter_mut().zip(&ddx[..k]) {
+                    *c = d * 6.0;
+                }
+                for (c, &d) in carry.y.iter_mut().zip(&ddy[..k]) {
+                    *c = d * 6.0;
+                }
+                true
+            }
+            EndTangent::Natural => false,
+        };
+        for i in 0..n - 1 {
+            let (inv_h, slope) = self.chord_slope(i);
+            let e = 6.0 * inv_h;
+            let scaled = slope * e;
+            let (mi, mn) = (self.m[i], self.m[i + 1]);
+            let coef = ChordRow {
+                slope,
+                e,
+                q: scaled + mi * 2.0 + mn,
+                u: scaled - mi - mn * 2.0,
+                sub: self.sub[i],
+                inv: 1.0 / self.den[i],
+            };
+            let (done_x, rest_x) = dm.x.split_at_mut(i * k);
+            let (done_y, rest_y) = dm.y.split_at_mut(i * k);
+            let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
+            // Row 0 has no sub-diagonal: its `prev` is read times zero.
+            let (prev_x, prev_y) = if i == 0 {
+                (&*t0, &*t0)
+            } else {
+                (&done_x[(i - 1) * k..], &done_y[(i - 1) * k..])
+            };
+            let (p0x, p0y) = dp.rows(i * k, k);
+            let (p1x, p1y) = dp.rows((i + 1) * k, k);
+            chord_row(
+                &coef,
+                [p0x, p0y, p1x, p1y, t0, prev_x, prev_y],
+                t1,
+                &mut carry.x,
+                &mut carry.y,
+                &mut rest_x[..k],
+                &mut rest_y[..k],
+            );
+            if i == 0 && !clamped_start {
+                // A natural end's row is M = 0 whatever the data.
+                rest_x[..k].fill(0.0);
+                rest_y[..k].fill(0.0);
+            }
         }
+        let (done_x, last_x) = dm.x.split_at_mut((n - 1) * k);
+        let (done_y, last_y) = dm.y.split_at_mut((n - 1) * k);
+        match end {
+            EndTangent::Clamped(ddx, ddy) => {
+                let (inv, sub) = (1.0 / self.den[n - 1], self.sub[n - 1]);
+                let (prev_x, prev_y) = (&done_x[(n - 2) * k..], &done_y[(n - 2) * k..]);
+                let rows = [(ddx, &carry.x, prev_x, last_x), (ddy, &carry.y, prev_y, last_y)];
+                for (dd, u, prev, last) in rows {
+                    for (((o, &d), &u), &p) in last.iter_mut().zip(&dd[..k]).zip(u).zip(prev) {
+                        *o = (d * 6.0 - u - p * sub) * inv;
+                    }
+                }
+            }
+            // A natural end's row is M = 0 whatever the data.
+            EndTangent::Natural => {
+                last_x.fill(0.0);
+                last_y.fill(0.0);
+            }
+        }
+        self.ds = carry;
+        self.back_substitute(k, dm);
     }
 
     /// `1 / h_i` and the unit slope `(p_{i+1} − p_i) / h_i` of interval `i`.
@@ -267,28 +339,30 @@ impl Spline {
         (inv_h, (self.p[i + 1] - self.p[i]) * inv_h)
     }
 
+    /// The back substitution of the tangents' solve on `fit`'s
+    /// factorisation, both coordinates: `∂M_i −= c_i ∂M_{i+1}`.
+    fn back_substitute(&self, k: usize, dm: &mut Lanes) {
+        let n = self.t.len();
+        for i in (0..n - 1).rev() {
+            let (head_x, tail_x) = dm.x.split_at_mut((i + 1) * k);
+            let (head_y, tail_y) = dm.y.split_at_mut((i + 1) * k);
+            back_row(
+                self.c[i],
+                [&tail_x[..k], &tail_y[..k]],
+                &mut head_x[i * k..],
+                &mut head_y[i * k..],
+            );
+        }
+    }
+
     /// The tangents `dm` of the second derivatives from the intervals'
-    /// `∂h` and `∂slope` (in `self.dh`, `self.ds`) and the end conditions',
-    /// on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`. Each coordinate gets
-    /// the operations of the vector form in the same order. With `chord`
-    /// (the data tangents and the knot tangents of
-    /// [`Spline::fit_tangent_chord`], interval 0 in the buffers), interval
-    /// `i` is formed in row `i`'s loop, where the row uses it, in place of
-    /// interval `i − 1`.
-    fn solve_tangent(
-        &mut self,
-        k: usize,
-        start: EndTangent,
-        end: EndTangent,
-        dm: &mut Lanes,
-        mut chord: Option<(&Lanes, &mut Vec<f64>)>,
-    ) {
+    /// `∂h` and `∂slope` (in `self.dh`, `self.ds`, every interval's) and the
+    /// end conditions', on `fit`'s factorisation: `A ∂M = ∂r − ∂A M`, row by
+    /// row as `fit` builds it (the general form's solve, the tests' oracle).
+    #[cfg(test)]
+    fn solve_tangent(&mut self, k: usize, start: EndTangent, end: EndTangent, dm: &mut Lanes) {
         let n = self.t.len();
         dm.resize(n * k);
-        // Where interval i's ∂h and ∂slope are: one buffer for the chord
-        // form, every interval's otherwise.
-        let fused = chord.is_some();
-        let at = |i: usize| if fused { 0 } else { i * k };
         // Forward sweep with the right-hand side ∂r_i − ∂A_i M of each row.
         match start {
             EndTangent::Clamped(ddx, ddy) => {
@@ -317,24 +391,6 @@ impl Spline {
             let prev = [&done_x[(i - 1) * k..][..k], &done_y[(i - 1) * k..][..k]];
             let row = (&mut rest_x[..k], &mut rest_y[..k]);
             let row_m = [mp, mi, mn];
-            if let Some((dp, dt)) = chord.as_mut() {
-                let (inv_h, slope) = self.chord_slope(i);
-                let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
-                let (p0x, p0y) = dp.rows(i * k, k);
-                let (p1x, p1y) = dp.rows((i + 1) * k, k);
-                chord_sweep_row(
-                    (inv_h, slope),
-                    (row_m, sub, inv),
-                    [p0x, p0y, p1x, p1y, t0, prev[0], prev[1]],
-                    &mut self.dh,
-                    t1,
-                    &mut self.ds.x,
-                    &mut self.ds.y,
-                    row.0,
-                    row.1,
-                );
-                continue;
-            }
             let (dha, dhc) = (&self.dh[(i - 1) * k..][..k], &self.dh[i * k..][..k]);
             let (dsax, dsay) = self.ds.rows((i - 1) * k, k);
             let (dscx, dscy) = self.ds.rows(i * k, k);
@@ -348,7 +404,7 @@ impl Spline {
             EndTangent::Clamped(ddx, ddy) => {
                 let (i, inv, sub) = (n - 1, 1.0 / self.den[n - 1], self.sub[n - 1]);
                 let w = m[n - 2] + m[n - 1] * 2.0;
-                let (dh, (dsx, dsy)) = (&dh[at(n - 2)..][..k], ds.rows(at(n - 2), k));
+                let (dh, (dsx, dsy)) = (&dh[(n - 2) * k..][..k], ds.rows((n - 2) * k, k));
                 let (ddx, ddy) = (&ddx[..k], &ddy[..k]);
                 let (done_x, last_x) = dm.x.split_at_mut(i * k);
                 let (done_y, last_y) = dm.y.split_at_mut(i * k);
@@ -367,17 +423,7 @@ impl Spline {
                 dm.y[(n - 1) * k..].fill(0.0);
             }
         }
-        // Back substitution.
-        for i in (0..n - 1).rev() {
-            let (head_x, tail_x) = dm.x.split_at_mut((i + 1) * k);
-            let (head_y, tail_y) = dm.y.split_at_mut((i + 1) * k);
-            back_row(
-                self.c[i],
-                [&tail_x[..k], &tail_y[..k]],
-                &mut head_x[i * k..],
-                &mut head_y[i * k..],
-            );
-        }
+        self.back_substitute(k, dm);
     }
 
     /// Forward-mode derivative of [`Spline::eval`] at `x`: the tangents of the
@@ -448,9 +494,21 @@ impl Spline {
     /// The value part of [`Spline::eval_tangent`] at `x = f t_end`, a fixed
     /// fraction `f` of the length of a spline whose knots move (`dt`, from
     /// [`Spline::fit_tangent_chord`]): `∂x = f ∂t_end`, for the first
-    /// `dv.len()` of the `dirs` directions. The same operations as
-    /// `eval_tangent`'s value in the same order, so the same bits, without
-    /// the first derivative's tangent, which the skin's nodes do not need.
+    /// `dv.len()` of the `dirs` directions, without the first derivative's
+    /// tangent, which the skin's nodes do not need.
+    ///
+    /// `eval_tangent`'s value is linear in the seven tangents it reads; with
+    /// `∂b = (f ∂t_end − a ∂t_i − b ∂t_{i+1}) / h` (`a + b = 1`) and
+    /// `∂h = ∂t_{i+1} − ∂t_i` its terms regroup to
+    ///
+    /// ```text
+    /// ∂v = a ∂p_i + b ∂p_{i+1} + w ca ∂M_i + w cb ∂M_{i+1}
+    ///    + G (f/h) ∂t_end − (G a/h + H) ∂t_i − (G b/h − H) ∂t_{i+1},
+    /// G = (p_{i+1} − p_i) + w (M_{i+1} sb − M_i sa),   H = (M_i ca + M_{i+1} cb) h / 3,
+    /// ```
+    ///
+    /// `w = h²/6`: one product and a sum a coefficient a coordinate and
+    /// direction, the coefficients made once a node.
     pub fn value_tangent_at_fraction(
         &self,
         f: f64,
@@ -467,9 +525,19 @@ impl Spline {
         let (m0, m1) = (self.m[i], self.m[i + 1]);
         let (ca, cb) = (a * a * a - a, b * b * b - b);
         let (sa, sb) = (3.0 * a * a - 1.0, 3.0 * b * b - 1.0);
-        let curve = m0 * ca + m1 * cb;
-        let chord = p1 - p0;
-        let w2 = h * h / 6.0;
+        let w = h * h / 6.0;
+        let g = (p1 - p0) + (m1 * sb - m0 * sa) * w;
+        let stretch = (m0 * ca + m1 * cb) * (h / 3.0);
+        let inv_h = 1.0 / h;
+        let coef = ValueWeights {
+            a,
+            b,
+            ma: w * ca,
+            mb: w * cb,
+            end: g * (f * inv_h),
+            t0: -(g * (a * inv_h) + stretch),
+            t1: -(g * (b * inv_h) - stretch),
+        };
         let used = dv.len();
         debug_assert!(used <= k);
         let (dt0, dt1, dt_end) = (
@@ -479,20 +547,8 @@ impl Spline {
         );
         let ((dp0x, dp0y), (dp1x, dp1y)) = (dp.rows(i * k, used), dp.rows((i + 1) * k, used));
         let ((dm0x, dm0y), (dm1x, dm1y)) = (dm.rows(i * k, used), dm.rows((i + 1) * k, used));
-        let weights = ValueWeights {
-            f,
-            h,
-            a,
-            b,
-            ca,
-            cb,
-            sa,
-            sb,
-            w2,
-        };
         value_tangents(
-            &weights,
-            [chord, m0, m1, curve],
+            &coef,
             [dt0, dt1, dt_end],
             [dp0x, dp0y, dp1x, dp1y, dm0x, dm0y, dm1x, dm1y],
             dv,
@@ -555,17 +611,29 @@ impl Spline {
     }
 }
 
-/// The weights of [`Spline::value_tangent_at_fraction`]'s interval.
+/// The coefficients of [`Spline::value_tangent_at_fraction`]'s node: of the
+/// data `∂p_i`, `∂p_{i+1}`, of `∂M_i`, `∂M_{i+1}` and of the knots `∂t_end`,
+/// `∂t_i`, `∂t_{i+1}`.
 struct ValueWeights {
-    f: f64,
-    h: f64,
     a: f64,
     b: f64,
-    ca: f64,
-    cb: f64,
-    sa: f64,
-    sb: f64,
-    w2: f64,
+    ma: f64,
+    mb: f64,
+    end: Vector2<f64>,
+    t0: Vector2<f64>,
+    t1: Vector2<f64>,
+}
+
+/// One row of [`Spline::fit_tangent_chord`]'s forward sweep: interval `i`'s
+/// unit slope `û`, `e = 6 / h`, the coefficients of `q_i` and `u_i`, the
+/// row's sub-diagonal and `1 / den`.
+struct ChordRow {
+    slope: Vector2<f64>,
+    e: f64,
+    q: Vector2<f64>,
+    u: Vector2<f64>,
+    sub: f64,
+    inv: f64,
 }
 
 // The loops over the directions below take the slices they write as
@@ -574,27 +642,55 @@ struct ValueWeights {
 // inlined) and vectorises the loops without run-time overlap checks, which
 // it gives up on beyond a few arrays.
 
-/// One direction of [`Spline::fit_tangent_chord`]'s interval with the unit
-/// slope `û` and `1 / h`, from the data tangents `[∂p0x, ∂p0y, ∂p1x, ∂p1y]`:
-/// `(∂h, ∂slope x, y)` with `∂h = û·∂Δ`, `∂slope = (∂Δ − û ∂h) / h`.
+/// Row `i` of [`Spline::fit_tangent_chord`]'s forward sweep with its interval
+/// `i` formed in the same loop: from the data `[∂p_i x, y, ∂p_{i+1} x, y,
+/// ∂t_i]` and the previous row `[prev x, prev y]`, it writes `∂t_{i+1}`,
+/// replaces `u_{i−1}` in `carry` by `u_i` and writes the row's x and y.
 #[inline(always)]
-fn chord_tangent(
-    slope: Vector2<f64>,
-    inv_h: f64,
-    [p0x, p0y, p1x, p1y]: [f64; 4],
-) -> (f64, f64, f64) {
-    let (delta_x, delta_y) = (p1x - p0x, p1y - p0y);
-    let dh = slope.x * delta_x + slope.y * delta_y;
-    (
-        dh,
-        (delta_x - slope.x * dh) * inv_h,
-        (delta_y - slope.y * dh) * inv_h,
-    )
+fn chord_row(
+    r: &ChordRow,
+    [p0x, p0y, p1x, p1y, t0, prev_x, prev_y]: [&[f64]; 7],
+    t1: &mut [f64],
+    carry_x: &mut [f64],
+    carry_y: &mut [f64],
+    row_x: &mut [f64],
+    row_y: &mut [f64],
+) {
+    let k = row_x.len();
+    let (p0x, p0y, p1x, p1y, t0) = (&p0x[..k], &p0y[..k], &p1x[..k], &p1y[..k], &t0[..k]);
+    let (prev_x, prev_y) = (&prev_x[..k], &prev_y[..k]);
+    let (t1, carry_x, carry_y, row_y) = (
+        &mut t1[..k],
+        &mut carry_x[..k],
+        &mut carry_y[..k],
+        &mut row_y[..k],
+    );
+    let ChordRow {
+        slope,
+        e,
+        q,
+        u,
+        sub,
+        inv,
+    } = *r;
+    for j in 0..k {
+        let (delta_x, delta_y) = (p1x[j] - p0x[j], p1y[j] - p0y[j]);
+        let dh = slope.x * delta_x + slope.y * delta_y;
+        t1[j] = t0[j] + dh;
+        let (ex, ey) = (delta_x * e, delta_y * e);
+        let rx = (ex - dh * q.x) - carry_x[j];
+        let ry = (ey - dh * q.y) - carry_y[j];
+        carry_x[j] = ex - dh * u.x;
+        carry_y[j] = ey - dh * u.y;
+        row_x[j] = (rx - prev_x[j] * sub) * inv;
+        row_y[j] = (ry - prev_y[j] * sub) * inv;
+    }
 }
 
 /// One direction of an interior row of [`Spline::solve_tangent`]'s forward
 /// sweep, one coordinate: `(6 (∂s_c − ∂s_a) − (M_{i−1} ∂h_a + 2 M_i (∂h_a +
 /// ∂h_c) + M_{i+1} ∂h_c) − sub · prev) / den`.
+#[cfg(test)]
 #[inline(always)]
 fn sweep_entry(
     [mp, mi, mn]: [f64; 3],
@@ -608,6 +704,7 @@ fn sweep_entry(
 
 /// An interior row of the forward sweep, one coordinate, from
 /// `[∂h_a, ∂h_c, ∂s_a, ∂s_c, prev]`.
+#[cfg(test)]
 #[inline(always)]
 fn sweep_row(
     m: [f64; 3],
@@ -623,49 +720,6 @@ fn sweep_row(
     }
 }
 
-/// Row `i` of the chord form's forward sweep with its interval `i` formed in
-/// the same loop: from the interval's `(1 / h, û)`, the row's `(M_{i−1},
-/// M_i, M_{i+1})`, sub-diagonal and `1 / den`, the data `[∂p_i x, y, ∂p_{i+1}
-/// x, y, ∂t_i]` and the previous row `[prev x, prev y]`, it reads interval
-/// `i − 1`'s `∂h`, `∂s` x and y and replaces them by interval `i`'s, writes
-/// `∂t_{i+1}` and the row's x and y. The same operations as
-/// `chord_interval` then `sweep_row`.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn chord_sweep_row(
-    (inv_h, slope): (f64, Vector2<f64>),
-    (m, sub, inv): ([Vector2<f64>; 3], f64, f64),
-    [p0x, p0y, p1x, p1y, t0, prev_x, prev_y]: [&[f64]; 7],
-    dh: &mut [f64],
-    t1: &mut [f64],
-    dsx: &mut [f64],
-    dsy: &mut [f64],
-    row_x: &mut [f64],
-    row_y: &mut [f64],
-) {
-    let k = row_x.len();
-    let (p0x, p0y, p1x, p1y, t0) = (&p0x[..k], &p0y[..k], &p1x[..k], &p1y[..k], &t0[..k]);
-    let (prev_x, prev_y) = (&prev_x[..k], &prev_y[..k]);
-    let (dh, t1, dsx, dsy, row_y) = (
-        &mut dh[..k],
-        &mut t1[..k],
-        &mut dsx[..k],
-        &mut dsy[..k],
-        &mut row_y[..k],
-    );
-    let (m_x, m_y) = (m.map(|v| v.x), m.map(|v| v.y));
-    for j in 0..k {
-        let (dc, scx, scy) = chord_tangent(slope, inv_h, [p0x[j], p0y[j], p1x[j], p1y[j]]);
-        let (da, sax, say) = (dh[j], dsx[j], dsy[j]);
-        dh[j] = dc;
-        t1[j] = t0[j] + dc;
-        dsx[j] = scx;
-        dsy[j] = scy;
-        row_x[j] = sweep_entry(m_x, sub, inv, [da, dc, sax, scx, prev_x[j]]);
-        row_y[j] = sweep_entry(m_y, sub, inv, [da, dc, say, scy, prev_y[j]]);
-    }
-}
-
 /// One row of the back substitution, both coordinates: `row −= c · next`.
 #[inline(always)]
 fn back_row(c: f64, [next_x, next_y]: [&[f64]; 2], row_x: &mut [f64], row_y: &mut [f64]) {
@@ -678,12 +732,11 @@ fn back_row(c: f64, [next_x, next_y]: [&[f64]; 2], row_x: &mut [f64], row_y: &mu
 }
 
 /// [`Spline::value_tangent_at_fraction`]'s loop over the directions, from
-/// `[p1 − p0, M_i, M_{i+1}, curve]`, the knots' `[∂t_i, ∂t_{i+1}, ∂t_end]` and
-/// `[∂p_i x, y, ∂p_{i+1} x, y, ∂M_i x, y, ∂M_{i+1} x, y]`.
+/// the knots' `[∂t_i, ∂t_{i+1}, ∂t_end]` and `[∂p_i x, y, ∂p_{i+1} x, y,
+/// ∂M_i x, y, ∂M_{i+1} x, y]`.
 #[inline(always)]
 fn value_tangents(
     w: &ValueWeights,
-    [chord, m0, m1, curve]: [Vector2<f64>; 4],
     [dt0, dt1, dt_end]: [&[f64]; 3],
     [dp0x, dp0y, dp1x, dp1y, dm0x, dm0y, dm1x, dm1y]: [&[f64]; 8],
     dv: &mut [Vector2<f64>],
@@ -693,33 +746,30 @@ fn value_tangents(
     let (dp0x, dp0y, dp1x, dp1y) = (&dp0x[..k], &dp0y[..k], &dp1x[..k], &dp1y[..k]);
     let (dm0x, dm0y, dm1x, dm1y) = (&dm0x[..k], &dm0y[..k], &dm1x[..k], &dm1y[..k]);
     let ValueWeights {
-        f,
-        h,
         a,
         b,
-        ca,
-        cb,
-        sa,
-        sb,
-        w2,
+        ma,
+        mb,
+        end,
+        t0,
+        t1,
     } = *w;
     for j in 0..k {
-        let (dt0, dt1) = (dt0[j], dt1[j]);
-        let dh = dt1 - dt0;
-        let dxj = f * dt_end[j];
-        let db = (dxj - dt0 - b * dh) / h;
-        let da = -db;
-        let stretch = h * dh / 3.0;
+        let (dt0, dt1, dte) = (dt0[j], dt1[j], dt_end[j]);
         let x = dp0x[j] * a
             + dp1x[j] * b
-            + chord.x * db
-            + (dm0x[j] * ca + dm1x[j] * cb + m0.x * (sa * da) + m1.x * (sb * db)) * w2
-            + curve.x * stretch;
+            + dm0x[j] * ma
+            + dm1x[j] * mb
+            + end.x * dte
+            + t0.x * dt0
+            + t1.x * dt1;
         let y = dp0y[j] * a
             + dp1y[j] * b
-            + chord.y * db
-            + (dm0y[j] * ca + dm1y[j] * cb + m0.y * (sa * da) + m1.y * (sb * db)) * w2
-            + curve.y * stretch;
+            + dm0y[j] * ma
+            + dm1y[j] * mb
+            + end.y * dte
+            + t0.y * dt0
+            + t1.y * dt1;
         dv[j] = Vector2::new(x, y);
     }
 }
@@ -885,7 +935,8 @@ mod tests {
             assert!((a - b).norm() < 1e-12 * (1.0 + a.norm()), "{a} vs {b}");
         }
         // The value at a fraction of the length is the general evaluation's
-        // value, bit for bit, with ∂x = f ∂t_end.
+        // value with ∂x = f ∂t_end, regrouped: to the round-off of its seven
+        // terms (coefficients up to |G| / h ≈ 5 here, so a few ε).
         let d = Tangent {
             dirs: k,
             t: Some(&dt_chord),
@@ -904,11 +955,13 @@ mod tests {
                 &mut dd1,
             );
             other.value_tangent_at_fraction(f, k, &dt_chord, &dp_lanes, &chord_lanes, &mut dv);
-            assert_eq!(dv, want, "f = {f}");
+            for (a, b) in dv.iter().zip(&want) {
+                assert!((a - b).norm() < 1e-14 * (1.0 + b.norm()), "f = {f}: {a} vs {b}");
+            }
             // Fewer directions than the stride: the leading ones, the same bits.
             let mut lead = vec![Vector2::zeros(); k - 1];
             other.value_tangent_at_fraction(f, k, &dt_chord, &dp_lanes, &chord_lanes, &mut lead);
-            assert_eq!(lead[..], want[..k - 1], "f = {f}");
+            assert_eq!(lead[..], dv[..k - 1], "f = {f}");
         }
     }
 
