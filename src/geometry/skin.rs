@@ -38,7 +38,13 @@
 //! steps 1–4 (the spline fits and evaluations included, with the side
 //! splines' moving knots), for joints 2…n. One build costs one shape
 //! evaluation and one tangent sweep over the stations for all joints at once,
-//! instead of two shape evaluations per joint for a central difference.
+//! instead of two shape evaluations per joint for a central difference. The
+//! sweep is arranged for few operations, not for the shape's order of
+//! operations: the thickness normal's tangent from the camber slope's part
+//! along its tangent alone (`∂n = −t̂ (t̂·U′) / |c′|` with `∂c′ = ẑ × U′`), each side
+//! solve's right-hand side as two parts of its intervals, each node's value
+//! tangent in seven coefficients; the nodes are those of the shape bit for
+//! bit, the Jacobian agrees with the step-by-step derivative to a few ε.
 //!
 //! Validity: the skin must not fold (at every station `y_t |κ| < 1`, κ the camber
 //! curvature; beyond it the thickness normals cross on the inside of the bend)
@@ -180,13 +186,15 @@ pub struct SkinBuilder {
 /// joint columns of the Jacobian use them in closed form.
 #[derive(Clone, Debug, Default)]
 struct CamberWeights {
-    /// Joint points, station-major: `value[i * points + k]` = W_ik, and the
-    /// same for the slope c′.
-    value: Vec<f64>,
-    slope: Vec<f64>,
-    /// Weights of the end slope d_end at each station.
-    end_value: Vec<f64>,
-    end_slope: Vec<f64>,
+    /// Joint points, by pairs of stations (stations 2P and 2P + 1 in the
+    /// two lanes, a last odd station beside zero weights):
+    /// `value[P * points + k]` = (W_{2P,k}, W_{2P+1,k}), and the same for the
+    /// slope c′.
+    value: Vec<[f64; 2]>,
+    slope: Vec<[f64; 2]>,
+    /// Weights of the end slope d_end at each pair of stations.
+    end_value: Vec<[f64; 2]>,
+    end_slope: Vec<[f64; 2]>,
     /// Suffix sums `Σ_{k > j + 1} W_ik` of every station and joint direction
     /// `j` (joint `j + 2`, turning the points beyond `p_{j+1}`), station-major
     /// with the stride [`lanes`] (the padding zero).
@@ -206,7 +214,6 @@ impl CamberWeights {
     fn new(camber: &Spline, stations: &[f64]) -> Self {
         let points = camber.t.len();
         let dirs = points.saturating_sub(2);
-        let stride = lanes(dirs);
         let mut basis = Spline::new(camber.t.clone(), vec![Vector2::zeros(); points]);
         let mut w = Self::default();
         let columns = |basis: &mut Spline, value: &mut Vec<Vec<f64>>, slope: &mut Vec<Vec<f64>>| {
@@ -229,13 +236,18 @@ impl CamberWeights {
         basis.p.fill(Vector2::zeros());
         basis.fit(zero, End::Clamped(Vector2::x()));
         columns(&mut basis, &mut value, &mut slope);
+        // Station i's weight of column `of`, zero beyond the last station.
+        let at = |of: &Vec<f64>, i: usize| of.get(i).copied().unwrap_or(0.0);
+        for pair in 0..stations.len().div_ceil(2) {
+            let both = |of: &Vec<f64>| [at(of, 2 * pair), at(of, 2 * pair + 1)];
+            w.value.extend(value[..points].iter().map(both));
+            w.slope.extend(slope[..points].iter().map(both));
+            w.end_value.push(both(&value[points]));
+            w.end_slope.push(both(&slope[points]));
+        }
         for i in 0..stations.len() {
-            w.value.extend((0..points).map(|k| value[k][i]));
-            w.slope.extend((0..points).map(|k| slope[k][i]));
-            w.end_value.push(value[points][i]);
-            w.end_slope.push(slope[points][i]);
-            for j in 0..stride {
-                let sum = |of: &Vec<Vec<f64>>| (j + 2..points).map(|k| of[k][i]).sum::<f64>();
+            for j in 0..lanes(dirs) {
+                let sum = |of: &[Vec<f64>]| (j + 2..points).map(|k| of[k][i]).sum::<f64>();
                 let (v, s) = if j < dirs {
                     (sum(&value), sum(&slope))
                 } else {
@@ -491,18 +503,24 @@ impl SkinBuilder {
     ///   fixed stations `s = ξ L` are fixed linear combinations of the joint
     ///   points and end slopes ([`CamberWeights`]), and so are their tangents:
     ///   suffix sums over the joints beyond each pivot;
-    /// - station `c ± y_t n` moves by `∂c ± y_t ∂n`, with
-    ///   `∂t̂ = (∂c′ − t̂ (t̂·∂c′)) / |c′|` and `n = ẑ × t̂`;
+    /// - station `c ± y_t n` moves by `∂c ± y_t ∂n`, with `n = ẑ × t̂` and,
+    ///   in the plane, `∂n = −t̂ (t̂·U′) / |c′|` where `∂c′ = ẑ × U′`: only
+    ///   the slope sum's part along the tangent is needed, a scalar sum over
+    ///   the joints of `t̂·p_k`;
     /// - each side's knots (cumulative chord lengths) move by `û · ∂(p_i − p_{i−1})`,
-    ///   its spline by the fit's derivative, and node `f σ_end` by the
-    ///   evaluation's derivative with the moving knots and abscissa.
+    ///   its spline by the fit's derivative ([`Spline::fit_tangent_chord`],
+    ///   each row's right-hand side as two interval parts), and node
+    ///   `f σ_end` by the evaluation's derivative with the moving knots and
+    ///   abscissa, in seven coefficients a node.
     ///
-    /// Every step is linear in the tangents with coefficients from the shape,
-    /// so the mirror symmetry of the construction carries over exactly. The
-    /// tangents are held as x and y lanes ([`Lanes`]) over the directions,
-    /// padded to an even count ([`lanes`]), so the loops over the directions
-    /// vectorise; each coordinate gets the operations of the vector form in
-    /// the same order, so the bits are those of the vector form.
+    /// Every step is linear in the tangents with coefficients from the shape
+    /// that transform with the shape, and every coordinate's sum is formed
+    /// the same way for a shape and its mirror image, so the mirror symmetry
+    /// of the construction carries over exactly. The sums over the joints
+    /// (a scan along the directions) run on two stations in the two `f64`
+    /// lanes; everything else holds the tangents as x and y lanes
+    /// ([`Lanes`]) over the directions, padded to an even count
+    /// ([`lanes`]), so the loops over the directions vectorise.
     fn joint_tangents(&mut self, jac: &mut [Vec<Vector2<f64>>]) {
         let n_links = self.chain.n_links();
         let dirs = n_links - 1;
@@ -524,82 +542,101 @@ impl SkinBuilder {
         // took two and the tangent's projection.
         let m = self.xi.len();
         let length = self.camber.t_end();
+        // A last odd station's partner in the pair writes a row past the
+        // last station, which nobody reads.
         for side in &mut tan.stations {
-            side.resize(m * k);
+            side.resize((m + m % 2) * k);
         }
-        tan.pivot.resize(k);
-        tan.value.resize(k);
-        tan.along.resize(k, 0.0);
-        tan.along_at.resize(points, 0.0);
-        for (j, p) in joints[1..=dirs].iter().enumerate() {
-            (tan.pivot.x[j], tan.pivot.y[j]) = (p.x, p.y);
-        }
+        // The joint points with each coordinate in both lanes.
+        tan.joints_x.clear();
+        tan.joints_x.extend(joints.iter().map(|p| [p.x, p.x]));
+        tan.joints_y.clear();
+        tan.joints_y.extend(joints.iter().map(|p| [p.y, p.y]));
         let d_end = self.end_dir;
         tan.le_normal.resize(k);
         tan.le_tangent.resize(k);
+        tan.pivot.resize(k);
+        for (j, p) in joints[1..=dirs].iter().enumerate() {
+            (tan.pivot.x[j], tan.pivot.y[j]) = (p.x, p.y);
+        }
+        // Two stations' sums a pass, station-major rows (the padding zero).
+        tan.sums.resize(2 * k);
+        tan.sum_along.resize(2 * k, 0.0);
+        tan.pivot_along.resize(2 * k, 0.0);
         let [lower, upper] = &mut tan.stations;
-        // Station by station, every per-station array walked in step.
-        let stations = self
-            .station_t
-            .iter()
-            .zip(&self.station_speed)
-            .zip(self.half.iter().zip(w.end_value.iter().zip(&w.end_slope)))
-            .zip(
-                w.value
-                    .chunks_exact(points)
-                    .zip(w.slope.chunks_exact(points)),
-            )
-            .zip(
-                w.suffix_value
-                    .chunks_exact(k)
-                    .zip(w.suffix_slope.chunks_exact(k)),
-            );
-        let sides = lower
+        let pairs = w
+            .value
+            .chunks_exact(points)
+            .zip(w.slope.chunks_exact(points))
+            .zip(w.end_value.iter().zip(&w.end_slope));
+        let outputs = lower
             .x
-            .chunks_exact_mut(k)
-            .zip(lower.y.chunks_exact_mut(k))
-            .zip(upper.x.chunks_exact_mut(k).zip(upper.y.chunks_exact_mut(k)));
-        for (i, (station, ((lx, ly), (ux, uy)))) in stations.zip(sides).enumerate() {
-            let ((((t, speed), (half, (end_v, end_s))), (wv, ws)), (sv, ss)) = station;
-            let inv_speed = 1.0 / speed;
-            // t̂·p_k of every joint point.
-            for (a, p) in tan.along_at.iter_mut().zip(joints.iter()) {
-                *a = t.x * p.x + t.y * p.y;
-            }
-            // F d_end + Σ_{k>j+1} W_ik p_k and the scalar F′ (t̂·d_end) +
-            // Σ_{k>j+1} W′_ik (t̂·p_k), from the tail.
-            let mut acc_v = d_end * *end_v;
-            let mut acc_s = (t.x * d_end.x + t.y * d_end.y) * *end_s;
-            for ((((vx, vy), s), (pk, ak)), (&wv, &ws)) in tan.value.x[..dirs]
-                .iter_mut()
-                .zip(&mut tan.value.y[..dirs])
-                .zip(&mut tan.along[..dirs])
-                .zip(joints[2..points].iter().zip(&tan.along_at[2..points]))
-                .zip(wv[2..].iter().zip(&ws[2..]))
-                .rev()
-            {
-                acc_v += pk * wv;
-                acc_s += ak * ws;
-                (*vx, *vy, *s) = (acc_v.x, acc_v.y, acc_s);
-            }
-            let station = StationDirs {
-                value: (&tan.value.x[..k], &tan.value.y[..k]),
-                along: &tan.along[..k],
-                pivot: (&tan.pivot.x[..k], &tan.pivot.y[..k]),
-                pivot_along: &tan.along_at[1..=k],
-                suffix: (sv, ss),
-                t: *t,
+            .chunks_exact_mut(2 * k)
+            .zip(lower.y.chunks_exact_mut(2 * k))
+            .zip(
+                upper
+                    .x
+                    .chunks_exact_mut(2 * k)
+                    .zip(upper.y.chunks_exact_mut(2 * k)),
+            );
+        let suffixes = w
+            .suffix_value
+            .chunks(2 * k)
+            .zip(w.suffix_slope.chunks(2 * k));
+        for (pair, (((wv, ws), (end_v, end_s)), (((lx, ly), (ux, uy)), (sv, ss)))) in
+            pairs.zip(outputs.zip(suffixes)).enumerate()
+        {
+            let (i0, i1) = (2 * pair, 2 * pair + 1);
+            // Beside a last odd station: a finite dummy nobody reads.
+            let t_of = |i: usize| self.station_t.get(i).copied().unwrap_or(Vector2::x());
+            let (t0, t1) = (t_of(i0), t_of(i1));
+            // The sums over the joints run along the directions (a scan),
+            // so they take the two stations in the two lanes.
+            let two = StationPair {
+                t: ([t0.x, t1.x], [t0.y, t1.y]),
+                value: wv,
+                slope: ws,
+                end: (*end_v, *end_s),
+                joints: (&tan.joints_x, &tan.joints_y),
+                d_end,
             };
-            // ∂(c ∓ y_t n) = ∂c ± t̂ (t̂·U′) y_t / |c′|.
-            station.sides(half * length * inv_speed, lx, ly, ux, uy);
-            if i == 0 {
-                // The normal's tangent at the nose, ∂n = −t̂ (t̂·U′) / |c′|:
-                // the sides' clamped ends.
-                for j in 0..k {
-                    let g = station.along(j) * inv_speed;
-                    let dn = (-(t.x * g), -(t.y * g));
-                    (tan.le_normal.x[j], tan.le_normal.y[j]) = dn;
-                    (tan.le_tangent.x[j], tan.le_tangent.y[j]) = (-dn.0, -dn.1);
+            let (sx, sy) = (&mut tan.sums.x, &mut tan.sums.y);
+            two.sums(
+                dirs,
+                sx.split_at_mut(k),
+                sy.split_at_mut(k),
+                tan.sum_along.split_at_mut(k),
+                tan.pivot_along.split_at_mut(k),
+            );
+            // Then station by station, the directions in the lanes.
+            for (e, i) in [i0, i1].into_iter().enumerate() {
+                if i >= m {
+                    break;
+                }
+                let r = e * k..(e + 1) * k;
+                let t = if e == 0 { t0 } else { t1 };
+                let inv_speed = 1.0 / self.station_speed[i];
+                let station = StationDirs {
+                    value: (&tan.sums.x[r.clone()], &tan.sums.y[r.clone()]),
+                    along: &tan.sum_along[r.clone()],
+                    pivot: (&tan.pivot.x[..k], &tan.pivot.y[..k]),
+                    pivot_along: &tan.pivot_along[r.clone()],
+                    suffix: (&sv[r.clone()], &ss[r.clone()]),
+                    t,
+                };
+                let r = e * k..(e + 1) * k;
+                let scale = self.half[i] * length * inv_speed;
+                let (lx, ly) = (&mut lx[r.clone()], &mut ly[r.clone()]);
+                station.sides(scale, lx, ly, &mut ux[r.clone()], &mut uy[r]);
+                if i == 0 {
+                    // The normal's tangent at the nose, ∂n = −t̂ (t̂·U′) / |c′|:
+                    // the sides' clamped ends.
+                    for j in 0..k {
+                        let g = station.along(j) * inv_speed;
+                        let dn = (-(t.x * g), -(t.y * g));
+                        (tan.le_normal.x[j], tan.le_normal.y[j]) = dn;
+                        (tan.le_tangent.x[j], tan.le_tangent.y[j]) = (-dn.0, -dn.1);
+                    }
                 }
             }
         }
@@ -634,10 +671,74 @@ impl SkinBuilder {
                 }
                 // Node `f σ_end` moves with the knots and its abscissa (every
                 // lane, the padding's too, so the loop has no remainder).
-                tan.node.resize(k, Vector2::zeros());
-                side.value_tangent_at_fraction(f, k, &tan.knots, dp, &tan.side_m, &mut tan.node);
-                out.copy_from_slice(&tan.node[..dirs]);
+                tan.node.resize(k);
+                let node = (&mut tan.node.x[..], &mut tan.node.y[..]);
+                side.value_tangent_at_fraction(f, k, &tan.knots, dp, &tan.side_m, node);
+                for (o, (&x, &y)) in out.iter_mut().zip(tan.node.x.iter().zip(&tan.node.y)) {
+                    *o = Vector2::new(x, y);
+                }
             }
+        }
+    }
+}
+
+/// Two stations' data for their sums over the joints
+/// ([`SkinBuilder::joint_tangents`]), one station in each `f64` lane.
+struct StationPair<'a> {
+    /// The camber's unit tangent at the stations, x and y.
+    t: ([f64; 2], [f64; 2]),
+    /// W and W′ of every joint point, and F and F′ of the end slope.
+    value: &'a [[f64; 2]],
+    slope: &'a [[f64; 2]],
+    end: ([f64; 2], [f64; 2]),
+    /// The joint points, each coordinate in both lanes.
+    joints: (&'a [[f64; 2]], &'a [[f64; 2]]),
+    d_end: Vector2<f64>,
+}
+
+/// Lane by lane: `a + b`, `a b`.
+#[inline(always)]
+fn add2(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] + b[0], a[1] + b[1]]
+}
+#[inline(always)]
+fn mul2(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] * b[0], a[1] * b[1]]
+}
+
+/// The rows of the first and of the second station of a pair.
+type TwoRows<'r> = (&'r mut [f64], &'r mut [f64]);
+
+impl StationPair<'_> {
+    /// For every direction `j < dirs`, from the tail: the sums
+    /// `F d_end + Σ_{k>j+1} W_k p_k` (x and y), `F′ (t̂·d_end) +
+    /// Σ_{k>j+1} W′_k (t̂·p_k)` and the pivot's `t̂·p_{j+1}`, each station's
+    /// into its row.
+    #[inline(always)]
+    fn sums(&self, dirs: usize, x: TwoRows, y: TwoRows, along: TwoRows, pivot: TwoRows) {
+        let points = dirs + 2;
+        let (x0, x1) = (&mut x.0[..dirs], &mut x.1[..dirs]);
+        let (y0, y1) = (&mut y.0[..dirs], &mut y.1[..dirs]);
+        let (s0, s1) = (&mut along.0[..dirs], &mut along.1[..dirs]);
+        let (q0, q1) = (&mut pivot.0[..dirs], &mut pivot.1[..dirs]);
+        let (wv, ws) = (&self.value[..points], &self.slope[..points]);
+        let (px, py) = (&self.joints.0[..points], &self.joints.1[..points]);
+        let (tx, ty) = self.t;
+        let d = self.d_end;
+        let tau = |x: [f64; 2], y: [f64; 2]| add2(mul2(tx, x), mul2(ty, y));
+        let mut acc_x = mul2([d.x, d.x], self.end.0);
+        let mut acc_y = mul2([d.y, d.y], self.end.0);
+        let mut acc_s = mul2(tau([d.x, d.x], [d.y, d.y]), self.end.1);
+        // t̂·p_k of the point entering the sums, the last pivot's.
+        let mut tau_k = tau(px[points - 1], py[points - 1]);
+        for j in (0..dirs).rev() {
+            let kk = j + 2;
+            acc_x = add2(acc_x, mul2(px[kk], wv[kk]));
+            acc_y = add2(acc_y, mul2(py[kk], wv[kk]));
+            acc_s = add2(acc_s, mul2(tau_k, ws[kk]));
+            tau_k = tau(px[j + 1], py[j + 1]);
+            (x0[j], x1[j], y0[j], y1[j]) = (acc_x[0], acc_x[1], acc_y[0], acc_y[1]);
+            (s0[j], s1[j], q0[j], q1[j]) = (acc_s[0], acc_s[1], tau_k[0], tau_k[1]);
         }
     }
 }
@@ -705,18 +806,20 @@ impl<'a> StationDirs<'a> {
 struct SkinTangents {
     /// Lower and upper stations.
     stations: [Lanes; 2],
-    /// One station's sums F d_end + Σ_{k>j+1} W_ik p_k of the value and
-    /// F′ (t̂·d_end) + Σ_{k>j+1} W′_ik (t̂·p_k) of the slope along t̂, and
-    /// t̂·p_k of every joint point.
-    value: Lanes,
-    along: Vec<f64>,
-    along_at: Vec<f64>,
+    /// The joint points, each coordinate in both lanes of a pair.
+    joints_x: Vec<[f64; 2]>,
+    joints_y: Vec<[f64; 2]>,
     /// Each direction's pivot joint.
     pivot: Lanes,
+    /// Two stations' rows of the sums over the joints: of the value (x, y),
+    /// of the slope along t̂, and t̂·p_{j+1}.
+    sums: Lanes,
+    sum_along: Vec<f64>,
+    pivot_along: Vec<f64>,
     knots: Vec<f64>,
     side_m: Lanes,
     /// One node's tangents.
-    node: Vec<Vector2<f64>>,
+    node: Lanes,
     le_normal: Lanes,
     le_tangent: Lanes,
 }

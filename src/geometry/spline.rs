@@ -251,7 +251,8 @@ impl Spline {
     ) {
         let n = self.t.len();
         let k = dirs;
-        debug_assert!(n >= 2 && dp.x.len() == n * k && dp.y.len() == n * k);
+        // (`dp` may hold rows past the last point, unread.)
+        debug_assert!(n >= 2 && dp.x.len() >= n * k && dp.y.len() >= n * k);
         dt.resize(n * k, 0.0);
         dt[..k].fill(0.0);
         dm.resize(n * k);
@@ -271,44 +272,38 @@ impl Spline {
             }
             EndTangent::Natural => false,
         };
-        for i in 0..n - 1 {
-            let (inv_h, slope) = self.chord_slope(i);
-            let e = 6.0 * inv_h;
-            let scaled = slope * e;
-            let (mi, mn) = (self.m[i], self.m[i + 1]);
-            let coef = ChordRow {
-                slope,
-                e,
-                q: scaled + mi * 2.0 + mn,
-                u: scaled - mi - mn * 2.0,
-                sub: self.sub[i],
-                inv: 1.0 / self.den[i],
-            };
-            let (done_x, rest_x) = dm.x.split_at_mut(i * k);
-            let (done_y, rest_y) = dm.y.split_at_mut(i * k);
-            let (t0, t1) = dt[i * k..(i + 2) * k].split_at_mut(k);
-            // Row 0 has no sub-diagonal: its `prev` is read times zero.
-            let (prev_x, prev_y) = if i == 0 {
-                (&*t0, &*t0)
-            } else {
-                (&done_x[(i - 1) * k..], &done_y[(i - 1) * k..])
-            };
-            let (p0x, p0y) = dp.rows(i * k, k);
-            let (p1x, p1y) = dp.rows((i + 1) * k, k);
+        // The rows walked in step with iterators (no index arithmetic or
+        // bounds checks a row); row i − 1 of `dm` and knot i are the
+        // previous items. Row 0 has no sub-diagonal: its `prev` (any finite
+        // row, here ∂p_0) is read times zero.
+        let coefs = (0..n - 1).map(|i| self.chord_row(i));
+        let data =
+            dp.x.chunks_exact(k)
+                .zip(dp.x.chunks_exact(k).skip(1))
+                .zip(dp.y.chunks_exact(k).zip(dp.y.chunks_exact(k).skip(1)));
+        let (mut rows_x, mut rows_y) = (dm.x.chunks_exact_mut(k), dm.y.chunks_exact_mut(k));
+        let mut knots = dt.chunks_exact_mut(k);
+        let (mut prev_x, mut prev_y): (&[f64], &[f64]) = (&dp.x[..k], &dp.y[..k]);
+        let mut t0: &[f64] = knots.next().unwrap_or_default();
+        let rows = coefs
+            .zip(data)
+            .zip(rows_x.by_ref().zip(rows_y.by_ref()).zip(knots));
+        for (i, ((coef, ((p0x, p1x), (p0y, p1y))), ((row_x, row_y), t1))) in rows.enumerate() {
             chord_row(
                 &coef,
                 [p0x, p0y, p1x, p1y, t0, prev_x, prev_y],
                 t1,
                 &mut carry.x,
                 &mut carry.y,
-                &mut rest_x[..k],
-                &mut rest_y[..k],
+                row_x,
+                row_y,
             );
             if i == 0 && !clamped_start {
                 // A natural end's row is M = 0 whatever the data.
-                rest_x[..k].fill(0.0);
-                rest_y[..k].fill(0.0);
+                row_x.fill(0.0);
+                row_y.fill(0.0);
             }
+            (prev_x, prev_y, t0) = (row_x, row_y, t1);
         }
         let (done_x, last_x) = dm.x.split_at_mut((n - 1) * k);
         let (done_y, last_y) = dm.y.split_at_mut((n - 1) * k);
@@ -316,7 +311,10 @@ impl Spline {
             EndTangent::Clamped(ddx, ddy) => {
                 let (inv, sub) = (1.0 / self.den[n - 1], self.sub[n - 1]);
                 let (prev_x, prev_y) = (&done_x[(n - 2) * k..], &done_y[(n - 2) * k..]);
-                let rows = [(ddx, &carry.x, prev_x, last_x), (ddy, &carry.y, prev_y, last_y)];
+                let rows = [
+                    (ddx, &carry.x, prev_x, last_x),
+                    (ddy, &carry.y, prev_y, last_y),
+                ];
                 for (dd, u, prev, last) in rows {
                     for (((o, &d), &u), &p) in last.iter_mut().zip(&dd[..k]).zip(u).zip(prev) {
                         *o = (d * 6.0 - u - p * sub) * inv;
@@ -331,6 +329,22 @@ impl Spline {
         }
         self.ds = carry;
         self.back_substitute(k, dm);
+    }
+
+    /// Row `i`'s coefficients of [`Spline::fit_tangent_chord`]'s sweep.
+    fn chord_row(&self, i: usize) -> ChordRow {
+        let (inv_h, slope) = self.chord_slope(i);
+        let e = 6.0 * inv_h;
+        let scaled = slope * e;
+        let (mi, mn) = (self.m[i], self.m[i + 1]);
+        ChordRow {
+            slope,
+            e,
+            q: scaled + mi * 2.0 + mn,
+            u: scaled - mi - mn * 2.0,
+            sub: self.sub[i],
+            inv: 1.0 / self.den[i],
+        }
     }
 
     /// `1 / h_i` and the unit slope `(p_{i+1} − p_i) / h_i` of interval `i`.
@@ -494,8 +508,8 @@ impl Spline {
     /// The value part of [`Spline::eval_tangent`] at `x = f t_end`, a fixed
     /// fraction `f` of the length of a spline whose knots move (`dt`, from
     /// [`Spline::fit_tangent_chord`]): `∂x = f ∂t_end`, for the first
-    /// `dv.len()` of the `dirs` directions, without the first derivative's
-    /// tangent, which the skin's nodes do not need.
+    /// `dv.0.len()` of the `dirs` directions (x and y apart), without the
+    /// first derivative's tangent, which the skin's nodes do not need.
     ///
     /// `eval_tangent`'s value is linear in the seven tangents it reads; with
     /// `∂b = (f ∂t_end − a ∂t_i − b ∂t_{i+1}) / h` (`a + b = 1`) and
@@ -516,7 +530,7 @@ impl Spline {
         dt: &[f64],
         dp: &Lanes,
         dm: &Lanes,
-        dv: &mut [Vector2<f64>],
+        dv: (&mut [f64], &mut [f64]),
     ) {
         let k = dirs;
         let n = self.t.len();
@@ -538,7 +552,7 @@ impl Spline {
             t0: -(g * (a * inv_h) + stretch),
             t1: -(g * (b * inv_h) - stretch),
         };
-        let used = dv.len();
+        let used = dv.0.len();
         debug_assert!(used <= k);
         let (dt0, dt1, dt_end) = (
             &dt[i * k..][..used],
@@ -739,9 +753,10 @@ fn value_tangents(
     w: &ValueWeights,
     [dt0, dt1, dt_end]: [&[f64]; 3],
     [dp0x, dp0y, dp1x, dp1y, dm0x, dm0y, dm1x, dm1y]: [&[f64]; 8],
-    dv: &mut [Vector2<f64>],
+    (dv_x, dv_y): (&mut [f64], &mut [f64]),
 ) {
-    let k = dv.len();
+    let k = dv_x.len();
+    let dv_y = &mut dv_y[..k];
     let (dt0, dt1, dt_end) = (&dt0[..k], &dt1[..k], &dt_end[..k]);
     let (dp0x, dp0y, dp1x, dp1y) = (&dp0x[..k], &dp0y[..k], &dp1x[..k], &dp1y[..k]);
     let (dm0x, dm0y, dm1x, dm1y) = (&dm0x[..k], &dm0y[..k], &dm1x[..k], &dm1y[..k]);
@@ -770,7 +785,7 @@ fn value_tangents(
             + end.y * dte
             + t0.y * dt0
             + t1.y * dt1;
-        dv[j] = Vector2::new(x, y);
+        (dv_x[j], dv_y[j]) = (x, y);
     }
 }
 
@@ -942,7 +957,8 @@ mod tests {
             t: Some(&dt_chord),
             p: &dp,
         };
-        let mut dv = vec![Vector2::zeros(); k];
+        let mut dv = Lanes::default();
+        dv.resize(k);
         let (mut want, mut dd1) = (vec![Vector2::zeros(); k], vec![Vector2::zeros(); k]);
         for f in [0.0, 0.013, 0.25, 0.5, 0.77, 0.999, 1.0] {
             let dx: Vec<f64> = dt_chord[8 * k..].iter().map(|d| f * d).collect();
@@ -954,14 +970,33 @@ mod tests {
                 &mut want,
                 &mut dd1,
             );
-            other.value_tangent_at_fraction(f, k, &dt_chord, &dp_lanes, &chord_lanes, &mut dv);
+            other.value_tangent_at_fraction(
+                f,
+                k,
+                &dt_chord,
+                &dp_lanes,
+                &chord_lanes,
+                (&mut dv.x, &mut dv.y),
+            );
+            let dv = points(&dv);
             for (a, b) in dv.iter().zip(&want) {
-                assert!((a - b).norm() < 1e-14 * (1.0 + b.norm()), "f = {f}: {a} vs {b}");
+                assert!(
+                    (a - b).norm() < 1e-14 * (1.0 + b.norm()),
+                    "f = {f}: {a} vs {b}"
+                );
             }
             // Fewer directions than the stride: the leading ones, the same bits.
-            let mut lead = vec![Vector2::zeros(); k - 1];
-            other.value_tangent_at_fraction(f, k, &dt_chord, &dp_lanes, &chord_lanes, &mut lead);
-            assert_eq!(lead[..], dv[..k - 1], "f = {f}");
+            let mut lead = Lanes::default();
+            lead.resize(k - 1);
+            other.value_tangent_at_fraction(
+                f,
+                k,
+                &dt_chord,
+                &dp_lanes,
+                &chord_lanes,
+                (&mut lead.x, &mut lead.y),
+            );
+            assert_eq!(points(&lead)[..], dv[..k - 1], "f = {f}");
         }
     }
 
