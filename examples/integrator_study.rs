@@ -1,5 +1,6 @@
-//! The one-stage integrators and the predicted midpoint against the default
-//! (the linearly implicit midpoint rule) on the coupled problem: accuracy against the default's own
+//! The one-stage integrators and the predicted midpoint against the linearly
+//! implicit midpoint rule (called the default here: it was, until the
+//! extrapolated midpoint) on the coupled problem: accuracy against the default's own
 //! Δt error, and stability at long steps (docs/performance.md, "One flow solve
 //! a step").
 //!
@@ -28,7 +29,12 @@ use biofish::dynamics::Integrator;
 use biofish::mission::fly;
 use biofish::scripting::{MissionSource, ModuleRoot, Pilot};
 
-/// The schemes compared: the default first.
+/// The scheme the others are compared with: the linearly implicit midpoint
+/// rule (the default integrator until the extrapolated midpoint; the study's
+/// "default" below).
+const REFERENCE: Integrator = Integrator::LinearlyImplicitMidpoint;
+
+/// The schemes compared: the reference first.
 const SCHEMES: [Integrator; 5] = [
     Integrator::LinearlyImplicitMidpoint,
     Integrator::PredictedMidpoint,
@@ -45,7 +51,7 @@ fn schemes(args: &[String]) -> (Vec<Integrator>, Vec<String>) {
     for a in args {
         match a.strip_prefix("--schemes=") {
             Some(list) => {
-                let mut v = vec![Integrator::default()];
+                let mut v = vec![REFERENCE];
                 for name in list.split(',') {
                     let i: Integrator = name.parse().unwrap_or_else(|e| panic!("{e}"));
                     if !v.contains(&i) {
@@ -191,7 +197,7 @@ fn accuracy(args: &[String]) {
                 r.history.clone()
             }
         };
-        let reference = get(Integrator::default(), 0.00125);
+        let reference = get(REFERENCE, 0.00125);
         println!("Final pose and energy:\n");
         println!("| run | x (m) | y (m) | heading (°) | energy (J) | wall (s) |");
         println!("|---|---|---|---|---|---|");
@@ -214,7 +220,7 @@ fn accuracy(args: &[String]) {
         println!("|---|---|---|---|---|---|");
         for &i in &schemes {
             for dt in [0.0025, 0.00125] {
-                if i == Integrator::default() && dt < 0.002 {
+                if i == REFERENCE && dt < 0.002 {
                     continue;
                 }
                 row(
@@ -227,7 +233,7 @@ fn accuracy(args: &[String]) {
         println!("\nAgainst the default at 2.5 ms:\n");
         println!("| run | force RMS | moment RMS | final position (mm) | heading (°) | energy |");
         println!("|---|---|---|---|---|---|");
-        let default = get(Integrator::default(), 0.0025);
+        let default = get(REFERENCE, 0.0025);
         for i in &schemes[1..] {
             row(
                 &format!("{} at 2.5 ms", i.name()),
