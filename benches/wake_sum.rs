@@ -8,14 +8,17 @@
 //! its near panels direct, build + evaluation, and with its near panels in
 //! blocks, `local_blocks`); and the 40 body source panels' velocity at every
 //! vortex (direct lane kernel, and in groups with their multipoles,
-//! `groups`). Divide a direct time by the number of
-//! pairs for the cost of one kernel evaluation.
+//! `groups`); and the whole of the body's part at the vortices as a step
+//! sums it (`body_at_wake`: the 41 node vortices, the source panels by the
+//! body's multipole far from it and by the groups nearer, both multipoles'
+//! builds included), on a street leaving the body's trailing edge. Divide a
+//! direct time by the number of pairs for the cost of one kernel evaluation.
 
 use biofish::hydro::treecode::kernels::{chain_sum4, for_lanes, BlobPairs, SourcePanels, LANES};
 use biofish::hydro::treecode::samples::karman_street;
 use biofish::hydro::treecode::{
-    direct_velocities, BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceGroups,
-    TreecodeParams,
+    direct_velocities, BlobTreecode, BodyAtWake, ChainLocal, ChainTreecode, DoubletSegment,
+    SourceGroups, TreecodeParams,
 };
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use nalgebra::Vector2;
@@ -171,5 +174,44 @@ fn body_sources(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, velocities, chain, body_sources);
+/// The body's part of a step's velocity at the wake (`WakeBuffers::velocities`
+/// without the wake on itself): the street from the ellipse's trailing edge
+/// (x = −0.05), so that at 300 vortices ~230 lie within the body's reach
+/// (radius/θ) and the rest beyond, as on the default mission; node
+/// vortices of a smooth circulation.
+fn body_at_wake(c: &mut Criterion) {
+    let mut group = c.benchmark_group("body_at_wake");
+    group.sample_size(30);
+    let theta = TreecodeParams::default().theta;
+    let nodes = body();
+    let sigma: Vec<f64> = (0..40).map(|k| (0.3 * k as f64).sin()).collect();
+    let (vx, vy): (Vec<f64>, Vec<f64>) = nodes.iter().map(|p| (p.x, p.y)).unzip();
+    let vg: Vec<f64> = (0..=40).map(|k| 0.01 * (0.2 * k as f64).cos()).collect();
+    let mut body = BodyAtWake::default();
+    for n in [100, 300, 1_000] {
+        let mut w = karman_street(n);
+        for x in &mut w.x {
+            *x -= 0.05;
+        }
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_with_input(BenchmarkId::new("fast", n), &n, |b, _| {
+            b.iter(|| {
+                body.build(&nodes, &sigma, &vx, &vy, &vg, DELTA2, Some(theta));
+                let mut total = [0.0; LANES];
+                for_lanes(&w.x, &w.y, |_, bx, by| {
+                    let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);
+                    let far = body.add4(bx, by, true, &mut u, &mut v);
+                    let fu = far.map_or([0.0; LANES], |f| f.0);
+                    for l in 0..LANES {
+                        total[l] += u[l] + v[l] + fu[l];
+                    }
+                });
+                total
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, velocities, chain, body_sources, body_at_wake);
 criterion_main!(benches);

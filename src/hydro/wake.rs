@@ -51,10 +51,8 @@ use rayon::prelude::*;
 use super::flow::SurfaceHistory;
 use super::influence::INV_2PI;
 use super::near_body::{self, Outline, CLEARANCE};
-use super::treecode::kernels::{blob_sum4, chain_sum4, for_lanes, BlobPairs, SourcePanels, LANES};
-use super::treecode::{
-    BlobTreecode, ChainLocal, ChainTreecode, DoubletSegment, SourceExpansion, SourceGroups,
-};
+use super::treecode::kernels::{chain_sum4, for_lanes, BlobPairs, LANES};
+use super::treecode::{BlobTreecode, BodyAtWake, ChainLocal, ChainTreecode, DoubletSegment};
 use super::{
     Flow, FlowSolution, FlowSolver, HydroError, NearBody, NearBodyEvent, NearBodyStage,
     PointVortex, TreecodeParams, WakeSummation,
@@ -109,13 +107,11 @@ pub(crate) struct WakeBuffers {
     pairs: BlobPairs,
     /// Corrected wake positions.
     new_pos: Vec<Vector2<f64>>,
-    /// Treecodes of the vortices' velocity and of the body's sources.
+    /// The treecode of the vortices' velocity.
     blobs: BlobTreecode,
-    body_sources: SourceExpansion,
-    /// The body's source panels for the direct sums, and in groups with
-    /// their multipoles for the targets near the body.
-    panels: SourcePanels,
-    groups: SourceGroups,
+    /// The body's node vortices and source panels at the wake (its
+    /// multipoles with the treecode).
+    body: BodyAtWake,
     /// The wake's predicted positions as structure-of-arrays (the chain's nodes).
     px: Vec<f64>,
     py: Vec<f64>,
@@ -285,22 +281,24 @@ impl WakeBuffers {
     ) {
         // The blob treecode when it pays (enough sources), else the direct
         // sum; the body's one multipole at every target far enough from it
-        // (its order-24 expansion costs less than 40 panels at any wake
-        // size), its groups' multipoles nearer.
-        let (tree, body_theta) = match summation {
+        // (its expansion costs less than 40 panels at any wake size), its
+        // groups' multipoles nearer.
+        let nt = self.targets.len();
+        debug_assert!(self.sources.x.len() >= nt);
+        let s = &self.sources;
+        let (node_x, node_y, node_g) = (&s.x[nt..], &s.y[nt..], &s.gamma[nt..]);
+        let (tree, theta) = match summation {
             WakeSummation::Treecode(tp) => {
-                self.body_sources.build(nodes, sigma);
-                self.groups.build(nodes, sigma);
-                let big = self.sources.x.len() >= tp.direct_below;
+                let big = s.x.len() >= tp.direct_below;
                 if big {
-                    let s = &self.sources;
                     self.blobs.build(&tp, &s.x, &s.y, &s.gamma, delta2);
                 }
                 (big, Some(tp.theta))
             }
             WakeSummation::Direct => (false, None),
         };
-        self.panels.load(nodes, sigma);
+        self.body
+            .build(nodes, sigma, node_x, node_y, node_g, delta2, theta);
         self.tx.clear();
         self.ty.clear();
         self.tx.extend(self.targets.iter().map(|p| p.x));
@@ -310,16 +308,7 @@ impl WakeBuffers {
         // sum), a sequential sum that runs beside the parallel one of the
         // body's node vortices and source panels at the targets; the two
         // are added at the end, in a fixed order.
-        let nt = self.targets.len();
-        debug_assert!(self.sources.x.len() >= nt);
-        let (s, blobs, body, panels, groups) = (
-            &self.sources,
-            &self.blobs,
-            &self.body_sources,
-            &self.panels,
-            &self.groups,
-        );
-        let (node_x, node_y, node_g) = (&s.x[nt..], &s.y[nt..], &s.gamma[nt..]);
+        let (s, blobs, body) = (&self.sources, &self.blobs, &self.body);
         let (out, scaled, tx, ty, pairs) = (
             &mut self.target_vel,
             &mut self.scaled_vel,
@@ -346,23 +335,14 @@ impl WakeBuffers {
                         let (mut u, mut v) = if tree {
                             blobs.velocity4(bx, by)
                         } else {
-                            blob_sum4(bx, by, node_x, node_y, node_g, delta2)
+                            ([0.0; LANES], [0.0; LANES])
                         };
                         // The body's multipole when every target of the batch
                         // is far from it (a short batch's padding copies its
                         // first target), else its groups (the panels directly
-                        // with `WakeSummation::Direct`).
-                        let far = body_theta.and_then(|theta| body.velocity4(bx, by, theta));
-                        if far.is_none() {
-                            let (a, b) = match body_theta {
-                                Some(_) => groups.velocity4(bx, by, panels),
-                                None => panels.velocity4(bx, by),
-                            };
-                            for l in 0..LANES {
-                                u[l] += a[l];
-                                v[l] += b[l];
-                            }
-                        }
+                        // with `WakeSummation::Direct`), and its node vortices
+                        // when the treecode does not hold them.
+                        let far = body.add4(bx, by, !tree, &mut u, &mut v);
                         for l in 0..m {
                             let far =
                                 far.map_or(Vector2::zeros(), |(fu, fv)| Vector2::new(fu[l], fv[l]));

@@ -29,7 +29,9 @@ use serde::{Deserialize, Serialize};
 pub use blob::{direct_velocities, BlobTreecode, MAX_ORDER};
 pub use chain::{ChainTreecode, DoubletSegment};
 pub use local::{ChainLocal, LOCAL_MAX_ORDER, LOCAL_THETA, LOCAL_TOLERANCE, NEAR_BLOCK};
-pub use sources::{SourceExpansion, SourceGroups, SOURCE_GROUP};
+pub use sources::{
+    multipole_sum4, BodyAtWake, SourceExpansion, SourceGroups, BUILD_LANES, CHAINS, SOURCE_GROUP,
+};
 
 use super::HydroError;
 

@@ -10,131 +10,297 @@
 //!
 //! (∫ (ζ − c)ⁿ ds along the straight panel, dζ = t ds); node k, the end of
 //! panel k − 1 and the start of panel k, enters D_n once, with the weight
-//! σ_{k−1}/t_{k−1} − σ_k/t_k, so a build costs one power sequence a node. Truncated at n = p − 1
-//! its error is below Σ σ l θ^p / (1 − θ) / 2π|w| when r < θ|w|. Targets nearer
-//! than r/θ are summed panel by panel.
+//! σ_{k−1}/t_{k−1} − σ_k/t_k, so a build costs one power sequence a node.
+//! Truncated at n = p − 1 its error is below Σ σ l t^p / (1 − t) / 2π|w|
+//! at a target with r = t|w|. Targets nearer than r/θ are summed panel by
+//! panel (or by [`SourceGroups`]).
+//!
+//! ## Cost
+//!
+//! Both the build and the evaluation are chains of complex multiply–adds,
+//! which one at a time are bound by the multiply's latency, not by the
+//! arithmetic: a build runs the power sequences of [`BUILD_LANES`] nodes
+//! side by side (their sums added lane by lane in a fixed order), and an
+//! evaluation splits Horner's rule into [`CHAINS`] independent chains in
+//! w^(−CHAINS) ([`multipole_sum4`]). The whole body's expansion is
+//! evaluated at each batch of targets to the lowest order whose bound at
+//! the batch's nearest target stays under the bound of the full
+//! [`ORDER`] terms at the acceptance limit t = θ: far batches take fewer
+//! terms, none is less accurate than with a fixed order. Both are the
+//! same sums as one chain in another order: round-off.
 
-use nalgebra::{Complex, Vector2};
+use nalgebra::Vector2;
 
 use super::blob::MAX_ORDER;
-use super::kernels::{SourcePanels, LANES};
+use super::kernels::{blob_sum4, SourcePanels, LANES};
 use super::local::{order_at, LOCAL_MAX_ORDER, LOCAL_THETA};
 use crate::hydro::influence::INV_2PI;
 
-/// Order of the body's source expansion: one cluster, so the highest order
-/// costs little and keeps its error (θ^p) far below the wake sums'.
+/// Most terms of the body's source expansion: one cluster, so the highest
+/// order costs little and keeps its error (θ^p) far below the wake sums'.
 const ORDER: usize = MAX_ORDER;
+
+/// Nodes whose power sequences a multipole build runs side by side.
+pub const BUILD_LANES: usize = 2 * LANES;
+
+/// Independent Horner chains of a multipole's evaluation.
+pub const CHAINS: usize = 2;
+
+/// The nodes of an expansion about its centre, z_k, and their weights W_k,
+/// as structure-of-arrays padded to whole [`BUILD_LANES`] batches (the
+/// padding at z = 0 with zero weight).
+#[derive(Clone, Debug, Default)]
+struct Nodes {
+    zr: Vec<f64>,
+    zi: Vec<f64>,
+    wr: Vec<f64>,
+    wi: Vec<f64>,
+}
+
+impl Nodes {
+    fn clear(&mut self) {
+        self.zr.clear();
+        self.zi.clear();
+        self.wr.clear();
+        self.wi.clear();
+    }
+
+    fn push(&mut self, z: Vector2<f64>, w: (f64, f64)) {
+        self.zr.push(z.x);
+        self.zi.push(z.y);
+        self.wr.push(w.0);
+        self.wi.push(w.1);
+    }
+
+    fn pad(&mut self) {
+        let n = self.zr.len().next_multiple_of(BUILD_LANES);
+        for v in [&mut self.zr, &mut self.zi, &mut self.wr, &mut self.wi] {
+            v.resize(n, 0.0);
+        }
+    }
+
+    /// D_n = (1/(n+1)) Σ_k W_k z_k^(n+1) into `re[n]`, `im[n]`, n below
+    /// their length: [`BUILD_LANES`] nodes at a time, each batch's lanes
+    /// added pairwise and the batches in order.
+    fn power_sums(&self, re: &mut [f64], im: &mut [f64]) {
+        re.fill(0.0);
+        im.fill(0.0);
+        let batches = self
+            .zr
+            .chunks_exact(BUILD_LANES)
+            .zip(self.zi.chunks_exact(BUILD_LANES))
+            .zip(self.wr.chunks_exact(BUILD_LANES))
+            .zip(self.wi.chunks_exact(BUILD_LANES));
+        for (((zr, zi), wr), wi) in batches {
+            let (mut kr, mut ki) = ([0.0; BUILD_LANES], [0.0; BUILD_LANES]);
+            for l in 0..BUILD_LANES {
+                kr[l] = wr[l] * zr[l] - wi[l] * zi[l];
+                ki[l] = wr[l] * zi[l] + wi[l] * zr[l];
+            }
+            for (re, im) in re.iter_mut().zip(im.iter_mut()) {
+                *re += lane_sum(&kr);
+                *im += lane_sum(&ki);
+                for l in 0..BUILD_LANES {
+                    let r = kr[l] * zr[l] - ki[l] * zi[l];
+                    ki[l] = kr[l] * zi[l] + ki[l] * zr[l];
+                    kr[l] = r;
+                }
+            }
+        }
+        for (n, (re, im)) in re.iter_mut().zip(im.iter_mut()).enumerate() {
+            let inv = 1.0 / (n + 1) as f64;
+            *re *= inv;
+            *im *= inv;
+        }
+    }
+}
+
+/// The lanes of a build batch added pairwise.
+#[inline(always)]
+fn lane_sum(a: &[f64; BUILD_LANES]) -> f64 {
+    ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]))
+}
+
+/// Σ_{n<p} D_n xⁿ⁺¹ at four points x (complex, in lanes; p = `re.len()`,
+/// D_n = (`re[n]`, `im[n]`)): Horner's rule split into [`CHAINS`] chains
+/// in y = x^CHAINS, chain r summing the D_n with n ≡ r, so that each step
+/// has CHAINS independent products, and Σ_r x^(r+1) A_r(y) at the end.
+#[inline(always)]
+pub fn multipole_sum4(
+    re: &[f64],
+    im: &[f64],
+    xr: &[f64; LANES],
+    xi: &[f64; LANES],
+) -> ([f64; LANES], [f64; LANES]) {
+    debug_assert_eq!(re.len(), im.len());
+    // x, x², …, x^CHAINS.
+    let (mut pr, mut pi) = ([*xr; CHAINS], [*xi; CHAINS]);
+    for c in 1..CHAINS {
+        for l in 0..LANES {
+            pr[c][l] = pr[c - 1][l] * xr[l] - pi[c - 1][l] * xi[l];
+            pi[c][l] = pr[c - 1][l] * xi[l] + pi[c - 1][l] * xr[l];
+        }
+    }
+    let (yr, yi) = (pr[CHAINS - 1], pi[CHAINS - 1]);
+    let q = re.len() / CHAINS;
+    let (mut ar, mut ai) = ([[0.0; LANES]; CHAINS], [[0.0; LANES]; CHAINS]);
+    for r in 0..re.len() - q * CHAINS {
+        ar[r] = [re[q * CHAINS + r]; LANES];
+        ai[r] = [im[q * CHAINS + r]; LANES];
+    }
+    let steps = re[..q * CHAINS]
+        .chunks_exact(CHAINS)
+        .zip(im[..q * CHAINS].chunks_exact(CHAINS))
+        .rev();
+    for (dr, di) in steps {
+        for r in 0..CHAINS {
+            for l in 0..LANES {
+                let (a, b) = (ar[r][l], ai[r][l]);
+                ar[r][l] = (a * yr[l] - b * yi[l]) + dr[r];
+                ai[r][l] = (a * yi[l] + b * yr[l]) + di[r];
+            }
+        }
+    }
+    let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
+    for r in 0..CHAINS {
+        for l in 0..LANES {
+            sr[l] += pr[r][l] * ar[r][l] - pi[r][l] * ai[r][l];
+            si[l] += pr[r][l] * ai[r][l] + pi[r][l] * ar[r][l];
+        }
+    }
+    (sr, si)
+}
+
+/// The weight σ t̄ of panel k (σ/t with |t| = 1), zero beyond the panels
+/// or on a panel of zero length.
+fn panel_scale(nodes: &[Vector2<f64>], sigma: &[f64], k: usize) -> (f64, f64) {
+    match (sigma.get(k), nodes.get(k + 1)) {
+        (Some(s), Some(b)) => {
+            let d = b - nodes[k];
+            let l = d.norm();
+            if l == 0.0 {
+                (0.0, 0.0)
+            } else {
+                (d.x * (*s / l), -d.y * (*s / l))
+            }
+        }
+        _ => (0.0, 0.0),
+    }
+}
 
 /// The multipole of the source panels about the centre of their bounding box.
 #[derive(Clone, Debug, Default)]
 pub struct SourceExpansion {
     centre: Vector2<f64>,
     radius: f64,
-    coeffs: Vec<Complex<f64>>,
+    /// D_0 … D_{order−1}.
+    re: Vec<f64>,
+    im: Vec<f64>,
+    /// The acceptance θ the orders of [`SourceExpansion::velocity4`] are for
+    /// and its bound per unit Σσl/2π|w|, θ^ORDER/(1 − θ).
+    theta: f64,
+    tolerance: f64,
+    nodes: Nodes,
 }
 
 impl SourceExpansion {
-    /// Builds the expansion of the panels `nodes[k] → nodes[k+1]` with strengths `sigma[k]`.
-    pub fn build(&mut self, nodes: &[Vector2<f64>], sigma: &[f64]) {
+    /// Builds the expansion of the panels `nodes[k] → nodes[k+1]` with
+    /// strengths `sigma[k]`, for targets beyond radius/`theta`.
+    pub fn build(&mut self, nodes: &[Vector2<f64>], sigma: &[f64], theta: f64) {
         self.build_to(nodes, sigma, ORDER);
+        self.theta = theta;
+        self.tolerance = theta.powi(ORDER as i32) / (1.0 - theta);
     }
 
     /// [`SourceExpansion::build`] to `order` terms.
     fn build_to(&mut self, nodes: &[Vector2<f64>], sigma: &[f64], order: usize) {
-        let (mut lo, mut hi) = (nodes[0], nodes[0]);
-        for p in nodes {
-            lo = lo.inf(p);
-            hi = hi.sup(p);
+        self.build_runs(nodes, sigma, &[(0, sigma.len())], order);
+    }
+
+    /// The expansion of the runs of panels [a, b) of `runs` (their nodes
+    /// a..=b) about the centre of their nodes' bounding box, to `order` terms.
+    fn build_runs(
+        &mut self,
+        nodes: &[Vector2<f64>],
+        sigma: &[f64],
+        runs: &[(usize, usize)],
+        order: usize,
+    ) {
+        let (mut lo, mut hi) = (nodes[runs[0].0], nodes[runs[0].0]);
+        for &(a, b) in runs {
+            for p in &nodes[a..=b] {
+                lo = lo.inf(p);
+                hi = hi.sup(p);
+            }
         }
         self.centre = 0.5 * (lo + hi);
-        self.radius = nodes
-            .iter()
-            .fold(0.0_f64, |r, p| r.max((p - self.centre).norm()));
-        let c = Complex::new(self.centre.x, self.centre.y);
-        self.coeffs.clear();
-        self.coeffs.resize(order, Complex::new(0.0, 0.0));
+        self.radius = runs.iter().fold(0.0_f64, |r, &(a, b)| {
+            nodes[a..=b]
+                .iter()
+                .fold(r, |r, p| r.max((p - self.centre).norm()))
+        });
         // Node k ends panel k − 1 and starts panel k: one power sequence a
         // node, weighted by σ/t of the panel it ends less that of the one it
-        // starts (σ/t = σ t̄, |t| = 1).
-        let scale = |k: usize| -> Complex<f64> {
-            match (sigma.get(k), nodes.get(k + 1)) {
-                (Some(s), Some(b)) => {
-                    let d = b - nodes[k];
-                    let l = d.norm();
-                    if l == 0.0 {
-                        Complex::new(0.0, 0.0)
-                    } else {
-                        Complex::new(d.x, -d.y) * (*s / l)
-                    }
+        // starts (σ/t = σ t̄, |t| = 1), within its run.
+        self.nodes.clear();
+        for &(a, b) in runs {
+            let (nodes, sigma) = (&nodes[a..=b], &sigma[a..b]);
+            let mut ending = (0.0, 0.0);
+            for (k, p) in nodes.iter().enumerate() {
+                let starting = panel_scale(nodes, sigma, k);
+                let weight = (ending.0 - starting.0, ending.1 - starting.1);
+                ending = starting;
+                if weight != (0.0, 0.0) {
+                    self.nodes.push(p - self.centre, weight);
                 }
-                _ => Complex::new(0.0, 0.0),
-            }
-        };
-        // The scale of the panel ending at the node (none before node 0).
-        let mut ending = Complex::new(0.0, 0.0);
-        for k in 0..nodes.len() {
-            let starting = scale(k);
-            let weight = ending - starting;
-            ending = starting;
-            if weight.re == 0.0 && weight.im == 0.0 {
-                continue;
-            }
-            let z = Complex::new(nodes[k].x, nodes[k].y) - c;
-            let mut zn = z * weight;
-            for d in self.coeffs.iter_mut() {
-                *d += zn;
-                zn *= z;
             }
         }
-        for (n, d) in self.coeffs.iter_mut().enumerate() {
-            *d *= 1.0 / (n + 1) as f64;
+        self.nodes.pad();
+        self.re.resize(order, 0.0);
+        self.im.resize(order, 0.0);
+        self.nodes.power_sums(&mut self.re, &mut self.im);
+    }
+
+    /// The lowest order p ≤ [`ORDER`] with t^p/(1 − t) within the bound at
+    /// the acceptance limit, θ^ORDER/(1 − θ) (t < θ).
+    fn order_for(&self, t: f64) -> usize {
+        let limit = self.tolerance * (1.0 - t);
+        let (mut p, mut tp) = (1, t);
+        while p < ORDER && tp > limit {
+            tp *= t;
+            p += 1;
         }
+        p
     }
 
     /// Velocity at `x` from the expansion, or `None` when `x` is nearer than
-    /// radius/θ to the centre.
-    pub fn velocity(&self, x: &Vector2<f64>, theta: f64) -> Option<Vector2<f64>> {
-        let r = x - self.centre;
-        if self.radius >= theta * r.norm() {
-            return None;
-        }
-        let iw = Complex::new(r.x, r.y).inv();
-        let mut acc = Complex::new(0.0, 0.0);
-        for d in self.coeffs.iter().rev() {
-            acc = (acc + d) * iw;
-        }
-        Some(Vector2::new(acc.re * INV_2PI, -acc.im * INV_2PI))
+    /// radius/θ to the centre ([`SourceExpansion::velocity4`]'s lane).
+    pub fn velocity(&self, x: &Vector2<f64>) -> Option<Vector2<f64>> {
+        self.velocity4(&[x.x; LANES], &[x.y; LANES])
+            .map(|(u, v)| Vector2::new(u[0], v[0]))
     }
 
-    /// [`SourceExpansion::velocity`] at four targets in lanes (the same bits
-    /// a lane), or `None` when any of them is nearer than radius/θ.
+    /// The velocity at four targets in lanes, or `None` when any of them is
+    /// nearer than radius/θ, to the order that keeps the nearest within the
+    /// bound of [`ORDER`] terms at t = θ.
     #[inline]
     pub fn velocity4(
         &self,
         tx: &[f64; LANES],
         ty: &[f64; LANES],
-        theta: f64,
     ) -> Option<([f64; LANES], [f64; LANES])> {
         let rx: [f64; LANES] = std::array::from_fn(|l| tx[l] - self.centre.x);
         let ry: [f64; LANES] = std::array::from_fn(|l| ty[l] - self.centre.y);
-        let near = (0..LANES).any(|l| self.radius >= theta * Vector2::new(rx[l], ry[l]).norm());
-        if near {
+        let n2: [f64; LANES] = std::array::from_fn(|l| rx[l] * rx[l] + ry[l] * ry[l]);
+        let nearest = n2.iter().fold(f64::INFINITY, |m, n2| m.min(*n2));
+        if self.radius >= self.theta * nearest.sqrt() {
             return None;
         }
-        let (mut ir, mut ii) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES {
-            let n2 = rx[l] * rx[l] + ry[l] * ry[l];
-            ir[l] = rx[l] / n2;
-            ii[l] = -ry[l] / n2;
-        }
-        let (mut ar, mut ai) = ([0.0; LANES], [0.0; LANES]);
-        for d in self.coeffs.iter().rev() {
-            for l in 0..LANES {
-                let (r, i) = (ar[l] + d.re, ai[l] + d.im);
-                ar[l] = r * ir[l] - i * ii[l];
-                ai[l] = r * ii[l] + i * ir[l];
-            }
-        }
+        let p = self.order_for(self.radius / nearest.sqrt());
+        let inv: [f64; LANES] = std::array::from_fn(|l| 1.0 / n2[l]);
+        let xr: [f64; LANES] = std::array::from_fn(|l| rx[l] * inv[l]);
+        let xi: [f64; LANES] = std::array::from_fn(|l| -ry[l] * inv[l]);
+        let (ar, ai) = multipole_sum4(&self.re[..p], &self.im[..p], &xr, &xi);
         Some((
             std::array::from_fn(|l| ar[l] * INV_2PI),
             std::array::from_fn(|l| -ai[l] * INV_2PI),
@@ -142,26 +308,36 @@ impl SourceExpansion {
     }
 }
 
-/// Most panels in a group of [`SourceGroups`].
+/// Most panels of a group of [`SourceGroups`] on each side of the section.
 pub const SOURCE_GROUP: usize = 5;
 
 /// One group of [`SourceGroups`]: its centre and radius² (its coefficients
-/// D_0 … D_{P−1} at `g·P..(g + 1)·P`, P = [`LOCAL_MAX_ORDER`]).
+/// D_0 … D_{P−1} at `g·P..(g + 1)·P`, P = [`LOCAL_MAX_ORDER`]), and its
+/// runs of panels (the second may be empty), loaded at `2g` and `2g + 1`
+/// of the groups' panels.
 #[derive(Clone, Copy, Debug, Default)]
 struct SourceGroup {
     centre: Vector2<f64>,
     radius2: f64,
+    runs: [(usize, usize); 2],
 }
 
-/// The body's source panels in groups of at most [`SOURCE_GROUP`]
-/// consecutive panels, each with its own multipole (the expansion of
-/// [`SourceExpansion`] about the group's centre c_g, radius r_g), for the
-/// targets near the body as a whole.
+/// The body's source panels in groups, each with its own multipole (the
+/// expansion of [`SourceExpansion`] about the group's centre c_g, radius
+/// r_g), for the targets near the body as a whole.
+///
+/// The panels run from the trailing edge along one side of the section and
+/// back along the other, so panel k and panel n − 1 − k lie across the
+/// section from each other: group g holds the runs of at most
+/// [`SOURCE_GROUP`] panels starting at 5g from either end, a slice across
+/// a thin body whose radius is hardly larger than one side's. Four groups
+/// of ten panels for the 40-panel body (eight of five, one side each,
+/// before): half the multipoles a batch evaluates, at nearly the same order.
 ///
 /// Per node of a group, the multipole's terms beyond order p add up to at
 /// most |W_k| t^(p+1)/((p+1)(1 − t)), t = r_g/|z − c_g|, W_k the node's weight
-/// (σ t̄ of the panel it ends less that of the one it starts, within the
-/// group): the bound of [`super::ChainLocal`], met in the same way, at the
+/// (σ t̄ of the panel it ends less that of the one it starts, within its
+/// run): the bound of [`super::ChainLocal`], met in the same way, at the
 /// lowest order that puts it under 1e-16 |W_k| (1e-16 Σ|W_k|/2π in the
 /// velocity, below the direct kernel's own 1e-14). A group is expanded for a
 /// batch of four targets when r_g < θ|z − c_g| at every one of them (θ =
@@ -183,32 +359,32 @@ impl SourceGroups {
     pub fn build(&mut self, nodes: &[Vector2<f64>], sigma: &[f64]) {
         let n = sigma.len();
         debug_assert_eq!(nodes.len(), n + 1);
-        let count = n.div_ceil(SOURCE_GROUP);
+        // The first side [0, m), the other [m, n).
+        let m = n.div_ceil(2);
+        let count = m.div_ceil(SOURCE_GROUP);
         self.groups.resize(count, SourceGroup::default());
-        self.panels.resize_with(count, SourcePanels::default);
-        self.re.clear();
-        self.im.clear();
+        self.panels.resize_with(2 * count, SourcePanels::default);
         self.re.resize(count * LOCAL_MAX_ORDER, 0.0);
         self.im.resize(count * LOCAL_MAX_ORDER, 0.0);
         let expansion = &mut self.expansion;
         for g in 0..count {
-            let (k0, k1) = (g * SOURCE_GROUP, ((g + 1) * SOURCE_GROUP).min(n));
-            let (nodes, sigma) = (&nodes[k0..=k1], &sigma[k0..k1]);
-            self.panels[g].load(nodes, sigma);
-            expansion.build_to(nodes, sigma, LOCAL_MAX_ORDER);
+            let first = (g * SOURCE_GROUP, ((g + 1) * SOURCE_GROUP).min(m));
+            let e = n - g * SOURCE_GROUP;
+            let second = (n.saturating_sub((g + 1) * SOURCE_GROUP).max(m).min(e), e);
+            let runs = [first, second];
+            for (panels, &(a, b)) in self.panels[2 * g..2 * g + 2].iter_mut().zip(&runs) {
+                panels.load(&nodes[a..=b], &sigma[a..b]);
+            }
+            let used = if second.0 < second.1 { 2 } else { 1 };
+            expansion.build_runs(nodes, sigma, &runs[..used], LOCAL_MAX_ORDER);
             self.groups[g] = SourceGroup {
                 centre: expansion.centre,
                 radius2: expansion.radius * expansion.radius,
+                runs,
             };
             let range = g * LOCAL_MAX_ORDER..(g + 1) * LOCAL_MAX_ORDER;
-            for ((re, im), d) in self.re[range.clone()]
-                .iter_mut()
-                .zip(&mut self.im[range])
-                .zip(&expansion.coeffs)
-            {
-                *re = d.re;
-                *im = d.im;
-            }
+            self.re[range.clone()].copy_from_slice(&expansion.re);
+            self.im[range].copy_from_slice(&expansion.im);
         }
     }
 
@@ -234,20 +410,25 @@ impl SourceGroups {
             return whole.velocity4(tx, ty);
         }
         let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);
-        for (g, group) in self.groups.iter().enumerate() {
-            let (a, b) = if far(group) {
-                self.multipole4(g, tx, ty)
-            } else {
-                self.panels[g].velocity4(tx, ty)
-            };
+        let mut add = |(a, b): ([f64; LANES], [f64; LANES])| {
             for l in 0..LANES {
                 u[l] += a[l];
                 v[l] += b[l];
             }
+        };
+        for (g, group) in self.groups.iter().enumerate() {
+            if far(group) {
+                add(self.multipole4(g, tx, ty));
+            } else {
+                for (panels, (a, b)) in self.panels[2 * g..2 * g + 2].iter().zip(group.runs) {
+                    if a < b {
+                        add(panels.velocity4(tx, ty));
+                    }
+                }
+            }
         }
         (u, v)
     }
-
     /// Group g's multipole (times 2π) at four targets far from it, to the
     /// order of the nearest.
     #[inline]
@@ -261,22 +442,103 @@ impl SourceGroups {
         let rx: [f64; LANES] = std::array::from_fn(|l| tx[l] - group.centre.x);
         let ry: [f64; LANES] = std::array::from_fn(|l| ty[l] - group.centre.y);
         let n2: [f64; LANES] = std::array::from_fn(|l| rx[l] * rx[l] + ry[l] * ry[l]);
-        let t2 = n2.iter().fold(0.0_f64, |t, n2| t.max(group.radius2 / n2));
+        let inv: [f64; LANES] = std::array::from_fn(|l| 1.0 / n2[l]);
+        let t2 = inv
+            .iter()
+            .fold(0.0_f64, |t, inv| t.max(group.radius2 * inv));
         let p = order_at(t2);
         let offset = g * LOCAL_MAX_ORDER;
         let (re, im) = (&self.re[offset..offset + p], &self.im[offset..offset + p]);
-        let ir: [f64; LANES] = std::array::from_fn(|l| rx[l] / n2[l]);
-        let ii: [f64; LANES] = std::array::from_fn(|l| -ry[l] / n2[l]);
-        // Σ_{n<p} D_n wⁿ⁺¹ by Horner in 1/w, as SourceExpansion::velocity4.
-        let (mut ar, mut ai) = ([0.0; LANES], [0.0; LANES]);
-        for (dr, di) in re.iter().zip(im).rev() {
+        let xr: [f64; LANES] = std::array::from_fn(|l| rx[l] * inv[l]);
+        let xi: [f64; LANES] = std::array::from_fn(|l| -ry[l] * inv[l]);
+        let (ar, ai) = multipole_sum4(re, im, &xr, &xi);
+        (ar, std::array::from_fn(|l| -ai[l]))
+    }
+}
+
+/// The body's part of the velocity at the wake's vortices: its doublet
+/// panels as node vortices (Krasny blobs, [`blob_sum4`]) and its source
+/// panels, by the whole body's multipole at a batch of targets far from it
+/// (beyond radius/θ), else by its groups ([`SourceGroups`]); with the
+/// direct sum (no θ, the oracle) panel by panel everywhere.
+#[derive(Clone, Debug, Default)]
+pub struct BodyAtWake {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    gamma: Vec<f64>,
+    delta2: f64,
+    fast: bool,
+    panels: SourcePanels,
+    whole: SourceExpansion,
+    groups: SourceGroups,
+}
+
+impl BodyAtWake {
+    /// Loads the body: the source panels `nodes[k] → nodes[k+1]` with
+    /// strengths `sigma[k]` and the node vortices (`x`, `y`, `gamma`), blobs
+    /// of δ² = `delta2`; with `theta` the multipoles (the whole body's
+    /// accepted beyond radius/θ), with `None` the panels alone.
+    #[allow(clippy::too_many_arguments)]
+    pub fn build(
+        &mut self,
+        nodes: &[Vector2<f64>],
+        sigma: &[f64],
+        x: &[f64],
+        y: &[f64],
+        gamma: &[f64],
+        delta2: f64,
+        theta: Option<f64>,
+    ) {
+        for (to, from) in [(&mut self.x, x), (&mut self.y, y), (&mut self.gamma, gamma)] {
+            to.clear();
+            to.extend_from_slice(from);
+        }
+        self.delta2 = delta2;
+        self.panels.load(nodes, sigma);
+        self.fast = theta.is_some();
+        if let Some(theta) = theta {
+            self.whole.build(nodes, sigma, theta);
+            self.groups.build(nodes, sigma);
+        }
+    }
+
+    /// Adds to (`u`, `v`) the velocity (times 2π) at four targets of the
+    /// node vortices (with `vortices`) and of the source panels, or, when
+    /// the batch is far from the whole body, returns its multipole's
+    /// velocity (divided by 2π) in their place.
+    #[inline]
+    pub fn add4(
+        &self,
+        tx: &[f64; LANES],
+        ty: &[f64; LANES],
+        vortices: bool,
+        u: &mut [f64; LANES],
+        v: &mut [f64; LANES],
+    ) -> Option<([f64; LANES], [f64; LANES])> {
+        if vortices {
+            let (a, b) = blob_sum4(tx, ty, &self.x, &self.y, &self.gamma, self.delta2);
             for l in 0..LANES {
-                let (r, i) = (ar[l] + dr, ai[l] + di);
-                ar[l] = r * ir[l] - i * ii[l];
-                ai[l] = r * ii[l] + i * ir[l];
+                u[l] += a[l];
+                v[l] += b[l];
             }
         }
-        (ar, std::array::from_fn(|l| -ai[l]))
+        let far = if self.fast {
+            self.whole.velocity4(tx, ty)
+        } else {
+            None
+        };
+        if far.is_none() {
+            let (a, b) = if self.fast {
+                self.groups.velocity4(tx, ty, &self.panels)
+            } else {
+                self.panels.velocity4(tx, ty)
+            };
+            for l in 0..LANES {
+                u[l] += a[l];
+                v[l] += b[l];
+            }
+        }
+        far
     }
 }
 
@@ -334,11 +596,8 @@ mod tests {
         );
     }
 
-    /// The expansion against the panels at targets beyond radius/θ, within its
-    /// bound Σ|σ| l θ^p / (1 − θ) / 2π|w| (θ = 0.4 at the nearest accepted
-    /// target, 2e-10 relative there) and to round-off farther out.
-    #[test]
-    fn the_expansion_matches_the_panels_beyond_radius_over_theta() {
+    /// A 40-panel ellipse centred off the origin, with strengths of both signs.
+    fn ellipse() -> (Vec<Vector2<f64>>, Vec<f64>) {
         let nodes: Vec<Vector2<f64>> = (0..=40)
             .map(|k| {
                 let t = 2.0 * std::f64::consts::PI * k as f64 / 40.0;
@@ -346,45 +605,173 @@ mod tests {
             })
             .collect();
         let sigma: Vec<f64> = (0..40).map(|k| (0.3 * k as f64).sin() - 0.1).collect();
-        let mut exp = SourceExpansion::default();
-        exp.build(&nodes, &sigma);
-        let mut panels = SourcePanels::default();
-        panels.load(&nodes, &sigma);
-        let theta = 0.4;
-        let strength: f64 = sigma
+        (nodes, sigma)
+    }
+
+    /// Σ|σ| l of the panels: the bound's scale.
+    fn strength(nodes: &[Vector2<f64>], sigma: &[f64]) -> f64 {
+        sigma
             .iter()
             .zip(nodes.windows(2))
             .map(|(s, w)| s.abs() * (w[1] - w[0]).norm())
-            .sum();
+            .sum()
+    }
+
+    /// The expansion against the panels at targets beyond radius/θ, within its
+    /// bound Σ|σ| l θ^ORDER / (1 − θ) / 2π|w| (θ = 0.4 at the nearest accepted
+    /// target, 2e-10 relative there) at the order its rule takes, and the
+    /// scalar evaluation the bits of a lane.
+    #[test]
+    fn the_expansion_matches_the_panels_beyond_radius_over_theta() {
+        let (nodes, sigma) = ellipse();
+        let theta = 0.4;
+        let mut exp = SourceExpansion::default();
+        exp.build(&nodes, &sigma, theta);
+        let mut panels = SourcePanels::default();
+        panels.load(&nodes, &sigma);
+        let strength = strength(&nodes, &sigma);
         for (k, r) in [1.26, 1.5, 3.0, 10.0, 100.0].iter().enumerate() {
             let tx: [f64; LANES] =
                 std::array::from_fn(|l| 0.3 + r * (0.7 * (k * LANES + l) as f64).cos());
             let ty: [f64; LANES] =
                 std::array::from_fn(|l| -0.2 + r * (0.7 * (k * LANES + l) as f64).sin());
             let (u, v) = panels.velocity4(&tx, &ty);
-            let (fu, fv) = exp.velocity4(&tx, &ty, theta).unwrap();
+            let (fu, fv) = exp.velocity4(&tx, &ty).unwrap();
             for l in 0..LANES {
-                let one = exp.velocity(&Vector2::new(tx[l], ty[l]), theta).unwrap();
+                let one = exp.velocity(&Vector2::new(tx[l], ty[l])).unwrap();
                 assert_eq!(
                     (fu[l].to_bits(), fv[l].to_bits()),
                     (one.x.to_bits(), one.y.to_bits())
                 );
-                let far = exp.velocity(&Vector2::new(tx[l], ty[l]), theta).unwrap();
                 let direct = Vector2::new(u[l], v[l]) * INV_2PI;
-                let t = 0.5 / r;
-                let bound = strength * t.powi(ORDER as i32) / (1.0 - t) * INV_2PI / r;
-                let err = (far - direct).norm();
+                let bound = strength * exp.tolerance * INV_2PI / r;
+                let err = (one - direct).norm();
                 assert!(
                     err <= bound + 1e-15 * strength,
                     "r = {r}: {err:e} > {bound:e}"
                 );
             }
         }
-        assert!(exp
-            .velocity(&Vector2::new(0.3 + 1.2, -0.2), theta)
-            .is_none());
+        assert!(exp.velocity(&Vector2::new(0.3 + 1.2, -0.2)).is_none());
         let (mut tx, ty) = ([5.0; LANES], [0.0; LANES]);
         tx[3] = 1.5;
-        assert!(exp.velocity4(&tx, &ty, theta).is_none());
+        assert!(exp.velocity4(&tx, &ty).is_none());
+    }
+
+    /// The order rule: all [`ORDER`] terms at the acceptance limit, fewer
+    /// farther out, and at every order it picks the expansion's tail
+    /// t^p/(1 − t) within the bound at the limit; on random batches from
+    /// just beyond radius/θ to 300 radii, for θ = 0.4 (the default) and 0.7,
+    /// the velocity within Σ|σ| l θ^ORDER/(1 − θ)/2π|w| of the panels, and
+    /// within 1e-9 relative RMS of a full-order expansion with θ = 0.4
+    /// (measured 1.1e-10: the lower orders' extra truncation).
+    #[test]
+    fn the_body_order_rule_keeps_the_velocity_within_its_bound() {
+        let (nodes, sigma) = ellipse();
+        let strength = strength(&nodes, &sigma);
+        let mut panels = SourcePanels::default();
+        panels.load(&nodes, &sigma);
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for theta in [0.4, 0.7] {
+            let mut exp = SourceExpansion::default();
+            exp.build(&nodes, &sigma, theta);
+            assert_eq!(exp.order_for(theta * (1.0 - 1e-12)), ORDER);
+            let mut last = ORDER;
+            for i in 1..=200 {
+                let t = theta * (1.0 - i as f64 / 200.0);
+                let p = exp.order_for(t);
+                assert!(p <= last, "θ = {theta}, t = {t}: order {p} above {last}");
+                assert!(t.powi(p as i32) / (1.0 - t) <= exp.tolerance * (1.0 + 1e-12));
+                last = p;
+            }
+            assert!(last <= 2, "{last} terms at t = 0");
+            let (mut err2, mut ref2, mut batches) = (0.0, 0.0, 0);
+            for _ in 0..400 {
+                // A batch of four about a point at 1.0001 radius/θ to 300 radii.
+                let r = exp.radius / theta * (1.0001 + (300.0 * theta).powf(next()));
+                let a = 2.0 * std::f64::consts::PI * next();
+                let tx: [f64; LANES] = std::array::from_fn(|l| {
+                    exp.centre.x + (r + 0.01 * r * l as f64) * (a + 0.002 * l as f64).cos()
+                });
+                let ty: [f64; LANES] = std::array::from_fn(|l| {
+                    exp.centre.y + (r + 0.01 * r * l as f64) * (a + 0.002 * l as f64).sin()
+                });
+                let Some((fu, fv)) = exp.velocity4(&tx, &ty) else {
+                    panic!("θ = {theta}: a batch beyond radius/θ was refused");
+                };
+                batches += 1;
+                let (u, v) = panels.velocity4(&tx, &ty);
+                for l in 0..LANES {
+                    let w = Vector2::new(tx[l], ty[l]) - exp.centre;
+                    let direct = Vector2::new(u[l], v[l]) * INV_2PI;
+                    let err = (Vector2::new(fu[l], fv[l]) - direct).norm();
+                    let bound = strength * exp.tolerance * INV_2PI / w.norm();
+                    assert!(
+                        err <= bound + 1e-15 * strength,
+                        "θ = {theta}, |w| = {}: {err:e} > {bound:e}",
+                        w.norm()
+                    );
+                    if theta == 0.4 {
+                        // Against the full ORDER terms: the lower orders' extra
+                        // truncation stays below the full order's at θ.
+                        let p = exp.re.len();
+                        let inv = 1.0 / w.norm_squared();
+                        let x = ([w.x * inv; LANES], [-w.y * inv; LANES]);
+                        let (ar, ai) = multipole_sum4(&exp.re[..p], &exp.im[..p], &x.0, &x.1);
+                        let full = Vector2::new(ar[0], -ai[0]) * INV_2PI;
+                        err2 += (Vector2::new(fu[l], fv[l]) - full).norm_squared();
+                        ref2 += full.norm_squared();
+                    }
+                }
+            }
+            assert_eq!(batches, 400);
+            if theta == 0.4 {
+                let rms = (err2 / ref2).sqrt();
+                println!("θ = 0.4: relative RMS against the full order {rms:e}");
+                assert!(rms < 1e-9, "{rms:e}");
+            }
+        }
+    }
+
+    /// The split Horner sum against the plain one-chain sum of the same
+    /// coefficients, at every length up to 50: round-off.
+    #[test]
+    fn the_split_horner_sum_matches_one_chain() {
+        let re: Vec<f64> = (0..50)
+            .map(|n| (0.7 * n as f64).sin() / (n + 1) as f64)
+            .collect();
+        let im: Vec<f64> = (0..50)
+            .map(|n| (1.3 * n as f64).cos() / (n + 1) as f64)
+            .collect();
+        let xr = [0.9, -0.3, 0.01, 0.5];
+        let xi = [0.1, 0.6, -0.95, 0.0];
+        for p in 0..=50 {
+            let (sr, si) = multipole_sum4(&re[..p], &im[..p], &xr, &xi);
+            for l in 0..LANES {
+                let (mut ar, mut ai) = (0.0_f64, 0.0_f64);
+                for n in (0..p).rev() {
+                    let (r, i) = (ar + re[n], ai + im[n]);
+                    ar = r * xr[l] - i * xi[l];
+                    ai = r * xi[l] + i * xr[l];
+                }
+                let scale = 1.0 + ar.abs() + ai.abs();
+                assert!(
+                    (sr[l] - ar).abs() < 1e-14 * scale,
+                    "p = {p}: {} {ar}",
+                    sr[l]
+                );
+                assert!(
+                    (si[l] - ai).abs() < 1e-14 * scale,
+                    "p = {p}: {} {ai}",
+                    si[l]
+                );
+            }
+        }
     }
 }
