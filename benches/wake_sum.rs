@@ -196,7 +196,16 @@ fn body_at_wake(c: &mut Criterion) {
         group.throughput(Throughput::Elements(n as u64));
         group.bench_with_input(BenchmarkId::new("fast", n), &n, |b, _| {
             b.iter(|| {
-                body.build(&nodes, &sigma, &vx, &vy, &vg, DELTA2, Some(theta));
+                body.build(
+                    &nodes,
+                    &sigma,
+                    &vx,
+                    &vy,
+                    &vg,
+                    DELTA2,
+                    Some(theta),
+                    (&w.x, &w.y),
+                );
                 let mut total = [0.0; LANES];
                 for_lanes(&w.x, &w.y, |_, bx, by| {
                     let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);

@@ -297,12 +297,13 @@ impl WakeBuffers {
             }
             WakeSummation::Direct => (false, None),
         };
-        self.body
-            .build(nodes, sigma, node_x, node_y, node_g, delta2, theta);
         self.tx.clear();
         self.ty.clear();
         self.tx.extend(self.targets.iter().map(|p| p.x));
         self.ty.extend(self.targets.iter().map(|p| p.y));
+        let targets = (&self.tx[..], &self.ty[..]);
+        self.body
+            .build(nodes, sigma, node_x, node_y, node_g, delta2, theta, targets);
         // Below the treecode's size the targets' own vortices act on each
         // other pair by pair (half the divisions and squares of a one-sided
         // sum), a sequential sum that runs beside the parallel one of the

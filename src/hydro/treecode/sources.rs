@@ -207,24 +207,60 @@ impl SourceExpansion {
     /// Builds the expansion of the panels `nodes[k] → nodes[k+1]` with
     /// strengths `sigma[k]`, for targets beyond radius/`theta`.
     pub fn build(&mut self, nodes: &[Vector2<f64>], sigma: &[f64], theta: f64) {
-        self.build_to(nodes, sigma, ORDER);
+        self.set_theta(theta);
+        self.build_runs(nodes, sigma, &[(0, sigma.len())], |_| ORDER);
+    }
+
+    /// [`SourceExpansion::build`] to the order that the nearest of the
+    /// targets (`tx`, `ty`) beyond radius/θ needs (none if no target is):
+    /// what [`SourceExpansion::velocity4`] reads at those targets.
+    pub fn build_for(
+        &mut self,
+        nodes: &[Vector2<f64>],
+        sigma: &[f64],
+        theta: f64,
+        tx: &[f64],
+        ty: &[f64],
+    ) {
+        self.set_theta(theta);
+        self.build_runs(nodes, sigma, &[(0, sigma.len())], |e| {
+            let nearest = tx.iter().zip(ty).fold(f64::INFINITY, |m, (x, y)| {
+                let n2 = e.distance2(*x, *y);
+                if e.radius < theta * n2.sqrt() {
+                    m.min(n2)
+                } else {
+                    m
+                }
+            });
+            if nearest.is_finite() {
+                e.order_for(e.radius / nearest.sqrt())
+            } else {
+                0
+            }
+        });
+    }
+
+    fn set_theta(&mut self, theta: f64) {
         self.theta = theta;
         self.tolerance = theta.powi(ORDER as i32) / (1.0 - theta);
     }
 
-    /// [`SourceExpansion::build`] to `order` terms.
-    fn build_to(&mut self, nodes: &[Vector2<f64>], sigma: &[f64], order: usize) {
-        self.build_runs(nodes, sigma, &[(0, sigma.len())], order);
+    /// |x − c|², as every acceptance test computes it.
+    #[inline(always)]
+    fn distance2(&self, x: f64, y: f64) -> f64 {
+        let (rx, ry) = (x - self.centre.x, y - self.centre.y);
+        rx * rx + ry * ry
     }
 
     /// The expansion of the runs of panels [a, b) of `runs` (their nodes
-    /// a..=b) about the centre of their nodes' bounding box, to `order` terms.
+    /// a..=b) about the centre of their nodes' bounding box, to the order
+    /// `order` gives with the centre and radius set.
     fn build_runs(
         &mut self,
         nodes: &[Vector2<f64>],
         sigma: &[f64],
         runs: &[(usize, usize)],
-        order: usize,
+        order: impl FnOnce(&Self) -> usize,
     ) {
         let (mut lo, mut hi) = (nodes[runs[0].0], nodes[runs[0].0]);
         for &(a, b) in runs {
@@ -256,6 +292,7 @@ impl SourceExpansion {
             }
         }
         self.nodes.pad();
+        let order = order(self);
         self.re.resize(order, 0.0);
         self.im.resize(order, 0.0);
         self.nodes.power_sums(&mut self.re, &mut self.im);
@@ -291,12 +328,16 @@ impl SourceExpansion {
     ) -> Option<([f64; LANES], [f64; LANES])> {
         let rx: [f64; LANES] = std::array::from_fn(|l| tx[l] - self.centre.x);
         let ry: [f64; LANES] = std::array::from_fn(|l| ty[l] - self.centre.y);
-        let n2: [f64; LANES] = std::array::from_fn(|l| rx[l] * rx[l] + ry[l] * ry[l]);
+        let n2: [f64; LANES] = std::array::from_fn(|l| self.distance2(tx[l], ty[l]));
         let nearest = n2.iter().fold(f64::INFINITY, |m, n2| m.min(*n2));
         if self.radius >= self.theta * nearest.sqrt() {
             return None;
         }
+        // Never above the built order (`build_for` took it at the nearest
+        // of all the accepted targets).
         let p = self.order_for(self.radius / nearest.sqrt());
+        debug_assert!(p <= self.re.len());
+        let p = p.min(self.re.len());
         let inv: [f64; LANES] = std::array::from_fn(|l| 1.0 / n2[l]);
         let xr: [f64; LANES] = std::array::from_fn(|l| rx[l] * inv[l]);
         let xi: [f64; LANES] = std::array::from_fn(|l| -ry[l] * inv[l]);
@@ -320,6 +361,8 @@ struct SourceGroup {
     centre: Vector2<f64>,
     radius2: f64,
     runs: [(usize, usize); 2],
+    /// The terms built.
+    order: usize,
 }
 
 /// The body's source panels in groups, each with its own multipole (the
@@ -357,6 +400,38 @@ pub struct SourceGroups {
 impl SourceGroups {
     /// Builds the groups of the panels `nodes[k] → nodes[k+1]` with strengths `sigma[k]`.
     pub fn build(&mut self, nodes: &[Vector2<f64>], sigma: &[f64]) {
+        self.build_orders(nodes, sigma, |_| LOCAL_MAX_ORDER);
+    }
+
+    /// [`SourceGroups::build`], each group to the order that the nearest of
+    /// the targets (`tx`, `ty`) far from it needs (none if no target is):
+    /// what [`SourceGroups::velocity4`] reads at those targets.
+    pub fn build_for(&mut self, nodes: &[Vector2<f64>], sigma: &[f64], tx: &[f64], ty: &[f64]) {
+        let theta2 = LOCAL_THETA * LOCAL_THETA;
+        self.build_orders(nodes, sigma, |e| {
+            let r2 = e.radius * e.radius;
+            let t2 = tx.iter().zip(ty).fold(0.0_f64, |t, (x, y)| {
+                let n2 = e.distance2(*x, *y);
+                if r2 < theta2 * n2 {
+                    t.max(r2 * (1.0 / n2))
+                } else {
+                    t
+                }
+            });
+            if t2 > 0.0 {
+                order_at(t2)
+            } else {
+                0
+            }
+        });
+    }
+
+    fn build_orders(
+        &mut self,
+        nodes: &[Vector2<f64>],
+        sigma: &[f64],
+        order: impl Fn(&SourceExpansion) -> usize,
+    ) {
         let n = sigma.len();
         debug_assert_eq!(nodes.len(), n + 1);
         // The first side [0, m), the other [m, n).
@@ -376,15 +451,17 @@ impl SourceGroups {
                 panels.load(&nodes[a..=b], &sigma[a..b]);
             }
             let used = if second.0 < second.1 { 2 } else { 1 };
-            expansion.build_runs(nodes, sigma, &runs[..used], LOCAL_MAX_ORDER);
+            expansion.build_runs(nodes, sigma, &runs[..used], &order);
+            let p = expansion.re.len();
             self.groups[g] = SourceGroup {
                 centre: expansion.centre,
                 radius2: expansion.radius * expansion.radius,
                 runs,
+                order: p,
             };
-            let range = g * LOCAL_MAX_ORDER..(g + 1) * LOCAL_MAX_ORDER;
-            self.re[range.clone()].copy_from_slice(&expansion.re);
-            self.im[range].copy_from_slice(&expansion.im);
+            let start = g * LOCAL_MAX_ORDER;
+            self.re[start..start + p].copy_from_slice(&expansion.re);
+            self.im[start..start + p].copy_from_slice(&expansion.im);
         }
     }
 
@@ -446,7 +523,11 @@ impl SourceGroups {
         let t2 = inv
             .iter()
             .fold(0.0_f64, |t, inv| t.max(group.radius2 * inv));
+        // Never above the built order (`build_for` took it at the nearest
+        // of all the targets far from the group).
         let p = order_at(t2);
+        debug_assert!(p <= group.order);
+        let p = p.min(group.order);
         let offset = g * LOCAL_MAX_ORDER;
         let (re, im) = (&self.re[offset..offset + p], &self.im[offset..offset + p]);
         let xr: [f64; LANES] = std::array::from_fn(|l| rx[l] * inv[l]);
@@ -477,7 +558,8 @@ impl BodyAtWake {
     /// Loads the body: the source panels `nodes[k] → nodes[k+1]` with
     /// strengths `sigma[k]` and the node vortices (`x`, `y`, `gamma`), blobs
     /// of δ² = `delta2`; with `theta` the multipoles (the whole body's
-    /// accepted beyond radius/θ), with `None` the panels alone.
+    /// accepted beyond radius/θ) to the orders that the targets (`tx`, `ty`)
+    /// need, with `None` the panels alone.
     #[allow(clippy::too_many_arguments)]
     pub fn build(
         &mut self,
@@ -488,6 +570,7 @@ impl BodyAtWake {
         gamma: &[f64],
         delta2: f64,
         theta: Option<f64>,
+        (tx, ty): (&[f64], &[f64]),
     ) {
         for (to, from) in [(&mut self.x, x), (&mut self.y, y), (&mut self.gamma, gamma)] {
             to.clear();
@@ -497,8 +580,8 @@ impl BodyAtWake {
         self.panels.load(nodes, sigma);
         self.fast = theta.is_some();
         if let Some(theta) = theta {
-            self.whole.build(nodes, sigma, theta);
-            self.groups.build(nodes, sigma);
+            self.whole.build_for(nodes, sigma, theta, tx, ty);
+            self.groups.build_for(nodes, sigma, tx, ty);
         }
     }
 
@@ -516,7 +599,12 @@ impl BodyAtWake {
         v: &mut [f64; LANES],
     ) -> Option<([f64; LANES], [f64; LANES])> {
         if vortices {
-            let (a, b) = blob_sum4(tx, ty, &self.x, &self.y, &self.gamma, self.delta2);
+            let (x, y, g, d2) = (&self.x, &self.y, &self.gamma, self.delta2);
+            let (a, b) = if self.fast {
+                node_sum4(tx, ty, x, y, g, d2)
+            } else {
+                blob_sum4(tx, ty, x, y, g, d2)
+            };
             for l in 0..LANES {
                 u[l] += a[l];
                 v[l] += b[l];
@@ -542,10 +630,52 @@ impl BodyAtWake {
     }
 }
 
+/// [`blob_sum4`] over the node vortices two at a time, the two divisions
+/// of a pair as one: with d = |x − x_k|² + δ², 1/d_a = d_b q and 1/d_b =
+/// d_a q, q = 1/(d_a d_b) (d ≥ δ², so on any body-scale distance the product
+/// neither overflows nor underflows). The divisions bound the kernel; this
+/// halves them for three products, and each term moves by about an ulp.
+#[inline]
+fn node_sum4(
+    tx: &[f64; LANES],
+    ty: &[f64; LANES],
+    x: &[f64],
+    y: &[f64],
+    g: &[f64],
+    delta2: f64,
+) -> ([f64; LANES], [f64; LANES]) {
+    let (mut u, mut v) = ([0.0; LANES], [0.0; LANES]);
+    let pairs = x
+        .chunks_exact(2)
+        .zip(y.chunks_exact(2))
+        .zip(g.chunks_exact(2));
+    for ((x, y), g) in pairs {
+        for l in 0..LANES {
+            let (ax, ay) = (tx[l] - x[0], ty[l] - y[0]);
+            let (bx, by) = (tx[l] - x[1], ty[l] - y[1]);
+            let da = ax * ax + ay * ay + delta2;
+            let db = bx * bx + by * by + delta2;
+            let q = 1.0 / (da * db);
+            let (fa, fb) = (g[0] * (db * q), g[1] * (da * q));
+            u[l] -= ay * fa;
+            v[l] += ax * fa;
+            u[l] -= by * fb;
+            v[l] += bx * fb;
+        }
+    }
+    let last = x.len() / 2 * 2;
+    let (a, b) = blob_sum4(tx, ty, &x[last..], &y[last..], &g[last..], delta2);
+    for l in 0..LANES {
+        u[l] += a[l];
+        v[l] += b[l];
+    }
+    (u, v)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hydro::treecode::kernels::SourcePanels;
+    use crate::hydro::treecode::kernels::{for_lanes, SourcePanels};
 
     /// The groups against the whole body's panels at targets from the
     /// surface out to far away: to round-off (the groups' truncation is
@@ -737,6 +867,81 @@ mod tests {
                 assert!(rms < 1e-9, "{rms:e}");
             }
         }
+    }
+
+    /// The node vortices two at a time against [`blob_sum4`], at 0 to 41
+    /// sources (odd and even) and targets from on a node to 10 m away:
+    /// round-off (asserted 1e-14 relative RMS).
+    #[test]
+    fn the_node_pairs_match_the_blob_sum() {
+        let delta2 = 0.02 * 0.02;
+        let (mut err2, mut ref2) = (0.0, 0.0);
+        for n in 0..=41 {
+            let x: Vec<f64> = (0..n).map(|k| 0.5 * (0.15 * k as f64).cos()).collect();
+            let y: Vec<f64> = (0..n).map(|k| 0.06 * (0.15 * k as f64).sin()).collect();
+            let g: Vec<f64> = (0..n)
+                .map(|k| 0.01 * (0.4 * k as f64).sin() - 0.002)
+                .collect();
+            for r in [0.0, 1e-3, 0.1, 1.0, 10.0] {
+                let tx: [f64; LANES] = std::array::from_fn(|l| 0.5 + r * (1.0 + l as f64));
+                let ty: [f64; LANES] = std::array::from_fn(|l| 0.01 * r * l as f64);
+                let (u, v) = node_sum4(&tx, &ty, &x, &y, &g, delta2);
+                let (bu, bv) = blob_sum4(&tx, &ty, &x, &y, &g, delta2);
+                for l in 0..LANES {
+                    err2 += (u[l] - bu[l]).powi(2) + (v[l] - bv[l]).powi(2);
+                    ref2 += bu[l].powi(2) + bv[l].powi(2);
+                }
+                if n == 0 {
+                    assert_eq!((u, v), ([0.0; LANES], [0.0; LANES]));
+                }
+            }
+        }
+        let rms = (err2 / ref2).sqrt();
+        println!("node pairs against the blob sum: relative RMS {rms:e}");
+        assert!(rms < 1e-14, "{rms:e}");
+    }
+
+    /// The multipoles built to the orders the targets need give the bits
+    /// of the full builds at those targets (D_n does not depend on how many
+    /// terms are built), on a street from the trailing edge out to 3 m; with
+    /// no target, no term is built.
+    #[test]
+    fn the_builds_for_the_targets_give_the_full_builds_bits() {
+        let (nodes, sigma) = ellipse();
+        let n = 400;
+        let tx: Vec<f64> = (0..n).map(|i| 0.8 + 0.0075 * i as f64).collect();
+        let ty: Vec<f64> = (0..n).map(|i| -0.2 + 0.05 * (0.2 * i as f64).sin()).collect();
+        let (mut full, mut fitted) = (SourceGroups::default(), SourceGroups::default());
+        full.build(&nodes, &sigma);
+        fitted.build_for(&nodes, &sigma, &tx, &ty);
+        let (mut whole, mut whole_for) = (SourceExpansion::default(), SourceExpansion::default());
+        whole.build(&nodes, &sigma, 0.4);
+        whole_for.build_for(&nodes, &sigma, 0.4, &tx, &ty);
+        assert!(whole_for.re.len() > 1);
+        assert!(fitted.groups.iter().all(|g| g.order > 0));
+        assert!(fitted.groups.iter().any(|g| g.order < LOCAL_MAX_ORDER));
+        let mut panels = SourcePanels::default();
+        panels.load(&nodes, &sigma);
+        let (mut far, mut near) = (0, 0);
+        for_lanes(&tx, &ty, |_, bx, by| {
+            let w = whole_for.velocity4(bx, by);
+            assert_eq!(w, whole.velocity4(bx, by));
+            if w.is_some() {
+                far += 1;
+            } else {
+                near += 1;
+                assert_eq!(
+                    fitted.velocity4(bx, by, &panels),
+                    full.velocity4(bx, by, &panels)
+                );
+            }
+        });
+        assert!(far > 10 && near > 10, "{far} far, {near} near batches");
+        // No targets: no terms.
+        fitted.build_for(&nodes, &sigma, &[], &[]);
+        assert!(fitted.groups.iter().all(|g| g.order == 0));
+        whole_for.build_for(&nodes, &sigma, 0.4, &[], &[]);
+        assert!(whole_for.re.is_empty());
     }
 
     /// The split Horner sum against the plain one-chain sum of the same
