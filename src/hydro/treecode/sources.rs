@@ -293,8 +293,13 @@ impl SourceExpansion {
         }
         self.nodes.pad();
         let order = order(self);
-        self.re.resize(order, 0.0);
-        self.im.resize(order, 0.0);
+        // Room for the most terms at once, so that a step whose targets
+        // need more terms than the last one's allocates nothing.
+        for c in [&mut self.re, &mut self.im] {
+            c.clear();
+            c.reserve(LOCAL_MAX_ORDER.max(ORDER));
+            c.resize(order, 0.0);
+        }
         self.nodes.power_sums(&mut self.re, &mut self.im);
     }
 
