@@ -26,8 +26,11 @@
 //! expansion about the body below that size and its near wake blocks of
 //! panels with their multipoles ([`super::treecode::ChainLocal`]), and the
 //! body's source panels, by one multipole far from the body and by groups
-//! of panels with theirs nearer ([`super::treecode::SourceGroups`]);
-//! all parallel over targets, each target's sum sequential. After the
+//! of panels with theirs nearer ([`super::treecode::SourceGroups`]; the
+//! body's whole part, with its node vortices, in
+//! [`super::treecode::BodyAtWake`], its multipoles built to the orders the
+//! step's targets need); all parallel over targets, each target's sum
+//! sequential. After the
 //! commit the far wake may be amalgamated ([`super::Amalgamation`]).
 //!
 //! Below `direct_below` (and always with [`WakeSummation::Direct`], which

@@ -915,7 +915,9 @@ mod tests {
         let (nodes, sigma) = ellipse();
         let n = 400;
         let tx: Vec<f64> = (0..n).map(|i| 0.8 + 0.0075 * i as f64).collect();
-        let ty: Vec<f64> = (0..n).map(|i| -0.2 + 0.05 * (0.2 * i as f64).sin()).collect();
+        let ty: Vec<f64> = (0..n)
+            .map(|i| -0.2 + 0.05 * (0.2 * i as f64).sin())
+            .collect();
         let (mut full, mut fitted) = (SourceGroups::default(), SourceGroups::default());
         full.build(&nodes, &sigma);
         fitted.build_for(&nodes, &sigma, &tx, &ty);
