@@ -53,7 +53,9 @@
 //! # When it is not used
 //! The stage is solved as the predicted midpoint's instead when there are not
 //! two records (a run's first two steps: the first solve's ∂φ/∂t was taken
-//! from rest), and when the step is longer than the last one allows (α > 1 or
+//! from rest), on the third (the first two records' means are half a step
+//! apart, so the stage's circulatory rates would be 2.5 of that interval
+//! ahead), and when the step is longer than the last one allows (α > 1 or
 //! a rate's factor > 2: a full step after a short last sub-step of a
 //! communication step), where extrapolation would amplify the records'
 //! differences.

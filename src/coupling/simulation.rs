@@ -343,11 +343,14 @@ mod tests {
         assert_eq!(restored.state.qd, sim.state.qd);
     }
 
-    /// The extrapolated midpoint: the default's two stages on the first
-    /// step, the predicted midpoint's solved stage on the second (the first
-    /// solve's ∂φ/∂t was from rest, so there are not yet two records to
-    /// extrapolate from), then one skin build and one solve a step; a restored
-    /// state keeps its record and continues bit for bit, and a clone too.
+    /// The extrapolated midpoint: the two stages of the implicit midpoint on
+    /// the first step, the predicted midpoint's solved stage on the second
+    /// (the first solve's ∂φ/∂t was from rest, so there are not yet two
+    /// records to extrapolate from) and the third (the circulatory rates'
+    /// means of the first two records are half a step apart, so the stage
+    /// would be 2.5 of that interval ahead, beyond the bound of 2), then one
+    /// skin build and one solve a step; a restored state keeps its record and
+    /// continues bit for bit, and a clone too.
     #[test]
     fn an_extrapolated_midpoint_step_builds_the_skin_and_solves_the_flow_once() {
         let mut sim = quick(Integrator::ExtrapolatedMidpoint);
@@ -355,9 +358,11 @@ mod tests {
         assert_eq!(counts(&sim), (4, 4), "the first step has two stages");
         sim.step().unwrap();
         assert_eq!(counts(&sim), (6, 6), "the second step solves its stage");
+        sim.step().unwrap();
+        assert_eq!(counts(&sim), (8, 8), "the third step solves its stage");
         for n in 1..=3 {
             sim.step().unwrap();
-            assert_eq!(counts(&sim), (6 + n, 6 + n), "after {n} more steps");
+            assert_eq!(counts(&sim), (8 + n, 8 + n), "after {n} more steps");
         }
         assert!(sim.state.committed.is_some());
         let mut restored = Simulation::load_state(&sim.save_state()).unwrap();
