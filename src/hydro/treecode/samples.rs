@@ -62,16 +62,22 @@ pub fn karman_street(n: usize) -> VortexSet {
     w
 }
 
-/// `n` vortices uniform in the unit square with circulations uniform in
-/// ±0.01 m²/s, from a fixed xorshift sequence started at `seed`.
-pub fn random_cloud(n: usize, seed: u64) -> VortexSet {
+/// A fixed xorshift sequence of numbers uniform in [0, 1), started at `seed`
+/// (0 is taken as 1).
+pub fn uniform(seed: u64) -> impl FnMut() -> f64 {
     let mut state = seed.max(1);
-    let mut next = || {
+    move || {
         state ^= state << 13;
         state ^= state >> 7;
         state ^= state << 17;
         (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    }
+}
+
+/// `n` vortices uniform in the unit square with circulations uniform in
+/// ±0.01 m²/s, from [`uniform`] started at `seed`.
+pub fn random_cloud(n: usize, seed: u64) -> VortexSet {
+    let mut next = uniform(seed);
     let mut w = VortexSet::default();
     for _ in 0..n {
         w.x.push(next());

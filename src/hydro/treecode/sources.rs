@@ -806,13 +806,7 @@ mod tests {
         let strength = strength(&nodes, &sigma);
         let mut panels = SourcePanels::default();
         panels.load(&nodes, &sigma);
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::hydro::treecode::samples::uniform(0x9e37_79b9_7f4a_7c15);
         for theta in [0.4, 0.7] {
             let mut exp = SourceExpansion::default();
             exp.build(&nodes, &sigma, theta);
