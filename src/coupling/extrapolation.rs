@@ -169,7 +169,7 @@ impl CommittedLoads {
             let circulatory = sol.circulatory_potential[k] - prev.circulatory[k];
             self.other_rates[k] = circulatory / dt + rate.dot(&(geom.control_points[k] - centre));
         }
-        // The rest: the solve's load less the rate terms at its own velocity.
+        // The other rates' mean with the last record's (module docs).
         sized(&mut self.other_mean, n);
         match last.filter(|r| r.other_rates.len() == n) {
             Some(r) => {
@@ -183,6 +183,7 @@ impl CommittedLoads {
                 self.t_mean = self.t_rates;
             }
         }
+        // The rest: the solve's load less the rate terms at its own velocity.
         sized(&mut self.rest, nq);
         self.rest.fill(0.0);
         let mut rates = std::mem::take(&mut self.rest);
