@@ -41,12 +41,14 @@ fn amalgamated_wake_keeps_lift_and_thrust_within_one_percent() {
         "wake {n_full} → {n_amal} vortices; relative RMS C_L {rms_cl:.2e}, C_T {rms_ct:.2e}; \
          mean C_T over the last 10 cycles {mct_f:.6} (full) {mct_a:.6} (amalgamated)"
     );
-    // The full wake keeps one vortex a step; amalgamation keeps a few hundred
-    // at most (ln(100 m / 1 m) / 0.05 ≈ 90 beyond a chord plus the near wake).
+    // The full wake keeps one vortex a step; amalgamation keeps about a
+    // hundred: the 6.3 cm spacing (U Δt) first exceeds 5 % of the distance
+    // from the foil 1.3 m behind it, and ln(100 m / 1.3 m) / 0.05 ≈ 87 lie
+    // beyond (91 measured).
     assert_eq!(n_full, steps);
     assert!(n_amal < 300, "{n_amal} vortices");
     // Issue 10's bound on the cost of amalgamation is 1 % RMS; measured
-    // 1.7e-4 (C_L) and 1.2e-4 (C_T), so 0.1 % holds with a margin of 6 and
+    // 7.5e-5 (C_L) and 9.4e-5 (C_T), so 0.1 % holds with a margin of 10 and
     // still catches a merge rule that starts to matter.
     assert!(rms_cl < 1e-3, "C_L relative RMS {rms_cl}");
     assert!(rms_ct < 1e-3, "C_T relative RMS {rms_ct}");
@@ -57,9 +59,8 @@ fn amalgamated_wake_keeps_lift_and_thrust_within_one_percent() {
         "mean C_T {mct_a} against {mct_f}"
     );
     // The bench's coarser setting (pairs up to 10 % of their distance apart):
-    // measured 8.4e-4 (C_L), 5.3e-4 (C_T) and 1e-4 in the mean thrust, under
-    // the issue's 1 %; asserted within 0.2 % (a margin of 2.4 on C_L, whose
-    // history the coarser far wake changes most).
+    // measured 4.1e-4 (C_L), 3.8e-4 (C_T) and 3e-4 in the mean thrust, under
+    // the issue's 1 %; asserted within 0.2 % (a margin of 5 on C_L).
     let coarse = plunging_foil_with(steps, Some(COARSE_FOIL_AMALGAMATION))
         .run(|_, _| {})
         .unwrap();

@@ -35,9 +35,9 @@ fn run(
 /// error barely reaches the body; the tolerances leave a factor of ~100. The
 /// full 10 s, 12 s and 4 s cases are in docs/performance.md.
 ///
-/// The default settings, with the far wake amalgamated (600 → ~380 vortices
-/// here), measured 3e-5 (force) and 1.1e-5 (moment) and 1 µm; asserted with a
-/// factor of ~10 (the issue allows 1 % and 1 cm).
+/// The default settings, with the far wake amalgamated (600 → 123 vortices
+/// here), measured 3.8e-5 (force and moment) and 2 µm; asserted with a
+/// factor of 3–8 (the issue allows 1 % and 1 cm).
 #[test]
 fn treecode_follows_the_direct_sum_in_a_fast_start() {
     let direct = run(Maneuver::FastStart, WakeSummation::Direct, None, 1.5);
@@ -82,7 +82,9 @@ fn treecode_runs_are_bit_identical_for_one_and_two_threads() {
     };
     for wake in [treecode(), WakeSummation::default()] {
         let (one, two, again) = (run_in(1, wake), run_in(2, wake), run_in(2, wake));
-        assert!(one.last().unwrap().n_wake > 100);
+        // More than two of the treecode's leaves of 32 (75 measured).
+        let n = one.last().unwrap().n_wake;
+        assert!(n > 64, "{n}");
         assert_eq!(bits(&one), bits(&two), "{wake:?}");
         assert_eq!(bits(&two), bits(&again), "{wake:?}");
     }

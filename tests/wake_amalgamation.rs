@@ -5,7 +5,7 @@
 
 use biofish::coupling::{Maneuver, SimConfig};
 use biofish::hydro::treecode::samples::karman_street;
-use biofish::hydro::{Amalgamation, PointVortex};
+use biofish::hydro::{Amalgamation, BodyBox, PointVortex};
 use nalgebra::Vector2;
 
 /// A Kármán street from 2 m to 26 m behind a body centred at the origin.
@@ -21,6 +21,14 @@ fn far_wake() -> (Vec<PointVortex>, Vec<Vector2<f64>>) {
         .map(|i| Vector2::new(0.1, 0.01 * (i as f64).sin()))
         .collect();
     (v, u)
+}
+
+/// The bounding box of a straight 1 m NACA 0012 body centred at the origin.
+fn body() -> BodyBox {
+    BodyBox {
+        lo: Vector2::new(-0.5, -0.06),
+        hi: Vector2::new(0.5, 0.06),
+    }
 }
 
 /// A swimming 1 m body's largest surface potential, m²/s (the default
@@ -41,8 +49,8 @@ fn merging_conserves_circulation_and_its_first_moment() {
     let (g0, m0, scale) = moments(&v);
     let a = Amalgamation::default();
     let mut passes = 0;
-    let centre = Vector2::zeros();
-    while a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u) > 0 {
+    let body = body();
+    while a.apply(&body, BODY_POTENTIAL, &mut v, &mut u) > 0 {
         passes += 1;
     }
     let (g1, m1, _) = moments(&v);
@@ -57,7 +65,7 @@ fn merging_conserves_circulation_and_its_first_moment() {
 #[test]
 fn only_far_same_sign_neighbours_of_physical_size_merge() {
     let a = Amalgamation::default();
-    let centre = Vector2::zeros();
+    let body = body();
     // Alternating signs far away: nothing merges.
     let mut v: Vec<PointVortex> = (0..100)
         .map(|i| PointVortex {
@@ -66,7 +74,7 @@ fn only_far_same_sign_neighbours_of_physical_size_merge() {
         })
         .collect();
     let mut u = vec![Vector2::zeros(); v.len()];
-    assert_eq!(a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u), 0);
+    assert_eq!(a.apply(&body, BODY_POTENTIAL, &mut v, &mut u), 0);
     // Same sign but within min_distance of the body: nothing merges.
     let mut v: Vec<PointVortex> = (0..100)
         .map(|i| PointVortex {
@@ -75,7 +83,7 @@ fn only_far_same_sign_neighbours_of_physical_size_merge() {
         })
         .collect();
     let mut u = vec![Vector2::zeros(); v.len()];
-    assert_eq!(a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u), 0);
+    assert_eq!(a.apply(&body, BODY_POTENTIAL, &mut v, &mut u), 0);
     // Same sign and far: pairs merge once a pass, the newest never.
     let mut v: Vec<PointVortex> = (0..101)
         .map(|i| PointVortex {
@@ -85,7 +93,7 @@ fn only_far_same_sign_neighbours_of_physical_size_merge() {
         .collect();
     let newest = *v.last().unwrap();
     let mut u = vec![Vector2::zeros(); v.len()];
-    assert_eq!(a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u), 50);
+    assert_eq!(a.apply(&body, BODY_POTENTIAL, &mut v, &mut u), 50);
     assert_eq!(v.len(), 51);
     assert_eq!(*v.last().unwrap(), newest);
 }
@@ -132,7 +140,7 @@ fn blob_velocity(v: &[PointVortex], p: Vector2<f64>) -> Vector2<f64> {
 #[test]
 fn a_round_off_wake_merges_down() {
     let a = Amalgamation::default();
-    let centre = Vector2::zeros();
+    let body = body();
     let round_off = |i: usize| {
         let g = 1e-16 * (1.0 + 0.5 * (0.7 * i as f64).sin());
         if i % 2 == 0 {
@@ -157,7 +165,7 @@ fn a_round_off_wake_merges_down() {
     // Each pass's threshold is ε (max|μ| + Σ|Γ|) ≤ ε (0.1 + abs0).
     let mut merges = 0;
     loop {
-        let m = a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u);
+        let m = a.apply(&body, BODY_POTENTIAL, &mut v, &mut u);
         if m == 0 {
             break;
         }
@@ -188,7 +196,7 @@ fn a_round_off_wake_merges_down() {
             gamma: round_off(i),
         });
         u.push(Vector2::zeros());
-        a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u);
+        a.apply(&body, BODY_POTENTIAL, &mut v, &mut u);
         assert!(v.len() <= 3, "step {i}: {}", v.len());
     }
     // Without a scale to be negligible against (no body potential, a wake
@@ -200,7 +208,7 @@ fn a_round_off_wake_merges_down() {
         })
         .collect();
     let mut u = vec![Vector2::zeros(); v.len()];
-    assert_eq!(a.apply(&centre, 0.0, &mut v, &mut u), 0);
+    assert_eq!(a.apply(&body, 0.0, &mut v, &mut u), 0);
 }
 
 /// Mixed-sign neighbours of physical size never merge, near or far, even
@@ -209,7 +217,7 @@ fn a_round_off_wake_merges_down() {
 #[test]
 fn a_mixed_sign_pair_merges_only_when_negligible() {
     let a = Amalgamation::default();
-    let centre = Vector2::zeros();
+    let body = body();
     for x0 in [0.6, 5.0] {
         for weak in [-1e-3, -1e-6, -1e-9] {
             let mut v: Vec<PointVortex> = (0..101)
@@ -220,7 +228,7 @@ fn a_mixed_sign_pair_merges_only_when_negligible() {
                 .collect();
             let mut u = vec![Vector2::zeros(); v.len()];
             assert_eq!(
-                a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u),
+                a.apply(&body, BODY_POTENTIAL, &mut v, &mut u),
                 0,
                 "{x0} {weak}"
             );
@@ -247,7 +255,7 @@ fn a_mixed_sign_pair_merges_only_when_negligible() {
         Vector2::new(0.5, 0.25),
         Vector2::zeros(),
     ];
-    assert_eq!(a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u), 1);
+    assert_eq!(a.apply(&body, BODY_POTENTIAL, &mut v, &mut u), 1);
     assert_eq!(v.len(), 2);
     assert_eq!(v[0].position, v0[1].position);
     assert_eq!(v[0].gamma, v0[0].gamma + v0[1].gamma);
@@ -260,7 +268,7 @@ fn a_mixed_sign_pair_merges_only_when_negligible() {
     };
     let mut v = v0.clone();
     let mut u = vec![Vector2::zeros(); 3];
-    assert_eq!(off.apply(&centre, BODY_POTENTIAL, &mut v, &mut u), 0);
+    assert_eq!(off.apply(&body, BODY_POTENTIAL, &mut v, &mut u), 0);
 }
 
 /// Kelvin and the first moment through many merges of a street laced with
@@ -277,9 +285,9 @@ fn kelvin_through_negligible_merges() {
     let abs: f64 = v.iter().map(|p| p.gamma.abs()).sum();
     let (g0, m0, scale) = moments(&v);
     let a = Amalgamation::default();
-    let centre = Vector2::zeros();
+    let body = body();
     let mut passes = 0;
-    while a.apply(&centre, BODY_POTENTIAL, &mut v, &mut u) > 0 {
+    while a.apply(&body, BODY_POTENTIAL, &mut v, &mut u) > 0 {
         passes += 1;
     }
     let (g1, m1, _) = moments(&v);
@@ -314,7 +322,9 @@ fn a_straight_glide_keeps_a_small_wake() {
     let (new, old) = (run(Amalgamation::NEGLIGIBLE), run(0.0));
     let (a, b) = (new.last().unwrap(), old.last().unwrap());
     println!("{} vortices against {}", a.n_wake, b.n_wake);
-    assert!(b.n_wake > 150, "{}", b.n_wake);
+    // 200 shed; without the rule only the far rule merges, and only the
+    // round-off's same-sign neighbours beyond 0.1 m of the body (143 stay).
+    assert!(b.n_wake > 100, "{}", b.n_wake);
     assert!(new.iter().all(|o| o.n_wake <= 5), "{}", a.n_wake);
     let fx = old.iter().map(|o| o.force_x.abs()).fold(0.0, f64::max);
     for (p, q) in new.iter().zip(&old) {

@@ -8,20 +8,20 @@
 //!
 //! **Far rule** (exact in Γ and Σ Γ x). They merge when
 //!
-//! - both lie farther than [`Amalgamation::min_distance`] from the body's centre,
+//! - both lie farther than [`Amalgamation::min_distance`] from the body's
+//!   bounding box,
 //! - their separation is below [`Amalgamation::ratio`] times the nearer one's
-//!   distance from it (the far wake is resolved in proportion to its distance,
-//!   as a treecode resolves far clusters), and
+//!   distance from that box (the far wake is resolved in proportion to its
+//!   distance from the body, as a treecode resolves far clusters), and
 //! - their circulations have the same sign (or one is zero).
 //!
-//! The merged vortex carries Γ = Γ_a + Γ_b at the Γ-weighted centroid and the
-//! Γ-weighted mean velocity. For same-sign pairs the weights are positive, so
-//! the centroid lies between the two and the total circulation (Kelvin's
-//! theorem) and its first moment Σ Γ x (the wake's impulse) are both conserved,
-//! to round-off. Mixed-sign pairs are left to the second rule: their centroid
-//! would leave the segment (and go to infinity as Γ_a + Γ_b → 0), and their
-//! |Γ|-weighted centroid would change the impulse by 2|Γ_weak|/(1 + s)·d
-//! (s = |Γ_weak/Γ_strong|), physically.
+//! The distance is measured from the box, not from a centre, so that the rule
+//! means the same for a body of any length and shape: a pair merging at a
+//! distance r from the box is at least r from every panel, and its merge
+//! (which keeps Γ and Σ Γ x) changes the velocity there by a quadrupole,
+//! below |Γ_a Γ_b/(Γ_a + Γ_b)| d²/(2π r³) ≤ (ratio²/4)·|Γ_a + Γ_b|/(2π r) for
+//! a separation d < ratio·r: 1/1600 of the pair's own velocity there at the
+//! default ratio.
 //!
 //! **Negligible rule** (anywhere but the newest vortex, any signs). A pair
 //! whose weaker vortex has
@@ -65,9 +65,9 @@
 //! A wake of length L then holds about ln(L / min_distance) / ratio vortices
 //! beyond `min_distance` instead of growing by one a step.
 //!
-//! The defaults (1 m, 0.05, 1e-12) keep the 20 s default mission near 300
-//! vortices instead of 8 000 and cost under 0.1 % RMS in force and moment and
-//! under 1 mm in the final pose on the reference maneuvers
+//! The defaults (0.1 m, 0.05, 1e-12) keep the 20 s default mission near 130
+//! vortices instead of 8 000 and cost under 0.05 % RMS in force and moment and
+//! under 0.2 mm in the final pose on the reference maneuvers
 //! (docs/performance.md).
 //!
 //! Compare BEM-2D (Willis & Moored), which lumps the wake older than four
@@ -80,15 +80,51 @@ use serde::{Deserialize, Serialize};
 
 use super::{HydroError, PointVortex};
 
+/// The axis-aligned bounding box of a body, m: the far rule's distances are
+/// measured from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyBox {
+    /// The lower-left corner (least x and y of the body's nodes).
+    pub lo: Vector2<f64>,
+    /// The upper-right corner (greatest x and y).
+    pub hi: Vector2<f64>,
+}
+
+impl BodyBox {
+    /// The box of `points` (at least one).
+    pub fn around(points: &[Vector2<f64>]) -> Self {
+        let first = points.first().copied().unwrap_or_else(Vector2::zeros);
+        let (lo, hi) = points
+            .iter()
+            .fold((first, first), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+        Self { lo, hi }
+    }
+
+    /// A body of no extent at `centre` (distances are then from the centre).
+    pub fn point(centre: Vector2<f64>) -> Self {
+        Self {
+            lo: centre,
+            hi: centre,
+        }
+    }
+
+    /// The squared distance from `p` to the box (0 inside it).
+    pub fn distance_squared(&self, p: &Vector2<f64>) -> f64 {
+        let dx = (self.lo.x - p.x).max(p.x - self.hi.x).max(0.0);
+        let dy = (self.lo.y - p.y).max(p.y - self.hi.y).max(0.0);
+        dx * dx + dy * dy
+    }
+}
+
 /// Parameters of the far-wake amalgamation, m (defaults for a 1 m body).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Amalgamation {
-    /// Distance from the body's centre within which no vortex merges, m
-    /// (default 1: about half a body length behind the tail of the 1 m vehicle).
+    /// Distance from the body's bounding box within which no vortex merges by
+    /// the far rule, m (default 0.1: a tenth of the 1 m vehicle's length).
     pub min_distance: f64,
-    /// Largest separation of a merging pair, as a fraction of its distance
-    /// from the body's centre (default 0.05).
+    /// Largest separation of a pair merging by the far rule, as a fraction of
+    /// the nearer one's distance from the body's bounding box (default 0.05).
     pub ratio: f64,
     /// Largest circulation of the weaker vortex of a pair that merges
     /// anywhere and whatever the signs, as a fraction of the flow's
@@ -100,7 +136,7 @@ pub struct Amalgamation {
 impl Default for Amalgamation {
     fn default() -> Self {
         Self {
-            min_distance: 1.0,
+            min_distance: 0.1,
             ratio: 0.05,
             negligible: Self::NEGLIGIBLE,
         }
@@ -138,12 +174,13 @@ impl Amalgamation {
 
     /// One pass over the wake (oldest first) with its velocities; merges pairs
     /// of neighbours as described in the module documentation, in place.
-    /// `potential_scale` is the body's largest |μ| of the step (0 if none);
+    /// `body` is the body's bounding box (a point body: both corners at
+    /// its centre). `potential_scale` is the body's largest |μ| of the step (0 if none);
     /// the negligible rule measures circulations against it plus the wake's
     /// Σ|Γ|. The newest vortex never merges. Returns the number of merges.
     pub fn apply(
         &self,
-        centre: &Vector2<f64>,
+        body: &BodyBox,
         potential_scale: f64,
         vortices: &mut Vec<PointVortex>,
         velocities: &mut Vec<Vector2<f64>>,
@@ -162,8 +199,8 @@ impl Amalgamation {
             let a = vortices[i];
             if i + 2 < n {
                 let b = vortices[i + 1];
-                let da = (a.position - centre).norm_squared();
-                let db = (b.position - centre).norm_squared();
+                let da = body.distance_squared(&a.position);
+                let db = body.distance_squared(&b.position);
                 let sep = (a.position - b.position).norm_squared();
                 let g = a.gamma + b.gamma;
                 let merge =

@@ -3,7 +3,7 @@
 use nalgebra::{DMatrix, Vector2};
 use serde::{Deserialize, Serialize};
 
-use super::{FlowParams, HydroError, NearBodyEvent};
+use super::{BodyBox, FlowParams, HydroError, NearBodyEvent};
 use crate::check::InvalidParameter;
 
 /// A free wake vortex: position in the inertial frame (m) and circulation
@@ -187,12 +187,12 @@ impl Flow {
     }
 
     /// Merges wake neighbours by the flow's [`super::Amalgamation`], if any,
-    /// about a body centred at `centre` whose surface potential peaks at
+    /// about a body in the box `body` whose surface potential peaks at
     /// `potential_scale` (largest |μ|). Returns the number of merges.
-    pub(crate) fn amalgamate(&mut self, centre: &Vector2<f64>, potential_scale: f64) -> usize {
+    pub(crate) fn amalgamate(&mut self, body: &BodyBox, potential_scale: f64) -> usize {
         match self.params.amalgamation {
             Some(a) => a.apply(
-                centre,
+                body,
                 potential_scale,
                 &mut self.vortices,
                 &mut self.velocities,

@@ -71,6 +71,7 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use super::wake::wake_potential;
+use super::BodyBox;
 use crate::geometry::BodyGeometry;
 
 /// What the wake's convection does with a vortex it puts inside the body.
@@ -145,9 +146,12 @@ impl<'a> Outline<'a> {
         Self { geom, lo, hi }
     }
 
-    /// Centre of the body's bounding box.
-    pub(crate) fn centre(&self) -> Vector2<f64> {
-        0.5 * (self.lo + self.hi)
+    /// The body's bounding box.
+    pub(crate) fn bounds(&self) -> BodyBox {
+        BodyBox {
+            lo: self.lo,
+            hi: self.hi,
+        }
     }
 
     /// Whether `p` lies inside the body polygon (even–odd rule).

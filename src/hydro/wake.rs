@@ -547,7 +547,7 @@ impl FlowSolver {
         };
         flow.commit(&w.new_pos, &w.target_vel, shed, history, &w.moved);
         let potential_scale = sol.potential.iter().fold(0.0, |m: f64, p| m.max(p.abs()));
-        flow.amalgamate(&outline.centre(), potential_scale);
+        flow.amalgamate(&outline.bounds(), potential_scale);
         Ok(())
     }
 }

@@ -55,17 +55,18 @@ pub fn plunging_foil(steps: usize) -> AirfoilCase {
 }
 
 /// [`plunging_foil`] with the far wake amalgamated as the vehicle does by
-/// default ([`Amalgamation::default`]: nothing merges within 1 m = 1 chord of
-/// the foil's centre, a merging pair is closer than 5 % of its distance).
+/// default ([`Amalgamation::default`]: nothing merges within 0.1 m = 0.1 chord
+/// of the foil's bounding box, a merging pair is closer than 5 % of its
+/// distance from it).
 pub fn plunging_foil_amalgamated(steps: usize) -> AirfoilCase {
     plunging_foil_with(steps, Some(Amalgamation::default()))
 }
 
 /// The coarser far wake of the bench's third rigid-foil row: the vehicle's
-/// 1 m (one chord) but pairs merging up to 10 % of their distance apart
-/// (docs/performance.md measures it: 8e-4 relative RMS in C_L).
+/// 0.1 m (0.1 chord) but pairs merging up to 10 % of their distance apart
+/// (docs/performance.md measures it).
 pub const COARSE_FOIL_AMALGAMATION: Amalgamation = Amalgamation {
-    min_distance: 1.0,
+    min_distance: 0.1,
     ratio: 0.1,
     negligible: Amalgamation::NEGLIGIBLE,
 };
