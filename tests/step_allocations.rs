@@ -1,8 +1,8 @@
 //! Heap traffic of the coupled step in the steady state (docs/performance.md,
 //! "A step without heap traffic"): once the buffers are sized, a step of the
 //! swimming vehicle with the default and the predicted-midpoint integrator
-//! allocates nothing, except when the wake grows past every size it had
-//! before (its vectors then double their capacity).
+//! allocates nothing, except when the wake, with the step's new vortex, grows
+//! past every size it had before (its vectors then double their capacity).
 //!
 //! The count comes from a counting global allocator, which only this test
 //! binary installs (the library holds no global state); every allocation
@@ -53,8 +53,8 @@ fn allocations() -> u64 {
 }
 
 /// Steps a swimming vehicle `warm_up` steps, then `steps` more, and returns
-/// the allocations of each of the later steps with whether the wake then
-/// reached a size it never had before.
+/// the allocations of each of the later steps with whether the wake, with the
+/// step's new vortex, reached a size it never had before.
 fn count_steps(integrator: Integrator, warm_up: usize, steps: usize) -> Vec<(u64, bool)> {
     let mut sim = Simulation::new(SimConfig {
         dt: 0.0025,
@@ -69,19 +69,22 @@ fn count_steps(integrator: Integrator, warm_up: usize, steps: usize) -> Vec<(u64
         frequency: 2.0,
     })
     .unwrap();
+    // A step sheds one vortex before the far wake merges, so its buffers
+    // hold the committed wake plus one: that is the size that must be new
+    // for the step to allocate.
     let mut largest = 0;
     for _ in 0..warm_up {
+        largest = largest.max(sim.outputs().n_wake + 1);
         sim.step().unwrap();
-        largest = largest.max(sim.outputs().n_wake);
     }
     let mut counts = Vec::with_capacity(steps);
     for _ in 0..steps {
+        let reach = sim.outputs().n_wake + 1;
         let before = allocations();
         sim.step().unwrap();
         let n = allocations() - before;
-        let n_wake = sim.outputs().n_wake;
-        counts.push((n, n_wake > largest));
-        largest = largest.max(n_wake);
+        counts.push((n, reach > largest));
+        largest = largest.max(reach);
     }
     counts
 }
@@ -100,7 +103,10 @@ fn a_steady_step_allocates_nothing() {
         Integrator::PredictedMidpoint,
         Integrator::ExtrapolatedMidpoint,
     ] {
-        let counts = pool.install(|| count_steps(integrator, 60, 340));
+        // 1 s of warm-up: the wake's size settles once the far wake merges as
+        // fast as the body sheds (0.8 s here), and with it the sizes every
+        // solver's buffers meet.
+        let counts = pool.install(|| count_steps(integrator, 400, 340));
         let total: u64 = counts.iter().map(|c| c.0).sum();
         let quiet = counts.iter().filter(|c| !c.1).count();
         let growing = counts.iter().filter(|c| c.1).map(|c| c.0).max();
