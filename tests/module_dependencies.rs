@@ -51,6 +51,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "control",
             "coupling",
             "dynamics",
+            "hydro",
             "io",
             "mission",
             "render",

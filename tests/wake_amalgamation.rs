@@ -5,7 +5,7 @@
 
 use biofish::coupling::{Maneuver, SimConfig};
 use biofish::hydro::treecode::samples::karman_street;
-use biofish::hydro::{Amalgamation, BodyBox, PointVortex};
+use biofish::hydro::{Amalgamation, BodyBox, DistanceFrom, PointVortex};
 use nalgebra::Vector2;
 
 /// A Kármán street from 2 m to 26 m behind a body centred at the origin.
@@ -349,4 +349,43 @@ fn a_straight_glide_keeps_a_small_wake() {
         a.y - b.y
     );
     assert!((a.theta - b.theta).abs() < 1e-12);
+}
+
+/// The far rule measures from the body's box by default, and from its centre
+/// on request: same-sign neighbours 10 mm apart, 0.3 m behind the 1 m body's
+/// box (0.8 m from its centre), merge by the default (0.1 m, 0.05: up to
+/// 15 mm apart there), not by the former default (1 m from the centre), and
+/// do from the centre beyond 0.5 m.
+#[test]
+fn the_far_rule_measures_from_the_box_or_the_centre() {
+    let street = || -> (Vec<PointVortex>, Vec<Vector2<f64>>) {
+        let v: Vec<PointVortex> = (0..11)
+            .map(|i| PointVortex {
+                position: Vector2::new(0.8 + 0.01 * i as f64, 0.0),
+                gamma: 1e-3,
+            })
+            .collect();
+        let u = vec![Vector2::zeros(); v.len()];
+        (v, u)
+    };
+    let merges = |a: Amalgamation| {
+        let (mut v, mut u) = street();
+        a.apply(&body(), BODY_POTENTIAL, &mut v, &mut u)
+    };
+    assert_eq!(merges(Amalgamation::default()), 5);
+    let centre = |min_distance| Amalgamation {
+        min_distance,
+        from: DistanceFrom::Centre,
+        ..Amalgamation::default()
+    };
+    assert_eq!(merges(centre(1.0)), 0);
+    assert_eq!(merges(centre(0.5)), 5);
+    // A box rule keeping 0.41 m clear merges nothing there either.
+    assert_eq!(
+        merges(Amalgamation {
+            min_distance: 0.41,
+            ..Amalgamation::default()
+        }),
+        0
+    );
 }

@@ -2,7 +2,7 @@
 //! the settings existed take the defaults, and bad values are named.
 
 use biofish::coupling::{SimConfig, Simulation};
-use biofish::hydro::{Amalgamation, FlowParams, TreecodeParams, WakeSummation};
+use biofish::hydro::{Amalgamation, DistanceFrom, FlowParams, TreecodeParams, WakeSummation};
 
 #[test]
 fn flow_params_without_wake_settings_take_the_defaults() {
@@ -57,6 +57,21 @@ fn config_files_choose_the_wake_summation_and_amalgamation() {
             ratio: 0.05,
             ..Amalgamation::default()
         })
+    );
+    let c: SimConfig =
+        toml::from_str("[amalgamation]\nfrom = \"centre\"\nmin_distance = 1.0\n").unwrap();
+    assert_eq!(
+        c.amalgamation,
+        Some(Amalgamation {
+            min_distance: 1.0,
+            from: DistanceFrom::Centre,
+            ..Amalgamation::default()
+        })
+    );
+    let e = toml::from_str::<SimConfig>("[amalgamation]\nfrom = \"tail\"\n").unwrap_err();
+    assert!(
+        e.to_string().contains("box") && e.to_string().contains("centre"),
+        "{e}"
     );
     let e = toml::from_str::<SimConfig>("[wake]\nmethod = \"treecode\"\nsize = 3\n").unwrap_err();
     assert!(e.to_string().contains("size"), "{e}");

@@ -108,6 +108,11 @@ impl BodyBox {
         }
     }
 
+    /// The centre of the box.
+    pub fn centre(&self) -> Vector2<f64> {
+        0.5 * (self.lo + self.hi)
+    }
+
     /// The squared distance from `p` to the box (0 inside it).
     pub fn distance_squared(&self, p: &Vector2<f64>) -> f64 {
         let dx = (self.lo.x - p.x).max(p.x - self.hi.x).max(0.0);
@@ -131,6 +136,23 @@ pub struct Amalgamation {
     /// potential scale (the body's largest |μ| plus the wake's Σ|Γ|):
     /// default 1e-12 ([`Amalgamation::NEGLIGIBLE`]); 0 turns the rule off.
     pub negligible: f64,
+    /// Where the far rule's distances are measured from: the body's bounding
+    /// box (the default) or its centre (`"centre"` in a config file), the
+    /// former default, for results made with that rule.
+    pub from: DistanceFrom,
+}
+
+/// The point set the far rule measures distances from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DistanceFrom {
+    /// The body's bounding box: the same meaning for a body of any length.
+    #[default]
+    Box,
+    /// The centre of the body's bounding box: `min_distance` must then
+    /// exceed half the body's length (1 m for the 1 m vehicle was the
+    /// former default).
+    Centre,
 }
 
 impl Default for Amalgamation {
@@ -139,6 +161,7 @@ impl Default for Amalgamation {
             min_distance: 0.1,
             ratio: 0.05,
             negligible: Self::NEGLIGIBLE,
+            from: DistanceFrom::Box,
         }
     }
 }
@@ -191,6 +214,11 @@ impl Amalgamation {
             return 0;
         }
         let min2 = self.min_distance * self.min_distance;
+        let centre = body.centre();
+        let distance2 = |p: &Vector2<f64>| match self.from {
+            DistanceFrom::Box => body.distance_squared(p),
+            DistanceFrom::Centre => (p - centre).norm_squared(),
+        };
         let ratio2 = self.ratio * self.ratio;
         let wake_abs: f64 = vortices.iter().map(|v| v.gamma.abs()).sum();
         let negligible = self.negligible * (potential_scale.abs() + wake_abs);
@@ -199,8 +227,7 @@ impl Amalgamation {
             let a = vortices[i];
             if i + 2 < n {
                 let b = vortices[i + 1];
-                let da = body.distance_squared(&a.position);
-                let db = body.distance_squared(&b.position);
+                let (da, db) = (distance2(&a.position), distance2(&b.position));
                 let sep = (a.position - b.position).norm_squared();
                 let g = a.gamma + b.gamma;
                 let merge =

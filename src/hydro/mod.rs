@@ -125,7 +125,7 @@ mod solver;
 pub mod treecode;
 mod wake;
 
-pub use amalgamation::{setting as amalgamation_setting, Amalgamation, BodyBox};
+pub use amalgamation::{setting as amalgamation_setting, Amalgamation, BodyBox, DistanceFrom};
 pub use error::HydroError;
 pub use flow::{Flow, PointVortex};
 pub use loads::{integrate_loads, integrate_loads_into, Loads};

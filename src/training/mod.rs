@@ -23,6 +23,7 @@ mod reproduce;
 mod store;
 
 use crate::dynamics::Integrator;
+use crate::hydro::{Amalgamation, DistanceFrom};
 
 /// The time integrator of the training grids and the seed's reproduced cases:
 /// the one the committed grids (`docs/reproduction/data/`), the shipped networks
@@ -31,6 +32,21 @@ use crate::dynamics::Integrator;
 /// [`Integrator::ExtrapolatedMidpoint`], moves a case's samples by about 1e-3 of
 /// their size (docs/performance.md, "The extrapolated midpoint as the default").
 pub const GRID_INTEGRATOR: Integrator = Integrator::LinearlyImplicitMidpoint;
+
+/// The far-wake amalgamation of the seed's reproduced cases (the grids keep
+/// every vortex): the library's default when `docs/reproduction/report.md` was
+/// made, distances from the body's centre and nothing merging within 1 m of
+/// it, so that `biofish reproduce` gives that report again. The navigation
+/// case 2 and the acceleration case 2 are closed loops that amplify any
+/// change of the wake: under this rule a `ratio` of 0.049 instead of 0.05 moves
+/// the acceleration case 2's final position by 3 m (docs/performance.md, "The
+/// far rule from the body's box").
+pub const CASE_AMALGAMATION: Amalgamation = Amalgamation {
+    min_distance: 1.0,
+    ratio: 0.05,
+    negligible: Amalgamation::NEGLIGIBLE,
+    from: DistanceFrom::Centre,
+};
 
 pub use acceleration::{
     AccelerationGrid, AccelerationRecord, AccelerationSettings, ACCELERATION_COLUMNS,

@@ -251,6 +251,7 @@ fn run_case(name: &str, lua: &Path, dir: &Path, opts: &ReproduceOptions) -> crat
     mission.config.dt = opts.dt;
     mission.config.panels = opts.panels;
     mission.config.integrator = super::GRID_INTEGRATOR;
+    mission.config.amalgamation = Some(super::CASE_AMALGAMATION);
     let options = RunOptions {
         out_dir: dir.to_path_buf(),
         plots: false,

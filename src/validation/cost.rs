@@ -8,7 +8,7 @@ use nalgebra::Vector2;
 use super::airfoil::{AirfoilCase, AirfoilMotion};
 use super::rigid_foil::RigidFoil;
 use crate::geometry::{NacaSection, RigidShape};
-use crate::hydro::{Amalgamation, Flow, FlowParams, PointVortex, WakeSummation};
+use crate::hydro::{Amalgamation, DistanceFrom, Flow, FlowParams, PointVortex, WakeSummation};
 
 /// A reverse Kármán street of `n_wake` vortices trailing a foil whose trailing
 /// edge is at x = 1: spacing U·Δt (U = 1 m/s), alternating rows ±0.05 c every
@@ -69,6 +69,7 @@ pub const COARSE_FOIL_AMALGAMATION: Amalgamation = Amalgamation {
     min_distance: 0.1,
     ratio: 0.1,
     negligible: Amalgamation::NEGLIGIBLE,
+    from: DistanceFrom::Box,
 };
 
 /// [`plunging_foil`] with the far-wake amalgamation `amalgamation`.
