@@ -148,6 +148,9 @@ impl CommittedLoads {
             return false;
         };
         let (n, nq) = sol.unit_potentials.shape();
+        if prev.unit_potentials.shape() != (n, nq) || qd.len() != nq {
+            return false;
+        }
         self.t = t;
         self.t_rates = t - 0.5 * dt;
         self.density = sol.density;
@@ -156,13 +159,22 @@ impl CommittedLoads {
         sized(&mut self.current_rates, n);
         sized(&mut self.other_rates, n);
         // The same terms as the solve's ∂φ/∂t and its current's acceleration.
+        // The matrices are walked as their column-major slices, entry (k, j)
+        // at k + j n: the indexing of `DMatrix` costs more than the arithmetic.
         let rate = (sol.current - prev.current) / dt;
         let centre = geom.mean_control_point();
+        let (now, before) = (
+            sol.unit_potentials.as_slice(),
+            prev.unit_potentials.as_slice(),
+        );
+        let unit_rates = self.unit_rates.as_mut_slice();
+        let weights = self.weights.as_mut_slice();
         for k in 0..n {
-            for j in 0..nq {
-                self.unit_rates[(k, j)] =
-                    (sol.unit_potentials[(k, j)] - prev.unit_potentials[(k, j)]) / dt;
-                self.weights[(k, j)] = geom.lengths[k] * geom.normals[k].dot(&geom.jacobian[k][j]);
+            let (length, normal, jacobian) = (geom.lengths[k], geom.normals[k], &geom.jacobian[k]);
+            for (j, dx) in jacobian.iter().enumerate().take(nq) {
+                let i = k + j * n;
+                unit_rates[i] = (now[i] - before[i]) / dt;
+                weights[i] = length * normal.dot(dx);
             }
             let old = prev.current_potential.get(k).copied().unwrap_or(0.0);
             self.current_rates[k] = (sol.current_potential[k] - old) / dt;
@@ -187,14 +199,38 @@ impl CommittedLoads {
         sized(&mut self.rest, nq);
         self.rest.fill(0.0);
         let mut rates = std::mem::take(&mut self.rest);
-        add_rates_load(self, self, Ahead::AT_RECORD, qd, &mut rates);
+        self.add_own_rates_load(qd, &mut rates);
         for j in 0..nq {
             rates[j] = (sol.load_rest[j] - rates[j]) + friction.map_or(0.0, |f| f[j]);
         }
         self.rest = rates;
         sized_matrix(&mut self.added_mass, nq, nq);
-        self.added_mass.copy_from(&sol.added_mass);
+        self.added_mass
+            .as_mut_slice()
+            .copy_from_slice(sol.added_mass.as_slice());
         true
+    }
+
+    /// Adds the rate terms' load of the record at its own times (every
+    /// piece as recorded) at the velocities `qd` (nQ long) to `load`: the
+    /// bits of [`add_rates_load`] with the record twice and
+    /// `Ahead::AT_RECORD` (`x + 0 (x − x)` is `x`, the sign of a zero
+    /// aside, which no nonzero sum keeps), without the extrapolation's
+    /// arithmetic. The commit needs it once a step, the stage not at all.
+    fn add_own_rates_load(&self, qd: &[f64], load: &mut DVector<f64>) {
+        let (n, nq) = self.unit_rates.shape();
+        let (unit_rates, weights) = (self.unit_rates.as_slice(), self.weights.as_slice());
+        let load = &mut load.as_mut_slice()[..nq];
+        for k in 0..n {
+            let mut dphi = (self.other_rates[k] + 0.0) + (self.current_rates[k] + 0.0);
+            for (j, v) in qd.iter().enumerate() {
+                dphi += v * unit_rates[k + j * n];
+            }
+            let scaled = self.density * dphi;
+            for (j, l) in load.iter_mut().enumerate() {
+                *l += scaled * weights[k + j * n];
+            }
+        }
     }
 }
 
@@ -213,7 +249,9 @@ struct Ahead {
 }
 
 impl Ahead {
-    /// Every piece at the record's own times.
+    /// Every piece at the record's own times (the commit's own rates load,
+    /// [`CommittedLoads::add_own_rates_load`], without the arithmetic).
+    #[cfg(test)]
     const AT_RECORD: Ahead = Ahead {
         values: 0.0,
         unit_rates: 0.0,
@@ -230,7 +268,9 @@ fn ahead(a: f64, b: f64, f: f64) -> f64 {
 
 /// Adds the rate terms' load ρ Σ_k (Σ_j q̇_j D_kj + U_k + C_k) W_kj at the
 /// velocities `qd` to `load`, with D, U, C and W taken `by` past `cur` from
-/// `prev` (the same record twice: `cur`'s own).
+/// `prev` (the same record twice: `cur`'s own). The records' shapes and
+/// `qd`'s length are the caller's to check ([`extrapolate_into`]); the
+/// matrices are walked as column-major slices, entry (k, j) at k + j n.
 fn add_rates_load(
     prev: &CommittedLoads,
     cur: &CommittedLoads,
@@ -239,6 +279,9 @@ fn add_rates_load(
     load: &mut DVector<f64>,
 ) {
     let (n, nq) = cur.unit_rates.shape();
+    let (d_cur, d_prev) = (cur.unit_rates.as_slice(), prev.unit_rates.as_slice());
+    let (w_cur, w_prev) = (cur.weights.as_slice(), prev.weights.as_slice());
+    let load = &mut load.as_mut_slice()[..nq];
     for k in 0..n {
         let (c, p) = if by.mean {
             (cur.other_mean[k], prev.other_mean[k])
@@ -248,16 +291,13 @@ fn add_rates_load(
         let mut dphi = ahead(c, p, by.other_rates)
             + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
         for (j, v) in qd.iter().enumerate() {
-            let d = ahead(
-                cur.unit_rates[(k, j)],
-                prev.unit_rates[(k, j)],
-                by.unit_rates,
-            );
-            dphi += v * d;
+            let i = k + j * n;
+            dphi += v * ahead(d_cur[i], d_prev[i], by.unit_rates);
         }
-        for j in 0..nq {
-            let w = ahead(cur.weights[(k, j)], prev.weights[(k, j)], by.values);
-            load[j] += cur.density * dphi * w;
+        for (j, l) in load.iter_mut().enumerate() {
+            let i = k + j * n;
+            let w = ahead(w_cur[i], w_prev[i], by.values);
+            *l += cur.density * dphi * w;
         }
     }
 }
@@ -290,7 +330,10 @@ pub(crate) fn extrapolate_into(
         && in_range(by.other_rates, MAX_BETA))
         || prev.rest.len() != cur.rest.len()
         || prev.unit_rates.shape() != cur.unit_rates.shape()
+        || prev.weights.shape() != cur.unit_rates.shape()
+        || cur.weights.shape() != cur.unit_rates.shape()
         || prev.other_mean.len() != cur.other_mean.len()
+        || prev.current_rates.len() != cur.current_rates.len()
         || prev.added_mass.shape() != cur.added_mass.shape()
         || qd.len() != cur.rest.len()
     {
@@ -304,9 +347,13 @@ pub(crate) fn extrapolate_into(
     add_rates_load(prev, cur, by, qd, load);
     let (r, c) = cur.added_mass.shape();
     sized_matrix(added_mass, r, c);
-    let entries = cur.added_mass.iter().zip(prev.added_mass.iter());
-    for (o, (a, b)) in added_mass.iter_mut().zip(entries) {
-        *o = a + alpha * (a - b);
+    let entries = cur
+        .added_mass
+        .as_slice()
+        .iter()
+        .zip(prev.added_mass.as_slice());
+    for (o, (a, b)) in added_mass.as_mut_slice().iter_mut().zip(entries) {
+        *o = ahead(*a, *b, alpha);
     }
     true
 }
@@ -407,7 +454,8 @@ mod tests {
     }
 
     /// A record's own rates at its own velocity, added back to its rest,
-    /// give the rest plus the rates' load at the record's times.
+    /// give the rest plus the rates' load at the record's times, and the
+    /// commit's shortcut for them the same bits.
     #[test]
     fn a_record_adds_its_own_rates_at_their_own_times() {
         let cur = linear(1.0, 0.0025);
@@ -416,6 +464,11 @@ mod tests {
         add_rates_load(&cur, &cur, Ahead::AT_RECORD, &qd, &mut load);
         let expected = &cur.rest + rates_at(1.0, 1.0 - 0.00125, 1.0 - 0.00125, &qd);
         assert!((&load - &expected).amax() < 1e-12 * expected.amax());
+        // The commit's shortcut gives the same bits.
+        let mut own = cur.rest.clone();
+        cur.add_own_rates_load(&qd, &mut own);
+        let bits = |v: &DVector<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&own), bits(&load));
     }
 
     /// A step longer than the records allow, records out of order, and

@@ -59,10 +59,9 @@ pub(super) fn accelerations(
         Prescribed::Accelerations(qdd) | Prescribed::Kinematics((_, _, qdd)) => qdd,
     };
     // The stage's extra mass: the fluid's added mass (implicit coupling) or
-    // zero, in the workspace's kept matrix.
+    // zero, in the workspace's kept matrix, written once.
     let mut extra = std::mem::take(&mut buffers.ws.extra_mass);
     sized_matrix(&mut extra, n, n);
-    extra.fill(0.0);
     let mut f_ext = std::mem::take(&mut buffers.f_ext);
     zeroed(&mut f_ext, n);
     let mut friction = None;
@@ -71,6 +70,7 @@ pub(super) fn accelerations(
         StageFluid::Solved(body) => body.sol.as_ref().map(|s| (&s.load_rest, &s.added_mass)),
         StageFluid::Extrapolated { load, added_mass } => Some((load, added_mass)),
     };
+    let mut extra_written = false;
     if let Some((load, added_mass)) = loads {
         // Entry by entry, the sums of `f_ext += span * load` (a wrong length
         // goes on to the dynamics' dimension error).
@@ -82,15 +82,21 @@ pub(super) fn accelerations(
         match config.coupling {
             CouplingScheme::AddedMassImplicit => {
                 // Entry by entry, the same products as `span * added_mass`
-                // (a wrong shape goes on to the dynamics' dimension error).
+                // (a wrong shape goes on to the dynamics' dimension error),
+                // on the slices: the matrices' iterators cost more.
                 if added_mass.shape() == extra.shape() {
-                    extra.zip_apply(added_mass, |e, a| *e = span * a);
+                    let entries = extra.as_mut_slice().iter_mut().zip(added_mass.as_slice());
+                    entries.for_each(|(e, a)| *e = span * a);
                 } else {
                     extra = span * added_mass;
                 }
+                extra_written = true;
             }
             CouplingScheme::Explicit => f_ext -= span * (added_mass * ctx.qdd_last),
         }
+    }
+    if !extra_written {
+        extra.fill(0.0);
     }
     if let StageFluid::Solved(body) = fluid {
         friction = friction_at(ctx, buffers, stage, body)?;
