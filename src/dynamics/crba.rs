@@ -32,11 +32,28 @@ pub(crate) fn crba_unchecked(model: &PlanarModel, ws: &mut Workspace, q: &[f64])
 }
 
 /// [`crba_unchecked`] into `m` (resized to n × n if it is not; every entry
-/// is written).
+/// is written). The matrix of the last position pass is kept in the
+/// workspace, so a second call for the same model and `q` copies it.
 pub(crate) fn crba_into(model: &PlanarModel, ws: &mut Workspace, q: &[f64], m: &mut DMatrix<f64>) {
     let n = model.n_coords();
     sized_matrix(m, n, n);
     positions(model, ws, q);
+    let kept = match ws.mass.take() {
+        Some(kept) if kept.shape() == (n, n) => kept,
+        _ => {
+            let mut fresh = std::mem::replace(&mut ws.spare_mass, DMatrix::zeros(0, 0));
+            sized_matrix(&mut fresh, n, n);
+            composite_rigid_body(ws, n, fresh.as_mut_slice());
+            fresh
+        }
+    };
+    m.as_mut_slice().copy_from_slice(kept.as_slice());
+    ws.mass = Some(kept);
+}
+
+/// The CRBA on the frames of the workspace's position pass into the
+/// column-major n × n slice `m` (entry (i, j) at i + j n).
+fn composite_rigid_body(ws: &mut Workspace, n: usize, m: &mut [f64]) {
     let mut composite = nalgebra::Matrix3::zeros();
     for k in (0..n).rev() {
         composite += ws.inertia[k];
@@ -44,10 +61,10 @@ pub(crate) fn crba_into(model: &PlanarModel, ws: &mut Workspace, q: &[f64], m: &
     }
     for j in 0..n {
         let f = ws.comp[j] * ws.axis[j];
-        for i in 0..=j {
-            let mij = ws.axis[i].dot(&f);
-            m[(i, j)] = mij;
-            m[(j, i)] = mij;
+        for (i, axis) in ws.axis[..=j].iter().enumerate() {
+            let mij = axis.dot(&f);
+            m[i + j * n] = mij;
+            m[j + i * n] = mij;
         }
     }
 }

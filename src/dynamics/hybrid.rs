@@ -19,7 +19,7 @@
 //! R. Featherstone, *Rigid Body Dynamics Algorithms*, Springer 2008, §9.2.
 //! Galls & Rediniotis, AIAA J. 45(5) 2007, Eqs. 8–21 (actuated), 22–34 (tail).
 
-use nalgebra::{Cholesky, DMatrix, DVector, RowDVector};
+use nalgebra::{Cholesky, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use super::crba::crba_into;
@@ -119,14 +119,17 @@ pub fn hybrid_dynamics_into(
                     got: extra.nrows().max(extra.ncols()),
                 });
             }
-            if let Some(v) = extra.iter().find(|v| !v.is_finite()) {
+            // As slices: the matrices' iterators cost more than the sums.
+            if let Some(v) = extra.as_slice().iter().find(|v| !v.is_finite()) {
                 return Err(DynamicsError::NonFinite {
                     what: "extra_mass",
                     index: 0,
                     value: *v,
                 });
             }
-            *m += extra;
+            for (a, b) in m.as_mut_slice().iter_mut().zip(extra.as_slice()) {
+                *a += b;
+            }
         }
         s.zero.clear();
         s.zero.resize(n, 0.0);
@@ -147,11 +150,19 @@ pub fn hybrid_dynamics_into(
             sized_matrix(&mut mff, nf, nf);
             let rhs = &mut s.rhs;
             sized(rhs, nf);
-            for (a, &i) in free.iter().enumerate() {
-                for (b, &j) in free.iter().enumerate() {
-                    mff[(a, b)] = m[(i, j)];
+            // M is column-major: entry (i, j) at i + j n.
+            let mass = m.as_slice();
+            for (b, col) in mff.as_mut_slice().chunks_exact_mut(nf).enumerate() {
+                let column = &mass[free[b] * n..][..n];
+                for (v, &i) in col.iter_mut().zip(free.iter()) {
+                    *v = column[i];
                 }
-                let coupling: f64 = prescribed_qdd.iter().map(|&(j, aj)| m[(i, j)] * aj).sum();
+            }
+            for (a, &i) in free.iter().enumerate() {
+                let coupling: f64 = prescribed_qdd
+                    .iter()
+                    .map(|&(j, aj)| mass[i + j * n] * aj)
+                    .sum();
                 rhs[a] = tau_free[i] + f_ext[i] - h[i] - coupling;
             }
             let chol = Cholesky::new(mff).ok_or(DynamicsError::NotPositiveDefinite {
@@ -163,19 +174,17 @@ pub fn hybrid_dynamics_into(
             }
             s.mff = chol.unpack_dirty();
         }
-        // q̈ as a row, kept: the dot products of `m.row(i)` with it are those
-        // with `qdd.transpose()`, without a transposed copy each.
-        let row = &mut s.qdd_row;
-        if row.len() != n {
-            *row = RowDVector::zeros(n);
-        }
-        row.iter_mut().zip(qdd.iter()).for_each(|(r, v)| *r = *v);
+        // Row i of M dotted with q̈, summed in the order of `m.row(i).dot(..)`
+        // (from zero, column by column), on the column-major slice.
+        let mass = m.as_slice();
         out.torques.clear();
-        out.torques.extend(
-            prescribed_qdd
+        out.torques.extend(prescribed_qdd.iter().map(|&(i, _)| {
+            let row = qdd
                 .iter()
-                .map(|&(i, _)| m.row(i).dot(&*row) + h[i] - f_ext[i] - tau_free[i]),
-        );
+                .enumerate()
+                .fold(0.0, |acc, (j, a)| acc + mass[i + j * n] * a);
+            row + h[i] - f_ext[i] - tau_free[i]
+        }));
         Ok(())
     })();
     ws.hybrid = scratch;

@@ -47,6 +47,7 @@ fn impose_on(
     if let Some(extra) = extra_mass {
         *m += extra;
     }
+    let m = &*m;
     let is_prescribed = &mut s.is_prescribed;
     is_prescribed.clear();
     is_prescribed.resize(n, false);
@@ -65,15 +66,19 @@ fn impose_on(
     let nf = free.len();
     let mut mff = std::mem::replace(&mut s.mff, DMatrix::zeros(0, 0));
     sized_matrix(&mut mff, nf, nf);
+    // M is column-major, entry (i, j) at i + j n: indexing the slice costs
+    // less than indexing the matrix.
+    let mass = m.as_slice();
     for (b, col) in mff.as_mut_slice().chunks_exact_mut(nf.max(1)).enumerate() {
-        for (a, v) in col.iter_mut().enumerate() {
-            *v = m[(free[a], free[b])];
+        let column = &mass[free[b] * n..][..n];
+        for (v, &i) in col.iter_mut().zip(free.iter()) {
+            *v = column[i];
         }
     }
     let rhs = &mut s.rhs;
     sized(rhs, nf);
-    for (a, r) in rhs.iter_mut().enumerate() {
-        *r = -(0..n).map(|j| m[(free[a], j)] * jump[j]).sum::<f64>();
+    for (r, &i) in rhs.iter_mut().zip(free.iter()) {
+        *r = -(0..n).map(|j| mass[i + j * n] * jump[j]).sum::<f64>();
     }
     let chol = Cholesky::new(mff).ok_or(DynamicsError::NotPositiveDefinite {
         what: "free-coordinate",

@@ -8,7 +8,7 @@
 //! joint `k`, so the model covers `Q = [x0, y0, θ, q1..q16]` of
 //! `geometry::chain` exactly.
 
-use nalgebra::{DMatrix, DVector, Matrix3, RowDVector, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::spatial::{self, Force, Motion};
@@ -209,6 +209,13 @@ pub struct Workspace {
     /// forces; the impulse and the outputs at the state reached) finds its
     /// frames already there.
     positions_of: PositionsKey,
+    /// The structure's mass matrix on the frames of the last position pass
+    /// (`None` until [`super::crba::crba_into`] computes it; a new pass
+    /// clears it): the impulse at the end of a step and the outputs at the
+    /// state it reaches need the same M(q).
+    pub(crate) mass: Option<DMatrix<f64>>,
+    /// The storage of a cleared `mass`, kept for the next one.
+    pub(crate) spare_mass: DMatrix<f64>,
 }
 
 /// What a position pass depends on: the model's joints and root and `q`.
@@ -264,9 +271,8 @@ pub(crate) struct HybridScratch {
     /// The free block M_FF (factorised in place) and its right-hand side.
     pub mff: DMatrix<f64>,
     pub rhs: DVector<f64>,
-    /// The bias forces h and q̈ as a row (for the torques' dot products).
+    /// The bias forces h.
     pub bias: Vec<f64>,
-    pub qdd_row: RowDVector<f64>,
 }
 
 /// Buffers of an integrator stage of a vehicle ([`crate::body::vehicle_stage`])
@@ -307,6 +313,8 @@ impl Workspace {
             extra_mass: DMatrix::zeros(0, 0),
             stage: StageScratch::default(),
             positions_of: PositionsKey::default(),
+            mass: None,
+            spare_mass: DMatrix::zeros(0, 0),
         }
     }
 
@@ -335,6 +343,9 @@ pub(crate) fn positions(model: &PlanarModel, ws: &mut Workspace, q: &[f64]) {
     }
     position_pass(model, ws, q);
     ws.positions_of.set(model, q);
+    if let Some(m) = ws.mass.take() {
+        ws.spare_mass = m;
+    }
 }
 
 /// [`positions`] without the check.
