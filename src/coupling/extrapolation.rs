@@ -131,7 +131,9 @@ impl CommittedLoads {
     /// the solve's backward differences start from), `dt` after it, with the
     /// friction load `friction` (per unit span) if a drag model is on.
     /// `false` (and `self` partly written) if the flow has no committed step
-    /// yet: the solve's ∂φ/∂t was taken from rest.
+    /// yet (the solve's ∂φ/∂t was taken from rest), or if the solve, its
+    /// committed step and `qd` disagree in size (no record then, the stage
+    /// is solved).
     #[allow(clippy::too_many_arguments)]
     pub fn fill(
         &mut self,
@@ -148,7 +150,7 @@ impl CommittedLoads {
             return false;
         };
         let (n, nq) = sol.unit_potentials.shape();
-        if prev.unit_potentials.shape() != (n, nq) || qd.len() != nq {
+        if n == 0 || prev.unit_potentials.shape() != (n, nq) || qd.len() != nq {
             return false;
         }
         self.t = t;
@@ -159,27 +161,31 @@ impl CommittedLoads {
         sized(&mut self.current_rates, n);
         sized(&mut self.other_rates, n);
         // The same terms as the solve's ∂φ/∂t and its current's acceleration.
-        // The matrices are walked as their column-major slices, entry (k, j)
-        // at k + j n: the indexing of `DMatrix` costs more than the arithmetic.
         let rate = (sol.current - prev.current) / dt;
         let centre = geom.mean_control_point();
-        let (now, before) = (
-            sol.unit_potentials.as_slice(),
-            prev.unit_potentials.as_slice(),
-        );
-        let unit_rates = self.unit_rates.as_mut_slice();
-        let weights = self.weights.as_mut_slice();
         for k in 0..n {
-            let (length, normal, jacobian) = (geom.lengths[k], geom.normals[k], &geom.jacobian[k]);
-            for (j, dx) in jacobian.iter().enumerate().take(nq) {
-                let i = k + j * n;
-                unit_rates[i] = (now[i] - before[i]) / dt;
-                weights[i] = length * normal.dot(dx);
-            }
             let old = prev.current_potential.get(k).copied().unwrap_or(0.0);
             self.current_rates[k] = (sol.current_potential[k] - old) / dt;
             let circulatory = sol.circulatory_potential[k] - prev.circulatory[k];
             self.other_rates[k] = circulatory / dt + rate.dot(&(geom.control_points[k] - centre));
+        }
+        // The matrices column by column (column-major, so contiguous; the
+        // indexing of `DMatrix` costs more than the arithmetic).
+        let potentials = sol.unit_potentials.as_slice().chunks_exact(n);
+        let previous = prev.unit_potentials.as_slice().chunks_exact(n);
+        let columns = self.unit_rates.as_mut_slice().chunks_exact_mut(n);
+        for (column, (now, before)) in columns.zip(potentials.zip(previous)) {
+            for (d, (a, b)) in column.iter_mut().zip(now.iter().zip(before)) {
+                *d = (a - b) / dt;
+            }
+        }
+        // The weights panel by panel, along each panel's Jacobian row.
+        let weights = self.weights.as_mut_slice();
+        let panels = geom.lengths.iter().zip(&geom.normals).zip(&geom.jacobian);
+        for (k, ((length, normal), jacobian)) in panels.enumerate().take(n) {
+            for (w, dx) in weights[k..].iter_mut().step_by(n).zip(jacobian) {
+                *w = length * normal.dot(dx);
+            }
         }
         // The other rates' mean with the last record's (module docs).
         sized(&mut self.other_mean, n);
@@ -199,7 +205,7 @@ impl CommittedLoads {
         sized(&mut self.rest, nq);
         self.rest.fill(0.0);
         let mut rates = std::mem::take(&mut self.rest);
-        self.add_own_rates_load(qd, &mut rates);
+        add_rates_load(self, self, Ahead::AT_RECORD, qd, &mut rates);
         for j in 0..nq {
             rates[j] = (sol.load_rest[j] - rates[j]) + friction.map_or(0.0, |f| f[j]);
         }
@@ -209,28 +215,6 @@ impl CommittedLoads {
             .as_mut_slice()
             .copy_from_slice(sol.added_mass.as_slice());
         true
-    }
-
-    /// Adds the rate terms' load of the record at its own times (every
-    /// piece as recorded) at the velocities `qd` (nQ long) to `load`: the
-    /// bits of [`add_rates_load`] with the record twice and
-    /// `Ahead::AT_RECORD` (`x + 0 (x − x)` is `x`, the sign of a zero
-    /// aside, which no nonzero sum keeps), without the extrapolation's
-    /// arithmetic. The commit needs it once a step, the stage not at all.
-    fn add_own_rates_load(&self, qd: &[f64], load: &mut DVector<f64>) {
-        let (n, nq) = self.unit_rates.shape();
-        let (unit_rates, weights) = (self.unit_rates.as_slice(), self.weights.as_slice());
-        let load = &mut load.as_mut_slice()[..nq];
-        for k in 0..n {
-            let mut dphi = (self.other_rates[k] + 0.0) + (self.current_rates[k] + 0.0);
-            for (j, v) in qd.iter().enumerate() {
-                dphi += v * unit_rates[k + j * n];
-            }
-            let scaled = self.density * dphi;
-            for (j, l) in load.iter_mut().enumerate() {
-                *l += scaled * weights[k + j * n];
-            }
-        }
     }
 }
 
@@ -249,9 +233,7 @@ struct Ahead {
 }
 
 impl Ahead {
-    /// Every piece at the record's own times (the commit's own rates load,
-    /// [`CommittedLoads::add_own_rates_load`], without the arithmetic).
-    #[cfg(test)]
+    /// Every piece at the record's own times.
     const AT_RECORD: Ahead = Ahead {
         values: 0.0,
         unit_rates: 0.0,
@@ -266,11 +248,20 @@ fn ahead(a: f64, b: f64, f: f64) -> f64 {
     a + f * (a - b)
 }
 
+/// Control points a block of [`add_rates_load`] holds on the stack.
+const BLOCK: usize = 64;
+
 /// Adds the rate terms' load ρ Σ_k (Σ_j q̇_j D_kj + U_k + C_k) W_kj at the
 /// velocities `qd` to `load`, with D, U, C and W taken `by` past `cur` from
 /// `prev` (the same record twice: `cur`'s own). The records' shapes and
-/// `qd`'s length are the caller's to check ([`extrapolate_into`]); the
-/// matrices are walked as column-major slices, entry (k, j) at k + j n.
+/// `qd`'s length are the caller's to check ([`extrapolate_into`]).
+///
+/// The matrices are column-major, so the sums run down their columns, a
+/// block of control points at a time: first each point's ρ ∂φ/∂t, summed
+/// over j in order, then each load entry over the block's points in order.
+/// Every sum takes its terms in the order of the point-by-point loop
+/// (k outer, j inner), so the bits are that loop's; the contiguous columns
+/// cost a third of the strided walk.
 fn add_rates_load(
     prev: &CommittedLoads,
     cur: &CommittedLoads,
@@ -282,22 +273,37 @@ fn add_rates_load(
     let (d_cur, d_prev) = (cur.unit_rates.as_slice(), prev.unit_rates.as_slice());
     let (w_cur, w_prev) = (cur.weights.as_slice(), prev.weights.as_slice());
     let load = &mut load.as_mut_slice()[..nq];
-    for k in 0..n {
-        let (c, p) = if by.mean {
-            (cur.other_mean[k], prev.other_mean[k])
-        } else {
-            (cur.other_rates[k], prev.other_rates[k])
-        };
-        let mut dphi = ahead(c, p, by.other_rates)
-            + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
+    let (c_cur, c_prev) = if by.mean {
+        (&cur.other_mean, &prev.other_mean)
+    } else {
+        (&cur.other_rates, &prev.other_rates)
+    };
+    let mut dphi = [0.0; BLOCK];
+    for start in (0..n).step_by(BLOCK) {
+        let points = start..n.min(start + BLOCK);
+        let dphi = &mut dphi[..points.len()];
+        for (p, k) in dphi.iter_mut().zip(points.clone()) {
+            *p = ahead(c_cur[k], c_prev[k], by.other_rates)
+                + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
+        }
         for (j, v) in qd.iter().enumerate() {
-            let i = k + j * n;
-            dphi += v * ahead(d_cur[i], d_prev[i], by.unit_rates);
+            let column = j * n + points.start..j * n + points.end;
+            let rates = d_cur[column.clone()].iter().zip(&d_prev[column]);
+            for (p, (a, b)) in dphi.iter_mut().zip(rates) {
+                *p += v * ahead(*a, *b, by.unit_rates);
+            }
+        }
+        for p in dphi.iter_mut() {
+            *p *= cur.density;
         }
         for (j, l) in load.iter_mut().enumerate() {
-            let i = k + j * n;
-            let w = ahead(w_cur[i], w_prev[i], by.values);
-            *l += cur.density * dphi * w;
+            let column = j * n + points.start..j * n + points.end;
+            let weights = w_cur[column.clone()].iter().zip(&w_prev[column]);
+            let mut sum = *l;
+            for (p, (a, b)) in dphi.iter().zip(weights) {
+                sum += p * ahead(*a, *b, by.values);
+            }
+            *l = sum;
         }
     }
 }
@@ -454,8 +460,7 @@ mod tests {
     }
 
     /// A record's own rates at its own velocity, added back to its rest,
-    /// give the rest plus the rates' load at the record's times, and the
-    /// commit's shortcut for them the same bits.
+    /// give the rest plus the rates' load at the record's times.
     #[test]
     fn a_record_adds_its_own_rates_at_their_own_times() {
         let cur = linear(1.0, 0.0025);
@@ -464,11 +469,86 @@ mod tests {
         add_rates_load(&cur, &cur, Ahead::AT_RECORD, &qd, &mut load);
         let expected = &cur.rest + rates_at(1.0, 1.0 - 0.00125, 1.0 - 0.00125, &qd);
         assert!((&load - &expected).amax() < 1e-12 * expected.amax());
-        // The commit's shortcut gives the same bits.
-        let mut own = cur.rest.clone();
-        cur.add_own_rates_load(&qd, &mut own);
+    }
+
+    /// A record of `n` control points and `nq` coordinates with every piece
+    /// drawn from `next` (values of both signs and several magnitudes).
+    fn random_record(n: usize, nq: usize, next: &mut impl FnMut() -> f64) -> CommittedLoads {
+        let mut vector = |len: usize| DVector::from_fn(len, |_, _| next());
+        let (rest, current_rates, other_rates, other_mean) =
+            (vector(nq), vector(n), vector(n), vector(n));
+        let mut matrix = |r: usize, c: usize| DMatrix::from_fn(r, c, |_, _| next());
+        CommittedLoads {
+            t: 1.0,
+            t_rates: 0.99875,
+            rest,
+            unit_rates: matrix(n, nq),
+            current_rates,
+            other_rates,
+            other_mean,
+            t_mean: 0.9975,
+            weights: matrix(n, nq),
+            added_mass: matrix(nq, nq),
+            density: RHO,
+        }
+    }
+
+    /// The column-wise sums in blocks give the bits of the point-by-point
+    /// loop (k outer, j inner) they replace, over several blocks and a
+    /// partial one, at the record and extrapolated.
+    #[test]
+    fn the_rates_load_by_columns_has_the_bits_of_the_loop_by_points() {
+        let mut state = 0x2545_F491_4F6C_DD1D_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            u * [1e-3, 1.0, 1e3][(state % 3) as usize]
+        };
+        let (n, nq) = (2 * BLOCK + 17, 7);
+        let (prev, cur) = (
+            random_record(n, nq, &mut next),
+            random_record(n, nq, &mut next),
+        );
+        let qd: Vec<f64> = (0..nq).map(|_| next()).collect();
+        let by_points = |prev: &CommittedLoads, cur: &CommittedLoads, by: Ahead| {
+            let mut load = cur.rest.clone();
+            for k in 0..n {
+                let (c, p) = if by.mean {
+                    (cur.other_mean[k], prev.other_mean[k])
+                } else {
+                    (cur.other_rates[k], prev.other_rates[k])
+                };
+                let mut dphi = ahead(c, p, by.other_rates)
+                    + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
+                for (j, v) in qd.iter().enumerate() {
+                    let d = ahead(
+                        cur.unit_rates[(k, j)],
+                        prev.unit_rates[(k, j)],
+                        by.unit_rates,
+                    );
+                    dphi += v * d;
+                }
+                for j in 0..nq {
+                    let w = ahead(cur.weights[(k, j)], prev.weights[(k, j)], by.values);
+                    load[j] += cur.density * dphi * w;
+                }
+            }
+            load
+        };
         let bits = |v: &DVector<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(&own), bits(&load));
+        let ahead_by = Ahead {
+            values: 0.5,
+            unit_rates: 1.0,
+            other_rates: 0.75,
+            mean: true,
+        };
+        for (p, c, by) in [(&cur, &cur, Ahead::AT_RECORD), (&prev, &cur, ahead_by)] {
+            let mut load = c.rest.clone();
+            add_rates_load(p, c, by, &qd, &mut load);
+            assert_eq!(bits(&load), bits(&by_points(p, c, by)));
+        }
     }
 
     /// A step longer than the records allow, records out of order, and
