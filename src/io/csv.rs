@@ -91,42 +91,63 @@ pub(crate) fn push_number(out: &mut String, v: f64) {
     }
     let mut buffer = zmij::Buffer::new();
     let text = buffer.format_finite(v);
-    let Some(e) = text.find('e') else {
+    let bytes = text.as_bytes();
+    // One scan for the point and the exponent's marker.
+    let (mut dot, mut marker) = (None, None);
+    for (i, &b) in bytes.iter().enumerate() {
+        match b {
+            b'.' => dot = Some(i),
+            b'e' => {
+                marker = Some(i);
+                break;
+            }
+            _ => {}
+        }
+    }
+    let Some(e) = marker else {
         // Positional already: only an integer's `.0` is not `Display`'s.
         out.push_str(text.strip_suffix(".0").unwrap_or(text));
         return;
     };
-    let (mantissa, exponent) = (&text[..e], &text[e + 1..]);
-    let (sign, mantissa) = match mantissa.strip_prefix('-') {
-        Some(m) => ("-", m),
-        None => ("", mantissa),
+    // [-]d[.ddd]e[±]x: the first digit is not zero (only zero is, and it
+    // has no exponent); v = ±0.D × 10^point with D the mantissa's digits.
+    let negative = bytes[0] == b'-';
+    let first = usize::from(negative);
+    let mut exponent = 0i32;
+    let mut minus = false;
+    for &b in &bytes[e + 1..] {
+        match b {
+            b'-' => minus = true,
+            b'0'..=b'9' => exponent = 10 * exponent + i32::from(b - b'0'),
+            _ => {}
+        }
+    }
+    let point = 1 + if minus { -exponent } else { exponent };
+    let (int, rest) = match dot {
+        Some(d) => (&text[first..d], &text[d + 1..e]),
+        None => (&text[first..e], ""),
     };
-    // d[.ddd]: the first digit is not zero (only zero is, and it has no
-    // exponent); v = ±0.D × 10^point with D the digits.
-    let (first, rest) = match mantissa.split_once('.') {
-        Some((first, rest)) => (first, rest),
-        None => (mantissa, ""),
-    };
-    let (Ok(exponent), 1) = (exponent.parse::<i32>(), first.len()) else {
+    if int.len() != 1 {
         let _ = write!(out, "{v}");
         return;
-    };
-    let point = 1 + exponent;
+    }
     let len = 1 + rest.len() as i32;
-    out.push_str(sign);
+    if negative {
+        out.push('-');
+    }
     if point <= 0 {
         out.push_str("0.");
         push_zeros(out, point.unsigned_abs() as usize);
-        out.push_str(first);
+        out.push_str(int);
         out.push_str(rest);
     } else if point < len {
         let (a, b) = rest.split_at(point as usize - 1);
-        out.push_str(first);
+        out.push_str(int);
         out.push_str(a);
         out.push('.');
         out.push_str(b);
     } else {
-        out.push_str(first);
+        out.push_str(int);
         out.push_str(rest);
         push_zeros(out, (point - len) as usize);
     }
