@@ -68,3 +68,33 @@ fn composite_rigid_body(ws: &mut Workspace, n: usize, m: &mut [f64]) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::model::tests::three_link_chain;
+
+    /// The kept matrix is the one of the last position pass: a new q (or
+    /// another model) gets a fresh M, the same q again its bits, and a
+    /// return to an earlier q that q's matrix, not the last one.
+    #[test]
+    fn the_kept_mass_matrix_belongs_to_the_last_position_pass() {
+        let (model, other) = (three_link_chain(0.4), three_link_chain(0.5));
+        let fresh = |m: &PlanarModel, q: &[f64]| crba_unchecked(m, &mut Workspace::new(m), q);
+        let (a, b) = ([0.3, -0.2, 0.7], [0.3, -0.2, 0.9]);
+        let mut ws = Workspace::new(&model);
+        let mut m = DMatrix::zeros(0, 0);
+        for (model, q) in [
+            (&model, a),
+            (&model, a),
+            (&model, b),
+            (&model, a),
+            (&other, a),
+        ] {
+            crba_into(model, &mut ws, &q, &mut m);
+            assert_eq!(m, fresh(model, &q));
+        }
+        assert_ne!(fresh(&model, &a), fresh(&model, &b));
+        assert_ne!(fresh(&model, &a), fresh(&other, &a));
+    }
+}

@@ -422,7 +422,7 @@ pub(crate) fn to_dvector(v: &[f64]) -> DVector<f64> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// The frames, axes and inertias of a pass, as bits.
@@ -437,18 +437,20 @@ mod tests {
         bits
     }
 
-    #[test]
-    fn a_repeated_position_pass_keeps_the_frames_of_a_fresh_one() {
+    /// A three-link pendulum whose middle joint sits `offset` along the
+    /// first link: two offsets are two models of the same shape.
+    pub(crate) fn three_link_chain(offset: f64) -> PlanarModel {
         let body = RigidBody {
             mass: 1.5,
             com: Vector2::new(0.2, 0.01),
             inertia: 0.03,
         };
-        let chain = |offset: f64| {
-            PlanarModel::fixed_chain(0.1, &[0.0, offset, 0.4], &[body; 3], Vector2::zeros())
-                .unwrap()
-        };
-        let (model, other) = (chain(0.4), chain(0.5));
+        PlanarModel::fixed_chain(0.1, &[0.0, offset, 0.4], &[body; 3], Vector2::zeros()).unwrap()
+    }
+
+    #[test]
+    fn a_repeated_position_pass_keeps_the_frames_of_a_fresh_one() {
+        let (model, other) = (three_link_chain(0.4), three_link_chain(0.5));
         let (a, b) = ([0.3, -0.2, 0.7], [0.3, -0.2, 0.70001]);
         let fresh = |m: &PlanarModel, q: &[f64]| {
             let mut ws = Workspace::new(m);
