@@ -29,11 +29,13 @@ pub struct FlowSolver {
     src: Vec<f64>,
     /// n_i · J_ij, N × nQ row-major.
     normal_jac: Vec<f64>,
-    /// The body's right-hand sides before −S: N × (nQ + 4) row-major, a row
-    /// [n·J | σ | 0 | n_x | n_y] per panel, laid out as `block`.
+    /// The body's right-hand sides before −S, row-major, a row [n·J | σ |
+    /// n_x, n_y where not shared] per panel, laid out as `block` without its
+    /// last (Kutta) column ([`Columns`]).
     body_rhs: Vec<f64>,
-    /// The right-hand sides of one solve, n × (nQ + 2) row-major: the
-    /// Kirchhoff problems, the flow's and the Kutta column's.
+    /// The right-hand sides of one solve, n × w row-major ([`Columns`]): the
+    /// Kirchhoff problems, the flow's, the translation potentials where not
+    /// shared, and the Kutta column.
     block: Vec<f64>,
     /// Scratch of the block solve.
     acc: Vec<f64>,
@@ -102,15 +104,16 @@ impl RigidBody {
         }
     }
 
-    /// The solved block of [`FlowSolver::run`] (n × w, w = nQ + 4, row-major:
-    /// the unit potentials, the flow's potential, the Kutta column, φ_X, φ_Y)
-    /// by two products instead of a factorised solve: −K·[n·J | σ | 0 | n_x |
-    /// n_y] with D⁻¹·(the wake's right-hand side, the Kutta column) added to
-    /// the flow's and the Kutta columns. `b` is scratch.
+    /// The solved block of [`FlowSolver::run`] (n × w row-major, laid out
+    /// as `cols` says) by two products instead of a factorised solve:
+    /// −K·[n·J | σ | n_x, n_y where not shared] with D⁻¹·(the wake's
+    /// right-hand side, the Kutta column) added to the flow's and the Kutta
+    /// columns. `b` is scratch.
     #[allow(clippy::too_many_arguments)]
     fn solve(
         &self,
         geom: &BodyGeometry,
+        cols: &Columns,
         normal_jac: &[f64],
         sigma: &[f64],
         wake_rhs: &[f64],
@@ -119,8 +122,7 @@ impl RigidBody {
         b: &mut Vec<f64>,
     ) {
         let n = sigma.len();
-        let nq = normal_jac.len() / n;
-        let w = nq + 4;
+        let (nq, w) = (cols.nq, cols.w);
         // The right-hand sides column by column (each contiguous), so that
         // every entry is one dot product of a row of K or D⁻¹ with a column.
         b.clear();
@@ -128,21 +130,87 @@ impl RigidBody {
             b.extend((0..n).map(|k| normal_jac[k * nq + j]));
         }
         b.extend_from_slice(sigma);
-        b.extend(geom.normals.iter().map(|v| v.x));
-        b.extend(geom.normals.iter().map(|v| v.y));
-        let body_columns = (0..nq).chain([nq, nq + 2, nq + 3]);
+        cols.extend_translations(geom, |v| b.push(v));
         for i in 0..n {
             let out = &mut block[i * w..(i + 1) * w];
             let row = &self.d_inv_s[i * n..(i + 1) * n];
-            for (c, col) in body_columns.clone().zip(b.chunks_exact(n)) {
-                out[c] = -dot(row, col);
+            for (c, col) in out[..cols.kutta].iter_mut().zip(b.chunks_exact(n)) {
+                *c = -dot(row, col);
             }
             let row = &self.d_inv[i * n..(i + 1) * n];
-            out[nq] += dot(row, wake_rhs);
-            out[nq + 1] = dot(row, kutta);
+            out[cols.flow] += dot(row, wake_rhs);
+            out[cols.kutta] = dot(row, kutta);
         }
     }
 }
+
+/// The columns of a solve's block of right-hand sides, n × w row-major:
+/// the nQ Kirchhoff problems (D Φ_j = −S (n·J_j)), the flow's, the
+/// translation potentials φ_X, φ_Y (D φ_X = −S n_x) where they are not one of
+/// the Kirchhoff problems, and the Kutta column last.
+///
+/// A column of n·J whose every entry has the bits of n_x (a coordinate that
+/// translates the body along x with unit Jacobian, as the vehicle's x0 and a
+/// rigid foil's pivot: n·(1, 0) = n_x + 0·n_y = n_x) has the same right-hand
+/// side as φ_X, and so the same solution bit for bit, each column of the
+/// product with S and of the triangular solves being its own sums; φ_X is
+/// then read from that column and not solved again. Likewise φ_Y.
+struct Columns {
+    nq: usize,
+    /// The block's width.
+    w: usize,
+    /// The flow's column (nQ).
+    flow: usize,
+    /// The columns φ_X and φ_Y are read from.
+    phi_x: usize,
+    phi_y: usize,
+    /// Whether φ_X, φ_Y are columns of their own (in that order after the flow's).
+    own_x: bool,
+    own_y: bool,
+    /// The Kutta column, w − 1; the columns before it are the body's (−S or
+    /// −K times [n·J | σ | n_x, n_y where own]).
+    kutta: usize,
+}
+
+impl Columns {
+    fn new(normal_jac: &[f64], normals: &[Vector2<f64>], nq: usize) -> Self {
+        let shared = |component: fn(&Vector2<f64>) -> f64| {
+            (0..nq).find(|&j| {
+                normal_jac
+                    .chunks_exact(nq)
+                    .zip(normals)
+                    .all(|(nj, v)| nj[j].to_bits() == component(v).to_bits())
+            })
+        };
+        let (sx, sy) = (shared(|v| v.x), shared(|v| v.y));
+        let flow = nq;
+        let phi_x = sx.unwrap_or(flow + 1);
+        let phi_y = sy.unwrap_or(flow + 1 + usize::from(sx.is_none()));
+        let kutta = flow + 1 + usize::from(sx.is_none()) + usize::from(sy.is_none());
+        Self {
+            nq,
+            w: kutta + 1,
+            flow,
+            phi_x,
+            phi_y,
+            own_x: sx.is_none(),
+            own_y: sy.is_none(),
+            kutta,
+        }
+    }
+
+    /// Pushes, column by column, n_x and n_y where they are columns of their own.
+    fn extend_translations(&self, geom: &BodyGeometry, mut push: impl FnMut(f64)) {
+        if self.own_x {
+            geom.normals.iter().for_each(|v| push(v.x));
+        }
+        if self.own_y {
+            geom.normals.iter().for_each(|v| push(v.y));
+        }
+    }
+}
+
+impl RigidBody {}
 
 /// Σ a_k b_k over four interleaved partial sums (so it vectorises), added in
 /// a fixed order: the same bits on every run.
@@ -407,13 +475,14 @@ impl FlowSolver {
 
         // Kirchhoff potentials: D Φ_j = −S (n·J_j), no circulation, no wake;
         // the right-hand sides −S (n·J) as one n × nq block (the columns in
-        // the inner loop), solved below with the flow's two and the two
-        // translation potentials φ_X, φ_Y (D φ_X = −S n_x) the current needs.
-        // With the flow's −S σ, all four are one product −S·[n·J | σ | 0 |
-        // n_x | n_y] in the block's layout (the Kutta column's zeros
-        // overwritten below), each entry the sum over k in order from −0.0,
-        // as one `Iterator::sum` each.
-        let w = nq + 4;
+        // the inner loop), solved below with the flow's two and the
+        // translation potentials φ_X, φ_Y (D φ_X = −S n_x) the current needs,
+        // where they are not Kirchhoff problems already ([`Columns`]). With
+        // the flow's −S σ, all are one product −S·[n·J | σ | n_x, n_y] in the
+        // block's layout (the Kutta column, last, is written below), each
+        // entry the sum over k in order from −0.0, as one `Iterator::sum` each.
+        let cols = Columns::new(&self.normal_jac, &geom.normals, nq);
+        let w = cols.w;
         // Every entry of `block` is written below, on either path.
         self.block.resize(n * w, 0.0);
         let rigid = self.rigid.is_some();
@@ -422,19 +491,26 @@ impl FlowSolver {
             // The body's part, −K σ, comes with the unit potentials below.
             self.rhs.resize(n, 0.0);
         } else {
+            let wb = cols.kutta;
             self.body_rhs.clear();
             for (k, nj) in self.normal_jac.chunks_exact(nq).enumerate() {
                 let normal = geom.normals[k];
                 self.body_rhs.extend_from_slice(nj);
-                self.body_rhs
-                    .extend_from_slice(&[sigma[k], 0.0, normal.x, normal.y]);
+                self.body_rhs.push(sigma[k]);
+                if cols.own_x {
+                    self.body_rhs.push(normal.x);
+                }
+                if cols.own_y {
+                    self.body_rhs.push(normal.y);
+                }
             }
             for (s_i, out) in self.src.chunks_exact(n).zip(self.block.chunks_exact_mut(w)) {
-                row_times_block(s_i, &self.body_rhs, w, out);
+                let out = &mut out[..wb];
+                row_times_block(s_i, &self.body_rhs, wb, out);
                 for v in out.iter_mut() {
                     *v = -*v;
                 }
-                self.rhs.push(out[nq]);
+                self.rhs.push(out[cols.flow]);
             }
         }
 
@@ -473,6 +549,7 @@ impl FlowSolver {
         match &self.rigid {
             Some(rigid) => rigid.solve(
                 geom,
+                &cols,
                 &self.normal_jac,
                 sigma,
                 &self.rhs,
@@ -482,8 +559,8 @@ impl FlowSolver {
             ),
             None => {
                 for i in 0..n {
-                    self.block[i * w + nq] = self.rhs[i];
-                    self.block[i * w + nq + 1] = self.kutta[i];
+                    self.block[i * w + cols.flow] = self.rhs[i];
+                    self.block[i * w + cols.kutta] = self.kutta[i];
                 }
                 self.lu.solve_block(&mut self.block, w, &mut self.acc);
             }
@@ -501,9 +578,9 @@ impl FlowSolver {
         let current_potential = &mut out.current_potential;
         current_potential.clear();
         for (i, row) in block.chunks_exact(w).enumerate() {
-            self.rhs[i] = row[nq];
-            self.kutta[i] = row[nq + 1];
-            current_potential.push(-(current.x * row[nq + 2] + current.y * row[nq + 3]));
+            self.rhs[i] = row[cols.flow];
+            self.kutta[i] = row[cols.kutta];
+            current_potential.push(-(current.x * row[cols.phi_x] + current.y * row[cols.phi_y]));
         }
         let current_potential = &out.current_potential[..];
         // Row i of the unit potentials, contiguous.
@@ -967,6 +1044,58 @@ fn surface_derivative(s: &[f64], f: &[f64], i: usize) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::RigidShape;
+
+    /// φ_X and φ_Y read from the Kirchhoff columns of the coordinates that
+    /// translate the body (n·J_j = n_x bit for bit) are the bits of their
+    /// own solves: a copy of the body with every Jacobian entry doubled has
+    /// no such column, so it solves φ_X, φ_Y on their own, and its current
+    /// potential (−U·(φ_X, φ_Y)) and surface potential must be the shared
+    /// body's, bit for bit, and its unit potentials exactly twice the shared
+    /// body's (a factor of two commutes with every rounding). On a deforming
+    /// and on a rigid body's solver.
+    #[test]
+    fn shared_translation_columns_give_the_bits_of_their_own_solves() {
+        let shape = RigidShape::ellipse(0.5, 0.08, 40).unwrap();
+        let geom = shape.geometry(&[0.1, -0.05, 0.2]).unwrap();
+        let mut doubled = geom.clone();
+        for row in doubled.jacobian.iter_mut().chain(&mut doubled.node_jacobian) {
+            for j in row.iter_mut() {
+                *j *= 2.0;
+            }
+        }
+        let n = geom.n_panels();
+        let column = |g: &BodyGeometry| {
+            let nj: Vec<f64> = (0..n)
+                .flat_map(|k| g.jacobian[k].iter().map(move |j| g.normals[k].dot(j)))
+                .collect();
+            let c = Columns::new(&nj, &g.normals, 3);
+            (c.own_x, c.own_y, c.w)
+        };
+        assert_eq!(column(&geom), (false, false, 5));
+        assert_eq!(column(&doubled), (true, true, 7));
+        let flow = Flow::new(FlowParams::default()).unwrap();
+        let current = Vector2::new(0.3, -0.2);
+        let qdot = [0.0; 3];
+        for rigid in [false, true] {
+            let solver = || match rigid {
+                true => FlowSolver::for_rigid_body(&geom).unwrap(),
+                false => FlowSolver::new(),
+            };
+            let mut solve = |g: &BodyGeometry| {
+                solver()
+                    .solve_in_current(&flow, g, &qdot, 0.01, current)
+                    .unwrap()
+            };
+            let (a, b) = (solve(&geom), solve(&doubled));
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert!(a.current_potential.iter().any(|v| *v != 0.0));
+            assert_eq!(bits(&a.current_potential), bits(&b.current_potential));
+            assert_eq!(bits(&a.potential), bits(&b.potential));
+            let twice: Vec<f64> = a.unit_potentials.iter().map(|v| 2.0 * v).collect();
+            assert_eq!(bits(&twice), bits(b.unit_potentials.as_slice()));
+        }
+    }
 
     #[test]
     fn surface_derivative_is_exact_for_quadratics() {
