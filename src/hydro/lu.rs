@@ -81,23 +81,10 @@ impl Lu {
                 let g = row[k1] / d1;
                 row[k1] = g;
                 let rest = &mut row[k1 + 1..];
-                match (f != 0.0, g != 0.0) {
-                    (true, true) => {
-                        for ((x, y), z) in rest.iter_mut().zip(p0).zip(p1) {
-                            *x = (*x - f * y) - g * z;
-                        }
-                    }
-                    (true, false) => {
-                        for (x, y) in rest.iter_mut().zip(p0) {
-                            *x -= f * y;
-                        }
-                    }
-                    (false, true) => {
-                        for (x, z) in rest.iter_mut().zip(p1) {
-                            *x -= g * z;
-                        }
-                    }
-                    (false, false) => {}
+                if f != 0.0 && g != 0.0 {
+                    two_steps(rest, p0, p1, f, g);
+                } else {
+                    one_or_no_step(rest, p0, p1, f, g);
                 }
             }
             k += 2;
@@ -156,6 +143,43 @@ impl Lu {
         for i in (0..n).rev() {
             let s: f64 = (i + 1..n).map(|j| self.a[i * n + j] * b[j]).sum();
             b[i] = (b[i] - s) / self.a[i * n + i];
+        }
+    }
+}
+
+/// x_j = (x_j − f·y_j) − g·z_j over the row, four entries a chunk, each
+/// chunk's entries read before any is written: one pair of packed operations
+/// a two entries with no run-time overlap test (the rows are disjoint
+/// borrows, which the loop vectoriser does not see), the tail of up to three
+/// entries one by one.
+#[inline(always)]
+fn two_steps(x: &mut [f64], y: &[f64], z: &[f64], f: f64, g: f64) {
+    let (y, z) = (&y[..x.len()], &z[..x.len()]);
+    let mut xs = x.chunks_exact_mut(4);
+    let (mut ys, mut zs) = (y.chunks_exact(4), z.chunks_exact(4));
+    for ((x, y), z) in (&mut xs).zip(&mut ys).zip(&mut zs) {
+        let v: [f64; 4] = std::array::from_fn(|l| (x[l] - f * y[l]) - g * z[l]);
+        x.copy_from_slice(&v);
+    }
+    let tail = xs.into_remainder().iter_mut().zip(ys.remainder());
+    for ((x, y), z) in tail.zip(zs.remainder()) {
+        *x = (*x - f * y) - g * z;
+    }
+}
+
+/// The update of a row whose multiplier of step k or k + 1 is zero (the
+/// textbook loop skips that step's update of the row): rare on a body's
+/// dense doublet matrix, kept out of the common path.
+#[cold]
+#[inline(never)]
+fn one_or_no_step(x: &mut [f64], y: &[f64], z: &[f64], f: f64, g: f64) {
+    if f != 0.0 {
+        for (x, y) in x.iter_mut().zip(y) {
+            *x -= f * y;
+        }
+    } else if g != 0.0 {
+        for (x, z) in x.iter_mut().zip(z) {
+            *x -= g * z;
         }
     }
 }

@@ -1059,7 +1059,11 @@ mod tests {
         let shape = RigidShape::ellipse(0.5, 0.08, 40).unwrap();
         let geom = shape.geometry(&[0.1, -0.05, 0.2]).unwrap();
         let mut doubled = geom.clone();
-        for row in doubled.jacobian.iter_mut().chain(&mut doubled.node_jacobian) {
+        for row in doubled
+            .jacobian
+            .iter_mut()
+            .chain(&mut doubled.node_jacobian)
+        {
             for j in row.iter_mut() {
                 *j *= 2.0;
             }
