@@ -568,9 +568,12 @@ impl FlowSolver {
         let block = &self.block;
         let unit = &mut out.unit_potentials;
         sized_matrix(unit, n, nq);
-        for (j, col) in unit.as_mut_slice().chunks_exact_mut(n).enumerate() {
-            for (i, u) in col.iter_mut().enumerate() {
-                *u = block[i * w + j];
+        // The block's rows read in order, each entry stored down its column
+        // of the column-major unit potentials.
+        let u = &mut unit.as_mut_slice()[..n * nq];
+        for (i, row) in block.chunks_exact(w).enumerate() {
+            for (j, v) in row[..nq].iter().enumerate() {
+                u[j * n + i] = *v;
             }
         }
         let unit = &out.unit_potentials;
@@ -686,16 +689,15 @@ impl FlowSolver {
         for m in [&mut self.m, &mut self.m_t, &mut self.m_diff] {
             sized_matrix(m, nq, nq);
         }
-        for (c, (col, col_t)) in self
-            .m
-            .as_mut_slice()
-            .chunks_exact_mut(nq)
-            .zip(self.m_t.as_mut_slice().chunks_exact_mut(nq))
-            .enumerate()
-        {
-            for (r, (v, v_t)) in col.iter_mut().zip(col_t).enumerate() {
-                *v = -rho * self.mass[r * nq + c];
-                *v_t = -rho * self.mass[c * nq + r];
+        // Mᵀ's column-major storage is −ρ times the sums in their own
+        // (row-major) order; M's is its transpose, copied from it.
+        for (v_t, sum) in self.m_t.as_mut_slice().iter_mut().zip(&self.mass) {
+            *v_t = -rho * sum;
+        }
+        let m_t = self.m_t.as_slice();
+        for (c, col) in self.m.as_mut_slice().chunks_exact_mut(nq).enumerate() {
+            for (v, v_t) in col.iter_mut().zip(m_t[c..].iter().step_by(nq)) {
+                *v = *v_t;
             }
         }
         let (m, m_t) = (&self.m, &self.m_t);
