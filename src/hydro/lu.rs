@@ -148,10 +148,10 @@ impl Lu {
 }
 
 /// x_j = (x_j − f·y_j) − g·z_j over the row, four entries a chunk, each
-/// chunk's entries read before any is written: one pair of packed operations
-/// a two entries with no run-time overlap test (the rows are disjoint
-/// borrows, which the loop vectoriser does not see), the tail of up to three
-/// entries one by one.
+/// chunk's entries read before any is written, so that the chunks are
+/// packed operations with no run-time test that the rows do not overlap
+/// (they are disjoint borrows, which the loop vectoriser does not see); the
+/// tail of up to three entries one by one.
 #[inline(always)]
 fn two_steps(x: &mut [f64], y: &[f64], z: &[f64], f: f64, g: f64) {
     let (y, z) = (&y[..x.len()], &z[..x.len()]);

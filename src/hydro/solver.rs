@@ -210,8 +210,6 @@ impl Columns {
     }
 }
 
-impl RigidBody {}
-
 /// Σ a_k b_k over four interleaved partial sums (so it vectorises), added in
 /// a fixed order: the same bits on every run.
 #[inline]
