@@ -309,9 +309,10 @@ where
 
 /// The widest block [`blocked_sums`] runs in one pass: 12 SSE2 registers of
 /// partial sums, with the coefficient's and a product's room left of 16.
-/// A solve's right-hand sides (nQ + 4 = 22 on the vehicle) and the added
-/// mass's nQ = 18 columns fit, where 16 and the rest took two passes over the
-/// rows, the second with too few sums to hide the additions' latency.
+/// A solve's right-hand sides (nQ + 2 = 21 on the vehicle, whose φ_X and
+/// φ_Y are Kirchhoff columns; nQ + 1 in the S product) and the added mass's
+/// nQ = 19 columns fit, where 16 and the rest took two passes over the rows,
+/// the second with too few sums to hide the additions' latency.
 const ONE_BLOCK: usize = 24;
 
 /// [`blocked_sums`] for the W columns from c0.
