@@ -1086,7 +1086,7 @@ mod tests {
                 true => FlowSolver::for_rigid_body(&geom).unwrap(),
                 false => FlowSolver::new(),
             };
-            let mut solve = |g: &BodyGeometry| {
+            let solve = |g: &BodyGeometry| {
                 solver()
                     .solve_in_current(&flow, g, &qdot, 0.01, current)
                     .unwrap()
