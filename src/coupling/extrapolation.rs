@@ -131,7 +131,9 @@ impl CommittedLoads {
     /// the solve's backward differences start from), `dt` after it, with the
     /// friction load `friction` (per unit span) if a drag model is on.
     /// `false` (and `self` partly written) if the flow has no committed step
-    /// yet: the solve's ∂φ/∂t was taken from rest.
+    /// yet (the solve's ∂φ/∂t was taken from rest), or if the solve, its
+    /// committed step and `qd` disagree in size (no record then, the stage
+    /// is solved).
     #[allow(clippy::too_many_arguments)]
     pub fn fill(
         &mut self,
@@ -148,6 +150,9 @@ impl CommittedLoads {
             return false;
         };
         let (n, nq) = sol.unit_potentials.shape();
+        if n == 0 || prev.unit_potentials.shape() != (n, nq) || qd.len() != nq {
+            return false;
+        }
         self.t = t;
         self.t_rates = t - 0.5 * dt;
         self.density = sol.density;
@@ -159,15 +164,28 @@ impl CommittedLoads {
         let rate = (sol.current - prev.current) / dt;
         let centre = geom.mean_control_point();
         for k in 0..n {
-            for j in 0..nq {
-                self.unit_rates[(k, j)] =
-                    (sol.unit_potentials[(k, j)] - prev.unit_potentials[(k, j)]) / dt;
-                self.weights[(k, j)] = geom.lengths[k] * geom.normals[k].dot(&geom.jacobian[k][j]);
-            }
             let old = prev.current_potential.get(k).copied().unwrap_or(0.0);
             self.current_rates[k] = (sol.current_potential[k] - old) / dt;
             let circulatory = sol.circulatory_potential[k] - prev.circulatory[k];
             self.other_rates[k] = circulatory / dt + rate.dot(&(geom.control_points[k] - centre));
+        }
+        // The matrices column by column (column-major, so contiguous; the
+        // indexing of `DMatrix` costs more than the arithmetic).
+        let potentials = sol.unit_potentials.as_slice().chunks_exact(n);
+        let previous = prev.unit_potentials.as_slice().chunks_exact(n);
+        let columns = self.unit_rates.as_mut_slice().chunks_exact_mut(n);
+        for (column, (now, before)) in columns.zip(potentials.zip(previous)) {
+            for (d, (a, b)) in column.iter_mut().zip(now.iter().zip(before)) {
+                *d = (a - b) / dt;
+            }
+        }
+        // The weights panel by panel, along each panel's Jacobian row.
+        let weights = self.weights.as_mut_slice();
+        let panels = geom.lengths.iter().zip(&geom.normals).zip(&geom.jacobian);
+        for (k, ((length, normal), jacobian)) in panels.enumerate().take(n) {
+            for (w, dx) in weights[k..].iter_mut().step_by(n).zip(jacobian) {
+                *w = length * normal.dot(dx);
+            }
         }
         // The other rates' mean with the last record's (module docs).
         sized(&mut self.other_mean, n);
@@ -193,7 +211,9 @@ impl CommittedLoads {
         }
         self.rest = rates;
         sized_matrix(&mut self.added_mass, nq, nq);
-        self.added_mass.copy_from(&sol.added_mass);
+        self.added_mass
+            .as_mut_slice()
+            .copy_from_slice(sol.added_mass.as_slice());
         true
     }
 }
@@ -228,9 +248,20 @@ fn ahead(a: f64, b: f64, f: f64) -> f64 {
     a + f * (a - b)
 }
 
+/// Control points a block of [`add_rates_load`] holds on the stack.
+const BLOCK: usize = 64;
+
 /// Adds the rate terms' load ρ Σ_k (Σ_j q̇_j D_kj + U_k + C_k) W_kj at the
 /// velocities `qd` to `load`, with D, U, C and W taken `by` past `cur` from
-/// `prev` (the same record twice: `cur`'s own).
+/// `prev` (the same record twice: `cur`'s own). The records' shapes and
+/// `qd`'s length are the caller's to check ([`extrapolate_into`]).
+///
+/// The matrices are column-major, so the sums run down their columns, a
+/// block of control points at a time: first each point's ρ ∂φ/∂t, summed
+/// over j in order, then each load entry over the block's points in order.
+/// Every sum takes its terms in the order of the point-by-point loop
+/// (k outer, j inner), so the bits are that loop's; the contiguous columns
+/// cost a third of the strided walk.
 fn add_rates_load(
     prev: &CommittedLoads,
     cur: &CommittedLoads,
@@ -239,25 +270,40 @@ fn add_rates_load(
     load: &mut DVector<f64>,
 ) {
     let (n, nq) = cur.unit_rates.shape();
-    for k in 0..n {
-        let (c, p) = if by.mean {
-            (cur.other_mean[k], prev.other_mean[k])
-        } else {
-            (cur.other_rates[k], prev.other_rates[k])
-        };
-        let mut dphi = ahead(c, p, by.other_rates)
-            + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
-        for (j, v) in qd.iter().enumerate() {
-            let d = ahead(
-                cur.unit_rates[(k, j)],
-                prev.unit_rates[(k, j)],
-                by.unit_rates,
-            );
-            dphi += v * d;
+    let (d_cur, d_prev) = (cur.unit_rates.as_slice(), prev.unit_rates.as_slice());
+    let (w_cur, w_prev) = (cur.weights.as_slice(), prev.weights.as_slice());
+    let load = &mut load.as_mut_slice()[..nq];
+    let (c_cur, c_prev) = if by.mean {
+        (&cur.other_mean, &prev.other_mean)
+    } else {
+        (&cur.other_rates, &prev.other_rates)
+    };
+    let mut dphi = [0.0; BLOCK];
+    for start in (0..n).step_by(BLOCK) {
+        let points = start..n.min(start + BLOCK);
+        let dphi = &mut dphi[..points.len()];
+        for (p, k) in dphi.iter_mut().zip(points.clone()) {
+            *p = ahead(c_cur[k], c_prev[k], by.other_rates)
+                + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
         }
-        for j in 0..nq {
-            let w = ahead(cur.weights[(k, j)], prev.weights[(k, j)], by.values);
-            load[j] += cur.density * dphi * w;
+        for (j, v) in qd.iter().enumerate() {
+            let column = j * n + points.start..j * n + points.end;
+            let rates = d_cur[column.clone()].iter().zip(&d_prev[column]);
+            for (p, (a, b)) in dphi.iter_mut().zip(rates) {
+                *p += v * ahead(*a, *b, by.unit_rates);
+            }
+        }
+        for p in dphi.iter_mut() {
+            *p *= cur.density;
+        }
+        for (j, l) in load.iter_mut().enumerate() {
+            let column = j * n + points.start..j * n + points.end;
+            let weights = w_cur[column.clone()].iter().zip(&w_prev[column]);
+            let mut sum = *l;
+            for (p, (a, b)) in dphi.iter().zip(weights) {
+                sum += p * ahead(*a, *b, by.values);
+            }
+            *l = sum;
         }
     }
 }
@@ -290,7 +336,10 @@ pub(crate) fn extrapolate_into(
         && in_range(by.other_rates, MAX_BETA))
         || prev.rest.len() != cur.rest.len()
         || prev.unit_rates.shape() != cur.unit_rates.shape()
+        || prev.weights.shape() != cur.unit_rates.shape()
+        || cur.weights.shape() != cur.unit_rates.shape()
         || prev.other_mean.len() != cur.other_mean.len()
+        || prev.current_rates.len() != cur.current_rates.len()
         || prev.added_mass.shape() != cur.added_mass.shape()
         || qd.len() != cur.rest.len()
     {
@@ -304,9 +353,13 @@ pub(crate) fn extrapolate_into(
     add_rates_load(prev, cur, by, qd, load);
     let (r, c) = cur.added_mass.shape();
     sized_matrix(added_mass, r, c);
-    let entries = cur.added_mass.iter().zip(prev.added_mass.iter());
-    for (o, (a, b)) in added_mass.iter_mut().zip(entries) {
-        *o = a + alpha * (a - b);
+    let entries = cur
+        .added_mass
+        .as_slice()
+        .iter()
+        .zip(prev.added_mass.as_slice());
+    for (o, (a, b)) in added_mass.as_mut_slice().iter_mut().zip(entries) {
+        *o = ahead(*a, *b, alpha);
     }
     true
 }
@@ -416,6 +469,86 @@ mod tests {
         add_rates_load(&cur, &cur, Ahead::AT_RECORD, &qd, &mut load);
         let expected = &cur.rest + rates_at(1.0, 1.0 - 0.00125, 1.0 - 0.00125, &qd);
         assert!((&load - &expected).amax() < 1e-12 * expected.amax());
+    }
+
+    /// A record of `n` control points and `nq` coordinates with every piece
+    /// drawn from `next` (values of both signs and several magnitudes).
+    fn random_record(n: usize, nq: usize, next: &mut impl FnMut() -> f64) -> CommittedLoads {
+        let mut vector = |len: usize| DVector::from_fn(len, |_, _| next());
+        let (rest, current_rates, other_rates, other_mean) =
+            (vector(nq), vector(n), vector(n), vector(n));
+        let mut matrix = |r: usize, c: usize| DMatrix::from_fn(r, c, |_, _| next());
+        CommittedLoads {
+            t: 1.0,
+            t_rates: 0.99875,
+            rest,
+            unit_rates: matrix(n, nq),
+            current_rates,
+            other_rates,
+            other_mean,
+            t_mean: 0.9975,
+            weights: matrix(n, nq),
+            added_mass: matrix(nq, nq),
+            density: RHO,
+        }
+    }
+
+    /// The column-wise sums in blocks give the bits of the point-by-point
+    /// loop (k outer, j inner) they replace, over several blocks and a
+    /// partial one, at the record and extrapolated.
+    #[test]
+    fn the_rates_load_by_columns_has_the_bits_of_the_loop_by_points() {
+        let mut state = 0x2545_F491_4F6C_DD1D_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            u * [1e-3, 1.0, 1e3][(state % 3) as usize]
+        };
+        let (n, nq) = (2 * BLOCK + 17, 7);
+        let (prev, cur) = (
+            random_record(n, nq, &mut next),
+            random_record(n, nq, &mut next),
+        );
+        let qd: Vec<f64> = (0..nq).map(|_| next()).collect();
+        let by_points = |prev: &CommittedLoads, cur: &CommittedLoads, by: Ahead| {
+            let mut load = cur.rest.clone();
+            for k in 0..n {
+                let (c, p) = if by.mean {
+                    (cur.other_mean[k], prev.other_mean[k])
+                } else {
+                    (cur.other_rates[k], prev.other_rates[k])
+                };
+                let mut dphi = ahead(c, p, by.other_rates)
+                    + ahead(cur.current_rates[k], prev.current_rates[k], by.unit_rates);
+                for (j, v) in qd.iter().enumerate() {
+                    let d = ahead(
+                        cur.unit_rates[(k, j)],
+                        prev.unit_rates[(k, j)],
+                        by.unit_rates,
+                    );
+                    dphi += v * d;
+                }
+                for j in 0..nq {
+                    let w = ahead(cur.weights[(k, j)], prev.weights[(k, j)], by.values);
+                    load[j] += cur.density * dphi * w;
+                }
+            }
+            load
+        };
+        let bits = |v: &DVector<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let ahead_by = Ahead {
+            values: 0.5,
+            unit_rates: 1.0,
+            other_rates: 0.75,
+            mean: true,
+        };
+        for (p, c, by) in [(&cur, &cur, Ahead::AT_RECORD), (&prev, &cur, ahead_by)] {
+            let mut load = c.rest.clone();
+            add_rates_load(p, c, by, &qd, &mut load);
+            assert_eq!(bits(&load), bits(&by_points(p, c, by)));
+        }
     }
 
     /// A step longer than the records allow, records out of order, and
