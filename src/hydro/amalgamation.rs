@@ -15,6 +15,15 @@
 //!   distance from the body, as a treecode resolves far clusters), and
 //! - their circulations have the same sign (or one is zero).
 //!
+//! The merged vortex carries Γ = Γ_a + Γ_b at the Γ-weighted centroid and the
+//! Γ-weighted mean velocity. For same-sign pairs the weights are positive, so
+//! the centroid lies between the two and the total circulation (Kelvin's
+//! theorem) and its first moment Σ Γ x (the wake's impulse) are both conserved,
+//! to round-off. Mixed-sign pairs are left to the second rule: their centroid
+//! would leave the segment (and go to infinity as Γ_a + Γ_b → 0), and their
+//! |Γ|-weighted centroid would change the impulse by 2|Γ_weak|/(1 + s)·d
+//! (s = |Γ_weak/Γ_strong|), physically.
+//!
 //! The distance is measured from the box, not from a centre, so that the rule
 //! means the same for a body of any length and shape: a pair merging at a
 //! distance r from the box is at least r from every panel, and its merge
@@ -91,23 +100,6 @@ pub struct BodyBox {
 }
 
 impl BodyBox {
-    /// The box of `points` (at least one).
-    pub fn around(points: &[Vector2<f64>]) -> Self {
-        let first = points.first().copied().unwrap_or_else(Vector2::zeros);
-        let (lo, hi) = points
-            .iter()
-            .fold((first, first), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
-        Self { lo, hi }
-    }
-
-    /// A body of no extent at `centre` (distances are then from the centre).
-    pub fn point(centre: Vector2<f64>) -> Self {
-        Self {
-            lo: centre,
-            hi: centre,
-        }
-    }
-
     /// The centre of the box.
     pub fn centre(&self) -> Vector2<f64> {
         0.5 * (self.lo + self.hi)
@@ -198,7 +190,7 @@ impl Amalgamation {
     /// One pass over the wake (oldest first) with its velocities; merges pairs
     /// of neighbours as described in the module documentation, in place.
     /// `body` is the body's bounding box (a point body: both corners at
-    /// its centre). `potential_scale` is the body's largest |μ| of the step (0 if none);
+    /// the point). `potential_scale` is the body's largest |μ| of the step (0 if none);
     /// the negligible rule measures circulations against it plus the wake's
     /// Σ|Γ|. The newest vortex never merges. Returns the number of merges.
     pub fn apply(
