@@ -498,13 +498,10 @@ mod tests {
     /// partial one, at the record and extrapolated.
     #[test]
     fn the_rates_load_by_columns_has_the_bits_of_the_loop_by_points() {
-        let mut state = 0x2545_F491_4F6C_DD1D_u64;
+        let mut uniform = crate::hydro::treecode::samples::uniform(0x2545_F491_4F6C_DD1D);
         let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            let u = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
-            u * [1e-3, 1.0, 1e3][(state % 3) as usize]
+            let u = uniform() - 0.5;
+            u * [1e-3, 1.0, 1e3][(3.0 * uniform()) as usize]
         };
         let (n, nq) = (2 * BLOCK + 17, 7);
         let (prev, cur) = (
